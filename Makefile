@@ -1,0 +1,102 @@
+# flexlab: build, serve and test. The two documented entry points are `make serve` and
+# `make test`; both install whatever is missing first (scripts/setup.sh, idempotent).
+#
+#   make serve   build www/pkg if needed, serve www/ on http://127.0.0.1:$(PORT)/
+#   make test    setup, fmt + clippy, native tests, wasm32 tests under Node, build,
+#                Node smoke test of www/pkg, browser tests (tests/browser)
+#   make build   wasm-pack --target web -> www/pkg/flexlab.js, www/pkg/flexlab_bg.wasm
+#   make bench   cargo bench (if benches exist) + node bench/node-bench.mjs (if present)
+
+SHELL := bash
+.SHELLFLAGS := -euo pipefail -c
+.NOTPARALLEL:
+.DEFAULT_GOAL := help
+MAKEFLAGS += --no-print-directory
+
+CARGO_BIN := $(or $(CARGO_HOME),$(HOME)/.cargo)/bin
+export PATH := $(CARGO_BIN):$(PATH)
+# Never let an npm package download a browser of its own (Debian chromium is used).
+export PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD := 1
+
+PORT ?= 8080
+HOST ?= 127.0.0.1
+export PORT HOST
+
+# Flags for scripts/setup.sh; `make test` adds --browser (target-specific, inherited by
+# its prerequisites).
+SETUP_FLAGS ?=
+
+PKG := www/pkg/flexlab.js www/pkg/flexlab_bg.wasm
+CRATE_SOURCES := Cargo.toml Cargo.lock $(wildcard build.rs) $(shell find src -type f 2>/dev/null)
+NODE_TESTS := $(wildcard tests/node/*.test.mjs)
+
+T0 := $(shell date +%s)
+# $(call header,title)
+header = @printf '\n==> %s   [t+%ss]\n' '$(1)' "$$(( $$(date +%s) - $(T0) ))"
+
+.PHONY: help setup build serve test lint test-native test-wasm test-node test-browser bench clean
+
+help:
+	@sed -n '1,9p' Makefile | sed 's/^# \{0,1\}//'
+
+setup:
+	$(call header,setup (installs only what is missing))
+	@scripts/setup.sh $(SETUP_FLAGS)
+
+build: setup
+	$(call header,build www/pkg (wasm-pack --target web))
+	@scripts/build.sh
+
+# `make serve` builds only when www/pkg is missing or older than the crate sources.
+$(PKG) &: $(CRATE_SOURCES)
+	@$(MAKE) build
+	@touch $(PKG)
+
+serve: $(PKG)
+	$(call header,serve www/)
+	@exec python3 scripts/serve.py
+
+test: SETUP_FLAGS += --browser
+test: setup lint test-native test-wasm build test-node test-browser
+
+lint:
+	$(call header,cargo fmt --check)
+	cargo fmt --check
+	$(call header,cargo clippy --all-targets -- -D warnings)
+	cargo clippy --all-targets -- -D warnings
+
+test-native:
+	$(call header,native tests (cargo test: unit, tests/, doctests))
+	cargo test
+
+test-wasm:
+	$(call header,wasm32 tests under Node (wasm-bindgen-test-runner))
+	@scripts/test-wasm.sh
+
+test-node:
+	$(call header,Node smoke test of www/pkg (node --test tests/node))
+	@test -f www/pkg/flexlab.js || { echo "www/pkg not built: run make build" >&2; exit 1; }
+	node --test $(NODE_TESTS)
+
+test-browser:
+	$(call header,browser tests (npm test --prefix tests/browser))
+	@if [ -f tests/browser/package.json ]; then \
+	  npm test --prefix tests/browser; \
+	else \
+	  echo "tests/browser/package.json does not exist yet: skipping the browser tests"; \
+	fi
+
+bench: $(if $(wildcard bench/node-bench.mjs),build)
+	$(call header,benchmarks)
+	@if compgen -G 'benches/*.rs' >/dev/null || grep -q '^\[\[bench\]\]' Cargo.toml; then \
+	  echo '--- cargo bench'; cargo bench; \
+	else \
+	  echo 'no cargo benches (benches/*.rs or [[bench]] in Cargo.toml): skipping cargo bench'; \
+	fi
+	@if [ -f bench/node-bench.mjs ]; then \
+	  echo '--- node bench/node-bench.mjs'; node bench/node-bench.mjs; \
+	fi
+
+clean:
+	cargo clean
+	rm -rf www/pkg

@@ -1,0 +1,40 @@
+//! Flexlab: large-deflection planar flexures.
+//!
+//! The core is pure Rust on nalgebra: a validated [`Flexure`], the [`FlexureModel`] trait
+//! with the exact elastica ([`ExactElastica`]), the smooth curvature model of Odhner & Dollar
+//! ([`SmoothCurvature`], paper 001) and its one-mode truncation, the constant-curvature
+//! model; compliance ellipses; and the scenario format the JS API speaks ([`solve`]).
+//!
+//! ```
+//! use flexlab::{ExactElastica, Flexure, FlexureModel, TipLoad};
+//! let flexure = Flexure::new(1.0, 1.0).unwrap();
+//! // Bernoulli's rectangular elastica: f L²/EI = −3.4376 bends the tip to 90°.
+//! let eq = ExactElastica.equilibrium(&flexure, &[TipLoad::at_tip(-3.4375929, 0.0, 0.0)], None);
+//! assert!((eq.tip.angle - std::f64::consts::FRAC_PI_2).abs() < 1e-6);
+//! ```
+#![warn(missing_docs)]
+
+pub mod bindings;
+pub mod elastica;
+pub mod ellipse;
+pub mod error;
+pub mod flexure;
+pub mod legendre;
+pub mod load;
+pub mod minimize;
+pub mod model;
+pub mod ode;
+pub mod pose;
+pub mod quadrature;
+pub mod scenario;
+pub mod scm;
+
+pub use elastica::ExactElastica;
+pub use ellipse::Ellipse;
+pub use error::FlexlabError;
+pub use flexure::Flexure;
+pub use load::TipLoad;
+pub use model::{Equilibrium, FlexureModel, Status};
+pub use pose::Pose;
+pub use scenario::{solve, Scenario, SolveResult};
+pub use scm::SmoothCurvature;

@@ -1,0 +1,473 @@
+//! The scenario format of the JS API: a serial chain of segments from a clamped base, dead
+//! loads and compliance probes at points fixed in segment end frames; and its solution.
+//!
+//! This release solves chains with exactly one flexure; rigid links may precede it (they
+//! place its base) or follow it (loads and probes on them act through it).
+
+use nalgebra::{Matrix2, Matrix3};
+use serde::{Deserialize, Serialize};
+
+use crate::elastica::ExactElastica;
+use crate::ellipse::Ellipse;
+use crate::error::{finite, FlexlabError};
+use crate::flexure::Flexure;
+use crate::load::TipLoad;
+use crate::model::{Equilibrium, FlexureModel, Status};
+use crate::pose::{rotate, Pose};
+use crate::scm::SmoothCurvature;
+
+/// A scenario as given by the user.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+pub struct Scenario {
+    /// "exact" (default), "scm" or "cc".
+    #[serde(default)]
+    pub model: Option<String>,
+    /// Model options.
+    #[serde(default)]
+    pub options: Option<ModelOptions>,
+    /// Pose of the clamped base in the world (default: origin, tangent along +x).
+    #[serde(default)]
+    pub base: Option<PoseIn>,
+    /// The segments, from the base outward.
+    pub segments: Vec<Segment>,
+    /// Dead loads.
+    #[serde(default)]
+    pub loads: Vec<Load>,
+    /// Compliance probes.
+    #[serde(default)]
+    pub probes: Vec<Point>,
+}
+
+/// Model options.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq, Default)]
+pub struct ModelOptions {
+    /// Curvature modes of the smooth curvature model (1..=12, default 3).
+    #[serde(default)]
+    pub modes: Option<f64>,
+    /// Elements per flexure of the many-element model (reserved).
+    #[serde(default)]
+    pub elements: Option<f64>,
+}
+
+/// A pose as given by the user.
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
+pub struct PoseIn {
+    /// x.
+    #[serde(default)]
+    pub x: f64,
+    /// y.
+    #[serde(default)]
+    pub y: f64,
+    /// Angle (rad).
+    #[serde(default)]
+    pub angle: f64,
+}
+
+/// One segment of the chain.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(rename_all = "lowercase")]
+pub enum Segment {
+    /// An elastic flexure.
+    Flexure {
+        /// Length L > 0.
+        length: f64,
+        /// Bending stiffness EI > 0.
+        ei: f64,
+    },
+    /// A rigid link, straight along the tangent where it starts, after an optional fixed
+    /// bend `angle` (rad) at its start.
+    Rigid {
+        /// Length ≥ 0.
+        length: f64,
+        /// Fixed bend at the start (rad).
+        #[serde(default)]
+        angle: f64,
+    },
+}
+
+/// A dead load on the mechanism at a point fixed in a segment's end frame.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+pub struct Load {
+    /// Segment index; −1 is the fixed base.
+    pub segment: i64,
+    /// (u, v) in the segment's end frame (default [0, 0]).
+    #[serde(default)]
+    pub at: [f64; 2],
+    /// World-fixed force (default [0, 0]).
+    #[serde(default)]
+    pub force: [f64; 2],
+    /// Moment (default 0).
+    #[serde(default)]
+    pub moment: f64,
+}
+
+/// A point fixed in a segment's end frame.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+pub struct Point {
+    /// Segment index; −1 is the fixed base.
+    pub segment: i64,
+    /// (u, v) in the segment's end frame (default [0, 0]).
+    #[serde(default)]
+    pub at: [f64; 2],
+}
+
+/// The models a scenario can name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModelKind {
+    /// Exact elastica.
+    Exact,
+    /// Smooth curvature model with N modes.
+    Scm(usize),
+    /// Constant curvature.
+    Cc,
+}
+
+impl ModelKind {
+    /// The scenario name.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ModelKind::Exact => "exact",
+            ModelKind::Scm(_) => "scm",
+            ModelKind::Cc => "cc",
+        }
+    }
+}
+
+/// Solution of a scenario.
+#[derive(Debug, Clone, Serialize)]
+pub struct SolveResult {
+    /// "converged" or "not_converged".
+    pub status: &'static str,
+    /// What happened, when worth saying.
+    pub message: Option<String>,
+    /// The model used.
+    pub model: &'static str,
+    /// Stable equilibrium.
+    pub stable: bool,
+    /// Elastic energy.
+    pub energy: f64,
+    /// Newton iterations.
+    pub iterations: usize,
+    /// Every segment's start and end pose and shape.
+    pub segments: Vec<SegmentResult>,
+    /// End pose of the last segment.
+    pub tip: Pose,
+    /// Bending moment in the flexure at its base.
+    pub base_moment: f64,
+    /// 3×3 tip compliance d(x, y, angle)/d(fx, fy, m) of the flexure's tip (world axes).
+    pub tip_compliance: [[f64; 3]; 3],
+    /// Probe results, in order.
+    pub probes: Vec<ProbeResult>,
+    /// Generalised coordinates for warm starts.
+    pub state: State,
+}
+
+/// One segment of a solution.
+#[derive(Debug, Clone, Serialize)]
+pub struct SegmentResult {
+    /// "flexure" or "rigid".
+    pub kind: &'static str,
+    /// Pose where the segment starts.
+    pub start: Pose,
+    /// Pose at its end.
+    pub end: Pose,
+    /// Sampled centre line.
+    pub shape: Shape,
+}
+
+/// A sampled curve.
+#[derive(Debug, Clone, Serialize, Default)]
+pub struct Shape {
+    /// x samples.
+    pub x: Vec<f64>,
+    /// y samples.
+    pub y: Vec<f64>,
+}
+
+/// A probe's result.
+#[derive(Debug, Clone, Serialize)]
+pub struct ProbeResult {
+    /// World position.
+    pub position: [f64; 2],
+    /// 2×2 compliance d position / d force at the point (world axes).
+    pub compliance: [[f64; 2]; 2],
+    /// Its ellipse.
+    pub ellipse: Ellipse,
+}
+
+/// Warm-start state.
+#[derive(Debug, Clone, Serialize, Deserialize, Default, PartialEq)]
+pub struct State {
+    /// The model's generalised coordinates.
+    pub q: Vec<f64>,
+}
+
+/// A validated scenario, ready to solve.
+#[derive(Debug, Clone)]
+pub struct Validated {
+    model: ModelKind,
+    base: Pose,
+    segments: Vec<Segment>,
+    flexure_index: usize,
+    flexure: Flexure,
+    loads: Vec<Load>,
+    probes: Vec<Point>,
+}
+
+fn check_index(field: &str, segment: i64, n: usize) -> Result<(), FlexlabError> {
+    if segment < -1 || segment >= n as i64 {
+        return Err(FlexlabError::invalid(
+            field,
+            format!("segment index {segment} is out of range (-1 for the base, 0..{} for segments)", n.saturating_sub(1)),
+        ));
+    }
+    Ok(())
+}
+
+fn check_point(field: &str, p: [f64; 2]) -> Result<(), FlexlabError> {
+    finite(&format!("{field}[0]"), p[0])?;
+    finite(&format!("{field}[1]"), p[1])?;
+    Ok(())
+}
+
+impl Scenario {
+    /// Validate every field, naming the first offending one.
+    pub fn validate(&self) -> Result<Validated, FlexlabError> {
+        let model = match self.model.as_deref().unwrap_or("exact") {
+            "exact" => ModelKind::Exact,
+            "cc" => ModelKind::Cc,
+            "scm" => {
+                let modes = match self.options.as_ref().and_then(|o| o.modes) {
+                    None => 3,
+                    Some(m) if m.is_finite() && m.fract() == 0.0 && (1.0..=12.0).contains(&m) => m as usize,
+                    Some(m) => {
+                        return Err(FlexlabError::invalid(
+                            "options.modes",
+                            format!("must be an integer from 1 to 12, got {m}"),
+                        ))
+                    }
+                };
+                ModelKind::Scm(modes)
+            }
+            other => {
+                return Err(FlexlabError::invalid(
+                    "model",
+                    format!("unknown model \"{other}\" (expected \"exact\", \"scm\" or \"cc\")"),
+                ))
+            }
+        };
+        let base = match self.base {
+            None => Pose::default(),
+            Some(b) => Pose::new(
+                finite("base.x", b.x)?,
+                finite("base.y", b.y)?,
+                finite("base.angle", b.angle)?,
+            ),
+        };
+        if self.segments.is_empty() {
+            return Err(FlexlabError::invalid("segments", "must contain at least one segment"));
+        }
+        let mut flexure = None;
+        for (i, s) in self.segments.iter().enumerate() {
+            match s {
+                Segment::Flexure { length, ei } => {
+                    let f = Flexure::new(*length, *ei).map_err(|e| match e {
+                        FlexlabError::Invalid { field, reason } => {
+                            FlexlabError::invalid(format!("segments[{i}].flexure.{field}"), reason)
+                        }
+                    })?;
+                    if flexure.is_some() {
+                        return Err(FlexlabError::invalid(
+                            format!("segments[{i}]"),
+                            "chains with more than one flexure are not supported yet",
+                        ));
+                    }
+                    flexure = Some((i, f));
+                }
+                Segment::Rigid { length, angle } => {
+                    let l = finite(&format!("segments[{i}].rigid.length"), *length)?;
+                    if l < 0.0 {
+                        return Err(FlexlabError::invalid(
+                            format!("segments[{i}].rigid.length"),
+                            format!("must be >= 0, got {l}"),
+                        ));
+                    }
+                    finite(&format!("segments[{i}].rigid.angle"), *angle)?;
+                }
+            }
+        }
+        let Some((flexure_index, flexure)) = flexure else {
+            return Err(FlexlabError::invalid("segments", "must contain a flexure"));
+        };
+        let n = self.segments.len();
+        for (i, l) in self.loads.iter().enumerate() {
+            check_index(&format!("loads[{i}].segment"), l.segment, n)?;
+            check_point(&format!("loads[{i}].at"), l.at)?;
+            check_point(&format!("loads[{i}].force"), l.force)?;
+            finite(&format!("loads[{i}].moment"), l.moment)?;
+        }
+        for (i, p) in self.probes.iter().enumerate() {
+            check_index(&format!("probes[{i}].segment"), p.segment, n)?;
+            check_point(&format!("probes[{i}].at"), p.at)?;
+        }
+        Ok(Validated {
+            model,
+            base,
+            segments: self.segments.clone(),
+            flexure_index,
+            flexure,
+            loads: self.loads.clone(),
+            probes: self.probes.clone(),
+        })
+    }
+}
+
+/// Local transform of a rigid segment (start frame → end frame).
+fn rigid_transform(length: f64, angle: f64) -> Pose {
+    let (s, c) = angle.sin_cos();
+    Pose::new(length * c, length * s, angle)
+}
+
+/// Transform from the flexure's tip frame to the end frame of segment `j` (> flexure).
+fn distal(segments: &[Segment], from: usize, j: usize) -> Pose {
+    let mut t = Pose::default();
+    for s in &segments[from + 1..=j] {
+        if let Segment::Rigid { length, angle } = s {
+            t = t.compose(&rigid_transform(*length, *angle));
+        }
+    }
+    t
+}
+
+impl Validated {
+    /// The model.
+    pub fn model(&self) -> ModelKind {
+        self.model
+    }
+
+    /// Solve, warm-starting from `warm` (a previous result's `state.q`) when given.
+    pub fn solve(&self, warm: Option<&[f64]>) -> SolveResult {
+        let fi = self.flexure_index;
+        // World pose of the flexure base.
+        let mut start = self.base;
+        for s in &self.segments[..fi] {
+            if let Segment::Rigid { length, angle } = s {
+                start = start.compose(&rigid_transform(*length, *angle));
+            }
+        }
+        // Loads distal to the flexure, in its base frame with tip-frame offsets.
+        let tip_loads: Vec<TipLoad> = self
+            .loads
+            .iter()
+            .filter(|l| l.segment >= fi as i64)
+            .map(|l| {
+                let d = distal(&self.segments, fi, l.segment as usize);
+                TipLoad {
+                    offset: d.transform(l.at),
+                    force: rotate(-start.angle, l.force),
+                    moment: l.moment,
+                }
+            })
+            .collect();
+        let eq = match self.model {
+            ModelKind::Exact => ExactElastica.equilibrium(&self.flexure, &tip_loads, warm),
+            ModelKind::Scm(n) => SmoothCurvature::new(n)
+                .expect("validated mode count")
+                .equilibrium(&self.flexure, &tip_loads, warm),
+            ModelKind::Cc => SmoothCurvature::constant_curvature().equilibrium(&self.flexure, &tip_loads, warm),
+        };
+        self.assemble(start, &eq)
+    }
+
+    fn assemble(&self, start: Pose, eq: &Equilibrium) -> SolveResult {
+        let fi = self.flexure_index;
+        let tip_world = start.compose(&eq.tip);
+        let mut segments = Vec::with_capacity(self.segments.len());
+        let mut pose = self.base;
+        for (i, s) in self.segments.iter().enumerate() {
+            let (kind, end, shape) = match s {
+                Segment::Flexure { .. } => {
+                    let mut sh = Shape::default();
+                    for p in &eq.shape {
+                        let w = start.transform(*p);
+                        sh.x.push(w[0]);
+                        sh.y.push(w[1]);
+                    }
+                    ("flexure", if i == fi { tip_world } else { pose }, sh)
+                }
+                Segment::Rigid { length, angle } => {
+                    let end = pose.compose(&rigid_transform(*length, *angle));
+                    let sh = Shape { x: vec![pose.x, end.x], y: vec![pose.y, end.y] };
+                    ("rigid", end, sh)
+                }
+            };
+            segments.push(SegmentResult { kind, start: pose, end, shape });
+            pose = end;
+        }
+        // Tip compliance in world axes: T C Tᵀ with T = diag(R, 1).
+        let r = rotation3(start.angle);
+        let cw = r * eq.tip_compliance * r.transpose();
+        let probes = self
+            .probes
+            .iter()
+            .map(|p| {
+                let (position, c) = if p.segment < fi as i64 {
+                    let frame = if p.segment < 0 { self.base } else { segments[p.segment as usize].end };
+                    (frame.transform(p.at), Matrix2::zeros())
+                } else {
+                    let off = distal(&self.segments, fi, p.segment as usize).transform(p.at);
+                    let local = eq.point_compliance(off);
+                    let r2 = r.fixed_view::<2, 2>(0, 0).into_owned();
+                    (start.transform(eq.point(off)), r2 * local * r2.transpose())
+                };
+                ProbeResult {
+                    position,
+                    compliance: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
+                    ellipse: Ellipse::of(&c),
+                }
+            })
+            .collect();
+        SolveResult {
+            status: match eq.status {
+                Status::Converged => "converged",
+                Status::NotConverged => "not_converged",
+            },
+            message: eq.message.clone(),
+            model: self.model.name(),
+            stable: eq.stable,
+            energy: eq.energy,
+            iterations: eq.iterations,
+            tip: segments.last().map(|s| s.end).unwrap_or(tip_world),
+            segments,
+            base_moment: eq.base_moment,
+            tip_compliance: [
+                [cw[(0, 0)], cw[(0, 1)], cw[(0, 2)]],
+                [cw[(1, 0)], cw[(1, 1)], cw[(1, 2)]],
+                [cw[(2, 0)], cw[(2, 1)], cw[(2, 2)]],
+            ],
+            probes,
+            state: State { q: eq.state.clone() },
+        }
+    }
+}
+
+fn rotation3(angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+/// Validate and solve a scenario (the core of the JS `solve`).
+///
+/// ```
+/// let s: flexlab::Scenario = serde_json::from_str(r#"{
+///   "model": "scm",
+///   "segments": [ { "flexure": { "length": 1.0, "ei": 1.0 } } ],
+///   "loads": [ { "segment": 0, "at": [0, 0], "force": [0.0, 0.001], "moment": 0.0 } ],
+///   "probes": [ { "segment": 0, "at": [0, 0] } ] }"#).unwrap();
+/// let r = flexlab::solve(&s, None).unwrap();
+/// assert_eq!(r.status, "converged");
+/// assert!((r.tip.y - 0.001 / 3.0).abs() < 1e-6);
+/// ```
+pub fn solve(scenario: &Scenario, warm: Option<&[f64]>) -> Result<SolveResult, FlexlabError> {
+    Ok(scenario.validate()?.solve(warm))
+}
