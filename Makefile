@@ -41,11 +41,11 @@ help:
 
 setup:
 	$(call header,setup (installs only what is missing))
-	@scripts/setup.sh $(SETUP_FLAGS)
+	@bash scripts/setup.sh $(SETUP_FLAGS)
 
 build: setup
 	$(call header,build www/pkg (wasm-pack --target web))
-	@scripts/build.sh
+	@bash scripts/build.sh
 
 # `make serve` builds only when www/pkg is missing or older than the crate sources.
 $(PKG) &: $(CRATE_SOURCES)
@@ -71,7 +71,7 @@ test-native:
 
 test-wasm:
 	$(call header,wasm32 tests under Node (wasm-bindgen-test-runner))
-	@scripts/test-wasm.sh
+	@bash scripts/test-wasm.sh
 
 test-node:
 	$(call header,Node smoke test of www/pkg (node --test tests/node))

@@ -279,7 +279,7 @@ fn scaled(loads: &[TipLoad], s: f64) -> Vec<TipLoad> {
 /// Leave an unstable root toward a stable one (see the module docs).
 fn step_off(root: Root, loads: &[TipLoad], iters: &mut usize) -> (Root, bool) {
     let d = [root.shot.d(2, 0), root.shot.d(3, 0)];
-    let dir = if step_off_score(d, root.shot.angle(), loads) >= 0.0 { 1.0 } else { -1.0 };
+    let dir = if step_off_score(d, loads) >= 0.0 { 1.0 } else { -1.0 };
     for dir in [dir, -dir] {
         if let Some(s) = scan_for_stable(root.kappa0, dir, loads, iters) {
             return (s, true);

@@ -221,7 +221,7 @@ impl SmoothCurvature {
         let side = |q: &DVector<f64>, v: &DVector<f64>| {
             let k = self.kinematics(q.as_slice());
             let d = k.jac.rows(0, 2) * v;
-            step_off_score([d[0], d[1]], k.tip[2], &scaled)
+            step_off_score([d[0], d[1]], &scaled)
         };
         minimize::minimize(&f, q0, &side, opts)
     }
@@ -235,19 +235,15 @@ pub(crate) fn load_size(loads: &[TipLoad]) -> f64 {
         .sum()
 }
 
-/// Score of a step-off direction whose tip displacement is `d` at tip angle `angle`:
-/// positive toward the side of any transverse load, else toward +y (then +x).
-pub(crate) fn step_off_score(d: [f64; 2], angle: f64, loads: &[TipLoad]) -> f64 {
-    let r = resultant(loads, angle);
-    let t = [angle.cos(), angle.sin()];
-    let along = dot(r.force, t);
-    let perp = [r.force[0] - along * t[0], r.force[1] - along * t[1]];
-    let fmag = r.force[0].hypot(r.force[1]);
-    let score = dot(d, perp);
-    if score.abs() > 1e-9 * (fmag + 1e-300) * d[0].hypot(d[1]) {
-        return score;
+/// Score of a step-off direction whose tip displacement is `d` (flexure base frame):
+/// positive toward the side of any transverse load (the y component of the total force in
+/// the base frame, across the unloaded beam), else toward +y (then +x).
+pub(crate) fn step_off_score(d: [f64; 2], loads: &[TipLoad]) -> f64 {
+    let fy = resultant(loads, 0.0).force[1];
+    if fy != 0.0 && d[1] != 0.0 {
+        return fy.signum() * d[1];
     }
-    if d[1].abs() > 1e-12 {
+    if d[1].abs() > 1e-12 * d[0].abs() {
         d[1]
     } else {
         d[0]

@@ -93,7 +93,7 @@ function solveAll() {
       continue;
     }
     state.models[m.id] = { raw: r, nd, stale: false };
-    if (r.message) notes.push(`${m.short}: ${r.message}`);
+    if (r.message) notes.push({ model: m.short, text: r.message });
   }
   const exactOk = !failures.some((f) => f.model.id === 'exact');
   if (exactOk) {
@@ -106,7 +106,10 @@ function solveAll() {
   } else {
     state.error = null;
   }
-  state.notes = notes;
+  // group identical notes: "Exact, SCM-3: stepped off ..."
+  const grouped = new Map();
+  for (const n of notes) grouped.set(n.text, [...(grouped.get(n.text) ?? []), n.model]);
+  state.notes = [...grouped].map(([text, who]) => `${who.join(', ')}: ${text}`);
   return exactOk;
 }
 

@@ -47,10 +47,10 @@ export function createView(svg) {
   set(svg, { viewBox: `0 0 ${VB_W} ${VB_H}`, preserveAspectRatio: 'xMidYMid meet' });
 
   const defs = el('defs', {}, svg);
-  const hatch = el('pattern', { id: 'hatch', width: 16, height: 16, patternUnits: 'userSpaceOnUse', patternTransform: 'rotate(45)' }, defs);
-  el('line', { x1: 0, y1: 0, x2: 0, y2: 16, class: 'hatch-line' }, hatch);
   const clip = el('clipPath', { id: 'world-clip' }, defs);
   el('rect', { x: 0, y: 0, width: VB_W, height: VB_H }, clip);
+  const clampClip = el('clipPath', { id: 'clamp-clip' }, defs);
+  el('rect', { x: n2(sx(-0.07)), y: n2(sy(0.17)), width: n2(0.07 * S), height: n2(0.34 * S) }, clampClip);
 
   el('rect', { x: 0, y: 0, width: VB_W, height: VB_H, class: 'bg' }, svg);
   const gGrid = el('g', { class: 'grid', 'aria-hidden': 'true' }, svg);
@@ -61,8 +61,14 @@ export function createView(svg) {
   // undeformed flexure and clamp
   const undeformed = el('line', { x1: sx(0), y1: sy(0), x2: sx(1), y2: sy(0), class: 'undeformed' }, gScene);
   const clamp = el('g', { class: 'clamp', 'data-testid': 'clamp', 'aria-hidden': 'true' }, gScene);
-  el('rect', { x: sx(-0.09), y: sy(0.16), width: 0.09 * S, height: 0.32 * S, fill: 'url(#hatch)', class: 'clamp-fill' }, clamp);
-  el('line', { x1: sx(0), y1: sy(0.16), x2: sx(0), y2: sy(-0.16), class: 'clamp-wall' }, clamp);
+  // engineering-drawing clamp: a wall at x = 0 with short hatch strokes behind it
+  el('rect', { x: n2(sx(-0.07)), y: n2(sy(0.17)), width: n2(0.07 * S), height: n2(0.34 * S), class: 'clamp-fill' }, clamp);
+  let hatchD = '';
+  for (let y = -0.17; y < 0.17 + 1e-9; y += 0.04) {
+    hatchD += `M${n2(sx(0))} ${n2(sy(y + 0.04))}L${n2(sx(-0.06))} ${n2(sy(y - 0.02))}`;
+  }
+  el('path', { d: hatchD, class: 'hatch-line', 'clip-path': 'url(#clamp-clip)' }, clamp);
+  el('line', { x1: sx(0), y1: sy(0.17), x2: sx(0), y2: sy(-0.17), class: 'clamp-wall' }, clamp);
   void undeformed;
 
   // per model: ellipse, shape, tip marker
@@ -171,7 +177,6 @@ export function createView(svg) {
     }
     label(`x [${sys.axisUnit}]`, VB_W - pad, sy(0) - pad, 'end', 'text-after-edge').classList.add('axis-name');
     label(`y [${sys.axisUnit}]`, sx(0) + pad, pad, 'start', 'text-before-edge').classList.add('axis-name');
-    label('0', sx(0) - pad, sy(0) + pad, 'end', 'text-before-edge');
   }
 
   function arrowHeadPath(tipX, tipY, dirX, dirY, len, half) {
@@ -268,13 +273,13 @@ export function createView(svg) {
       // tangent direction at the end (direction of increasing angle if m > 0)
       const tx = -Math.sin(a1) * Math.sign(m), ty = -Math.cos(a1) * Math.sign(m);
       momentHead.setAttribute('d', arrowHeadPath(ex, ey, tx, ty, hl, hl * 0.42));
-      const [lx, ly] = pt(theta);
-      const lr = r + 8 * k;
+      const lr = r + 10 * k;
+      const c = Math.cos(theta), sn = Math.sin(theta);
       set(momentLabel, {
-        x: n2(ax + (lr / r) * (lx - ax)),
-        y: n2(ay + (lr / r) * (ly - ay)),
-        'text-anchor': Math.cos(theta) >= 0 ? 'start' : 'end',
-        'dominant-baseline': 'central',
+        x: n2(ax + lr * c),
+        y: n2(ay - lr * sn),
+        'text-anchor': c > 0.35 ? 'start' : c < -0.35 ? 'end' : 'middle',
+        'dominant-baseline': sn > 0.35 ? 'text-after-edge' : sn < -0.35 ? 'text-before-edge' : 'central',
       });
       momentLabel.textContent = frame.momentLabel;
     } else {

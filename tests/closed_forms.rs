@@ -1,0 +1,209 @@
+//! Closed forms and the papers' numbers, for every model. These run natively and, compiled to
+//! wasm32, under Node (wasm-bindgen-test), so the numbers users get in the browser are tested.
+
+use flexlab::{Ellipse, ExactElastica, Flexure, FlexureModel, SmoothCurvature, Status, TipLoad};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+/// K(1/√2) and E(1/√2), complete elliptic integrals by the arithmetic–geometric mean
+/// (computed here independently of the solver).
+fn elliptic_ke(k: f64) -> (f64, f64) {
+    let (mut a, mut b) = (1.0f64, (1.0 - k * k).sqrt());
+    let mut c2sum = 0.5 * k * k;
+    let mut pow = 0.5;
+    for _ in 0..30 {
+        let an = 0.5 * (a + b);
+        let c = 0.5 * (a - b);
+        b = (a * b).sqrt();
+        a = an;
+        pow *= 2.0;
+        c2sum += pow * c * c;
+    }
+    let kk = PI / (2.0 * a);
+    (kk, kk * (1.0 - c2sum))
+}
+
+fn unit() -> Flexure {
+    Flexure::new(1.0, 1.0).unwrap()
+}
+
+fn models() -> Vec<(&'static str, Box<dyn FlexureModel>)> {
+    vec![
+        ("exact", Box::new(ExactElastica)),
+        ("scm", Box::new(SmoothCurvature::new(3).unwrap())),
+        ("cc", Box::new(SmoothCurvature::constant_curvature())),
+    ]
+}
+
+#[test]
+fn elliptic_integrals_are_right() {
+    let (k, e) = elliptic_ke(std::f64::consts::FRAC_1_SQRT_2);
+    assert!((k - 1.854_074_677_301_372).abs() < 1e-14, "{k}");
+    assert!((e - 1.350_643_881_047_675).abs() < 1e-14, "{e}");
+}
+
+/// Small-load limit: tip deflection P L³/3EI and slope P L²/2EI (exact and SCM reproduce the
+/// linear beam, whose curvature is linear in s); constant curvature gives P L³/4EI.
+#[test]
+fn small_load_limit_in_si_units() {
+    let f = Flexure::new(0.03, 193e9 * 1.6e-13).unwrap();
+    let p = 1e-3 * f.force_scale();
+    let lin = p * 0.03f64.powi(3) / (3.0 * f.ei());
+    for (name, m) in models() {
+        let eq = m.equilibrium(&f, &[TipLoad::at_tip(0.0, p, 0.0)], None);
+        assert_eq!(eq.status, Status::Converged, "{name}");
+        assert!(eq.stable, "{name}");
+        let expect = if name == "cc" { 0.75 * lin } else { lin };
+        // Geometric nonlinearity at α = 1e-3 is O(α²) relative.
+        assert!((eq.tip.y / expect - 1.0).abs() < 1e-5, "{name}: {} vs {expect}", eq.tip.y);
+        if name != "cc" {
+            let c_lin = 0.03f64.powi(3) / (3.0 * f.ei());
+            assert!((eq.tip_compliance[(1, 1)] / c_lin - 1.0).abs() < 1e-5, "{name}");
+            let slope = p * 0.03f64.powi(2) / (2.0 * f.ei());
+            assert!((eq.tip.angle / slope - 1.0).abs() < 1e-5, "{name}");
+        }
+    }
+}
+
+/// A pure tip moment bends every model into the exact circular arc θ = mL/EI.
+#[test]
+fn pure_moment_is_an_arc() {
+    for theta in [0.3, FRAC_PI_2, 3.0, 5.5] {
+        for (name, m) in models() {
+            let eq = m.equilibrium(&unit(), &[TipLoad::at_tip(0.0, 0.0, theta)], None);
+            assert_eq!(eq.status, Status::Converged, "{name} θ={theta}");
+            assert!(eq.stable, "{name} θ={theta}");
+            let (x, y) = (theta.sin() / theta, (1.0 - theta.cos()) / theta);
+            let err = (eq.tip.x - x).abs().max((eq.tip.y - y).abs()).max((eq.tip.angle - theta).abs());
+            assert!(err < 1e-10, "{name} θ={theta}: error {err:e}");
+            assert!((eq.energy - 0.5 * theta * theta).abs() < 1e-10, "{name}: energy {}", eq.energy);
+            assert!((eq.base_moment - theta).abs() < 1e-9, "{name}: base moment {}", eq.base_moment);
+        }
+    }
+}
+
+/// Bernoulli's rectangular elastica: f L²/EI = −K(1/√2)² bends the tip to 90°, with
+/// x/L = 2E/K − 1 and y/L = 2k/K. The exact model reproduces it to 1e-9; the paper's SCM
+/// claim (eq. 18 ff.): within 0.26 % in x, 0.02 % in y, 0.07° in angle.
+#[test]
+fn rectangular_elastica() {
+    let k = std::f64::consts::FRAC_1_SQRT_2;
+    let (kk, ee) = elliptic_ke(k);
+    let load = -kk * kk;
+    assert!((load + 3.437_592_909).abs() < 1e-8);
+    let (x, y) = (2.0 * ee / kk - 1.0, 2.0 * k / kk);
+    let loads = [TipLoad::at_tip(load, 0.0, 0.0)];
+    let exact = ExactElastica.equilibrium(&unit(), &loads, None);
+    assert_eq!(exact.status, Status::Converged);
+    assert!(exact.stable);
+    let err = (exact.tip.x - x).abs().max((exact.tip.y - y).abs()).max((exact.tip.angle - FRAC_PI_2).abs());
+    println!("exact rectangular elastica: tip ({:.12}, {:.12}, {:.12}), max error {err:.2e}", exact.tip.x, exact.tip.y, exact.tip.angle);
+    assert!(err < 1e-9, "exact error {err:e}");
+
+    let scm = SmoothCurvature::new(3).unwrap().equilibrium(&unit(), &loads, None);
+    assert!(scm.stable);
+    let ex = 100.0 * (scm.tip.x / x - 1.0);
+    let ey = 100.0 * (scm.tip.y / y - 1.0);
+    let ea = (scm.tip.angle - FRAC_PI_2).to_degrees();
+    println!("SCM-3 rectangular elastica: x {ex:+.4} %, y {ey:+.4} %, angle {ea:+.4} deg (paper: 0.26 %, 0.02 %, 0.07 deg)");
+    assert!(ex.abs() < 0.26 + 0.005 && ex.abs() > 0.2, "x error {ex} %");
+    assert!(ey.abs() < 0.02 + 0.005, "y error {ey} %");
+    assert!(ea.abs() < 0.07 + 0.005, "angle error {ea} deg");
+}
+
+/// Paper 001 Fig. 6: a pure moment bends the tip to 90°. SCM-3's tip compliance in the
+/// direction of maximum compliance is within 0.15 % of the exact one; constant curvature is
+/// about 24 % low there and has no compliance across it.
+#[test]
+fn pure_moment_tip_compliance() {
+    let loads = [TipLoad::at_tip(0.0, 0.0, FRAC_PI_2)];
+    let ell = |m: &dyn FlexureModel| Ellipse::of(&m.equilibrium(&unit(), &loads, None).point_compliance([0.0, 0.0]));
+    let exact = ell(&ExactElastica);
+    let scm = ell(&SmoothCurvature::new(3).unwrap());
+    let cc = ell(&SmoothCurvature::constant_curvature());
+    let d_scm = 100.0 * (scm.major / exact.major - 1.0);
+    let d_cc = 100.0 * (cc.major / exact.major - 1.0);
+    println!(
+        "90 deg pure moment, max compliance: exact {:.6}, SCM-3 {:.6} ({d_scm:+.3} %), CC {:.6} ({d_cc:+.2} %); minor: exact {:.3e}, SCM-3 {:.3e}, CC {:.1e}",
+        exact.major, scm.major, cc.major, exact.minor, scm.minor, cc.minor
+    );
+    assert!(d_scm.abs() < 0.15, "SCM-3 {d_scm} %");
+    assert!(d_cc < -20.0 && d_cc > -28.0, "CC {d_cc} %");
+    assert!(cc.minor.abs() < 1e-12 * cc.major);
+    assert!((scm.minor / exact.minor - 1.0).abs() < 0.01);
+}
+
+/// The exact compliance (from the variational equations) agrees with central differences of
+/// the exact solver, and is symmetric (Maxwell–Betti).
+#[test]
+fn exact_compliance_matches_finite_differences() {
+    let base = [0.7, 1.9, 0.4];
+    let solve = |w: [f64; 3]| ExactElastica.equilibrium(&unit(), &[TipLoad::at_tip(w[0], w[1], w[2])], None);
+    let eq = solve(base);
+    let h = 1e-5;
+    for j in 0..3 {
+        let mut wp = base;
+        let mut wm = base;
+        wp[j] += h;
+        wm[j] -= h;
+        let (p, m) = (solve(wp).tip, solve(wm).tip);
+        let fd = [(p.x - m.x) / (2.0 * h), (p.y - m.y) / (2.0 * h), (p.angle - m.angle) / (2.0 * h)];
+        for i in 0..3 {
+            assert!((eq.tip_compliance[(i, j)] - fd[i]).abs() < 1e-7, "C[{i}{j}] {} vs fd {}", eq.tip_compliance[(i, j)], fd[i]);
+        }
+    }
+    let c = eq.tip_compliance;
+    assert!((c - c.transpose()).amax() < 1e-9 * c.amax(), "asymmetric: {c}");
+}
+
+/// Past the buckling load π²EI/4L² the straight beam is unstable: every model steps off to a
+/// stable buckled shape, to +y with no transverse load and to the side of a transverse load.
+#[test]
+fn buckling_steps_off_to_a_stable_shape() {
+    let f = unit();
+    let pcr = f.buckling_load();
+    for (name, m) in models() {
+        let below = m.equilibrium(&f, &[TipLoad::at_tip(-0.9 * pcr, 0.0, 0.0)], None);
+        assert!(below.stable && below.tip.y.abs() < 1e-9, "{name}: {:?}", below.tip);
+        let above = m.equilibrium(&f, &[TipLoad::at_tip(-1.3 * pcr, 0.0, 0.0)], None);
+        assert!(above.stable, "{name}");
+        assert!(above.tip.y > 0.05, "{name}: {:?}", above.tip);
+        let down = m.equilibrium(&f, &[TipLoad::at_tip(-1.3 * pcr, -1e-9, 0.0)], None);
+        assert!(down.stable && down.tip.y < -0.05, "{name}: {:?}", down.tip);
+        // A transverse load large enough to matter: same side.
+        let side = m.equilibrium(&f, &[TipLoad::at_tip(-1.3 * pcr, -0.01, 0.0)], None);
+        assert!(side.stable && side.tip.y < -0.05, "{name}: {:?}", side.tip);
+    }
+}
+
+/// A warm start from a nearby solution gives the same equilibrium as a cold solve.
+#[test]
+fn warm_start_matches_cold() {
+    for (name, m) in models() {
+        let loads = [TipLoad::at_tip(-1.0, 3.0, 0.2)];
+        let cold = m.equilibrium(&unit(), &loads, None);
+        let prev = m.equilibrium(&unit(), &[TipLoad::at_tip(-0.95, 2.9, 0.2)], None);
+        let warm = m.equilibrium(&unit(), &loads, Some(&prev.state));
+        let d = (cold.tip.x - warm.tip.x).abs().max((cold.tip.y - warm.tip.y).abs());
+        assert!(d < 1e-10, "{name}: {d}");
+        assert!(warm.iterations < cold.iterations, "{name}: warm {} cold {}", warm.iterations, cold.iterations);
+    }
+}
+
+/// Convergence of the SCM to the exact elastica as modes are added (vertical load α = 3).
+#[test]
+fn scm_converges_with_modes() {
+    let loads = [TipLoad::at_tip(0.0, 3.0, 0.0)];
+    let exact = ExactElastica.equilibrium(&unit(), &loads, None);
+    let mut last = f64::INFINITY;
+    for n in 2..=8 {
+        let s = SmoothCurvature::new(n).unwrap().equilibrium(&unit(), &loads, None);
+        let e = (s.tip.x - exact.tip.x).hypot(s.tip.y - exact.tip.y);
+        println!("SCM-{n} tip error at alpha = 3: {e:.3e}");
+        assert!(e < last, "modes {n}: {e} not below {last}");
+        last = e;
+    }
+    assert!(last < 1e-8, "SCM-8 error {last}");
+}

@@ -1,0 +1,85 @@
+//! Property tests: the analytic SCM Jacobian and Hessian against finite differences, and
+//! compliance symmetric positive definite at stable equilibria (Maxwell–Betti).
+#![cfg(not(target_arch = "wasm32"))]
+
+use flexlab::{ExactElastica, Flexure, FlexureModel, SmoothCurvature, TipLoad};
+use proptest::prelude::*;
+
+fn coords() -> impl Strategy<Value = Vec<f64>> {
+    (1usize..=8).prop_flat_map(|n| prop::collection::vec(-3.0f64..3.0, n))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn scm_jacobian_matches_finite_differences(q in coords()) {
+        let m = SmoothCurvature::new(q.len()).unwrap();
+        let k = m.kinematics(&q);
+        let h = 1e-6;
+        for j in 0..q.len() {
+            let mut qp = q.clone();
+            let mut qm = q.clone();
+            qp[j] += h;
+            qm[j] -= h;
+            let (kp, km) = (m.kinematics(&qp), m.kinematics(&qm));
+            for i in 0..3 {
+                let fd = (kp.tip[i] - km.tip[i]) / (2.0 * h);
+                prop_assert!((k.jac[(i, j)] - fd).abs() < 1e-8, "J[{i}{j}] {} vs {fd}", k.jac[(i, j)]);
+            }
+            for i in 0..q.len() {
+                let fdx = (kp.jac[(0, i)] - km.jac[(0, i)]) / (2.0 * h);
+                let fdy = (kp.jac[(1, i)] - km.jac[(1, i)]) / (2.0 * h);
+                prop_assert!((k.hess_x[(i, j)] - fdx).abs() < 1e-7);
+                prop_assert!((k.hess_y[(i, j)] - fdy).abs() < 1e-7);
+            }
+        }
+    }
+
+    #[test]
+    fn scm_potential_gradient_matches_finite_differences(
+        q in prop::collection::vec(-2.0f64..2.0, 3),
+        f in prop::array::uniform2(-3.0f64..3.0),
+        m in -2.0f64..2.0,
+        off in prop::array::uniform2(-0.5f64..0.5),
+    ) {
+        let model = SmoothCurvature::new(3).unwrap();
+        let loads = [TipLoad { offset: off, force: f, moment: m }];
+        let e = model.potential(&q, &loads);
+        let h = 1e-6;
+        for j in 0..3 {
+            let mut qp = q.clone();
+            let mut qm = q.clone();
+            qp[j] += h;
+            qm[j] -= h;
+            let (ep, em) = (model.potential(&qp, &loads), model.potential(&qm, &loads));
+            let fd = (ep.value - em.value) / (2.0 * h);
+            prop_assert!((e.grad[j] - fd).abs() < 1e-7, "grad {j}");
+            for i in 0..3 {
+                let fdh = (ep.grad[i] - em.grad[i]) / (2.0 * h);
+                prop_assert!((e.hess[(i, j)] - fdh).abs() < 1e-6, "hess {i}{j}");
+            }
+        }
+    }
+
+    #[test]
+    fn compliance_is_symmetric_positive_definite_when_stable(
+        f in prop::array::uniform2(-4.0f64..4.0),
+        m in -2.0f64..2.0,
+        off in prop::array::uniform2(-0.3f64..0.3),
+        which in 0usize..3,
+    ) {
+        let fl = Flexure::new(1.0, 1.0).unwrap();
+        let model: Box<dyn FlexureModel> = match which {
+            0 => Box::new(ExactElastica),
+            1 => Box::new(SmoothCurvature::new(3).unwrap()),
+            _ => Box::new(SmoothCurvature::new(5).unwrap()),
+        };
+        let eq = model.equilibrium(&fl, &[TipLoad { offset: off, force: f, moment: m }], None);
+        prop_assume!(eq.stable);
+        let c = eq.tip_compliance;
+        prop_assert!((c - c.transpose()).amax() <= 1e-8 * c.amax(), "asymmetric {c}");
+        let eig = ((c + c.transpose()) * 0.5).symmetric_eigen();
+        prop_assert!(eig.eigenvalues.min() > 0.0, "not positive definite: {}", eig.eigenvalues);
+    }
+}

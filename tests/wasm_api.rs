@@ -1,0 +1,111 @@
+//! The JS boundary under Node: conversions, every error path, and that the module keeps
+//! working after bad calls. wasm32 only (run by `make test` through wasm-bindgen-test-runner).
+#![cfg(target_arch = "wasm32")]
+
+use flexlab::bindings::{solve, version};
+use js_sys::{Array, Reflect, JSON};
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::wasm_bindgen_test;
+
+fn js(json: &str) -> JsValue {
+    JSON::parse(json).unwrap()
+}
+
+fn get(v: &JsValue, path: &[&str]) -> JsValue {
+    let mut cur = v.clone();
+    for p in path {
+        cur = if let Ok(i) = p.parse::<u32>() {
+            Reflect::get_u32(&cur, i).unwrap()
+        } else {
+            Reflect::get(&cur, &JsValue::from_str(p)).unwrap()
+        };
+    }
+    cur
+}
+
+fn num(v: &JsValue, path: &[&str]) -> f64 {
+    get(v, path).as_f64().unwrap_or_else(|| panic!("{path:?} is not a number"))
+}
+
+const GOOD: &str = r#"{ "model": "exact", "options": { "modes": 3 },
+  "segments": [ { "flexure": { "length": 1.0, "ei": 1.0 } } ],
+  "loads": [ { "segment": 0, "at": [0, 0], "force": [0.0, 1.0], "moment": 0.0 } ],
+  "probes": [ { "segment": 0, "at": [0, 0] } ] }"#;
+
+fn error_message(scenario: JsValue, previous: JsValue) -> String {
+    let e = solve(scenario, previous).expect_err("should be rejected");
+    let v: JsValue = e.into();
+    let err: js_sys::Error = v.dyn_into().expect("a JS Error");
+    String::from(err.message())
+}
+
+#[wasm_bindgen_test]
+fn result_has_the_contract_shape() {
+    let r = solve(js(GOOD), JsValue::UNDEFINED).unwrap();
+    assert_eq!(get(&r, &["status"]).as_string().unwrap(), "converged");
+    assert_eq!(get(&r, &["stable"]).as_bool(), Some(true));
+    for k in ["x", "y", "angle"] {
+        assert!(num(&r, &["segments", "0", "end", k]).is_finite());
+    }
+    let xs = get(&r, &["segments", "0", "shape", "x"]);
+    assert!(Array::is_array(&xs));
+    assert!(Array::from(&xs).length() > 10);
+    let pos = get(&r, &["probes", "0", "position"]);
+    assert_eq!(Array::from(&pos).length(), 2);
+    let c = get(&r, &["probes", "0", "compliance"]);
+    assert_eq!(Array::from(&c).length(), 2);
+    assert!(num(&r, &["probes", "0", "compliance", "1", "1"]) > 0.0);
+    assert!(num(&r, &["probes", "0", "ellipse", "major"]) >= num(&r, &["probes", "0", "ellipse", "minor"]));
+    let a = num(&r, &["probes", "0", "ellipse", "angle"]);
+    assert!(a > -std::f64::consts::FRAC_PI_2 && a <= std::f64::consts::FRAC_PI_2);
+    assert_eq!(Array::from(&get(&r, &["tip_compliance"])).length(), 3);
+    assert!(num(&r, &["energy"]) > 0.0);
+    assert!(num(&r, &["tip", "y"]) > 0.0);
+}
+
+#[wasm_bindgen_test]
+fn warm_start_from_previous_result() {
+    let r1 = solve(js(GOOD), JsValue::UNDEFINED).unwrap();
+    let s2 = js(&GOOD.replace("[0.0, 1.0]", "[0.0, 1.05]"));
+    let cold = solve(s2.clone(), JsValue::NULL).unwrap();
+    let warm = solve(s2, r1).unwrap();
+    assert!((num(&cold, &["tip", "y"]) - num(&warm, &["tip", "y"])).abs() < 1e-10);
+    assert!(num(&warm, &["iterations"]) < num(&cold, &["iterations"]));
+}
+
+#[wasm_bindgen_test]
+fn every_error_names_its_field_and_the_module_survives() {
+    let cases: &[(&str, &str)] = &[
+        (r#"{ "model": "bogus", "segments": [ { "flexure": { "length": 1, "ei": 1 } } ] }"#, "model"),
+        (r#"{ "segments": [ { "flexure": { "length": -1, "ei": 1 } } ] }"#, "segments[0].flexure.length"),
+        (r#"{ "segments": [ { "flexure": { "length": 1, "ei": 0 } } ] }"#, "segments[0].flexure.ei"),
+        (r#"{ "segments": [ { "flexure": { "ei": 1 } } ] }"#, "length"),
+        (r#"{ "segments": [ { "flexure": { "length": "a", "ei": 1 } } ] }"#, "segments[0].flexure.length"),
+        (r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "loads": [ { "segment": 5, "force": [0, 1] } ] }"#, "loads[0].segment"),
+        (r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "loads": [ { "segment": 0, "force": [0] } ] }"#, "loads[0].force"),
+        (r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "probes": [ { "segment": 1 } ] }"#, "probes[0].segment"),
+        (r#"{ "model": "scm", "options": { "modes": 2.5 }, "segments": [ { "flexure": { "length": 1, "ei": 1 } } ] }"#, "options.modes"),
+        (r#"{ "segments": [] }"#, "segments"),
+        (r#"{ "loads": [] }"#, "segments"),
+    ];
+    for _ in 0..3 {
+        for (json, field) in cases {
+            let msg = error_message(js(json), JsValue::UNDEFINED);
+            assert!(msg.contains(field), "{json}: message {msg:?} does not name {field}");
+        }
+        // Non-finite numbers cannot be written in JSON: build them in JS.
+        let s = js(GOOD);
+        Reflect::set(&get(&s, &["loads", "0"]), &"moment".into(), &JsValue::from_f64(f64::NAN)).unwrap();
+        assert!(error_message(s, JsValue::UNDEFINED).starts_with("loads[0].moment"));
+        let s = js(GOOD);
+        Reflect::set(&get(&s, &["segments", "0", "flexure"]), &"length".into(), &JsValue::from_f64(f64::INFINITY)).unwrap();
+        assert!(error_message(s, JsValue::UNDEFINED).starts_with("segments[0].flexure.length"));
+        assert!(error_message(JsValue::from_str("x"), JsValue::UNDEFINED).starts_with("scenario"));
+        assert!(error_message(JsValue::NULL, JsValue::UNDEFINED).starts_with("scenario"));
+        assert!(error_message(js(GOOD), js(r#"{ "state": { "q": "zz" } }"#)).starts_with("previous"));
+        // Still works.
+        let r = solve(js(GOOD), JsValue::UNDEFINED).unwrap();
+        assert_eq!(get(&r, &["status"]).as_string().unwrap(), "converged");
+    }
+    assert!(!version().is_empty());
+}
