@@ -29,6 +29,16 @@ pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
     (nodes, weights)
 }
 
+/// The n-point rule, computed once per n (n ≤ 16) and cached.
+pub fn cached(n: usize) -> (Vec<f64>, Vec<f64>) {
+    use std::sync::OnceLock;
+    static RULES: [OnceLock<(Vec<f64>, Vec<f64>)>; 17] = [const { OnceLock::new() }; 17];
+    match RULES.get(n) {
+        Some(cell) => cell.get_or_init(|| gauss_legendre(n)).clone(),
+        None => gauss_legendre(n),
+    }
+}
+
 /// Pₙ(x) and Pₙ'(x) by the three-term recurrence.
 fn legendre_and_derivative(n: usize, x: f64) -> (f64, f64) {
     let (mut p0, mut p1) = (1.0, x);
@@ -57,7 +67,7 @@ pub struct Composite {
 impl Composite {
     /// Build the rule.
     pub fn new(order: usize, panels: usize) -> Self {
-        let (x, w) = gauss_legendre(order);
+        let (x, w) = cached(order);
         let h = 1.0 / panels as f64;
         let mut nodes = Vec::with_capacity(order * panels);
         let mut weights = Vec::with_capacity(order * panels);

@@ -123,7 +123,7 @@ impl SmoothCurvature {
     /// Centre line at `samples` + 1 equally spaced arc lengths (non-dimensional).
     pub fn shape(&self, q: &[f64], samples: usize) -> Vec<[f64; 2]> {
         let n = self.modes;
-        let (gx, gw) = crate::quadrature::gauss_legendre(6);
+        let (gx, gw) = crate::quadrature::cached(6);
         let mut phi_basis = [0.0; MAX_MODES];
         let mut out = Vec::with_capacity(samples + 1);
         let (mut x, mut y) = (0.0, 0.0);

@@ -1,0 +1,83 @@
+//! Native benchmark of `flexlab::solve` on the cases of `bench/node-bench.mjs`, cold and
+//! warm-started (a page-like drag). Prints a table; with BENCH_JSON=path also writes JSON,
+//! which `bench/compare.mjs` puts beside the Node (wasm) figures as ratios.
+
+use std::time::Instant;
+
+use flexlab::{solve, Scenario};
+
+fn scenario(model: &str, fy: f64, modes: Option<usize>) -> Scenario {
+    let opts = modes.map(|m| format!(r#""options": {{ "modes": {m} }},"#)).unwrap_or_default();
+    serde_json::from_str(&format!(
+        r#"{{ "model": "{model}", {opts} "segments": [ {{ "flexure": {{ "length": 1.0, "ei": 1.0 }} }} ],
+             "loads": [ {{ "segment": 0, "at": [0, 0], "force": [0.0, {fy}], "moment": 0.0 }} ],
+             "probes": [ {{ "segment": 0, "at": [0, 0] }} ] }}"#
+    ))
+    .unwrap()
+}
+
+struct Stats {
+    median_us: f64,
+    p90_us: f64,
+    calls: usize,
+}
+
+fn measure(budget_s: f64, mut f: impl FnMut(usize)) -> Stats {
+    for i in 0..3 {
+        f(i);
+    }
+    let mut times = Vec::new();
+    let start = Instant::now();
+    let mut i = 0;
+    while start.elapsed().as_secs_f64() < budget_s || times.len() < 5 {
+        let t = Instant::now();
+        f(i);
+        i += 1;
+        times.push(t.elapsed().as_secs_f64() * 1e6);
+    }
+    times.sort_by(f64::total_cmp);
+    let q = |p: f64| times[((p * times.len() as f64) as usize).min(times.len() - 1)];
+    Stats { median_us: q(0.5), p90_us: q(0.9), calls: times.len() }
+}
+
+fn main() {
+    let budget: f64 = std::env::var("BENCH_SECONDS").ok().and_then(|s| s.parse().ok()).unwrap_or(0.5);
+    let cases: [(&str, &str, f64, Option<usize>); 5] = [
+        ("exact, fy=1", "exact", 1.0, None),
+        ("exact, fy=5", "exact", 5.0, None),
+        ("scm modes=3, fy=1", "scm", 1.0, Some(3)),
+        ("scm modes=12, fy=5", "scm", 5.0, Some(12)),
+        ("cc, fy=1", "cc", 1.0, None),
+    ];
+    let mut json = Vec::new();
+    println!("{:<20}  {:>11}  {:>8}  {:>11}  {:>8}", "case (native)", "cold med µs", "cold p90", "warm med µs", "warm p90");
+    for (name, model, fy, modes) in cases {
+        let s = scenario(model, fy, modes);
+        let cold = measure(budget, |_| {
+            std::hint::black_box(solve(&s, None).unwrap());
+        });
+        let frames = 60.0;
+        let mut moving = scenario(model, 0.9 * fy, modes);
+        let mut prev = solve(&moving, None).unwrap().state.q;
+        let warm = measure(budget, |i| {
+            moving.loads[0].force[1] = fy * (0.9 + 0.1 * (i as f64 % frames) / frames);
+            let r = solve(&moving, Some(&prev)).unwrap();
+            prev = r.state.q;
+        });
+        println!(
+            "{name:<20}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
+            cold.median_us, cold.p90_us, warm.median_us, warm.p90_us
+        );
+        json.push(format!(
+            r#"{{"case":"{name}","cold":{{"median_us":{},"p90_us":{},"calls":{}}},"warm":{{"median_us":{},"p90_us":{},"calls":{}}}}}"#,
+            cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
+        ));
+    }
+    if let Ok(path) = std::env::var("BENCH_JSON") {
+        if let Some(dir) = std::path::Path::new(&path).parent() {
+            std::fs::create_dir_all(dir).ok();
+        }
+        std::fs::write(&path, format!(r#"{{"rows":[{}]}}"#, json.join(","))).unwrap();
+        println!("wrote {path}");
+    }
+}
