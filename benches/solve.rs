@@ -7,7 +7,9 @@ use std::time::Instant;
 use flexlab::{solve, Scenario};
 
 fn scenario(model: &str, fy: f64, modes: Option<usize>) -> Scenario {
-    let opts = modes.map(|m| format!(r#""options": {{ "modes": {m} }},"#)).unwrap_or_default();
+    let opts = modes
+        .map(|m| format!(r#""options": {{ "modes": {m} }},"#))
+        .unwrap_or_default();
     serde_json::from_str(&format!(
         r#"{{ "model": "{model}", {opts} "segments": [ {{ "flexure": {{ "length": 1.0, "ei": 1.0 }} }} ],
              "loads": [ {{ "segment": 0, "at": [0, 0], "force": [0.0, {fy}], "moment": 0.0 }} ],
@@ -37,11 +39,18 @@ fn measure(budget_s: f64, mut f: impl FnMut(usize)) -> Stats {
     }
     times.sort_by(f64::total_cmp);
     let q = |p: f64| times[((p * times.len() as f64) as usize).min(times.len() - 1)];
-    Stats { median_us: q(0.5), p90_us: q(0.9), calls: times.len() }
+    Stats {
+        median_us: q(0.5),
+        p90_us: q(0.9),
+        calls: times.len(),
+    }
 }
 
 fn main() {
-    let budget: f64 = std::env::var("BENCH_SECONDS").ok().and_then(|s| s.parse().ok()).unwrap_or(0.5);
+    let budget: f64 = std::env::var("BENCH_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0.5);
     let cases: [(&str, &str, f64, Option<usize>); 5] = [
         ("exact, fy=1", "exact", 1.0, None),
         ("exact, fy=5", "exact", 5.0, None),
@@ -50,7 +59,10 @@ fn main() {
         ("cc, fy=1", "cc", 1.0, None),
     ];
     let mut json = Vec::new();
-    println!("{:<20}  {:>11}  {:>8}  {:>11}  {:>8}", "case (native)", "cold med µs", "cold p90", "warm med µs", "warm p90");
+    println!(
+        "{:<20}  {:>11}  {:>8}  {:>11}  {:>8}",
+        "case (native)", "cold med µs", "cold p90", "warm med µs", "warm p90"
+    );
     for (name, model, fy, modes) in cases {
         let s = scenario(model, fy, modes);
         let cold = measure(budget, |_| {

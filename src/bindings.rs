@@ -25,7 +25,13 @@ fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T
     let de = serde_wasm_bindgen::Deserializer::from(value);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
-        let field = if path == "." { root.to_string() } else if root.is_empty() { path } else { format!("{root}.{path}") };
+        let field = if path == "." {
+            root.to_string()
+        } else if root.is_empty() {
+            path
+        } else {
+            format!("{root}.{path}")
+        };
         JsError::new(&format!("{field}: {}", e.into_inner()))
     })
 }
@@ -38,13 +44,19 @@ pub fn solve(scenario: JsValue, previous: JsValue) -> Result<JsValue, JsError> {
         return Err(JsError::new("scenario: expected an object"));
     }
     let scenario: Scenario = from_js(scenario, "")?;
-    let validated = scenario.validate().map_err(|e| JsError::new(&e.to_string()))?;
+    let validated = scenario
+        .validate()
+        .map_err(|e| JsError::new(&e.to_string()))?;
     let warm = if previous.is_undefined() || previous.is_null() {
         None
     } else {
         let p: Previous = from_js(previous, "previous")?;
         p.state
-            .filter(|_| p.model.as_deref().is_none_or(|m| m == validated.model().name()))
+            .filter(|_| {
+                p.model
+                    .as_deref()
+                    .is_none_or(|m| m == validated.model().name())
+            })
             .map(|s| s.q)
     };
     let result = validated.solve(warm.as_deref());

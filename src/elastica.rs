@@ -86,7 +86,14 @@ pub fn shoot(kappa0: f64, a: f64, b: f64, record: bool) -> Result<Shot, ode::Ode
         for j in 0..3 {
             let o = 5 + 4 * j;
             d[o] = y[o + 1];
-            d[o + 1] = q * y[o] + if j == 1 { s } else if j == 2 { -c } else { 0.0 };
+            d[o + 1] = q * y[o]
+                + if j == 1 {
+                    s
+                } else if j == 2 {
+                    -c
+                } else {
+                    0.0
+                };
             d[o + 2] = -s * y[o];
             d[o + 3] = c * y[o];
         }
@@ -103,7 +110,11 @@ pub fn shoot(kappa0: f64, a: f64, b: f64, record: bool) -> Result<Shot, ode::Ode
             shape.push([y[2], y[3]]);
         }
     })?;
-    Ok(Shot { y, conjugate_free, shape })
+    Ok(Shot {
+        y,
+        conjugate_free,
+        shape,
+    })
 }
 
 /// Residual r = κ(1) − M(θ(1)) and its derivative in κ₀, at loads `loads`.
@@ -147,7 +158,11 @@ fn newton(k0: f64, loads: &[TipLoad], iters: &mut usize) -> Option<Root> {
             return None;
         }
         if r.abs() <= tol {
-            return Some(Root { kappa0: k, shot, dr });
+            return Some(Root {
+                kappa0: k,
+                shot,
+                dr,
+            });
         }
         if dr == 0.0 || !dr.is_finite() {
             return None;
@@ -161,7 +176,11 @@ fn newton(k0: f64, loads: &[TipLoad], iters: &mut usize) -> Option<Root> {
         if step.abs() <= 1e-14 * (1.0 + k.abs()) {
             let shot = shoot(k, f[0], f[1], false).ok()?;
             let (r, dr, _) = residual(&shot, loads);
-            return (r.abs() <= 1e3 * tol).then_some(Root { kappa0: k, shot, dr });
+            return (r.abs() <= 1e3 * tol).then_some(Root {
+                kappa0: k,
+                shot,
+                dr,
+            });
         }
     }
     None
@@ -183,7 +202,13 @@ fn kappa_bound(loads: &[TipLoad]) -> f64 {
 }
 
 /// Find a root of r in [lo, hi] where r changes sign, by safeguarded Newton.
-fn refine(mut lo: f64, mut hi: f64, mut rlo: f64, loads: &[TipLoad], iters: &mut usize) -> Option<Root> {
+fn refine(
+    mut lo: f64,
+    mut hi: f64,
+    mut rlo: f64,
+    loads: &[TipLoad],
+    iters: &mut usize,
+) -> Option<Root> {
     let f = total_force(loads);
     let tol = 1e-11 * scale(loads);
     let mut k = 0.5 * (lo + hi);
@@ -192,7 +217,11 @@ fn refine(mut lo: f64, mut hi: f64, mut rlo: f64, loads: &[TipLoad], iters: &mut
         let shot = shoot(k, f[0], f[1], false).ok()?;
         let (r, dr, _) = residual(&shot, loads);
         if r.abs() <= tol || (hi - lo).abs() < 1e-15 * (1.0 + k.abs()) {
-            return Some(Root { kappa0: k, shot, dr });
+            return Some(Root {
+                kappa0: k,
+                shot,
+                dr,
+            });
         }
         if (r > 0.0) == (rlo > 0.0) {
             lo = k;
@@ -202,7 +231,11 @@ fn refine(mut lo: f64, mut hi: f64, mut rlo: f64, loads: &[TipLoad], iters: &mut
         }
         let kn = k - r / dr;
         let (a, b) = if lo < hi { (lo, hi) } else { (hi, lo) };
-        k = if dr != 0.0 && kn > a && kn < b { kn } else { 0.5 * (lo + hi) };
+        k = if dr != 0.0 && kn > a && kn < b {
+            kn
+        } else {
+            0.5 * (lo + hi)
+        };
     }
     None
 }
@@ -244,17 +277,27 @@ fn scan_for_stable(start: f64, dir: f64, loads: &[TipLoad], iters: &mut usize) -
 fn scan_all(loads: &[TipLoad], samples: usize, iters: &mut usize) -> Vec<Root> {
     let f = total_force(loads);
     let bound = kappa_bound(loads);
-    let eval = |k: f64| shoot(k, f[0], f[1], false).ok().map(|s| residual(&s, loads).0);
+    let eval = |k: f64| {
+        shoot(k, f[0], f[1], false)
+            .ok()
+            .map(|s| residual(&s, loads).0)
+    };
     let mut roots: Vec<Root> = Vec::new();
     let mut prev: Option<(f64, f64)> = None;
     for i in 0..=samples {
         let k = -bound + 2.0 * bound * i as f64 / samples as f64;
         *iters += 1;
-        let Some(r) = eval(k) else { prev = None; continue };
+        let Some(r) = eval(k) else {
+            prev = None;
+            continue;
+        };
         if let Some((kp, rp)) = prev {
             if (r > 0.0) != (rp > 0.0) {
                 if let Some(root) = refine(kp, k, rp, loads, iters) {
-                    if roots.iter().all(|o| (o.kappa0 - root.kappa0).abs() > 1e-9 * (1.0 + bound)) {
+                    if roots
+                        .iter()
+                        .all(|o| (o.kappa0 - root.kappa0).abs() > 1e-9 * (1.0 + bound))
+                    {
                         roots.push(root);
                     }
                 }
@@ -279,7 +322,11 @@ fn scaled(loads: &[TipLoad], s: f64) -> Vec<TipLoad> {
 /// Leave an unstable root toward a stable one (see the module docs).
 fn step_off(root: Root, loads: &[TipLoad], iters: &mut usize) -> (Root, bool) {
     let d = [root.shot.d(2, 0), root.shot.d(3, 0)];
-    let dir = if step_off_score(d, loads) >= 0.0 { 1.0 } else { -1.0 };
+    let dir = if step_off_score(d, loads) >= 0.0 {
+        1.0
+    } else {
+        -1.0
+    };
     for dir in [dir, -dir] {
         if let Some(s) = scan_for_stable(root.kappa0, dir, loads, iters) {
             return (s, true);
@@ -292,10 +339,17 @@ fn solve_nd(loads: &[TipLoad], warm: Option<&[f64]>) -> Solved {
     let mut iters = 0;
     let mut message = None;
     let mut found: Option<Root> = None;
-    if let Some(k) = warm.and_then(|w| w.first().copied()).filter(|k| k.is_finite()) {
+    if let Some(k) = warm
+        .and_then(|w| w.first().copied())
+        .filter(|k| k.is_finite())
+    {
         if let Some(root) = newton(k, loads, &mut iters) {
             if root.stable() {
-                return Solved { root: Some(root), iterations: iters, message: None };
+                return Solved {
+                    root: Some(root),
+                    iterations: iters,
+                    message: None,
+                };
             }
         }
     }
@@ -362,7 +416,11 @@ fn solve_nd(loads: &[TipLoad], warm: Option<&[f64]>) -> Solved {
             }
         }
     };
-    Solved { root: Some(root), iterations: iters, message }
+    Solved {
+        root: Some(root),
+        iterations: iters,
+        message,
+    }
 }
 
 /// dκ₀/dλ along the load path λ·loads at a root (λ = `lambda`).
@@ -385,7 +443,12 @@ impl FlexureModel for ExactElastica {
         "exact"
     }
 
-    fn equilibrium(&self, flexure: &Flexure, loads: &[TipLoad], warm: Option<&[f64]>) -> Equilibrium {
+    fn equilibrium(
+        &self,
+        flexure: &Flexure,
+        loads: &[TipLoad],
+        warm: Option<&[f64]>,
+    ) -> Equilibrium {
         let (l, fs) = (flexure.length(), flexure.force_scale());
         let nd: Vec<TipLoad> = loads.iter().map(|t| t.nondimensional(l, fs)).collect();
         let solved = solve_nd(&nd, warm);

@@ -13,6 +13,8 @@
 //! assert!((eq.tip.angle - std::f64::consts::FRAC_PI_2).abs() < 1e-6);
 //! ```
 #![warn(missing_docs)]
+// Index loops read better than iterator chains in the numerical kernels.
+#![allow(clippy::needless_range_loop)]
 
 pub mod bindings;
 pub mod elastica;

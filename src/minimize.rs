@@ -70,7 +70,13 @@ pub fn minimize(
     let mut e = f(&q);
     for it in 0..opts.max_iter {
         if !e.value.is_finite() || e.grad.iter().any(|g| !g.is_finite()) {
-            return Outcome { q, converged: false, stable: false, iterations: it, step_offs };
+            return Outcome {
+                q,
+                converged: false,
+                stable: false,
+                iterations: it,
+                step_offs,
+            };
         }
         let eig = e.hess.clone().symmetric_eigen();
         let (imin, lmin) = eig
@@ -82,10 +88,22 @@ pub fn minimize(
         let lmax = eig.eigenvalues.amax().max(1.0);
         if e.grad.amax() <= opts.gtol {
             if lmin > opts.pd_rel * lmax {
-                return Outcome { q, converged: true, stable: true, iterations: it, step_offs };
+                return Outcome {
+                    q,
+                    converged: true,
+                    stable: true,
+                    iterations: it,
+                    step_offs,
+                };
             }
             if step_offs >= opts.max_step_offs || lmin > -opts.pd_rel * lmax {
-                return Outcome { q, converged: true, stable: false, iterations: it, step_offs };
+                return Outcome {
+                    q,
+                    converged: true,
+                    stable: false,
+                    iterations: it,
+                    step_offs,
+                };
             }
             let mut v = eig.eigenvectors.column(imin).into_owned();
             if side(&q, &v) < 0.0 {
@@ -125,12 +143,24 @@ pub fn minimize(
                 e = et;
             }
             None => {
-                return Outcome { q, converged: false, stable: false, iterations: it, step_offs }
+                return Outcome {
+                    q,
+                    converged: false,
+                    stable: false,
+                    iterations: it,
+                    step_offs,
+                }
             }
         }
     }
     let converged = e.grad.amax() <= opts.gtol;
-    Outcome { q, converged, stable: false, iterations: opts.max_iter, step_offs }
+    Outcome {
+        q,
+        converged,
+        stable: false,
+        iterations: opts.max_iter,
+        step_offs,
+    }
 }
 
 /// Move from the stationary point `q` along `v` by the step (doubling from 1e-3) that lowers
@@ -147,7 +177,10 @@ fn step_off(
         let qt = q + v * t;
         let et = f(&qt);
         let better = et.value.is_finite()
-            && et.value < best.as_ref().map_or(v0, |b: &(DVector<f64>, Evaluation)| b.1.value);
+            && et.value
+                < best
+                    .as_ref()
+                    .map_or(v0, |b: &(DVector<f64>, Evaluation)| b.1.value);
         if better {
             best = Some((qt, et));
         } else if best.is_some() {
@@ -197,7 +230,12 @@ mod tests {
                 hess: DMatrix::from_element(1, 1, 12.0 * x * x + 2.0),
             }
         };
-        let out = minimize(&f, DVector::from_vec(vec![10.0]), &|_, _| 1.0, &Options::default());
+        let out = minimize(
+            &f,
+            DVector::from_vec(vec![10.0]),
+            &|_, _| 1.0,
+            &Options::default(),
+        );
         assert!(out.converged && out.stable);
         let x = out.q[0];
         assert!((4.0 * x.powi(3) + 2.0 * x - 3.0).abs() < 1e-12);

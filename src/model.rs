@@ -69,6 +69,10 @@ pub trait FlexureModel {
 
     /// Equilibrium of `flexure` under `loads`, warm-started from `warm` (a previous
     /// `Equilibrium::state` of this model) when given.
-    fn equilibrium(&self, flexure: &Flexure, loads: &[TipLoad], warm: Option<&[f64]>)
-        -> Equilibrium;
+    fn equilibrium(
+        &self,
+        flexure: &Flexure,
+        loads: &[TipLoad],
+        warm: Option<&[f64]>,
+    ) -> Equilibrium;
 }

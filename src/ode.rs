@@ -34,12 +34,41 @@ const A: [[f64; 6]; 7] = [
     [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
     [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
     [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
-    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
 ];
 /// Fifth-order weights (equal to the last row of A: first same as last).
-const B: [f64; 7] = [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0];
+const B: [f64; 7] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+    0.0,
+];
 /// Fourth-order embedded weights.
 const E: [f64; 7] = [
     5179.0 / 57600.0,
@@ -119,7 +148,11 @@ pub fn integrate<const D: usize>(
             y = yn;
             k[0] = k[6];
             observe(t, &y);
-            let fac = if err == 0.0 { 5.0 } else { (0.9 * err.powf(-0.2)).clamp(0.2, 5.0) };
+            let fac = if err == 0.0 {
+                5.0
+            } else {
+                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+            };
             h = (h * fac).min(s.h_max);
         } else {
             h *= (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
@@ -134,8 +167,22 @@ mod tests {
 
     #[test]
     fn harmonic_oscillator_to_tolerance() {
-        let s = Settings { rtol: 1e-12, atol: 1e-12, h_max: 1.0, max_steps: 100_000, controlled: 2 };
-        let y = integrate(|_, y: &[f64; 2]| [y[1], -y[0]], [1.0, 0.0], 10.0, 0.01, &s, |_, _| {}).unwrap();
+        let s = Settings {
+            rtol: 1e-12,
+            atol: 1e-12,
+            h_max: 1.0,
+            max_steps: 100_000,
+            controlled: 2,
+        };
+        let y = integrate(
+            |_, y: &[f64; 2]| [y[1], -y[0]],
+            [1.0, 0.0],
+            10.0,
+            0.01,
+            &s,
+            |_, _| {},
+        )
+        .unwrap();
         assert!((y[0] - 10f64.cos()).abs() < 1e-10, "{}", y[0]);
         assert!((y[1] + 10f64.sin()).abs() < 1e-10);
     }
@@ -144,8 +191,22 @@ mod tests {
     fn fixed_steps_converge_at_fifth_order() {
         // With tolerances loose enough never to reject, h_max fixes the step.
         let run = |h: f64| {
-            let s = Settings { rtol: 1e3, atol: 1e3, h_max: h, max_steps: 100_000, controlled: 1 };
-            let y = integrate(|t, y: &[f64; 1]| [y[0] * t.cos()], [1.0], 2.0, h, &s, |_, _| {}).unwrap();
+            let s = Settings {
+                rtol: 1e3,
+                atol: 1e3,
+                h_max: h,
+                max_steps: 100_000,
+                controlled: 1,
+            };
+            let y = integrate(
+                |t, y: &[f64; 1]| [y[0] * t.cos()],
+                [1.0],
+                2.0,
+                h,
+                &s,
+                |_, _| {},
+            )
+            .unwrap();
             (y[0] - 2f64.sin().exp()).abs()
         };
         let (e1, e2) = (run(0.1), run(0.05));

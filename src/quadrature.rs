@@ -97,7 +97,12 @@ mod tests {
     #[test]
     fn composite_integrates_cosine() {
         let c = Composite::new(8, 4);
-        let q: f64 = c.nodes.iter().zip(&c.weights).map(|(x, w)| w * (5.0 * x).cos()).sum();
+        let q: f64 = c
+            .nodes
+            .iter()
+            .zip(&c.weights)
+            .map(|(x, w)| w * (5.0 * x).cos())
+            .sum();
         assert!((q - 5.0f64.sin() / 5.0).abs() < 1e-15);
     }
 }

@@ -218,7 +218,10 @@ fn check_index(field: &str, segment: i64, n: usize) -> Result<(), FlexlabError> 
     if segment < -1 || segment >= n as i64 {
         return Err(FlexlabError::invalid(
             field,
-            format!("segment index {segment} is out of range (-1 for the base, 0..{} for segments)", n.saturating_sub(1)),
+            format!(
+                "segment index {segment} is out of range (-1 for the base, 0..{} for segments)",
+                n.saturating_sub(1)
+            ),
         ));
     }
     Ok(())
@@ -239,7 +242,9 @@ impl Scenario {
             "scm" => {
                 let modes = match self.options.as_ref().and_then(|o| o.modes) {
                     None => 3,
-                    Some(m) if m.is_finite() && m.fract() == 0.0 && (1.0..=12.0).contains(&m) => m as usize,
+                    Some(m) if m.is_finite() && m.fract() == 0.0 && (1.0..=12.0).contains(&m) => {
+                        m as usize
+                    }
                     Some(m) => {
                         return Err(FlexlabError::invalid(
                             "options.modes",
@@ -265,7 +270,10 @@ impl Scenario {
             ),
         };
         if self.segments.is_empty() {
-            return Err(FlexlabError::invalid("segments", "must contain at least one segment"));
+            return Err(FlexlabError::invalid(
+                "segments",
+                "must contain at least one segment",
+            ));
         }
         let mut flexure = None;
         for (i, s) in self.segments.iter().enumerate() {
@@ -374,7 +382,9 @@ impl Validated {
             ModelKind::Scm(n) => SmoothCurvature::new(n)
                 .expect("validated mode count")
                 .equilibrium(&self.flexure, &tip_loads, warm),
-            ModelKind::Cc => SmoothCurvature::constant_curvature().equilibrium(&self.flexure, &tip_loads, warm),
+            ModelKind::Cc => {
+                SmoothCurvature::constant_curvature().equilibrium(&self.flexure, &tip_loads, warm)
+            }
         };
         self.assemble(start, &eq)
     }
@@ -397,11 +407,19 @@ impl Validated {
                 }
                 Segment::Rigid { length, angle } => {
                     let end = pose.compose(&rigid_transform(*length, *angle));
-                    let sh = Shape { x: vec![pose.x, end.x], y: vec![pose.y, end.y] };
+                    let sh = Shape {
+                        x: vec![pose.x, end.x],
+                        y: vec![pose.y, end.y],
+                    };
                     ("rigid", end, sh)
                 }
             };
-            segments.push(SegmentResult { kind, start: pose, end, shape });
+            segments.push(SegmentResult {
+                kind,
+                start: pose,
+                end,
+                shape,
+            });
             pose = end;
         }
         // Tip compliance in world axes: T C Tᵀ with T = diag(R, 1).
@@ -412,7 +430,11 @@ impl Validated {
             .iter()
             .map(|p| {
                 let (position, c) = if p.segment < fi as i64 {
-                    let frame = if p.segment < 0 { self.base } else { segments[p.segment as usize].end };
+                    let frame = if p.segment < 0 {
+                        self.base
+                    } else {
+                        segments[p.segment as usize].end
+                    };
                     (frame.transform(p.at), Matrix2::zeros())
                 } else {
                     let off = distal(&self.segments, fi, p.segment as usize).transform(p.at);
@@ -446,7 +468,9 @@ impl Validated {
                 [cw[(2, 0)], cw[(2, 1)], cw[(2, 2)]],
             ],
             probes,
-            state: State { q: eq.state.clone() },
+            state: State {
+                q: eq.state.clone(),
+            },
         }
     }
 }

@@ -149,10 +149,7 @@ impl SmoothCurvature {
         let k = self.kinematics(q);
         let theta = q[0];
         let mut value = self.energy(q);
-        let mut grad = DVector::from_iterator(
-            n,
-            (0..n).map(|i| q[i] / (2.0 * i as f64 + 1.0)),
-        );
+        let mut grad = DVector::from_iterator(n, (0..n).map(|i| q[i] / (2.0 * i as f64 + 1.0)));
         let mut hess = DMatrix::from_diagonal(&DVector::from_iterator(
             n,
             (0..n).map(|i| 1.0 / (2.0 * i as f64 + 1.0)),
@@ -174,7 +171,11 @@ impl SmoothCurvature {
     }
 
     /// Non-dimensional equilibrium: warm start first, else load continuation from q = 0.
-    fn solve_nd(&self, loads: &[TipLoad], warm: Option<&[f64]>) -> (minimize::Outcome, usize, Option<String>) {
+    fn solve_nd(
+        &self,
+        loads: &[TipLoad],
+        warm: Option<&[f64]>,
+    ) -> (minimize::Outcome, usize, Option<String>) {
         let opts = Options {
             gtol: 1e-12 * (1.0 + load_size(loads)),
             ..Options::default()
@@ -203,9 +204,19 @@ impl SmoothCurvature {
             } else {
                 dl *= 0.5;
                 if dl < 1e-5 {
-                    let msg = format!("load continuation stalled at {:.1}% of the load", 100.0 * lambda);
+                    let msg = format!(
+                        "load continuation stalled at {:.1}% of the load",
+                        100.0 * lambda
+                    );
                     let out = last.unwrap_or(out);
-                    return (minimize::Outcome { converged: false, ..out }, total, Some(msg));
+                    return (
+                        minimize::Outcome {
+                            converged: false,
+                            ..out
+                        },
+                        total,
+                        Some(msg),
+                    );
                 }
             }
         }
@@ -215,7 +226,13 @@ impl SmoothCurvature {
         (out, total, msg)
     }
 
-    fn minimize_at(&self, loads: &[TipLoad], lambda: f64, q0: DVector<f64>, opts: &Options) -> minimize::Outcome {
+    fn minimize_at(
+        &self,
+        loads: &[TipLoad],
+        lambda: f64,
+        q0: DVector<f64>,
+        opts: &Options,
+    ) -> minimize::Outcome {
         let scaled: Vec<TipLoad> = loads.iter().map(|l| l.scaled(lambda)).collect();
         let f = |q: &DVector<f64>| self.potential(q.as_slice(), &scaled);
         let side = |q: &DVector<f64>, v: &DVector<f64>| {
@@ -231,7 +248,9 @@ impl SmoothCurvature {
 pub(crate) fn load_size(loads: &[TipLoad]) -> f64 {
     loads
         .iter()
-        .map(|l| l.force[0].hypot(l.force[1]) * (1.0 + l.offset[0].hypot(l.offset[1])) + l.moment.abs())
+        .map(|l| {
+            l.force[0].hypot(l.force[1]) * (1.0 + l.offset[0].hypot(l.offset[1])) + l.moment.abs()
+        })
         .sum()
 }
 
@@ -259,7 +278,12 @@ impl FlexureModel for SmoothCurvature {
         }
     }
 
-    fn equilibrium(&self, flexure: &Flexure, loads: &[TipLoad], warm: Option<&[f64]>) -> Equilibrium {
+    fn equilibrium(
+        &self,
+        flexure: &Flexure,
+        loads: &[TipLoad],
+        warm: Option<&[f64]>,
+    ) -> Equilibrium {
         let (l, fs) = (flexure.length(), flexure.force_scale());
         let nd: Vec<TipLoad> = loads.iter().map(|t| t.nondimensional(l, fs)).collect();
         let (out, iterations, message) = self.solve_nd(&nd, warm);
@@ -277,14 +301,22 @@ impl FlexureModel for SmoothCurvature {
         let kappa0: f64 = (0..self.modes).map(|i| q[i] * kappa[i]).sum();
         let samples = 64;
         Equilibrium {
-            status: if out.converged { Status::Converged } else { Status::NotConverged },
+            status: if out.converged {
+                Status::Converged
+            } else {
+                Status::NotConverged
+            },
             stable: out.converged && out.stable,
             message,
             tip: Pose::new(k.tip[0], k.tip[1], k.tip[2]).scaled(l),
             tip_compliance: c,
             energy: self.energy(q) * flexure.moment_scale(),
             base_moment: kappa0 * flexure.moment_scale(),
-            shape: self.shape(q, samples).into_iter().map(|p| [p[0] * l, p[1] * l]).collect(),
+            shape: self
+                .shape(q, samples)
+                .into_iter()
+                .map(|p| [p[0] * l, p[1] * l])
+                .collect(),
             state: q.to_vec(),
             iterations,
         }

@@ -1,5 +1,6 @@
 //! Closed forms and the papers' numbers, for every model. These run natively and, compiled to
 //! wasm32, under Node (wasm-bindgen-test), so the numbers users get in the browser are tested.
+#![allow(clippy::needless_range_loop)]
 
 use flexlab::{Ellipse, ExactElastica, Flexure, FlexureModel, SmoothCurvature, Status, TipLoad};
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -57,10 +58,17 @@ fn small_load_limit_in_si_units() {
         assert!(eq.stable, "{name}");
         let expect = if name == "cc" { 0.75 * lin } else { lin };
         // Geometric nonlinearity at α = 1e-3 is O(α²) relative.
-        assert!((eq.tip.y / expect - 1.0).abs() < 1e-5, "{name}: {} vs {expect}", eq.tip.y);
+        assert!(
+            (eq.tip.y / expect - 1.0).abs() < 1e-5,
+            "{name}: {} vs {expect}",
+            eq.tip.y
+        );
         if name != "cc" {
             let c_lin = 0.03f64.powi(3) / (3.0 * f.ei());
-            assert!((eq.tip_compliance[(1, 1)] / c_lin - 1.0).abs() < 1e-5, "{name}");
+            assert!(
+                (eq.tip_compliance[(1, 1)] / c_lin - 1.0).abs() < 1e-5,
+                "{name}"
+            );
             let slope = p * 0.03f64.powi(2) / (2.0 * f.ei());
             assert!((eq.tip.angle / slope - 1.0).abs() < 1e-5, "{name}");
         }
@@ -76,10 +84,21 @@ fn pure_moment_is_an_arc() {
             assert_eq!(eq.status, Status::Converged, "{name} θ={theta}");
             assert!(eq.stable, "{name} θ={theta}");
             let (x, y) = (theta.sin() / theta, (1.0 - theta.cos()) / theta);
-            let err = (eq.tip.x - x).abs().max((eq.tip.y - y).abs()).max((eq.tip.angle - theta).abs());
+            let err = (eq.tip.x - x)
+                .abs()
+                .max((eq.tip.y - y).abs())
+                .max((eq.tip.angle - theta).abs());
             assert!(err < 1e-10, "{name} θ={theta}: error {err:e}");
-            assert!((eq.energy - 0.5 * theta * theta).abs() < 1e-10, "{name}: energy {}", eq.energy);
-            assert!((eq.base_moment - theta).abs() < 1e-9, "{name}: base moment {}", eq.base_moment);
+            assert!(
+                (eq.energy - 0.5 * theta * theta).abs() < 1e-10,
+                "{name}: energy {}",
+                eq.energy
+            );
+            assert!(
+                (eq.base_moment - theta).abs() < 1e-9,
+                "{name}: base moment {}",
+                eq.base_moment
+            );
         }
     }
 }
@@ -98,11 +117,19 @@ fn rectangular_elastica() {
     let exact = ExactElastica.equilibrium(&unit(), &loads, None);
     assert_eq!(exact.status, Status::Converged);
     assert!(exact.stable);
-    let err = (exact.tip.x - x).abs().max((exact.tip.y - y).abs()).max((exact.tip.angle - FRAC_PI_2).abs());
-    println!("exact rectangular elastica: tip ({:.12}, {:.12}, {:.12}), max error {err:.2e}", exact.tip.x, exact.tip.y, exact.tip.angle);
+    let err = (exact.tip.x - x)
+        .abs()
+        .max((exact.tip.y - y).abs())
+        .max((exact.tip.angle - FRAC_PI_2).abs());
+    println!(
+        "exact rectangular elastica: tip ({:.12}, {:.12}, {:.12}), max error {err:.2e}",
+        exact.tip.x, exact.tip.y, exact.tip.angle
+    );
     assert!(err < 1e-9, "exact error {err:e}");
 
-    let scm = SmoothCurvature::new(3).unwrap().equilibrium(&unit(), &loads, None);
+    let scm = SmoothCurvature::new(3)
+        .unwrap()
+        .equilibrium(&unit(), &loads, None);
     assert!(scm.stable);
     let ex = 100.0 * (scm.tip.x / x - 1.0);
     let ey = 100.0 * (scm.tip.y / y - 1.0);
@@ -119,7 +146,12 @@ fn rectangular_elastica() {
 #[test]
 fn pure_moment_tip_compliance() {
     let loads = [TipLoad::at_tip(0.0, 0.0, FRAC_PI_2)];
-    let ell = |m: &dyn FlexureModel| Ellipse::of(&m.equilibrium(&unit(), &loads, None).point_compliance([0.0, 0.0]));
+    let ell = |m: &dyn FlexureModel| {
+        Ellipse::of(
+            &m.equilibrium(&unit(), &loads, None)
+                .point_compliance([0.0, 0.0]),
+        )
+    };
     let exact = ell(&ExactElastica);
     let scm = ell(&SmoothCurvature::new(3).unwrap());
     let cc = ell(&SmoothCurvature::constant_curvature());
@@ -140,7 +172,9 @@ fn pure_moment_tip_compliance() {
 #[test]
 fn exact_compliance_matches_finite_differences() {
     let base = [0.7, 1.9, 0.4];
-    let solve = |w: [f64; 3]| ExactElastica.equilibrium(&unit(), &[TipLoad::at_tip(w[0], w[1], w[2])], None);
+    let solve = |w: [f64; 3]| {
+        ExactElastica.equilibrium(&unit(), &[TipLoad::at_tip(w[0], w[1], w[2])], None)
+    };
     let eq = solve(base);
     let h = 1e-5;
     for j in 0..3 {
@@ -149,13 +183,25 @@ fn exact_compliance_matches_finite_differences() {
         wp[j] += h;
         wm[j] -= h;
         let (p, m) = (solve(wp).tip, solve(wm).tip);
-        let fd = [(p.x - m.x) / (2.0 * h), (p.y - m.y) / (2.0 * h), (p.angle - m.angle) / (2.0 * h)];
+        let fd = [
+            (p.x - m.x) / (2.0 * h),
+            (p.y - m.y) / (2.0 * h),
+            (p.angle - m.angle) / (2.0 * h),
+        ];
         for i in 0..3 {
-            assert!((eq.tip_compliance[(i, j)] - fd[i]).abs() < 1e-7, "C[{i}{j}] {} vs fd {}", eq.tip_compliance[(i, j)], fd[i]);
+            assert!(
+                (eq.tip_compliance[(i, j)] - fd[i]).abs() < 1e-7,
+                "C[{i}{j}] {} vs fd {}",
+                eq.tip_compliance[(i, j)],
+                fd[i]
+            );
         }
     }
     let c = eq.tip_compliance;
-    assert!((c - c.transpose()).amax() < 1e-9 * c.amax(), "asymmetric: {c}");
+    assert!(
+        (c - c.transpose()).amax() < 1e-9 * c.amax(),
+        "asymmetric: {c}"
+    );
 }
 
 /// Past the buckling load π²EI/4L² the straight beam is unstable: every model steps off to a
@@ -166,7 +212,11 @@ fn buckling_steps_off_to_a_stable_shape() {
     let pcr = f.buckling_load();
     for (name, m) in models() {
         let below = m.equilibrium(&f, &[TipLoad::at_tip(-0.9 * pcr, 0.0, 0.0)], None);
-        assert!(below.stable && below.tip.y.abs() < 1e-9, "{name}: {:?}", below.tip);
+        assert!(
+            below.stable && below.tip.y.abs() < 1e-9,
+            "{name}: {:?}",
+            below.tip
+        );
         let above = m.equilibrium(&f, &[TipLoad::at_tip(-1.3 * pcr, 0.0, 0.0)], None);
         assert!(above.stable, "{name}");
         assert!(above.tip.y > 0.05, "{name}: {:?}", above.tip);
@@ -186,9 +236,16 @@ fn warm_start_matches_cold() {
         let cold = m.equilibrium(&unit(), &loads, None);
         let prev = m.equilibrium(&unit(), &[TipLoad::at_tip(-0.95, 2.9, 0.2)], None);
         let warm = m.equilibrium(&unit(), &loads, Some(&prev.state));
-        let d = (cold.tip.x - warm.tip.x).abs().max((cold.tip.y - warm.tip.y).abs());
+        let d = (cold.tip.x - warm.tip.x)
+            .abs()
+            .max((cold.tip.y - warm.tip.y).abs());
         assert!(d < 1e-10, "{name}: {d}");
-        assert!(warm.iterations < cold.iterations, "{name}: warm {} cold {}", warm.iterations, cold.iterations);
+        assert!(
+            warm.iterations < cold.iterations,
+            "{name}: warm {} cold {}",
+            warm.iterations,
+            cold.iterations
+        );
     }
 }
 
@@ -199,7 +256,9 @@ fn scm_converges_with_modes() {
     let exact = ExactElastica.equilibrium(&unit(), &loads, None);
     let mut last = f64::INFINITY;
     for n in 2..=8 {
-        let s = SmoothCurvature::new(n).unwrap().equilibrium(&unit(), &loads, None);
+        let s = SmoothCurvature::new(n)
+            .unwrap()
+            .equilibrium(&unit(), &loads, None);
         let e = (s.tip.x - exact.tip.x).hypot(s.tip.y - exact.tip.y);
         println!("SCM-{n} tip error at alpha = 3: {e:.3e}");
         assert!(e < last, "modes {n}: {e} not below {last}");

@@ -1,6 +1,7 @@
 //! Property tests: the analytic SCM Jacobian and Hessian against finite differences, and
 //! compliance symmetric positive definite at stable equilibria (Maxwell–Betti).
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::needless_range_loop)]
 
 use flexlab::{ExactElastica, Flexure, FlexureModel, SmoothCurvature, TipLoad};
 use proptest::prelude::*;

@@ -19,7 +19,14 @@ fn single(model: &str, load: &str) -> Scenario {
 
 #[test]
 fn single_flexure_result_has_the_contract_fields() {
-    let r = solve(&single("exact", r#"{ "segment": 0, "at": [0, 0], "force": [0.0, 1.0], "moment": 0.0 }"#), None).unwrap();
+    let r = solve(
+        &single(
+            "exact",
+            r#"{ "segment": 0, "at": [0, 0], "force": [0.0, 1.0], "moment": 0.0 }"#,
+        ),
+        None,
+    )
+    .unwrap();
     assert_eq!(r.status, "converged");
     assert!(r.stable);
     assert_eq!(r.segments.len(), 1);
@@ -44,7 +51,11 @@ fn defaults_model_and_optional_fields() {
     let r = solve(&s, None).unwrap();
     assert_eq!(r.model, "exact");
     assert!((r.tip.x - 2.0).abs() < 1e-14 && r.tip.y.abs() < 1e-14);
-    let r = solve(&parse(r#"{ "model": "scm", "segments": [ { "flexure": { "length": 1, "ei": 1 } } ] }"#), None).unwrap();
+    let r = solve(
+        &parse(r#"{ "model": "scm", "segments": [ { "flexure": { "length": 1, "ei": 1 } } ] }"#),
+        None,
+    )
+    .unwrap();
     assert_eq!(r.state.q.len(), 3);
     let r = solve(&parse(r#"{ "model": "scm", "options": { "modes": 6 }, "segments": [ { "flexure": { "length": 1, "ei": 1 } } ] }"#), None).unwrap();
     assert_eq!(r.state.q.len(), 6);
@@ -64,11 +75,17 @@ fn invalid_input_names_the_field() {
     assert!(e.starts_with("segments[0].flexure.ei:"), "{e}");
     let e = err(r#"{ "segments": [] }"#);
     assert!(e.starts_with("segments:"), "{e}");
-    let e = err(r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "loads": [ { "segment": 3, "force": [0, 1] } ] }"#);
+    let e = err(
+        r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "loads": [ { "segment": 3, "force": [0, 1] } ] }"#,
+    );
     assert!(e.starts_with("loads[0].segment:"), "{e}");
-    let e = err(r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "probes": [ { "segment": -2 } ] }"#);
+    let e = err(
+        r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "probes": [ { "segment": -2 } ] }"#,
+    );
     assert!(e.starts_with("probes[0].segment:"), "{e}");
-    let e = err(r#"{ "model": "scm", "options": { "modes": 0 }, "segments": [ { "flexure": { "length": 1, "ei": 1 } } ] }"#);
+    let e = err(
+        r#"{ "model": "scm", "options": { "modes": 0 }, "segments": [ { "flexure": { "length": 1, "ei": 1 } } ] }"#,
+    );
     assert!(e.starts_with("options.modes:"), "{e}");
     let mut s = single("exact", r#"{ "segment": 0, "force": [0.0, 1.0] }"#);
     s.loads[0].force[1] = f64::NAN;
@@ -112,13 +129,23 @@ fn rigid_links_carry_loads_through_the_flexure() {
 fn base_pose_rotates_everything() {
     let t: f64 = 0.7;
     let (s, c) = t.sin_cos();
-    let plain = single("scm", r#"{ "segment": 0, "force": [-0.5, 1.5], "moment": 0.2 }"#);
+    let plain = single(
+        "scm",
+        r#"{ "segment": 0, "force": [-0.5, 1.5], "moment": 0.2 }"#,
+    );
     let mut turned = plain.clone();
-    turned.base = Some(flexlab::scenario::PoseIn { x: 1.0, y: -2.0, angle: t });
+    turned.base = Some(flexlab::scenario::PoseIn {
+        x: 1.0,
+        y: -2.0,
+        angle: t,
+    });
     turned.loads[0].force = [c * -0.5 - s * 1.5, s * -0.5 + c * 1.5];
     let a = solve(&plain, None).unwrap();
     let b = solve(&turned, None).unwrap();
-    let expect = [1.0 + c * a.tip.x - s * a.tip.y, -2.0 + s * a.tip.x + c * a.tip.y];
+    let expect = [
+        1.0 + c * a.tip.x - s * a.tip.y,
+        -2.0 + s * a.tip.x + c * a.tip.y,
+    ];
     assert!((b.tip.x - expect[0]).abs() < 1e-12 && (b.tip.y - expect[1]).abs() < 1e-12);
     assert!((b.tip.angle - a.tip.angle - t).abs() < 1e-12);
     assert!((b.probes[0].ellipse.major - a.probes[0].ellipse.major).abs() < 1e-12);

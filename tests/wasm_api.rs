@@ -24,7 +24,9 @@ fn get(v: &JsValue, path: &[&str]) -> JsValue {
 }
 
 fn num(v: &JsValue, path: &[&str]) -> f64 {
-    get(v, path).as_f64().unwrap_or_else(|| panic!("{path:?} is not a number"))
+    get(v, path)
+        .as_f64()
+        .unwrap_or_else(|| panic!("{path:?} is not a number"))
 }
 
 const GOOD: &str = r#"{ "model": "exact", "options": { "modes": 3 },
@@ -55,7 +57,10 @@ fn result_has_the_contract_shape() {
     let c = get(&r, &["probes", "0", "compliance"]);
     assert_eq!(Array::from(&c).length(), 2);
     assert!(num(&r, &["probes", "0", "compliance", "1", "1"]) > 0.0);
-    assert!(num(&r, &["probes", "0", "ellipse", "major"]) >= num(&r, &["probes", "0", "ellipse", "minor"]));
+    assert!(
+        num(&r, &["probes", "0", "ellipse", "major"])
+            >= num(&r, &["probes", "0", "ellipse", "minor"])
+    );
     let a = num(&r, &["probes", "0", "ellipse", "angle"]);
     assert!(a > -std::f64::consts::FRAC_PI_2 && a <= std::f64::consts::FRAC_PI_2);
     assert_eq!(Array::from(&get(&r, &["tip_compliance"])).length(), 3);
@@ -76,33 +81,75 @@ fn warm_start_from_previous_result() {
 #[wasm_bindgen_test]
 fn every_error_names_its_field_and_the_module_survives() {
     let cases: &[(&str, &str)] = &[
-        (r#"{ "model": "bogus", "segments": [ { "flexure": { "length": 1, "ei": 1 } } ] }"#, "model"),
-        (r#"{ "segments": [ { "flexure": { "length": -1, "ei": 1 } } ] }"#, "segments[0].flexure.length"),
-        (r#"{ "segments": [ { "flexure": { "length": 1, "ei": 0 } } ] }"#, "segments[0].flexure.ei"),
-        (r#"{ "segments": [ { "flexure": { "ei": 1 } } ] }"#, "length"),
-        (r#"{ "segments": [ { "flexure": { "length": "a", "ei": 1 } } ] }"#, "segments[0].flexure.length"),
-        (r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "loads": [ { "segment": 5, "force": [0, 1] } ] }"#, "loads[0].segment"),
-        (r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "loads": [ { "segment": 0, "force": [0] } ] }"#, "loads[0].force"),
-        (r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "probes": [ { "segment": 1 } ] }"#, "probes[0].segment"),
-        (r#"{ "model": "scm", "options": { "modes": 2.5 }, "segments": [ { "flexure": { "length": 1, "ei": 1 } } ] }"#, "options.modes"),
+        (
+            r#"{ "model": "bogus", "segments": [ { "flexure": { "length": 1, "ei": 1 } } ] }"#,
+            "model",
+        ),
+        (
+            r#"{ "segments": [ { "flexure": { "length": -1, "ei": 1 } } ] }"#,
+            "segments[0].flexure.length",
+        ),
+        (
+            r#"{ "segments": [ { "flexure": { "length": 1, "ei": 0 } } ] }"#,
+            "segments[0].flexure.ei",
+        ),
+        (
+            r#"{ "segments": [ { "flexure": { "ei": 1 } } ] }"#,
+            "length",
+        ),
+        (
+            r#"{ "segments": [ { "flexure": { "length": "a", "ei": 1 } } ] }"#,
+            "segments[0].flexure.length",
+        ),
+        (
+            r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "loads": [ { "segment": 5, "force": [0, 1] } ] }"#,
+            "loads[0].segment",
+        ),
+        (
+            r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "loads": [ { "segment": 0, "force": [0] } ] }"#,
+            "loads[0].force",
+        ),
+        (
+            r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "probes": [ { "segment": 1 } ] }"#,
+            "probes[0].segment",
+        ),
+        (
+            r#"{ "model": "scm", "options": { "modes": 2.5 }, "segments": [ { "flexure": { "length": 1, "ei": 1 } } ] }"#,
+            "options.modes",
+        ),
         (r#"{ "segments": [] }"#, "segments"),
         (r#"{ "loads": [] }"#, "segments"),
     ];
     for _ in 0..3 {
         for (json, field) in cases {
             let msg = error_message(js(json), JsValue::UNDEFINED);
-            assert!(msg.contains(field), "{json}: message {msg:?} does not name {field}");
+            assert!(
+                msg.contains(field),
+                "{json}: message {msg:?} does not name {field}"
+            );
         }
         // Non-finite numbers cannot be written in JSON: build them in JS.
         let s = js(GOOD);
-        Reflect::set(&get(&s, &["loads", "0"]), &"moment".into(), &JsValue::from_f64(f64::NAN)).unwrap();
+        Reflect::set(
+            &get(&s, &["loads", "0"]),
+            &"moment".into(),
+            &JsValue::from_f64(f64::NAN),
+        )
+        .unwrap();
         assert!(error_message(s, JsValue::UNDEFINED).starts_with("loads[0].moment"));
         let s = js(GOOD);
-        Reflect::set(&get(&s, &["segments", "0", "flexure"]), &"length".into(), &JsValue::from_f64(f64::INFINITY)).unwrap();
+        Reflect::set(
+            &get(&s, &["segments", "0", "flexure"]),
+            &"length".into(),
+            &JsValue::from_f64(f64::INFINITY),
+        )
+        .unwrap();
         assert!(error_message(s, JsValue::UNDEFINED).starts_with("segments[0].flexure.length"));
         assert!(error_message(JsValue::from_str("x"), JsValue::UNDEFINED).starts_with("scenario"));
         assert!(error_message(JsValue::NULL, JsValue::UNDEFINED).starts_with("scenario"));
-        assert!(error_message(js(GOOD), js(r#"{ "state": { "q": "zz" } }"#)).starts_with("previous"));
+        assert!(
+            error_message(js(GOOD), js(r#"{ "state": { "q": "zz" } }"#)).starts_with("previous")
+        );
         // Still works.
         let r = solve(js(GOOD), JsValue::UNDEFINED).unwrap();
         assert_eq!(get(&r, &["status"]).as_string().unwrap(), "converged");

@@ -1,0 +1,261 @@
+// Browser test of the Flexlab page (www/) against the wasm package in www/pkg.
+// Debian chromium through playwright-core; no browser download. Run: npm test (here).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { startServer } from './server.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const repo = path.resolve(here, '..', '..');
+const www = path.join(repo, 'www');
+const artifacts = path.join(repo, 'artifacts', 'browser');
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const LAUNCH_ARGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
+];
+const MODELS = ['exact', 'scm', 'cc'];
+
+let server;
+let browser;
+let page;
+const problems = []; // console errors and page errors
+
+before(async () => {
+  assert.ok(
+    fs.existsSync(path.join(www, 'pkg', 'flexlab.js')) && fs.existsSync(path.join(www, 'pkg', 'flexlab_bg.wasm')),
+    'www/pkg/flexlab.js and flexlab_bg.wasm must exist: run `make build` first',
+  );
+  assert.ok(fs.existsSync(CHROMIUM), `chromium not found at ${CHROMIUM} (apt-get install -y chromium)`);
+  fs.mkdirSync(artifacts, { recursive: true });
+  server = await startServer(www);
+  browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
+  page = await context.newPage();
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`console.error: ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
+  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
+  page.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
+  });
+  await page.goto(server.url);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+// ---------------------------------------------------------------- helpers
+
+const attr = (sel, name) => page.locator(sel).getAttribute(name);
+const text = (sel) => page.locator(sel).innerText();
+const tableText = () => text('#table-body');
+/** The pose and error columns of the table (without the state column). */
+const tablePoses = () =>
+  page.$$eval('#table-body tr', (rows) =>
+    rows.map((r) => [...r.querySelectorAll('td:not([data-col="state"])')].map((td) => td.textContent).join(' ')));
+const shapeD = (m) => attr(`#shape-${m}`, 'd');
+
+/** Wait until the page has no pending solve and no drag tracking. */
+async function settled() {
+  await page.waitForFunction(
+    () => {
+      const s = window.flexlabDebug.state;
+      return !s.dirty && !s.track && !s.drag;
+    },
+    null,
+    { timeout: 10000 },
+  );
+  // one more frame so that the last solve is drawn
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+async function handleCenter() {
+  const box = await page.locator('#tip-handle').boundingBox();
+  assert.ok(box, 'tip handle has a bounding box');
+  return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+}
+
+function numbersIn(s) {
+  return (s.replace(/−/g, '-').match(/-?\d+(\.\d+)?(e-?\d+)?/g) ?? []).map(Number);
+}
+
+async function exactTipX() {
+  return Number((await text('#row-exact td[data-col="x"]')).replace('−', '-'));
+}
+
+// ---------------------------------------------------------------- tests
+
+test('page loads without console or page errors, version shown', async () => {
+  const v = await text('#version');
+  assert.match(v, /\d+\.\d+\.\d+/, `version readout: "${v}"`);
+  assert.deepEqual(problems, []);
+});
+
+test('the three model shapes, clamp, force arrow and handle are drawn; legend and table present', async () => {
+  for (const m of MODELS) {
+    const d = await shapeD(m);
+    assert.ok(d && d.length > 50 && /^M[\d.]+ [\d.]+L/.test(d), `shape-${m} has a path, got ${d?.slice(0, 40)}`);
+    const box = await page.locator(`#shape-${m}`).boundingBox();
+    assert.ok(box && box.width > 50, `shape-${m} is visible with a width, got ${JSON.stringify(box)}`);
+    assert.ok(await page.locator(`#toggle-${m}`).isChecked(), `legend toggle for ${m} checked`);
+    const row = await text(`#row-${m}`);
+    assert.ok(numbersIn(row).length >= 3, `row-${m} shows numbers: "${row}"`);
+    const ell = page.locator(`#ellipse-${m}`);
+    assert.ok(await ell.isVisible(), `ellipse-${m} visible`);
+  }
+  // three distinct curves
+  const ds = await Promise.all(MODELS.map(shapeD));
+  assert.notEqual(ds[0], ds[2], 'exact and cc shapes differ for the default load');
+  assert.ok(await page.locator('[data-testid="clamp"]').isVisible(), 'clamp drawn');
+  assert.ok(await page.locator('[data-testid="force-arrow"]').isVisible(), 'force arrow drawn');
+  assert.match(await text('[data-testid="alpha"]'), /α = \|F\|L²\/EI = 2\.000/);
+  assert.match(await text('#badges'), /stable/i);
+  // the default preset is fy = 2 EI/L²: exact elastica tip near (0.8394, 0.4935)
+  const row = numbersIn(await text('#row-exact'));
+  assert.ok(Math.abs(row[0] - 0.8394) < 2e-3 && Math.abs(row[1] - 0.4935) < 2e-3, `exact tip ${row}`);
+});
+
+test('dragging the tip handle changes the load, the drawn shape and the table, at most one solve per frame', async () => {
+  await settled();
+  const d0 = await shapeD('exact');
+  const t0 = await tableText();
+  const fx0 = await page.inputValue('#in-fx');
+  const stats0 = await page.evaluate(() => ({ ...window.flexlabDebug.stats }));
+  const c = await handleCenter();
+  const target = { x: c.x - 140, y: c.y - 60 };
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) {
+    await page.mouse.move(c.x + ((target.x - c.x) * i) / 20, c.y + ((target.y - c.y) * i) / 20);
+  }
+  await page.mouse.up();
+  await settled();
+  const stats1 = await page.evaluate(() => ({ ...window.flexlabDebug.stats }));
+  const d1 = await shapeD('exact');
+  assert.notEqual(d1, d0, 'exact shape path changed after the drag');
+  assert.notEqual(await shapeD('cc'), null);
+  assert.notEqual(await tableText(), t0, 'table changed after the drag');
+  assert.notEqual(await page.inputValue('#in-fx'), fx0, 'fx input follows the drag');
+  const rounds = stats1.solveRounds - stats0.solveRounds;
+  const frames = stats1.frames - stats0.frames;
+  assert.ok(rounds > 0, 'the drag triggered solves');
+  assert.ok(rounds <= frames, `solve rounds (${rounds}) never exceed animation frames (${frames})`);
+  // the arrow head (handle) ends under the pointer
+  const h = await handleCenter();
+  const miss = Math.hypot(h.x - target.x, h.y - target.y);
+  assert.ok(miss < 6, `handle ended ${miss.toFixed(1)} px from the pointer`);
+  assert.equal(await page.locator('#message').isVisible(), false, 'no error message after a normal drag');
+});
+
+test('the focused handle moves the force with the arrow keys; the focus ring is visible', async () => {
+  await page.click('#preset-vertical-load');
+  await settled();
+  await page.focus('#tip-handle');
+  const ringOpacity = await page.evaluate(() => getComputedStyle(document.querySelector('#tip-handle .handle-ring')).opacity);
+  assert.ok(Number(ringOpacity) > 0.5, `focus ring visible (opacity ${ringOpacity})`);
+  const fy0 = Number(await page.inputValue('#in-fy'));
+  const d0 = await shapeD('exact');
+  const t0 = await tableText();
+  await page.keyboard.press('ArrowUp');
+  await settled();
+  const fy1 = Number(await page.inputValue('#in-fy'));
+  assert.ok(Math.abs(fy1 - fy0 - 0.1) < 1e-9, `ArrowUp raised fy by 0.1: ${fy0} -> ${fy1}`);
+  assert.notEqual(await shapeD('exact'), d0, 'shape changed after ArrowUp');
+  assert.notEqual(await tableText(), t0, 'table changed after ArrowUp');
+  // PageUp turns the moment
+  await page.keyboard.press('PageUp');
+  await settled();
+  assert.ok(Number(await page.inputValue('#in-m')) > 0, 'PageUp raised the moment');
+  assert.ok(await page.locator('[data-testid="moment"]').isVisible(), 'moment indication drawn');
+  assert.deepEqual(problems, []);
+});
+
+test('a load the solver rejects shows the message and keeps the last good picture', async () => {
+  await page.click('#preset-vertical-load');
+  await settled();
+  const ds0 = await Promise.all(MODELS.map(shapeD));
+  const t0 = await tablePoses();
+  await page.fill('#in-fx', '1e999'); // parses to Infinity: the solver must throw
+  await page.press('#in-fx', 'Enter');
+  await settled();
+  const msg = page.locator('#message');
+  await msg.waitFor({ state: 'visible', timeout: 5000 });
+  const m = await msg.innerText();
+  assert.match(m, /last good picture/i, `message: ${m}`);
+  assert.match(m, /loads\[0\]\.force\[0\]/, `solver message names the field: ${m}`);
+  assert.equal(await attr('#in-fx', 'aria-invalid'), 'true', 'fx input flagged invalid');
+  assert.deepEqual(await Promise.all(MODELS.map(shapeD)), ds0, 'shapes unchanged');
+  assert.deepEqual(await tablePoses(), t0, 'tip poses in the table unchanged');
+  assert.match(await text('#row-exact'), /input rejected, last good shown/, 'rows flagged as stale');
+
+  // text that is not a number: the page's own message, picture kept
+  await page.fill('#in-fy', 'abc');
+  await page.press('#in-fy', 'Enter');
+  assert.match(await msg.innerText(), /fy is not a number/);
+  assert.deepEqual(await Promise.all(MODELS.map(shapeD)), ds0, 'shapes unchanged after a non-number');
+
+  // a preset recovers
+  await page.click('#preset-pure-moment');
+  await settled();
+  assert.equal(await msg.isVisible(), false, 'message cleared after a good load');
+  assert.notEqual(await shapeD('exact'), ds0[0], 'picture updated after recovery');
+  const row = numbersIn(await text('#row-exact'));
+  assert.ok(Math.abs(row[2] - 90) < 0.05, `pure moment π/2 bends the tip to 90°, got ${row[2]}`);
+});
+
+test('rectangular elastica preset: tip at 90°, note about leaving the unstable straight state', async () => {
+  await page.click('#preset-rect-elastica');
+  await settled();
+  const row = numbersIn(await text('#row-exact'));
+  assert.ok(Math.abs(row[2] - 90) < 0.05, `tip angle 90°, got ${row[2]}`);
+  assert.ok(row[1] > 0.7, `stepped off toward +y (tip y ${row[1]})`);
+  assert.match(await text('[data-testid="alpha"]'), /3\.438/);
+});
+
+test('model toggles hide and show shapes', async () => {
+  await page.uncheck('#toggle-cc');
+  assert.equal(await page.locator('#shape-cc').isVisible(), false, 'cc hidden');
+  assert.equal(await page.locator('#ellipse-cc').isVisible(), false, 'cc ellipse hidden');
+  assert.ok(await page.locator('#shape-exact').isVisible(), 'exact still visible');
+  await page.check('#toggle-cc');
+  assert.ok(await page.locator('#shape-cc').isVisible(), 'cc visible again');
+});
+
+test('steel units: same picture in mm, N', async () => {
+  await page.click('#preset-vertical-load');
+  await settled();
+  const xNondim = await exactTipX();
+  await page.check('#units-steel');
+  await settled();
+  assert.match(await text('#unit-force-y'), /^N$/);
+  assert.match(await text('#unit-moment'), /N·mm/);
+  const fy = Number(await page.inputValue('#in-fy'));
+  assert.ok(Math.abs(fy - (2 * 0.03088) / 0.03 ** 2) < 1e-3, `fy = 2 EI/L² in N, got ${fy}`);
+  const xSteel = await exactTipX();
+  assert.ok(Math.abs(xSteel - 30 * xNondim) < 2e-3, `tip x in mm ${xSteel} = 30 × ${xNondim}`);
+  assert.match(await text('[data-testid="alpha"]'), /2\.000/);
+  await page.check('#units-nondim');
+  await settled();
+});
+
+test('no horizontal scroll at 360 px width; screenshots saved', async () => {
+  await page.click('#preset-vertical-load');
+  await settled();
+  await page.locator('#tip-handle').blur();
+  await page.screenshot({ path: path.join(artifacts, 'page.png'), fullPage: true });
+  await page.setViewportSize({ width: 360, height: 780 });
+  await settled();
+  const [sw, cw] = await page.evaluate(() => [document.documentElement.scrollWidth, document.documentElement.clientWidth]);
+  assert.ok(sw <= cw, `no horizontal scroll at 360 px (scrollWidth ${sw} > ${cw})`);
+  await page.screenshot({ path: path.join(artifacts, 'page-360.png'), fullPage: true });
+  await page.setViewportSize({ width: 1280, height: 900 });
+  assert.deepEqual(problems, [], 'no console/page errors during the whole run');
+});
