@@ -21,11 +21,10 @@
 use nalgebra::Matrix3;
 
 use crate::flexure::Flexure;
-use crate::load::{resultant, Resultant, TipLoad};
+use crate::load::{load_size, resultant, step_off_score, Resultant, TipLoad};
 use crate::model::{Equilibrium, FlexureModel, Status};
 use crate::ode::{self, Settings};
 use crate::pose::Pose;
-use crate::scm::{load_size, scale_compliance, step_off_score};
 
 /// State size: θ, κ, x, y, energy, then (hθ, hκ, hx, hy) for each of κ₀, fx, fy.
 const D: usize = 17;
@@ -475,7 +474,7 @@ impl FlexureModel for ExactElastica {
             stable: shot.conjugate_free && dr > 0.0,
             message: solved.message,
             tip: Pose::new(shot.y[2], shot.y[3], shot.y[0]).scaled(l),
-            tip_compliance: scale_compliance(&c_nd, flexure),
+            tip_compliance: flexure.scale_compliance(&c_nd),
             energy: shot.y[4] * flexure.moment_scale(),
             base_moment: root.kappa0 * flexure.moment_scale(),
             shape: shot.shape.iter().map(|p| [p[0] * l, p[1] * l]).collect(),

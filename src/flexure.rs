@@ -1,6 +1,8 @@
 //! A validated flexure: a slender, inextensible Euler–Bernoulli strip of length L and
 //! bending stiffness EI, clamped at its base with its tangent along +x.
 
+use nalgebra::Matrix3;
+
 use crate::error::{positive, FlexlabError};
 
 /// A flexure of length `length` > 0 and bending stiffness `ei` > 0 (both finite).
@@ -49,5 +51,14 @@ impl Flexure {
     /// The critical (Euler) buckling load of the cantilever, π²EI/(4L²).
     pub fn buckling_load(&self) -> f64 {
         std::f64::consts::PI.powi(2) / 4.0 * self.force_scale()
+    }
+
+    /// Scale a non-dimensional 3×3 compliance d(x, y, angle)/d(fx, fy, m) to user units:
+    /// position/force by L³/EI, position/moment and angle/force by L²/EI, angle/moment by L/EI.
+    pub fn scale_compliance(&self, c: &Matrix3<f64>) -> Matrix3<f64> {
+        let (l, ei) = (self.length, self.ei);
+        let len = [l, l, 1.0];
+        let per = [l * l, l * l, l];
+        Matrix3::from_fn(|i, j| c[(i, j)] * len[i] * per[j] / ei)
     }
 }

@@ -68,3 +68,28 @@ pub fn resultant(loads: &[TipLoad], angle: f64) -> Resultant {
     }
     r
 }
+
+/// Magnitude of a set of non-dimensional loads (Σ|f|·(1+|ρ|) + |m|).
+pub fn load_size(loads: &[TipLoad]) -> f64 {
+    loads
+        .iter()
+        .map(|l| {
+            l.force[0].hypot(l.force[1]) * (1.0 + l.offset[0].hypot(l.offset[1])) + l.moment.abs()
+        })
+        .sum()
+}
+
+/// Score of a step-off direction whose tip displacement is `d` (flexure base frame):
+/// positive toward the side of any transverse load (the y component of the total force in
+/// the base frame, across the unloaded beam), else toward +y (then +x).
+pub fn step_off_score(d: [f64; 2], loads: &[TipLoad]) -> f64 {
+    let fy = resultant(loads, 0.0).force[1];
+    if fy != 0.0 && d[1] != 0.0 {
+        return fy.signum() * d[1];
+    }
+    if d[1].abs() > 1e-12 * d[0].abs() {
+        d[1]
+    } else {
+        d[0]
+    }
+}

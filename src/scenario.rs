@@ -10,16 +10,18 @@ use serde::{Deserialize, Serialize};
 use crate::elastica::ExactElastica;
 use crate::ellipse::Ellipse;
 use crate::error::{finite, FlexlabError};
+use crate::fem::ManyElement;
 use crate::flexure::Flexure;
 use crate::load::TipLoad;
 use crate::model::{Equilibrium, FlexureModel, Status};
 use crate::pose::{rotate, Pose};
+use crate::prb::PseudoRigidBody;
 use crate::scm::SmoothCurvature;
 
 /// A scenario as given by the user.
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 pub struct Scenario {
-    /// "exact" (default), "scm" or "cc".
+    /// "exact" (default), "scm", "cc", "prb" or "fem".
     #[serde(default)]
     pub model: Option<String>,
     /// Model options.
@@ -44,7 +46,7 @@ pub struct ModelOptions {
     /// Curvature modes of the smooth curvature model (1..=12, default 3).
     #[serde(default)]
     pub modes: Option<f64>,
-    /// Elements per flexure of the many-element model (reserved).
+    /// Elements per flexure of the many-element model (1..=256, default 16).
     #[serde(default)]
     pub elements: Option<f64>,
 }
@@ -117,18 +119,35 @@ pub enum ModelKind {
     /// Exact elastica.
     Exact,
     /// Smooth curvature model with N modes.
-    Scm(usize),
+    Scm(SmoothCurvature),
     /// Constant curvature.
     Cc,
+    /// Pseudo-rigid-body (Howell).
+    Prb,
+    /// Many-element model with N elements per flexure.
+    Fem(ManyElement),
 }
 
 impl ModelKind {
+    /// The model itself.
+    pub fn model(&self) -> Box<dyn FlexureModel> {
+        match *self {
+            ModelKind::Exact => Box::new(ExactElastica),
+            ModelKind::Scm(m) => Box::new(m),
+            ModelKind::Cc => Box::new(SmoothCurvature::constant_curvature()),
+            ModelKind::Prb => Box::new(PseudoRigidBody),
+            ModelKind::Fem(m) => Box::new(m),
+        }
+    }
+
     /// The scenario name.
     pub fn name(&self) -> &'static str {
         match self {
             ModelKind::Exact => "exact",
             ModelKind::Scm(_) => "scm",
             ModelKind::Cc => "cc",
+            ModelKind::Prb => "prb",
+            ModelKind::Fem(_) => "fem",
         }
     }
 }
@@ -239,6 +258,20 @@ impl Scenario {
         let model = match self.model.as_deref().unwrap_or("exact") {
             "exact" => ModelKind::Exact,
             "cc" => ModelKind::Cc,
+            "prb" => ModelKind::Prb,
+            "fem" => {
+                let n = match self.options.as_ref().and_then(|o| o.elements) {
+                    None => 16,
+                    Some(m) if m.is_finite() && m.fract() == 0.0 && (1.0..=256.0).contains(&m) => m as usize,
+                    Some(m) => {
+                        return Err(FlexlabError::invalid(
+                            "options.elements",
+                            format!("must be an integer from 1 to 256, got {m}"),
+                        ))
+                    }
+                };
+                ModelKind::Fem(ManyElement::new(n)?)
+            }
             "scm" => {
                 let modes = match self.options.as_ref().and_then(|o| o.modes) {
                     None => 3,
@@ -252,12 +285,12 @@ impl Scenario {
                         ))
                     }
                 };
-                ModelKind::Scm(modes)
+                ModelKind::Scm(SmoothCurvature::new(modes)?)
             }
             other => {
                 return Err(FlexlabError::invalid(
                     "model",
-                    format!("unknown model \"{other}\" (expected \"exact\", \"scm\" or \"cc\")"),
+                    format!("unknown model \"{other}\" (expected \"exact\", \"scm\", \"cc\", \"prb\" or \"fem\")"),
                 ))
             }
         };
@@ -377,15 +410,10 @@ impl Validated {
                 }
             })
             .collect();
-        let eq = match self.model {
-            ModelKind::Exact => ExactElastica.equilibrium(&self.flexure, &tip_loads, warm),
-            ModelKind::Scm(n) => SmoothCurvature::new(n)
-                .expect("validated mode count")
-                .equilibrium(&self.flexure, &tip_loads, warm),
-            ModelKind::Cc => {
-                SmoothCurvature::constant_curvature().equilibrium(&self.flexure, &tip_loads, warm)
-            }
-        };
+        let eq = self
+            .model
+            .model()
+            .equilibrium(&self.flexure, &tip_loads, warm);
         self.assemble(start, &eq)
     }
 

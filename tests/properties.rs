@@ -84,3 +84,38 @@ proptest! {
         prop_assert!(eig.eigenvalues.min() > 0.0, "not positive definite: {}", eig.eigenvalues);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+
+    /// The many-element and pseudo-rigid-body Jacobians and Hessians against finite differences.
+    #[test]
+    fn discretisation_derivatives_match_finite_differences(
+        q in (1usize..=12).prop_flat_map(|n| prop::collection::vec(-1.0f64..1.0, n)),
+        prb in any::<bool>(),
+    ) {
+        use flexlab::generalised::Discretisation;
+        let d: Box<dyn Discretisation> = if prb {
+            Box::new(flexlab::PseudoRigidBody)
+        } else {
+            Box::new(flexlab::ManyElement::new(q.len()).unwrap())
+        };
+        let q = if prb { vec![q[0]] } else { q };
+        let k = d.kinematics(&q);
+        let h = 1e-6;
+        for j in 0..q.len() {
+            let mut qp = q.clone();
+            let mut qm = q.clone();
+            qp[j] += h;
+            qm[j] -= h;
+            let (kp, km) = (d.kinematics(&qp), d.kinematics(&qm));
+            for i in 0..3 {
+                prop_assert!((k.jac[(i, j)] - (kp.tip[i] - km.tip[i]) / (2.0 * h)).abs() < 1e-8);
+            }
+            for i in 0..q.len() {
+                prop_assert!((k.hess_x[(i, j)] - (kp.jac[(0, i)] - km.jac[(0, i)]) / (2.0 * h)).abs() < 1e-7);
+                prop_assert!((k.hess_y[(i, j)] - (kp.jac[(1, i)] - km.jac[(1, i)]) / (2.0 * h)).abs() < 1e-7);
+            }
+        }
+    }
+}

@@ -1,0 +1,191 @@
+//! Models in generalised coordinates q: a tip pose g(q) with analytic Jacobian and Hessian,
+//! a quadratic elastic energy U = ½ Σ kᵢ qᵢ², and a tip angle linear in q. The smooth
+//! curvature, constant-curvature, pseudo-rigid-body and many-element models are all of this
+//! kind; this module gives them one equilibrium solver: Newton on the total potential
+//! V = U − Σ (f·p + m θ) (paper 001 eq. 12) with line search, load continuation and
+//! step-off from unstable equilibria, stiffness K = ∇²U − Σ fᵀH (eq. 19) and tip compliance
+//! J K⁻¹ Jᵀ (eq. 24). Everything here is non-dimensional (L = EI = 1).
+
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX};
+
+use crate::flexure::Flexure;
+use crate::load::{load_size, step_off_score, TipLoad};
+use crate::minimize::{self, Evaluation, Options};
+use crate::model::{Equilibrium, Status};
+use crate::pose::{dot, rotate, Pose};
+
+/// Non-dimensional tip kinematics at coordinates q.
+#[derive(Debug, Clone)]
+pub struct Kinematics {
+    /// Tip (x, y, angle), lengths in units of L.
+    pub tip: [f64; 3],
+    /// ∂(x, y, angle)/∂q, 3 × N.
+    pub jac: Matrix3xX<f64>,
+    /// ∂²x/∂q∂q, N × N.
+    pub hess_x: DMatrix<f64>,
+    /// ∂²y/∂q∂q, N × N (the angle is linear in q: its Hessian is zero).
+    pub hess_y: DMatrix<f64>,
+}
+
+/// A flexure discretised by generalised coordinates (non-dimensional).
+pub trait Discretisation {
+    /// Number of coordinates N.
+    fn dofs(&self) -> usize;
+    /// Diagonal of the energy Hessian: U = ½ Σ kᵢ qᵢ².
+    fn stiffness(&self, i: usize) -> f64;
+    /// Tip pose, Jacobian and Hessians.
+    fn kinematics(&self, q: &[f64]) -> Kinematics;
+    /// Centre line from base to tip.
+    fn shape(&self, q: &[f64]) -> Vec<[f64; 2]>;
+    /// Bending moment at the base, EI κ(0) (non-dimensional).
+    fn base_moment(&self, q: &[f64]) -> f64;
+}
+
+/// Elastic energy ½ Σ kᵢ qᵢ².
+pub fn energy<D: Discretisation + ?Sized>(d: &D, q: &[f64]) -> f64 {
+    q.iter()
+        .enumerate()
+        .map(|(i, v)| 0.5 * d.stiffness(i) * v * v)
+        .sum()
+}
+
+/// Total potential V with gradient and stiffness K (eqs 12, 19) under non-dimensional loads.
+pub fn potential<D: Discretisation + ?Sized>(d: &D, q: &[f64], loads: &[TipLoad]) -> Evaluation {
+    let n = d.dofs();
+    let k = d.kinematics(q);
+    let theta = k.tip[2];
+    let a = k.jac.row(2).transpose();
+    let mut value = energy(d, q);
+    let mut grad = DVector::from_iterator(n, (0..n).map(|i| d.stiffness(i) * q[i]));
+    let mut hess =
+        DMatrix::from_diagonal(&DVector::from_iterator(n, (0..n).map(|i| d.stiffness(i))));
+    let mut g = 0.0;
+    for l in loads {
+        let arm = rotate(theta, l.offset);
+        let darm = [-arm[1], arm[0]];
+        let p = [k.tip[0] + arm[0], k.tip[1] + arm[1]];
+        value -= dot(l.force, p) + l.moment * theta;
+        for i in 0..n {
+            grad[i] -= l.force[0] * k.jac[(0, i)]
+                + l.force[1] * k.jac[(1, i)]
+                + a[i] * (dot(l.force, darm) + l.moment);
+        }
+        hess -= &k.hess_x * l.force[0] + &k.hess_y * l.force[1];
+        // ∂²(R(θ)ρ)/∂θ² = −R ρ, θ linear in q.
+        g += dot(l.force, arm);
+    }
+    hess += &a * a.transpose() * g;
+    Evaluation { value, grad, hess }
+}
+
+fn minimize_at<D: Discretisation + ?Sized>(
+    d: &D,
+    loads: &[TipLoad],
+    lambda: f64,
+    q0: DVector<f64>,
+    opts: &Options,
+) -> minimize::Outcome {
+    let scaled: Vec<TipLoad> = loads.iter().map(|l| l.scaled(lambda)).collect();
+    let f = |q: &DVector<f64>| potential(d, q.as_slice(), &scaled);
+    let side = |q: &DVector<f64>, v: &DVector<f64>| {
+        let k = d.kinematics(q.as_slice());
+        let disp = k.jac.rows(0, 2) * v;
+        step_off_score([disp[0], disp[1]], &scaled)
+    };
+    minimize::minimize(&f, q0, &side, opts)
+}
+
+/// Non-dimensional equilibrium: warm start first, else load continuation from q = 0.
+pub fn solve_nd<D: Discretisation + ?Sized>(
+    d: &D,
+    loads: &[TipLoad],
+    warm: Option<&[f64]>,
+) -> (minimize::Outcome, usize, Option<String>) {
+    let opts = Options {
+        gtol: 1e-12 * (1.0 + load_size(loads)),
+        ..Options::default()
+    };
+    let mut total = 0;
+    if let Some(w) = warm.filter(|w| w.len() == d.dofs() && w.iter().all(|v| v.is_finite())) {
+        let out = minimize_at(d, loads, 1.0, DVector::from_column_slice(w), &opts);
+        total += out.iterations;
+        if out.converged && out.stable {
+            return (out, total, None);
+        }
+    }
+    let mut q = DVector::zeros(d.dofs());
+    let mut lambda = 0.0;
+    let mut dl: f64 = (2.0 / (1.0 + load_size(loads))).min(1.0);
+    let mut last = None;
+    while lambda < 1.0 {
+        let lt = (lambda + dl).min(1.0);
+        let out = minimize_at(d, loads, lt, q.clone(), &opts);
+        total += out.iterations;
+        if out.converged {
+            lambda = lt;
+            q = out.q.clone();
+            last = Some(out);
+            dl = (dl * 2.0).min(1.0);
+        } else {
+            dl *= 0.5;
+            if dl < 1e-5 {
+                let msg = format!(
+                    "load continuation stalled at {:.1}% of the load",
+                    100.0 * lambda
+                );
+                let out = last.unwrap_or(out);
+                return (
+                    minimize::Outcome {
+                        converged: false,
+                        ..out
+                    },
+                    total,
+                    Some(msg),
+                );
+            }
+        }
+    }
+    let out = last.expect("continuation reached the full load");
+    let msg = (out.step_offs > 0)
+        .then(|| "stepped off an unstable equilibrium to a stable one".to_string());
+    (out, total, msg)
+}
+
+/// Equilibrium of `flexure` under `loads` (user units) for a discretised model.
+pub fn equilibrium<D: Discretisation + ?Sized>(
+    d: &D,
+    flexure: &Flexure,
+    loads: &[TipLoad],
+    warm: Option<&[f64]>,
+) -> Equilibrium {
+    let (l, fs) = (flexure.length(), flexure.force_scale());
+    let nd: Vec<TipLoad> = loads.iter().map(|t| t.nondimensional(l, fs)).collect();
+    let (out, iterations, message) = solve_nd(d, &nd, warm);
+    let q = out.q.as_slice();
+    let ev = potential(d, q, &nd);
+    let k = d.kinematics(q);
+    let c_nd = match ev.hess.clone().try_inverse() {
+        Some(kinv) => &k.jac * kinv * k.jac.transpose(),
+        None => Matrix3::from_element(f64::NAN),
+    };
+    Equilibrium {
+        status: if out.converged {
+            Status::Converged
+        } else {
+            Status::NotConverged
+        },
+        stable: out.converged && out.stable,
+        message,
+        tip: Pose::new(k.tip[0], k.tip[1], k.tip[2]).scaled(l),
+        tip_compliance: flexure.scale_compliance(&c_nd),
+        energy: energy(d, q) * flexure.moment_scale(),
+        base_moment: d.base_moment(q) * flexure.moment_scale(),
+        shape: d
+            .shape(q)
+            .into_iter()
+            .map(|p| [p[0] * l, p[1] * l])
+            .collect(),
+        state: q.to_vec(),
+        iterations,
+    }
+}

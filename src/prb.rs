@@ -1,0 +1,75 @@
+//! Howell's pseudo-rigid-body model of a cantilever flexure: a rigid link of length γL on a
+//! pivot at (1 − γ)L from the base, with a torsional spring K = γ K_Θ EI/L (Howell,
+//! *Compliant Mechanisms*, 2001, §5.1: characteristic radius factor γ = 0.85, stiffness
+//! coefficient K_Θ = 2.65). The tip angle is the pseudo-rigid-body angle Θ. With one degree of
+//! freedom it has no compliance across its motion, like the constant-curvature model.
+
+use nalgebra::{DMatrix, Matrix3xX};
+
+use crate::flexure::Flexure;
+use crate::generalised::{self, Discretisation, Kinematics};
+use crate::load::TipLoad;
+use crate::model::{Equilibrium, FlexureModel};
+
+/// Howell's characteristic radius factor γ.
+pub const GAMMA: f64 = 0.85;
+/// Howell's stiffness coefficient K_Θ.
+pub const K_THETA: f64 = 2.65;
+
+/// The pseudo-rigid-body model.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct PseudoRigidBody;
+
+impl Discretisation for PseudoRigidBody {
+    fn dofs(&self) -> usize {
+        1
+    }
+
+    /// K L/EI = γ K_Θ.
+    fn stiffness(&self, _i: usize) -> f64 {
+        GAMMA * K_THETA
+    }
+
+    fn kinematics(&self, q: &[f64]) -> Kinematics {
+        let (s, c) = q[0].sin_cos();
+        let mut jac = Matrix3xX::zeros(1);
+        jac[(0, 0)] = -GAMMA * s;
+        jac[(1, 0)] = GAMMA * c;
+        jac[(2, 0)] = 1.0;
+        Kinematics {
+            tip: [1.0 - GAMMA + GAMMA * c, GAMMA * s, q[0]],
+            jac,
+            hess_x: DMatrix::from_element(1, 1, -GAMMA * c),
+            hess_y: DMatrix::from_element(1, 1, -GAMMA * s),
+        }
+    }
+
+    fn shape(&self, q: &[f64]) -> Vec<[f64; 2]> {
+        let (s, c) = q[0].sin_cos();
+        vec![
+            [0.0, 0.0],
+            [1.0 - GAMMA, 0.0],
+            [1.0 - GAMMA + GAMMA * c, GAMMA * s],
+        ]
+    }
+
+    /// The spring moment K Θ.
+    fn base_moment(&self, q: &[f64]) -> f64 {
+        GAMMA * K_THETA * q[0]
+    }
+}
+
+impl FlexureModel for PseudoRigidBody {
+    fn name(&self) -> &'static str {
+        "prb"
+    }
+
+    fn equilibrium(
+        &self,
+        flexure: &Flexure,
+        loads: &[TipLoad],
+        warm: Option<&[f64]>,
+    ) -> Equilibrium {
+        generalised::equilibrium(self, flexure, loads, warm)
+    }
+}
