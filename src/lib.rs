@@ -17,6 +17,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod bindings;
+pub mod bvp;
 pub mod elastica;
 pub mod ellipse;
 pub mod error;

@@ -1,0 +1,1 @@
+//! A collocation boundary-value-problem solver (3-stage Lobatto IIIa), placeholder.
