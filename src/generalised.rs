@@ -78,48 +78,38 @@ pub fn potential<D: Discretisation + ?Sized>(d: &D, q: &[f64], loads: &[TipLoad]
     Evaluation { value, grad, hess }
 }
 
-fn minimize_at<D: Discretisation + ?Sized>(
-    d: &D,
-    loads: &[TipLoad],
-    lambda: f64,
-    q0: DVector<f64>,
-    opts: &Options,
-) -> minimize::Outcome {
-    let scaled: Vec<TipLoad> = loads.iter().map(|l| l.scaled(lambda)).collect();
-    let f = |q: &DVector<f64>| potential(d, q.as_slice(), &scaled);
-    let side = |q: &DVector<f64>, v: &DVector<f64>| {
-        let k = d.kinematics(q.as_slice());
-        let disp = k.jac.rows(0, 2) * v;
-        step_off_score([disp[0], disp[1]], &scaled)
-    };
-    minimize::minimize(&f, q0, &side, opts)
-}
-
-/// Non-dimensional equilibrium: warm start first, else load continuation from q = 0.
-pub fn solve_nd<D: Discretisation + ?Sized>(
-    d: &D,
-    loads: &[TipLoad],
+/// Load continuation for a potential family V(λ, q), λ ∈ [0, 1]: warm start at λ = 1 first,
+/// else from q = 0 at λ = 0 in adaptive steps, minimising at each (with step-off).
+/// `side(λ, q, v)` scores step-off directions. Returns the outcome at λ = 1 (or the last
+/// reached), total iterations and a message worth showing.
+pub fn continuation(
+    n: usize,
+    eval: &dyn Fn(f64, &DVector<f64>) -> Evaluation,
+    side: &dyn Fn(f64, &DVector<f64>, &DVector<f64>) -> f64,
+    size: f64,
     warm: Option<&[f64]>,
 ) -> (minimize::Outcome, usize, Option<String>) {
-    let opts = Options {
-        gtol: 1e-12 * (1.0 + load_size(loads)),
-        ..Options::default()
+    let opts = Options { gtol: 1e-12 * (1.0 + size), ..Options::default() };
+    let at = |lambda: f64, q0: DVector<f64>| {
+        let f = |q: &DVector<f64>| eval(lambda, q);
+        let s = |q: &DVector<f64>, v: &DVector<f64>| side(lambda, q, v);
+        minimize::minimize(&f, q0, &s, &opts)
     };
     let mut total = 0;
-    if let Some(w) = warm.filter(|w| w.len() == d.dofs() && w.iter().all(|v| v.is_finite())) {
-        let out = minimize_at(d, loads, 1.0, DVector::from_column_slice(w), &opts);
+    if let Some(w) = warm.filter(|w| w.len() == n && w.iter().all(|v| v.is_finite())) {
+        let out = at(1.0, DVector::from_column_slice(w));
         total += out.iterations;
         if out.converged && out.stable {
             return (out, total, None);
         }
     }
-    let mut q = DVector::zeros(d.dofs());
+    let mut q = DVector::zeros(n);
     let mut lambda = 0.0;
-    let mut dl: f64 = (2.0 / (1.0 + load_size(loads))).min(1.0);
+    let mut dl: f64 = (2.0 / (1.0 + size)).min(1.0);
     let mut last = None;
     while lambda < 1.0 {
         let lt = (lambda + dl).min(1.0);
-        let out = minimize_at(d, loads, lt, q.clone(), &opts);
+        let out = at(lt, q.clone());
         total += out.iterations;
         if out.converged {
             lambda = lt;
@@ -129,26 +119,37 @@ pub fn solve_nd<D: Discretisation + ?Sized>(
         } else {
             dl *= 0.5;
             if dl < 1e-5 {
-                let msg = format!(
-                    "load continuation stalled at {:.1}% of the load",
-                    100.0 * lambda
-                );
+                let msg = format!("load continuation stalled at {:.1}% of the load", 100.0 * lambda);
                 let out = last.unwrap_or(out);
-                return (
-                    minimize::Outcome {
-                        converged: false,
-                        ..out
-                    },
-                    total,
-                    Some(msg),
-                );
+                return (minimize::Outcome { converged: false, ..out }, total, Some(msg));
             }
         }
     }
-    let out = last.expect("continuation reached the full load");
-    let msg = (out.step_offs > 0)
-        .then(|| "stepped off an unstable equilibrium to a stable one".to_string());
+    let out = match last {
+        Some(o) => o,
+        None => at(1.0, q),
+    };
+    let msg = if !out.stable {
+        Some("no stable equilibrium found: the equilibrium returned is unstable".to_string())
+    } else {
+        (out.step_offs > 0).then(|| "stepped off an unstable equilibrium to a stable one".to_string())
+    };
     (out, total, msg)
+}
+
+/// Non-dimensional equilibrium of one discretised flexure under tip-frame loads.
+pub fn solve_nd<D: Discretisation + ?Sized>(d: &D, loads: &[TipLoad], warm: Option<&[f64]>) -> (minimize::Outcome, usize, Option<String>) {
+    let eval = |lambda: f64, q: &DVector<f64>| {
+        let scaled: Vec<TipLoad> = loads.iter().map(|l| l.scaled(lambda)).collect();
+        potential(d, q.as_slice(), &scaled)
+    };
+    let side = |lambda: f64, q: &DVector<f64>, v: &DVector<f64>| {
+        let scaled: Vec<TipLoad> = loads.iter().map(|l| l.scaled(lambda)).collect();
+        let k = d.kinematics(q.as_slice());
+        let disp = k.jac.rows(0, 2) * v;
+        step_off_score([disp[0], disp[1]], &scaled)
+    };
+    continuation(d.dofs(), &eval, &side, load_size(loads), warm)
 }
 
 /// Equilibrium of `flexure` under `loads` (user units) for a discretised model.

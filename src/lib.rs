@@ -24,6 +24,7 @@ pub mod error;
 pub mod fem;
 pub mod flexure;
 pub mod generalised;
+pub mod jet;
 pub mod legendre;
 pub mod load;
 pub mod minimize;
