@@ -1,7 +1,7 @@
 # flexlab: build, serve and test. The two documented entry points are `make serve` and
 # `make test`; both install whatever is missing first (scripts/setup.sh, idempotent).
 #
-#   make serve   build www/pkg if needed, serve www/ on http://127.0.0.1:$(PORT)/
+#   make serve   build www/pkg if needed, serve www/ on http://127.0.0.1:8080/ (PORT=...)
 #   make test    setup, fmt + clippy, native tests, wasm32 tests under Node, build,
 #                Node smoke test of www/pkg, browser tests (tests/browser)
 #   make build   wasm-pack --target web -> www/pkg/flexlab.js, www/pkg/flexlab_bg.wasm

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Build the wasm package into www/pkg/ (www/pkg/flexlab.js + www/pkg/flexlab_bg.wasm)
 # with wasm-pack --target web. Run scripts/setup.sh first (make build does).
+# shellcheck source=scripts/lib.sh disable=SC2034
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-cd "$FLEXLAB_ROOT"
+cd "$FLEXLAB_ROOT" || exit 1
 
 flexlab_wasm_env
 command -v wasm-pack >/dev/null 2>&1 || die "wasm-pack not found; run scripts/setup.sh"

@@ -8,6 +8,7 @@
 # The wasm toolchain: when the active rustc has a wasm32-unknown-unknown std (e.g. a rustup
 # target) it is used as is; otherwise Debian's rustc-web/cargo-web + rust-src + rust-lld are
 # installed with apt and the wasm build uses -Zbuild-std (see scripts/lib.sh).
+# shellcheck source=scripts/lib.sh disable=SC2034
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # Installed when missing; any already-installed version is accepted.

@@ -2,8 +2,9 @@
 # Run the crate's tests compiled to wasm32-unknown-unknown under Node, with
 # wasm-bindgen-test-runner as the cargo runner. Library and tests/ only: doctests and
 # benches are native-only. Extra arguments go to cargo test.
+# shellcheck source=scripts/lib.sh disable=SC2034
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-cd "$FLEXLAB_ROOT"
+cd "$FLEXLAB_ROOT" || exit 1
 
 flexlab_wasm_env
 command -v wasm-bindgen-test-runner >/dev/null 2>&1 \

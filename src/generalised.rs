@@ -89,7 +89,10 @@ pub fn continuation(
     size: f64,
     warm: Option<&[f64]>,
 ) -> (minimize::Outcome, usize, Option<String>) {
-    let opts = Options { gtol: 1e-12 * (1.0 + size), ..Options::default() };
+    let opts = Options {
+        gtol: 1e-12 * (1.0 + size),
+        ..Options::default()
+    };
     let at = |lambda: f64, q0: DVector<f64>| {
         let f = |q: &DVector<f64>| eval(lambda, q);
         let s = |q: &DVector<f64>, v: &DVector<f64>| side(lambda, q, v);
@@ -119,9 +122,19 @@ pub fn continuation(
         } else {
             dl *= 0.5;
             if dl < 1e-5 {
-                let msg = format!("load continuation stalled at {:.1}% of the load", 100.0 * lambda);
+                let msg = format!(
+                    "load continuation stalled at {:.1}% of the load",
+                    100.0 * lambda
+                );
                 let out = last.unwrap_or(out);
-                return (minimize::Outcome { converged: false, ..out }, total, Some(msg));
+                return (
+                    minimize::Outcome {
+                        converged: false,
+                        ..out
+                    },
+                    total,
+                    Some(msg),
+                );
             }
         }
     }
@@ -132,13 +145,18 @@ pub fn continuation(
     let msg = if !out.stable {
         Some("no stable equilibrium found: the equilibrium returned is unstable".to_string())
     } else {
-        (out.step_offs > 0).then(|| "stepped off an unstable equilibrium to a stable one".to_string())
+        (out.step_offs > 0)
+            .then(|| "stepped off an unstable equilibrium to a stable one".to_string())
     };
     (out, total, msg)
 }
 
 /// Non-dimensional equilibrium of one discretised flexure under tip-frame loads.
-pub fn solve_nd<D: Discretisation + ?Sized>(d: &D, loads: &[TipLoad], warm: Option<&[f64]>) -> (minimize::Outcome, usize, Option<String>) {
+pub fn solve_nd<D: Discretisation + ?Sized>(
+    d: &D,
+    loads: &[TipLoad],
+    warm: Option<&[f64]>,
+) -> (minimize::Outcome, usize, Option<String>) {
     let eval = |lambda: f64, q: &DVector<f64>| {
         let scaled: Vec<TipLoad> = loads.iter().map(|l| l.scaled(lambda)).collect();
         potential(d, q.as_slice(), &scaled)

@@ -19,7 +19,11 @@ pub struct Jet {
 impl Jet {
     /// A constant in n variables.
     pub fn constant(v: f64, n: usize) -> Self {
-        Self { v, g: DVector::zeros(n), h: DMatrix::zeros(n, n) }
+        Self {
+            v,
+            g: DVector::zeros(n),
+            h: DMatrix::zeros(n, n),
+        }
     }
 
     /// Number of variables.
@@ -29,22 +33,38 @@ impl Jet {
 
     /// self + other.
     pub fn add(&self, o: &Jet) -> Jet {
-        Jet { v: self.v + o.v, g: &self.g + &o.g, h: &self.h + &o.h }
+        Jet {
+            v: self.v + o.v,
+            g: &self.g + &o.g,
+            h: &self.h + &o.h,
+        }
     }
 
     /// self − other.
     pub fn sub(&self, o: &Jet) -> Jet {
-        Jet { v: self.v - o.v, g: &self.g - &o.g, h: &self.h - &o.h }
+        Jet {
+            v: self.v - o.v,
+            g: &self.g - &o.g,
+            h: &self.h - &o.h,
+        }
     }
 
     /// self · s for a constant s.
     pub fn scale(&self, s: f64) -> Jet {
-        Jet { v: self.v * s, g: &self.g * s, h: &self.h * s }
+        Jet {
+            v: self.v * s,
+            g: &self.g * s,
+            h: &self.h * s,
+        }
     }
 
     /// self + c for a constant c.
     pub fn offset(&self, c: f64) -> Jet {
-        Jet { v: self.v + c, g: self.g.clone(), h: self.h.clone() }
+        Jet {
+            v: self.v + c,
+            g: self.g.clone(),
+            h: self.h.clone(),
+        }
     }
 
     /// self · other.
@@ -59,7 +79,11 @@ impl Jet {
 
     /// f(self) given f, f′, f″ at the value.
     pub fn map(&self, f: f64, df: f64, d2f: f64) -> Jet {
-        Jet { v: f, g: &self.g * df, h: &self.h * df + (&self.g * self.g.transpose()) * d2f }
+        Jet {
+            v: f,
+            g: &self.g * df,
+            h: &self.h * df + (&self.g * self.g.transpose()) * d2f,
+        }
     }
 
     /// (sin self, cos self).
@@ -89,7 +113,11 @@ pub struct PoseJet {
 impl PoseJet {
     /// A constant pose in n variables.
     pub fn constant(x: f64, y: f64, angle: f64, n: usize) -> Self {
-        Self { x: Jet::constant(x, n), y: Jet::constant(y, n), angle: Jet::constant(angle, n) }
+        Self {
+            x: Jet::constant(x, n),
+            y: Jet::constant(y, n),
+            angle: Jet::constant(angle, n),
+        }
     }
 
     /// The point `local` (a pose in this frame) in the parent frame: self ∘ local.

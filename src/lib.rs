@@ -18,6 +18,7 @@
 
 pub mod bindings;
 pub mod bvp;
+pub mod chain;
 pub mod elastica;
 pub mod ellipse;
 pub mod error;

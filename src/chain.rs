@@ -1,0 +1,773 @@
+//! Serial chains of flexures and rigid links from a clamped base, driven by dead loads and a
+//! frictionless tendon at constant tension (paper 001: the two-link SDM finger, Fig. 7,
+//! Table 1).
+//!
+//! The total potential is V = Σ U_e + Φ with Φ = −Σ (f·p + m θ) + T·(tendon length)
+//! (eqs 12, 19, 24 of paper 001, with the tendon's potential T·length). The chain kinematics,
+//! the loads and the tendon are evaluated in second-order jets, which give the exact
+//! gradients and Hessians through the whole chain.
+//!
+//! * Discretised models (SCM, CC, PRB, FEM): Newton on V in the stacked generalised
+//!   coordinates, with line search, load continuation and step-off from unstable
+//!   equilibria (see [`crate::generalised`]); stiffness K = ∇²V; probe compliance
+//!   C = J K⁻¹ Jᵀ.
+//! * Exact: each flexure is an exact elastica parameterised by its shooting parameters
+//!   p = (κ₀, fx, fy) in its base frame. Equilibrium is w_e(p_e) + ∂Φ/∂g_e = 0 for every
+//!   flexure e, where w_e is the wrench the elastica carries at its tip and g_e its tip pose:
+//!   the elastica under exactly the wrench the rest of the chain transmits. Newton on these
+//!   equations, seeded by the SCM-8 equilibrium (which supplies stability and
+//!   continuation), gives the exact equilibrium; the exact compliance follows from the
+//!   same linearisation, C = J (∂g/∂p)(∂R/∂p)⁻¹ Jᵀ. Stability: every flexure is stable as a
+//!   cantilever under its own tip wrench (no conjugate point, ∂m/∂κ₀ > 0) and the condensed
+//!   stiffness is positive definite, tested as I + S ∇²Φ S ≻ 0 with S = (∂g/∂w)^½, which
+//!   needs no inverse of the (at a straight flexure, singular) flexure compliance.
+
+use nalgebra::{DMatrix, DVector, Matrix2, Matrix3};
+
+use crate::elastica::{shoot, Shot};
+use crate::flexure::Flexure;
+use crate::generalised::{continuation, energy, Discretisation};
+use crate::jet::{Jet, PoseJet};
+use crate::minimize::Evaluation;
+use crate::pose::Pose;
+use crate::scm::SmoothCurvature;
+
+/// A link of the chain.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Link {
+    /// An elastic flexure.
+    Flexure(Flexure),
+    /// A rigid link of `length`, after a fixed bend `angle` (rad) at its start.
+    Rigid {
+        /// Length.
+        length: f64,
+        /// Fixed bend at the start (rad).
+        angle: f64,
+    },
+}
+
+/// A point fixed in the end frame of a segment (−1: the base, world frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointRef {
+    /// Segment index, −1 for the base.
+    pub segment: i64,
+    /// (u, v) in that frame.
+    pub at: [f64; 2],
+}
+
+/// A dead load at a point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChainLoad {
+    /// Where it acts.
+    pub point: PointRef,
+    /// World-fixed force.
+    pub force: [f64; 2],
+    /// Moment on the segment carrying the point.
+    pub moment: f64,
+}
+
+/// A frictionless tendon at constant tension, routed through points in order and anchored
+/// at the last one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tendon {
+    /// Tension T ≥ 0.
+    pub tension: f64,
+    /// Route points.
+    pub route: Vec<PointRef>,
+}
+
+/// A validated chain.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Chain {
+    /// World pose of the clamped base.
+    pub base: Pose,
+    /// Segments from the base outward.
+    pub links: Vec<Link>,
+    /// Dead loads.
+    pub loads: Vec<ChainLoad>,
+    /// Optional tendon.
+    pub tendon: Option<Tendon>,
+    /// Compliance probes.
+    pub probes: Vec<PointRef>,
+}
+
+/// Which model every flexure of the chain uses.
+#[derive(Clone, Copy)]
+pub enum ChainModel<'a> {
+    /// The exact elastica.
+    Exact,
+    /// A discretised model.
+    Discretised(&'a dyn Discretisation),
+}
+
+/// A solved chain, in world coordinates.
+#[derive(Debug, Clone)]
+pub struct ChainSolution {
+    /// Equilibrium found to tolerance.
+    pub converged: bool,
+    /// It is stable.
+    pub stable: bool,
+    /// What happened, when worth saying.
+    pub message: Option<String>,
+    /// Newton iterations.
+    pub iterations: usize,
+    /// Start pose of every segment.
+    pub starts: Vec<Pose>,
+    /// End pose of every segment.
+    pub ends: Vec<Pose>,
+    /// Centre line of every segment.
+    pub shapes: Vec<Vec<[f64; 2]>>,
+    /// Elastic energy.
+    pub energy: f64,
+    /// Bending moment at the base of the first flexure.
+    pub base_moment: f64,
+    /// Position and 2×2 compliance of every probe.
+    pub probes: Vec<([f64; 2], Matrix2<f64>)>,
+    /// 3×3 compliance of the last segment's end frame to a wrench applied there.
+    pub tip_compliance: Matrix3<f64>,
+    /// Tendon path (world points) and length.
+    pub tendon: Option<(Vec<[f64; 2]>, f64)>,
+    /// Stacked coordinates, for warm starts.
+    pub state: Vec<f64>,
+}
+
+fn rigid_pose(length: f64, angle: f64) -> Pose {
+    let (s, c) = angle.sin_cos();
+    Pose::new(length * c, length * s, angle)
+}
+
+fn value(p: &PoseJet) -> Pose {
+    Pose::new(p.x.v, p.y.v, p.angle.v)
+}
+
+/// Jets of an independent pose (x, y, angle) = coordinates o, o+1, o+2.
+fn identity_jet(g: [f64; 3], o: usize, n: usize) -> PoseJet {
+    let mut p = PoseJet::constant(g[0], g[1], g[2], n);
+    p.x.g[o] = 1.0;
+    p.y.g[o + 1] = 1.0;
+    p.angle.g[o + 2] = 1.0;
+    p
+}
+
+impl Chain {
+    /// (segment index, flexure) of every flexure, in order.
+    pub fn flexures(&self) -> Vec<(usize, Flexure)> {
+        self.links
+            .iter()
+            .enumerate()
+            .filter_map(|(i, l)| match l {
+                Link::Flexure(f) => Some((i, *f)),
+                Link::Rigid { .. } => None,
+            })
+            .collect()
+    }
+
+    /// World end-frame jets of every segment, given the flexures' local tip-pose jets.
+    fn frames(&self, locals: &[PoseJet], n: usize) -> Vec<PoseJet> {
+        let mut out: Vec<PoseJet> = Vec::with_capacity(self.links.len());
+        let mut cur = PoseJet::constant(self.base.x, self.base.y, self.base.angle, n);
+        let mut e = 0;
+        for l in &self.links {
+            cur = match l {
+                Link::Flexure(_) => {
+                    let next = cur.compose(&locals[e]);
+                    e += 1;
+                    next
+                }
+                Link::Rigid { length, angle } => {
+                    let r = rigid_pose(*length, *angle);
+                    cur.compose(&PoseJet::constant(r.x, r.y, r.angle, n))
+                }
+            };
+            out.push(cur.clone());
+        }
+        out
+    }
+
+    fn point(&self, frames: &[PoseJet], p: &PointRef, n: usize) -> (Jet, Jet) {
+        if p.segment < 0 {
+            let w = self.base.transform(p.at);
+            (Jet::constant(w[0], n), Jet::constant(w[1], n))
+        } else {
+            frames[p.segment as usize].point(p.at)
+        }
+    }
+
+    fn angle(&self, frames: &[PoseJet], segment: i64, n: usize) -> Jet {
+        if segment < 0 {
+            Jet::constant(self.base.angle, n)
+        } else {
+            frames[segment as usize].angle.clone()
+        }
+    }
+
+    /// Φ = −λ Σ (f·p + m θ) + λ T·length, the potential of the loads and the tendon.
+    fn load_potential(&self, frames: &[PoseJet], lambda: f64, n: usize) -> Jet {
+        let mut phi = Jet::constant(0.0, n);
+        for l in &self.loads {
+            let (px, py) = self.point(frames, &l.point, n);
+            let th = self.angle(frames, l.point.segment, n);
+            let work = px
+                .scale(l.force[0])
+                .add(&py.scale(l.force[1]))
+                .add(&th.scale(l.moment));
+            phi = phi.sub(&work.scale(lambda));
+        }
+        if let Some(t) = &self.tendon {
+            let pts: Vec<(Jet, Jet)> = t.route.iter().map(|p| self.point(frames, p, n)).collect();
+            for w in pts.windows(2) {
+                let dx = w[1].0.sub(&w[0].0);
+                let dy = w[1].1.sub(&w[0].1);
+                let d2 = dx.mul(&dx).add(&dy.mul(&dy));
+                if d2.v > 1e-24 {
+                    phi = phi.add(&d2.sqrt().scale(lambda * t.tension));
+                }
+            }
+        }
+        phi
+    }
+
+    fn tendon_path(&self, frames: &[PoseJet]) -> Option<(Vec<[f64; 2]>, f64)> {
+        let t = self.tendon.as_ref()?;
+        let pts: Vec<[f64; 2]> = t
+            .route
+            .iter()
+            .map(|p| {
+                let (x, y) = self.point(frames, p, 0);
+                [x.v, y.v]
+            })
+            .collect();
+        let len = pts
+            .windows(2)
+            .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+            .sum();
+        Some((pts, len))
+    }
+
+    /// Size of the loading in the first flexure's non-dimensional units (continuation steps
+    /// and tolerances).
+    fn load_size(&self) -> f64 {
+        let Some((_, f)) = self.flexures().first().copied() else {
+            return 0.0;
+        };
+        let (l, fs) = (f.length(), f.force_scale());
+        let mut s = 0.0;
+        for ld in &self.loads {
+            s += ld.force[0].hypot(ld.force[1]) / fs
+                * (1.0 + ld.point.at[0].hypot(ld.point.at[1]) / l)
+                + ld.moment.abs() / (fs * l);
+        }
+        if let Some(t) = &self.tendon {
+            s += t.tension / fs * t.route.len() as f64;
+        }
+        s
+    }
+
+    /// Solve the chain with `model`, warm-starting from a previous `state` when given.
+    pub fn solve(&self, model: ChainModel, warm: Option<&[f64]>) -> ChainSolution {
+        match model {
+            ChainModel::Discretised(d) => self.solve_discretised(d, warm),
+            ChainModel::Exact => self.solve_exact(warm),
+        }
+    }
+
+    fn discretised_locals(&self, d: &dyn Discretisation, q: &[f64], n: usize) -> Vec<PoseJet> {
+        let nd = d.dofs();
+        self.flexures()
+            .iter()
+            .enumerate()
+            .map(|(e, (_, f))| {
+                let o = e * nd;
+                let k = d.kinematics(&q[o..o + nd]);
+                let l = f.length();
+                let mut p = PoseJet::constant(l * k.tip[0], l * k.tip[1], k.tip[2], n);
+                for i in 0..nd {
+                    p.x.g[o + i] = l * k.jac[(0, i)];
+                    p.y.g[o + i] = l * k.jac[(1, i)];
+                    p.angle.g[o + i] = k.jac[(2, i)];
+                    for j in 0..nd {
+                        p.x.h[(o + i, o + j)] = l * k.hess_x[(i, j)];
+                        p.y.h[(o + i, o + j)] = l * k.hess_y[(i, j)];
+                    }
+                }
+                p
+            })
+            .collect()
+    }
+
+    fn discretised_potential(
+        &self,
+        d: &dyn Discretisation,
+        lambda: f64,
+        q: &[f64],
+    ) -> (Evaluation, Vec<PoseJet>) {
+        let nd = d.dofs();
+        let fl = self.flexures();
+        let n = nd * fl.len();
+        let frames = self.frames(&self.discretised_locals(d, q, n), n);
+        let phi = self.load_potential(&frames, lambda, n);
+        let mut ev = Evaluation {
+            value: phi.v,
+            grad: phi.g,
+            hess: phi.h,
+        };
+        for (e, (_, f)) in fl.iter().enumerate() {
+            let ms = f.moment_scale();
+            for i in 0..nd {
+                let o = e * nd + i;
+                let k = d.stiffness(i) * ms;
+                ev.value += 0.5 * k * q[o] * q[o];
+                ev.grad[o] += k * q[o];
+                ev.hess[(o, o)] += k;
+            }
+        }
+        (ev, frames)
+    }
+
+    fn solve_discretised(&self, d: &dyn Discretisation, warm: Option<&[f64]>) -> ChainSolution {
+        let nd = d.dofs();
+        let fl = self.flexures();
+        let n = nd * fl.len();
+        let eval =
+            |lambda: f64, q: &DVector<f64>| self.discretised_potential(d, lambda, q.as_slice()).0;
+        let side = |_lambda: f64, q: &DVector<f64>, v: &DVector<f64>| {
+            let frames = self.frames(&self.discretised_locals(d, q.as_slice(), n), n);
+            let mut score = 0.0;
+            for l in &self.loads {
+                let (px, py) = self.point(&frames, &l.point, n);
+                score += l.force[0] * px.g.dot(v) + l.force[1] * py.g.dot(v);
+            }
+            if score != 0.0 {
+                return score;
+            }
+            match frames.last() {
+                Some(t) if t.y.g.dot(v) != 0.0 => t.y.g.dot(v),
+                Some(t) => t.x.g.dot(v),
+                None => 1.0,
+            }
+        };
+        let (out, iterations, message) = continuation(n, &eval, &side, self.load_size(), warm);
+        let q = out.q.as_slice();
+        let (ev, frames) = self.discretised_potential(d, 1.0, q);
+        let lu = ev.hess.clone().lu();
+        let compliance = |rows: &[&DVector<f64>]| -> DMatrix<f64> {
+            let j = DMatrix::from_fn(rows.len(), n, |r, c| rows[r][c]);
+            match lu.solve(&j.transpose()) {
+                Some(x) => &j * x,
+                None => DMatrix::from_element(rows.len(), rows.len(), f64::NAN),
+            }
+        };
+        let mut shapes = Vec::with_capacity(self.links.len());
+        let mut starts = Vec::with_capacity(self.links.len());
+        let mut e = 0;
+        let mut start = self.base;
+        for (i, l) in self.links.iter().enumerate() {
+            let end = value(&frames[i]);
+            let shape = match l {
+                Link::Flexure(f) => {
+                    let s = d.shape(&q[e * nd..(e + 1) * nd]);
+                    e += 1;
+                    s.iter()
+                        .map(|p| start.transform([p[0] * f.length(), p[1] * f.length()]))
+                        .collect()
+                }
+                Link::Rigid { .. } => vec![[start.x, start.y], [end.x, end.y]],
+            };
+            shapes.push(shape);
+            starts.push(start);
+            start = end;
+        }
+        let probes = self
+            .probes
+            .iter()
+            .map(|p| {
+                let (px, py) = self.point(&frames, p, n);
+                let c = compliance(&[&px.g, &py.g]);
+                (
+                    [px.v, py.v],
+                    Matrix2::new(c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]),
+                )
+            })
+            .collect();
+        let tip = frames.last().expect("a chain has segments");
+        let ct = compliance(&[&tip.x.g, &tip.y.g, &tip.angle.g]);
+        let energy = fl
+            .iter()
+            .enumerate()
+            .map(|(e, (_, f))| energy(d, &q[e * nd..(e + 1) * nd]) * f.moment_scale())
+            .sum();
+        ChainSolution {
+            converged: out.converged,
+            stable: out.converged && out.stable,
+            message,
+            iterations,
+            starts,
+            ends: frames.iter().map(value).collect(),
+            shapes,
+            energy,
+            base_moment: fl
+                .first()
+                .map_or(0.0, |(_, f)| d.base_moment(&q[..nd]) * f.moment_scale()),
+            probes,
+            tip_compliance: Matrix3::from_fn(|i, j| ct[(i, j)]),
+            tendon: self.tendon_path(&frames),
+            state: q.to_vec(),
+        }
+    }
+}
+
+/// The linearised exact chain at shooting parameters p.
+struct ExactEval {
+    shots: Vec<Shot>,
+    /// ∂g_e/∂p_e (user units per non-dimensional p).
+    jp: Vec<Matrix3<f64>>,
+    /// ∂w_e/∂p_e.
+    dwdp: Vec<Matrix3<f64>>,
+    /// Residual w + ∂Φ/∂g (user units).
+    r: DVector<f64>,
+    /// Same, scaled per flexure to non-dimensional.
+    r_nd: DVector<f64>,
+    /// ∂R/∂p.
+    drdp: DMatrix<f64>,
+    frames: Vec<PoseJet>,
+    phi: Jet,
+}
+
+impl Chain {
+    fn exact_eval(&self, p: &[f64], lambda: f64) -> Option<ExactEval> {
+        let fl = self.flexures();
+        let n = 3 * fl.len();
+        let mut shots = Vec::with_capacity(fl.len());
+        let mut jp = Vec::with_capacity(fl.len());
+        let mut dwdp = Vec::with_capacity(fl.len());
+        let mut locals = Vec::with_capacity(fl.len());
+        let mut w = DVector::zeros(n);
+        for (e, (_, f)) in fl.iter().enumerate() {
+            let (k0, a, b) = (p[3 * e], p[3 * e + 1], p[3 * e + 2]);
+            let shot = shoot(k0, a, b, false).ok()?;
+            let (l, fs, ms) = (f.length(), f.force_scale(), f.moment_scale());
+            let g = [l * shot.y[2], l * shot.y[3], shot.y[0]];
+            jp.push(Matrix3::from_fn(|i, j| match i {
+                0 => l * shot.d(2, j),
+                1 => l * shot.d(3, j),
+                _ => shot.d(0, j),
+            }));
+            dwdp.push(Matrix3::new(
+                0.0,
+                fs,
+                0.0,
+                0.0,
+                0.0,
+                fs,
+                ms * shot.d(1, 0),
+                ms * shot.d(1, 1),
+                ms * shot.d(1, 2),
+            ));
+            w[3 * e] = a * fs;
+            w[3 * e + 1] = b * fs;
+            w[3 * e + 2] = shot.kappa() * ms;
+            locals.push(identity_jet(g, 3 * e, n));
+            shots.push(shot);
+        }
+        let frames = self.frames(&locals, n);
+        let phi = self.load_potential(&frames, lambda, n);
+        let r = &w + &phi.g;
+        let mut blk_dw = DMatrix::zeros(n, n);
+        let mut blk_jp = DMatrix::zeros(n, n);
+        for e in 0..fl.len() {
+            blk_dw
+                .fixed_view_mut::<3, 3>(3 * e, 3 * e)
+                .copy_from(&dwdp[e]);
+            blk_jp
+                .fixed_view_mut::<3, 3>(3 * e, 3 * e)
+                .copy_from(&jp[e]);
+        }
+        let drdp = blk_dw + &phi.h * blk_jp;
+        let mut r_nd = r.clone();
+        for (e, (_, f)) in fl.iter().enumerate() {
+            r_nd[3 * e] /= f.force_scale();
+            r_nd[3 * e + 1] /= f.force_scale();
+            r_nd[3 * e + 2] /= f.moment_scale();
+        }
+        if r.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        Some(ExactEval {
+            shots,
+            jp,
+            dwdp,
+            r,
+            r_nd,
+            drdp,
+            frames,
+            phi,
+        })
+    }
+
+    fn exact_newton(
+        &self,
+        p0: &[f64],
+        lambda: f64,
+        iters: &mut usize,
+    ) -> Option<(Vec<f64>, ExactEval)> {
+        let tol = 1e-11 * (1.0 + self.load_size());
+        let mut p = p0.to_vec();
+        let mut ev = self.exact_eval(&p, lambda)?;
+        for _ in 0..40 {
+            let norm = ev.r_nd.amax();
+            if norm <= tol {
+                return Some((p, ev));
+            }
+            *iters += 1;
+            let step = ev.drdp.clone().lu().solve(&(-&ev.r))?;
+            let mut alpha = 1.0;
+            let mut accepted = None;
+            for _ in 0..12 {
+                let pt: Vec<f64> = p
+                    .iter()
+                    .zip(step.iter())
+                    .map(|(a, d)| a + alpha * d)
+                    .collect();
+                if let Some(et) = self.exact_eval(&pt, lambda) {
+                    if et.r_nd.amax() < norm {
+                        accepted = Some((pt, et));
+                        break;
+                    }
+                }
+                alpha *= 0.5;
+            }
+            let (pt, et) = accepted?;
+            p = pt;
+            ev = et;
+        }
+        (ev.r_nd.amax() <= tol).then_some((p, ev))
+    }
+
+    /// Shooting parameters of every flexure from a discretised equilibrium: base curvature
+    /// from the model, tip force from the loads transmitted at that configuration.
+    fn exact_seed(&self, d: &dyn Discretisation, q: &[f64]) -> Vec<f64> {
+        let fl = self.flexures();
+        let nd = d.dofs();
+        let n = 3 * fl.len();
+        let locals: Vec<PoseJet> = fl
+            .iter()
+            .enumerate()
+            .map(|(e, (_, f))| {
+                let k = d.kinematics(&q[e * nd..(e + 1) * nd]);
+                identity_jet(
+                    [f.length() * k.tip[0], f.length() * k.tip[1], k.tip[2]],
+                    3 * e,
+                    n,
+                )
+            })
+            .collect();
+        let frames = self.frames(&locals, n);
+        let phi = self.load_potential(&frames, 1.0, n);
+        let mut p = vec![0.0; n];
+        for (e, (_, f)) in fl.iter().enumerate() {
+            p[3 * e] = d.base_moment(&q[e * nd..(e + 1) * nd]);
+            p[3 * e + 1] = -phi.g[3 * e] / f.force_scale();
+            p[3 * e + 2] = -phi.g[3 * e + 1] / f.force_scale();
+        }
+        p
+    }
+
+    /// Stability of an exact equilibrium (see the module docs); `None` when some flexure is
+    /// not stable as a cantilever under its own tip wrench, where this test cannot decide.
+    fn exact_stable(&self, ev: &ExactEval) -> Option<bool> {
+        let nf = ev.shots.len();
+        let mut s = DMatrix::zeros(3 * nf, 3 * nf);
+        for e in 0..nf {
+            let shot = &ev.shots[e];
+            if !(shot.conjugate_free && shot.d(1, 0) > 0.0) {
+                return None;
+            }
+            let c = ev.jp[e] * ev.dwdp[e].try_inverse()?;
+            let c = (c + c.transpose()) * 0.5;
+            let eig = c.symmetric_eigen();
+            let scale = eig.eigenvalues.amax();
+            if eig.eigenvalues.min() < -1e-9 * scale {
+                return None;
+            }
+            let root = eig.eigenvalues.map(|v| v.max(0.0).sqrt());
+            let sq =
+                &eig.eigenvectors * Matrix3::from_diagonal(&root) * eig.eigenvectors.transpose();
+            s.fixed_view_mut::<3, 3>(3 * e, 3 * e).copy_from(&sq);
+        }
+        let m = DMatrix::identity(3 * nf, 3 * nf) + &s * &ev.phi.h * &s;
+        let m = (&m + m.transpose()) * 0.5;
+        Some(m.symmetric_eigen().eigenvalues.min() > 1e-10)
+    }
+
+    fn solve_exact(&self, warm: Option<&[f64]>) -> ChainSolution {
+        let fl = self.flexures();
+        let n = 3 * fl.len();
+        let mut iterations = 0;
+        let mut message = None;
+        let mut found: Option<(Vec<f64>, ExactEval, Option<bool>)> = None;
+        if let Some(w) = warm.filter(|w| w.len() == n && w.iter().all(|v| v.is_finite())) {
+            if let Some((p, ev)) = self.exact_newton(w, 1.0, &mut iterations) {
+                if self.exact_stable(&ev) == Some(true) {
+                    found = Some((p, ev, None));
+                }
+            }
+        }
+        if found.is_none() {
+            // Seed from the smooth curvature model with 8 modes: it supplies load
+            // continuation and the choice of a stable branch; Newton then makes it exact.
+            let scm = SmoothCurvature::new(8).unwrap_or(SmoothCurvature::constant_curvature());
+            let seed = self.solve_discretised(&scm, None);
+            iterations += seed.iterations;
+            let p0 = self.exact_seed(&scm, &seed.state);
+            if let Some((p, ev)) = self.exact_newton(&p0, 1.0, &mut iterations) {
+                found = Some((p, ev, Some(seed.stable)));
+                message = seed.message.clone();
+            } else {
+                // Exact load continuation from the unloaded chain.
+                let (mut lambda, mut p) = (0.0f64, vec![0.0; n]);
+                let mut dl = (2.0 / (1.0 + self.load_size())).min(1.0);
+                while lambda < 1.0 && dl > 1e-5 {
+                    let lt = (lambda + dl).min(1.0);
+                    match self.exact_newton(&p, lt, &mut iterations) {
+                        Some((pn, ev)) => {
+                            lambda = lt;
+                            p = pn;
+                            dl = (dl * 2.0).min(1.0);
+                            if lambda >= 1.0 {
+                                found = Some((p.clone(), ev, Some(seed.stable)));
+                            }
+                        }
+                        None => dl *= 0.5,
+                    }
+                }
+                if found.is_none() {
+                    message = Some(format!(
+                        "no exact equilibrium found: load continuation stalled at {:.1}% of the load",
+                        100.0 * lambda
+                    ));
+                }
+            }
+        }
+        let Some((p, ev, seed_stable)) = found else {
+            let zero = vec![0.0; n];
+            let ev = self.exact_eval(&zero, 0.0);
+            return self.exact_solution(&zero, ev, false, false, message, iterations);
+        };
+        let stable = match self.exact_stable(&ev) {
+            Some(s) => s,
+            None => {
+                let s = seed_stable.unwrap_or(false);
+                message.get_or_insert_with(|| {
+                    "a flexure is past its cantilever stability limit; stability judged by SCM-8".into()
+                });
+                s
+            }
+        };
+        if !stable && message.is_none() {
+            message = Some("the equilibrium found is unstable".into());
+        }
+        self.exact_solution(&p, Some(ev), true, stable, message, iterations)
+    }
+
+    fn exact_solution(
+        &self,
+        p: &[f64],
+        ev: Option<ExactEval>,
+        converged: bool,
+        stable: bool,
+        message: Option<String>,
+        iterations: usize,
+    ) -> ChainSolution {
+        let fl = self.flexures();
+        let n = 3 * fl.len();
+        let nan = Matrix2::from_element(f64::NAN);
+        let Some(ev) = ev else {
+            return ChainSolution {
+                converged: false,
+                stable: false,
+                message,
+                iterations,
+                starts: vec![self.base; self.links.len()],
+                ends: vec![self.base; self.links.len()],
+                shapes: vec![Vec::new(); self.links.len()],
+                energy: f64::NAN,
+                base_moment: f64::NAN,
+                probes: self.probes.iter().map(|_| ([f64::NAN; 2], nan)).collect(),
+                tip_compliance: Matrix3::from_element(f64::NAN),
+                tendon: None,
+                state: p.to_vec(),
+            };
+        };
+        let mut blk_jp = DMatrix::zeros(n, n);
+        for e in 0..fl.len() {
+            blk_jp
+                .fixed_view_mut::<3, 3>(3 * e, 3 * e)
+                .copy_from(&ev.jp[e]);
+        }
+        let lu = ev.drdp.clone().lu();
+        let compliance = |rows: &[&DVector<f64>]| -> DMatrix<f64> {
+            let j = DMatrix::from_fn(rows.len(), n, |r, c| rows[r][c]);
+            match lu.solve(&j.transpose()) {
+                Some(x) => &j * &blk_jp * x,
+                None => DMatrix::from_element(rows.len(), rows.len(), f64::NAN),
+            }
+        };
+        let frames = &ev.frames;
+        let mut shapes = Vec::new();
+        let mut starts = Vec::new();
+        let mut start = self.base;
+        let mut e = 0;
+        let mut energy = 0.0;
+        for (i, l) in self.links.iter().enumerate() {
+            let end = value(&frames[i]);
+            let shape = match l {
+                Link::Flexure(f) => {
+                    let (k0, a, b) = (p[3 * e], p[3 * e + 1], p[3 * e + 2]);
+                    e += 1;
+                    let shot = shoot(k0, a, b, true).ok();
+                    energy += shot.as_ref().map_or(f64::NAN, |s| s.y[4]) * f.moment_scale();
+                    shot.map(|s| {
+                        s.shape
+                            .iter()
+                            .map(|q| start.transform([q[0] * f.length(), q[1] * f.length()]))
+                            .collect()
+                    })
+                    .unwrap_or_default()
+                }
+                Link::Rigid { .. } => vec![[start.x, start.y], [end.x, end.y]],
+            };
+            shapes.push(shape);
+            starts.push(start);
+            start = end;
+        }
+        let probes = self
+            .probes
+            .iter()
+            .map(|pr| {
+                let (px, py) = self.point(frames, pr, n);
+                let c = compliance(&[&px.g, &py.g]);
+                (
+                    [px.v, py.v],
+                    Matrix2::new(c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]),
+                )
+            })
+            .collect();
+        let tip = frames.last().expect("a chain has segments");
+        let ct = compliance(&[&tip.x.g, &tip.y.g, &tip.angle.g]);
+        ChainSolution {
+            converged,
+            stable,
+            message,
+            iterations,
+            starts,
+            ends: frames.iter().map(value).collect(),
+            shapes,
+            energy,
+            base_moment: fl.first().map_or(0.0, |(_, f)| p[0] * f.moment_scale()),
+            probes,
+            tip_compliance: Matrix3::from_fn(|i, j| ct[(i, j)]),
+            tendon: self.tendon_path(frames),
+            state: p.to_vec(),
+        }
+    }
+}
