@@ -295,7 +295,9 @@ impl Chain {
             .collect()
     }
 
-    fn discretised_potential(
+    /// Total potential V = Σ U + λΦ of a discretised chain at stacked coordinates q, with
+    /// gradient and Hessian, and the segment end frames.
+    pub fn discretised_potential(
         &self,
         d: &dyn Discretisation,
         lambda: f64,

@@ -1,12 +1,14 @@
 //! The scenario format of the JS API: a serial chain of segments from a clamped base, dead
 //! loads and compliance probes at points fixed in segment end frames; and its solution.
 //!
-//! This release solves chains with exactly one flexure; rigid links may precede it (they
-//! place its base) or follow it (loads and probes on them act through it).
+//! Any serial chain of flexures and rigid links, with dead loads and an optional tendon
+//! (see [`crate::chain`]). A single flexure without a tendon is solved by the
+//! single-flexure solvers, the chain solver otherwise.
 
 use nalgebra::{Matrix2, Matrix3};
 use serde::{Deserialize, Serialize};
 
+use crate::chain::{Chain, ChainLoad, ChainModel, Link, PointRef, Tendon};
 use crate::elastica::ExactElastica;
 use crate::ellipse::Ellipse;
 use crate::error::{finite, FlexlabError};
@@ -38,6 +40,19 @@ pub struct Scenario {
     /// Compliance probes.
     #[serde(default)]
     pub probes: Vec<Point>,
+    /// A frictionless tendon at constant tension.
+    #[serde(default)]
+    pub tendon: Option<TendonIn>,
+}
+
+/// A tendon as given by the user: constant `tension` ≥ 0, routed through `route` in order
+/// and anchored at the last point. Its potential is tension × path length.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+pub struct TendonIn {
+    /// Tension T ≥ 0 (force units).
+    pub tension: f64,
+    /// Route points (at least two).
+    pub route: Vec<Point>,
 }
 
 /// Model options.
@@ -177,8 +192,21 @@ pub struct SolveResult {
     pub tip_compliance: [[f64; 3]; 3],
     /// Probe results, in order.
     pub probes: Vec<ProbeResult>,
+    /// The tendon's path, length and tension, when there is one.
+    pub tendon: Option<TendonResult>,
     /// Generalised coordinates for warm starts.
     pub state: State,
+}
+
+/// A tendon's solution.
+#[derive(Debug, Clone, Serialize)]
+pub struct TendonResult {
+    /// Tension.
+    pub tension: f64,
+    /// Path length.
+    pub length: f64,
+    /// World route points in order.
+    pub path: Shape,
 }
 
 /// One segment of a solution.
@@ -231,6 +259,7 @@ pub struct Validated {
     flexure: Flexure,
     loads: Vec<Load>,
     probes: Vec<Point>,
+    chain: Chain,
 }
 
 fn check_index(field: &str, segment: i64, n: usize) -> Result<(), FlexlabError> {
@@ -309,6 +338,7 @@ impl Scenario {
             ));
         }
         let mut flexure = None;
+        let mut links = Vec::with_capacity(self.segments.len());
         for (i, s) in self.segments.iter().enumerate() {
             match s {
                 Segment::Flexure { length, ei } => {
@@ -317,13 +347,10 @@ impl Scenario {
                             FlexlabError::invalid(format!("segments[{i}].flexure.{field}"), reason)
                         }
                     })?;
-                    if flexure.is_some() {
-                        return Err(FlexlabError::invalid(
-                            format!("segments[{i}]"),
-                            "chains with more than one flexure are not supported yet",
-                        ));
+                    if flexure.is_none() {
+                        flexure = Some((i, f));
                     }
-                    flexure = Some((i, f));
+                    links.push(Link::Flexure(f));
                 }
                 Segment::Rigid { length, angle } => {
                     let l = finite(&format!("segments[{i}].rigid.length"), *length)?;
@@ -334,6 +361,10 @@ impl Scenario {
                         ));
                     }
                     finite(&format!("segments[{i}].rigid.angle"), *angle)?;
+                    links.push(Link::Rigid {
+                        length: l,
+                        angle: *angle,
+                    });
                 }
             }
         }
@@ -351,6 +382,64 @@ impl Scenario {
             check_index(&format!("probes[{i}].segment"), p.segment, n)?;
             check_point(&format!("probes[{i}].at"), p.at)?;
         }
+        let tendon = match &self.tendon {
+            None => None,
+            Some(t) => {
+                finite("tendon.tension", t.tension)?;
+                if t.tension < 0.0 {
+                    return Err(FlexlabError::invalid(
+                        "tendon.tension",
+                        format!("must be >= 0 (a tendon cannot push), got {}", t.tension),
+                    ));
+                }
+                if t.route.len() < 2 {
+                    return Err(FlexlabError::invalid(
+                        "tendon.route",
+                        format!("must have at least two points, got {}", t.route.len()),
+                    ));
+                }
+                for (i, p) in t.route.iter().enumerate() {
+                    check_index(&format!("tendon.route[{i}].segment"), p.segment, n)?;
+                    check_point(&format!("tendon.route[{i}].at"), p.at)?;
+                }
+                Some(Tendon {
+                    tension: t.tension,
+                    route: t
+                        .route
+                        .iter()
+                        .map(|p| PointRef {
+                            segment: p.segment,
+                            at: p.at,
+                        })
+                        .collect(),
+                })
+            }
+        };
+        let chain = Chain {
+            base,
+            links,
+            loads: self
+                .loads
+                .iter()
+                .map(|l| ChainLoad {
+                    point: PointRef {
+                        segment: l.segment,
+                        at: l.at,
+                    },
+                    force: l.force,
+                    moment: l.moment,
+                })
+                .collect(),
+            tendon,
+            probes: self
+                .probes
+                .iter()
+                .map(|p| PointRef {
+                    segment: p.segment,
+                    at: p.at,
+                })
+                .collect(),
+        };
         Ok(Validated {
             model,
             base,
@@ -359,6 +448,7 @@ impl Scenario {
             flexure,
             loads: self.loads.clone(),
             probes: self.probes.clone(),
+            chain,
         })
     }
 }
@@ -386,8 +476,96 @@ impl Validated {
         self.model
     }
 
-    /// Solve, warm-starting from `warm` (a previous result's `state.q`) when given.
+    /// The validated chain.
+    pub fn chain(&self) -> &Chain {
+        &self.chain
+    }
+
+    /// Solve, warm-starting from `warm` (a previous result's `state.q`) when given. One
+    /// flexure without a tendon goes to the single-flexure solvers; anything else to the
+    /// chain solver.
     pub fn solve(&self, warm: Option<&[f64]>) -> SolveResult {
+        if self.chain.tendon.is_none() && self.chain.flexures().len() == 1 {
+            self.solve_single(warm)
+        } else {
+            self.solve_chain(warm)
+        }
+    }
+
+    /// Solve through the chain solver, whatever the chain.
+    pub fn solve_chain(&self, warm: Option<&[f64]>) -> SolveResult {
+        let sol = match self.model {
+            ModelKind::Exact => self.chain.solve(ChainModel::Exact, warm),
+            ModelKind::Scm(m) => self.chain.solve(ChainModel::Discretised(&m), warm),
+            ModelKind::Cc => self.chain.solve(
+                ChainModel::Discretised(&SmoothCurvature::constant_curvature()),
+                warm,
+            ),
+            ModelKind::Prb => self
+                .chain
+                .solve(ChainModel::Discretised(&PseudoRigidBody), warm),
+            ModelKind::Fem(m) => self.chain.solve(ChainModel::Discretised(&m), warm),
+        };
+        let segments: Vec<SegmentResult> = self
+            .chain
+            .links
+            .iter()
+            .enumerate()
+            .map(|(i, l)| SegmentResult {
+                kind: match l {
+                    Link::Flexure(_) => "flexure",
+                    Link::Rigid { .. } => "rigid",
+                },
+                start: sol.starts[i],
+                end: sol.ends[i],
+                shape: Shape {
+                    x: sol.shapes[i].iter().map(|p| p[0]).collect(),
+                    y: sol.shapes[i].iter().map(|p| p[1]).collect(),
+                },
+            })
+            .collect();
+        let c = sol.tip_compliance;
+        SolveResult {
+            status: if sol.converged {
+                "converged"
+            } else {
+                "not_converged"
+            },
+            message: sol.message,
+            model: self.model.name(),
+            stable: sol.stable,
+            energy: sol.energy,
+            iterations: sol.iterations,
+            tip: segments.last().map(|s| s.end).unwrap_or(self.base),
+            segments,
+            base_moment: sol.base_moment,
+            tip_compliance: [
+                [c[(0, 0)], c[(0, 1)], c[(0, 2)]],
+                [c[(1, 0)], c[(1, 1)], c[(1, 2)]],
+                [c[(2, 0)], c[(2, 1)], c[(2, 2)]],
+            ],
+            probes: sol
+                .probes
+                .iter()
+                .map(|(p, c)| ProbeResult {
+                    position: *p,
+                    compliance: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
+                    ellipse: Ellipse::of(c),
+                })
+                .collect(),
+            tendon: sol.tendon.map(|(pts, length)| TendonResult {
+                tension: self.chain.tendon.as_ref().map_or(0.0, |t| t.tension),
+                length,
+                path: Shape {
+                    x: pts.iter().map(|p| p[0]).collect(),
+                    y: pts.iter().map(|p| p[1]).collect(),
+                },
+            }),
+            state: State { q: sol.state },
+        }
+    }
+
+    fn solve_single(&self, warm: Option<&[f64]>) -> SolveResult {
         let fi = self.flexure_index;
         // World pose of the flexure base.
         let mut start = self.base;
@@ -496,6 +674,7 @@ impl Validated {
                 [cw[(2, 0)], cw[(2, 1)], cw[(2, 2)]],
             ],
             probes,
+            tendon: None,
             state: State {
                 q: eq.state.clone(),
             },

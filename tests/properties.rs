@@ -119,3 +119,40 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(40))]
+
+    /// The chain potential's gradient and Hessian (kinematics, loads and the tendon) against
+    /// finite differences.
+    #[test]
+    fn chain_potential_derivatives_match_finite_differences(
+        q in prop::collection::vec(-0.8f64..0.8, 6),
+        t in 0.0f64..2.0,
+        f in prop::array::uniform2(-1.0f64..1.0),
+    ) {
+        let s: flexlab::Scenario = serde_json::from_str(&format!(r#"{{ "model": "scm",
+          "segments": [ {{ "flexure": {{ "length": 1, "ei": 1 }} }}, {{ "rigid": {{ "length": 3 }} }},
+                        {{ "flexure": {{ "length": 0.8, "ei": 2 }} }}, {{ "rigid": {{ "length": 2.5, "angle": 0.2 }} }} ],
+          "loads":  [ {{ "segment": 3, "at": [-1.25, 0.3], "force": [{}, {}], "moment": 0.1 }} ],
+          "tendon": {{ "tension": {t}, "route": [ {{ "segment": -1, "at": [-0.2, 0.3] }},
+                      {{ "segment": 1, "at": [-2.9, 0.3] }}, {{ "segment": 1, "at": [-0.1, 0.3] }},
+                      {{ "segment": 3, "at": [-2.4, 0.3] }} ] }} }}"#, f[0], f[1])).unwrap();
+        let v = s.validate().unwrap();
+        let scm = SmoothCurvature::new(3).unwrap();
+        let ev = |q: &[f64]| v.chain().discretised_potential(&scm, 1.0, q).0;
+        let e = ev(&q);
+        let h = 1e-6;
+        for j in 0..6 {
+            let mut qp = q.clone();
+            let mut qm = q.clone();
+            qp[j] += h;
+            qm[j] -= h;
+            let (ep, em) = (ev(&qp), ev(&qm));
+            prop_assert!((e.grad[j] - (ep.value - em.value) / (2.0 * h)).abs() < 1e-6);
+            for i in 0..6 {
+                prop_assert!((e.hess[(i, j)] - (ep.grad[i] - em.grad[i]) / (2.0 * h)).abs() < 1e-5, "H[{i}{j}]");
+            }
+        }
+    }
+}

@@ -68,7 +68,7 @@ async function settled() {
   await page.waitForFunction(
     () => {
       const s = window.flexlabDebug.state;
-      return !s.dirty && !s.track && !s.drag;
+      return !s.dirty && !s.track && !s.drag && !s.inFlight;
     },
     null,
     { timeout: 10000 },
@@ -96,6 +96,7 @@ async function exactTipX() {
 test('page loads without console or page errors, version shown', async () => {
   const v = await text('#version');
   assert.match(v, /\d+\.\d+\.\d+/, `version readout: "${v}"`);
+  assert.equal(await page.evaluate(() => window.flexlabDebug.solver.inWorker), true, 'solver runs in a worker');
   assert.deepEqual(problems, []);
 });
 
@@ -209,6 +210,46 @@ test('a load the solver rejects shows the message and keeps the last good pictur
   assert.notEqual(await shapeD('exact'), ds0[0], 'picture updated after recovery');
   const row = numbersIn(await text('#row-exact'));
   assert.ok(Math.abs(row[2] - 90) < 0.05, `pure moment π/2 bends the tip to 90°, got ${row[2]}`);
+});
+
+test('a huge load never freezes the page: message (not converged / timed out) or a converged picture', async () => {
+  await page.click('#preset-vertical-load');
+  await settled();
+  const ds0 = await Promise.all(MODELS.map(shapeD));
+  const t0 = await tablePoses();
+  await page.fill('#in-fy', '1e6');
+  await page.press('#in-fy', 'Enter');
+  // the page keeps animating while the solver works (it runs in a worker)
+  const frames = await page.evaluate(async () => {
+    const f0 = window.flexlabDebug.stats.frames;
+    let n = 0;
+    const t = performance.now();
+    while (performance.now() - t < 600) {
+      await new Promise((r) => requestAnimationFrame(r));
+      n++;
+    }
+    return { n, busy: window.flexlabDebug.state.inFlight, f0 };
+  });
+  assert.ok(frames.n >= 10, `main thread stays responsive during the solve (${frames.n} frames in 600 ms)`);
+  await page.waitForFunction(() => !window.flexlabDebug.state.inFlight, null, { timeout: 20000 });
+  await settled();
+  const msg = page.locator('#message');
+  if (await msg.isVisible()) {
+    assert.match(await msg.innerText(), /last good picture/i);
+    assert.deepEqual(await Promise.all(MODELS.map(shapeD)), ds0, 'shapes unchanged');
+    assert.deepEqual(await tablePoses(), t0, 'tip poses unchanged');
+    assert.match(await text('#badges'), /last good/i, 'the drawing is flagged');
+  } else {
+    // the core solved it: then the picture must have moved on, flagged stable
+    assert.notDeepEqual(await Promise.all(MODELS.map(shapeD)), ds0);
+    assert.match(await text('#row-exact'), /stable/);
+  }
+  // the page recovers
+  await page.click('#preset-pure-moment');
+  await settled();
+  assert.equal(await msg.isVisible(), false, 'message cleared');
+  const row = numbersIn(await text('#row-exact'));
+  assert.ok(Math.abs(row[2] - 90) < 0.05, `solving again after the huge load (tip angle ${row[2]})`);
 });
 
 test('rectangular elastica preset: tip at 90°, note about leaving the unstable straight state', async () => {
