@@ -593,7 +593,7 @@ impl Chain {
             }
             let root = eig.eigenvalues.map(|v| v.max(0.0).sqrt());
             let sq =
-                &eig.eigenvectors * Matrix3::from_diagonal(&root) * eig.eigenvectors.transpose();
+                eig.eigenvectors * Matrix3::from_diagonal(&root) * eig.eigenvectors.transpose();
             s.fixed_view_mut::<3, 3>(3 * e, 3 * e).copy_from(&sq);
         }
         let m = DMatrix::identity(3 * nf, 3 * nf) + &s * &ev.phi.h * &s;

@@ -78,6 +78,9 @@ pub fn potential<D: Discretisation + ?Sized>(d: &D, q: &[f64], loads: &[TipLoad]
     Evaluation { value, grad, hess }
 }
 
+/// Scores a step-off direction v at (λ, q): the sign with a positive score is taken.
+pub type SideRule<'a> = &'a dyn Fn(f64, &DVector<f64>, &DVector<f64>) -> f64;
+
 /// Load continuation for a potential family V(λ, q), λ ∈ [0, 1]: warm start at λ = 1 first,
 /// else from q = 0 at λ = 0 in adaptive steps, minimising at each (with step-off).
 /// `side(λ, q, v)` scores step-off directions. Returns the outcome at λ = 1 (or the last
@@ -85,7 +88,7 @@ pub fn potential<D: Discretisation + ?Sized>(d: &D, q: &[f64], loads: &[TipLoad]
 pub fn continuation(
     n: usize,
     eval: &dyn Fn(f64, &DVector<f64>) -> Evaluation,
-    side: &dyn Fn(f64, &DVector<f64>, &DVector<f64>) -> f64,
+    side: SideRule,
     size: f64,
     warm: Option<&[f64]>,
 ) -> (minimize::Outcome, usize, Option<String>) {
