@@ -156,3 +156,108 @@ fn every_error_names_its_field_and_the_module_survives() {
     }
     assert!(!version().is_empty());
 }
+
+const FINGER: &str = r#"{ "model": "scm", "options": { "modes": 3, "elements": 16 },
+  "base": { "x": 0, "y": 0, "angle": 0 },
+  "segments": [ { "flexure": { "length": 1, "ei": 1 } }, { "rigid": { "length": 3 } },
+                { "flexure": { "length": 1, "ei": 1 } }, { "rigid": { "length": 2.5 } } ],
+  "loads":  [ { "segment": 3, "at": [-1.25, 0.3], "force": [0, -0.2], "moment": 0 } ],
+  "tendon": { "tension": 0.5, "route": [ { "segment": -1, "at": [-0.2, 0.3] },
+              { "segment": 1, "at": [-2.9, 0.3] }, { "segment": 1, "at": [-0.1, 0.3] },
+              { "segment": 3, "at": [-2.4, 0.3] } ] },
+  "probes": [ { "segment": 1, "at": [-1.5, 0.3] }, { "segment": 3, "at": [-1.25, 0.3] } ] }"#;
+
+#[wasm_bindgen_test]
+fn chain_fields_for_every_model() {
+    for m in ["exact", "scm", "cc", "prb", "fem"] {
+        let r = solve(
+            js(&FINGER.replace(r#""model": "scm""#, &format!(r#""model": "{m}""#))),
+            JsValue::UNDEFINED,
+        )
+        .unwrap();
+        assert_eq!(
+            get(&r, &["status"]).as_string().unwrap(),
+            "converged",
+            "{m}"
+        );
+        assert_eq!(get(&r, &["model"]).as_string().unwrap(), m);
+        assert_eq!(Array::from(&get(&r, &["segments"])).length(), 4);
+        assert_eq!(
+            get(&r, &["segments", "1", "kind"]).as_string().unwrap(),
+            "rigid"
+        );
+        assert_eq!(Array::from(&get(&r, &["probes"])).length(), 2);
+        assert!(num(&r, &["tendon", "length"]) > 0.0);
+        assert_eq!(Array::from(&get(&r, &["tendon", "path", "x"])).length(), 4);
+        assert!(num(&r, &["probes", "1", "ellipse", "major"]) > 0.0);
+        // Warm start from the previous result.
+        let again = solve(
+            js(&FINGER.replace(r#""model": "scm""#, &format!(r#""model": "{m}""#))),
+            r,
+        )
+        .unwrap();
+        assert_eq!(get(&again, &["status"]).as_string().unwrap(), "converged");
+    }
+}
+
+#[wasm_bindgen_test]
+fn chain_errors_name_their_field() {
+    let cases: &[(&str, &str, &str)] = &[
+        (r#""tension": 0.5"#, r#""tension": -1"#, "tendon.tension"),
+        (r#""tension": 0.5"#, r#""tension": "big""#, "tendon.tension"),
+        (
+            r#"{ "segment": 1, "at": [-2.9, 0.3] }"#,
+            r#"{ "segment": 9, "at": [-2.9, 0.3] }"#,
+            "tendon.route[1].segment",
+        ),
+        (
+            r#""segment": 3, "at": [-1.25, 0.3], "force""#,
+            r#""segment": 4, "at": [-1.25, 0.3], "force""#,
+            "loads[0].segment",
+        ),
+        (
+            r#"{ "segment": 1, "at": [-1.5, 0.3] }"#,
+            r#"{ "segment": 7, "at": [-1.5, 0.3] }"#,
+            "probes[0].segment",
+        ),
+        (r#""elements": 16"#, r#""elements": 0"#, "__fem__"),
+        (
+            r#"{ "rigid": { "length": 3 } }"#,
+            r#"{ "rigid": { "length": -3 } }"#,
+            "segments[1].rigid.length",
+        ),
+        (
+            r#"{ "rigid": { "length": 3 } }"#,
+            r#"{ "hinge": { "length": 3 } }"#,
+            "segments[1]",
+        ),
+    ];
+    for (from, to, field) in cases {
+        let mut json = FINGER.replace(from, to);
+        let mut field = *field;
+        if field == "__fem__" {
+            json = json.replace(r#""model": "scm""#, r#""model": "fem""#);
+            field = "options.elements";
+        }
+        let msg = error_message(js(&json), JsValue::UNDEFINED);
+        assert!(
+            msg.contains(field),
+            "{to}: message {msg:?} does not name {field}"
+        );
+    }
+    // An empty route.
+    let s = js(FINGER);
+    Reflect::set(&get(&s, &["tendon"]), &"route".into(), &Array::new()).unwrap();
+    assert!(error_message(s, JsValue::UNDEFINED).starts_with("tendon.route"));
+    // Non-finite tension, built in JS.
+    let s = js(FINGER);
+    Reflect::set(
+        &get(&s, &["tendon"]),
+        &"tension".into(),
+        &JsValue::from_f64(f64::NAN),
+    )
+    .unwrap();
+    assert!(error_message(s, JsValue::UNDEFINED).starts_with("tendon.tension"));
+    let r = solve(js(FINGER), JsValue::UNDEFINED).unwrap();
+    assert_eq!(get(&r, &["status"]).as_string().unwrap(), "converged");
+}
