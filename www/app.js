@@ -1,9 +1,9 @@
 // Flexlab page: state, events and the solve/draw loop.
 // The mechanics are in the wasm package; this file only moves numbers around.
-import init, { solve, version } from './pkg/flexlab.js';
 import { SYSTEMS, loadToSolver, resultToNondim, fmt, show, fromDisplay, toDisplay, parseNumber } from './units.js';
 import { PRESETS, DEFAULT_PRESET } from './presets.js';
 import { createView, MODELS, FORCE_SCALE, clampToWorld } from './draw.js';
+import { createSolver } from './solver.js';
 
 const $ = (id) => document.getElementById(id);
 const LOAD_KEYS = ['fx', 'fy', 'm'];
@@ -23,24 +23,30 @@ const state = {
   dirty: false,
   drag: null, // { pointerId, offset: {x, y} }
   track: null, // { target: {x, y}, framesLeft, fails }
-  error: null, // { text, field }
+  error: null, // { text, field, whole, reason }
+  notes: [],
+  inFlight: false, // a solve round is running in the worker
   ready: false,
+  firstPicture: false,
 };
 
 // counters for the browser test: solve rounds must never exceed animation frames
-const stats = { frames: 0, solveRounds: 0, solves: 0 };
+const stats = { frames: 0, solveRounds: 0, solves: 0, lastSolveMs: 0, maxSolveMs: 0 };
 window.flexlabDebug = { state, stats };
 
 let view;
 let rafId = 0;
+// the solver client (module worker with a watchdog), created in main()
+let solver = null;
+const SOLVE_TIMEOUT_MS = 5000;
 
 // ---------------------------------------------------------------- scenario / solve
 
-function scenarioFor(modelId, load) {
-  const L = loadToSolver(state.sys, load);
+function scenarioFor(modelId, load, sys) {
+  const L = loadToSolver(sys, load);
   const sc = {
     model: modelId,
-    segments: [{ flexure: { length: state.sys.solverLength, ei: state.sys.solverEI } }],
+    segments: [{ flexure: { length: sys.solverLength, ei: sys.solverEI } }],
     loads: [{ segment: 0, at: [0, 0], force: [L.fx, L.fy], moment: L.m }],
     probes: [{ segment: 0, at: [0, 0] }],
   };
@@ -58,58 +64,110 @@ function fieldOfMessage(text) {
 
 const finitePose = (t) => t && Number.isFinite(t.x) && Number.isFinite(t.y) && Number.isFinite(t.angle);
 
-/** Solve every model once for state.load. Exact first: if it fails, the whole picture is kept. */
-function solveAll() {
+/**
+ * Start one solve round (every model once) for state.load, warm-started from the last good
+ * result of each model. The exact model goes first; if it fails the whole picture is kept.
+ * At most one round is in flight; the frame loop starts the next one with the latest load.
+ */
+function startSolve() {
   stats.solveRounds++;
   const load = { ...state.load };
+  const sys = state.sys;
   const cold = state.cold;
   state.cold = false;
+  const jobs = MODELS.map((m) => ({
+    id: m.id,
+    scenario: scenarioFor(m.id, load, sys),
+    previous: cold ? undefined : state.models[m.id]?.raw,
+    critical: m.id === 'exact',
+  }));
+  stats.solves += jobs.length;
+  const t0 = performance.now();
+  state.inFlight = true;
+  // a round that takes long gets a visible "solving…" badge
+  const busyTimer = setTimeout(() => {
+    state.busy = true;
+    $('view').setAttribute('aria-busy', 'true');
+    renderBadges();
+  }, 250);
+  solver
+    .run(jobs)
+    .then(
+      (outcomes) => applyOutcomes(outcomes, load, sys),
+      (e) => {
+        // timeout (the worker has been restarted) or a broken worker: keep the picture
+        const text = e?.message ?? String(e);
+        for (const m of MODELS) {
+          const en = state.models[m.id];
+          if (en) Object.assign(en, { stale: true, staleReason: 'timed out' });
+        }
+        state.error = { text: `Exact: ${text}`, field: null, whole: true, reason: 'timed out' };
+        state.cold = true;
+        return false;
+      },
+    )
+    .then((ok) => {
+      stats.lastSolveMs = performance.now() - t0;
+      stats.maxSolveMs = Math.max(stats.maxSolveMs, stats.lastSolveMs);
+      state.inFlight = false;
+      clearTimeout(busyTimer);
+      state.busy = false;
+      $('view').removeAttribute('aria-busy');
+      if (state.track) state.track.fails = ok ? 0 : state.track.fails + 1;
+      renderPanel();
+      schedule();
+    });
+}
+
+function applyOutcomes(outcomes, load, sys) {
+  if (sys !== state.sys) return true; // units switched meanwhile: a new cold solve is queued
   const failures = [];
   const notes = [];
-  for (const m of MODELS) {
-    const prev = cold ? undefined : state.models[m.id]?.raw;
-    let r;
-    let failure = null;
-    try {
-      stats.solves++;
-      r = prev ? solve(scenarioFor(m.id, load), prev) : solve(scenarioFor(m.id, load));
-      if (!r || r.status !== 'converged') failure = r?.message || `status "${r?.status}"`;
-    } catch (e) {
-      failure = e?.message ?? String(e);
-    }
+  const markStale = (id, reason) => {
+    const e = state.models[id];
+    if (e) Object.assign(e, { stale: true, staleReason: reason });
+  };
+  for (const o of outcomes) {
+    const m = MODELS.find((x) => x.id === o.id);
+    let failure = o.ok ? null : o.error;
+    let reason = o.reason;
     let nd = null;
-    if (!failure) {
-      nd = resultToNondim(state.sys, r);
-      if (!finitePose(nd.tip)) failure = 'the solver returned a non-finite tip pose';
+    if (o.ok) {
+      nd = resultToNondim(sys, o.result);
+      if (!finitePose(nd.tip)) {
+        failure = 'the solver returned a non-finite tip pose';
+        reason = 'not converged';
+      }
     }
     if (failure) {
-      failures.push({ model: m, text: failure });
-      if (state.models[m.id]) state.models[m.id].stale = true;
+      if (reason === 'skipped') continue;
+      failures.push({ model: m, text: failure, reason });
+      markStale(m.id, reason);
       if (m.id === 'exact') {
         // keep the last good picture untouched: do not advance the approximate models either
-        for (const o of MODELS) if (state.models[o.id]) state.models[o.id].stale = true;
-        break;
+        for (const x of MODELS) markStale(x.id, reason);
       }
       continue;
     }
-    state.models[m.id] = { raw: r, nd, stale: false };
-    if (r.message) notes.push({ model: m.short, text: r.message });
+    state.models[m.id] = { raw: o.result, nd, stale: false };
+    if (o.result.message) notes.push({ model: m.short, text: o.result.message });
   }
   const exactOk = !failures.some((f) => f.model.id === 'exact');
-  if (exactOk) {
-    state.shownLoad = load;
-    // approximate models that failed now show an older load
-  }
+  if (exactOk) state.shownLoad = load; // approximate models that failed keep an older, faded shape
   if (failures.length) {
     const text = failures.map((f) => `${f.model.short}: ${f.text}`).join(' · ');
-    state.error = { text, field: fieldOfMessage(text), whole: !exactOk };
+    state.error = { text, field: fieldOfMessage(text), whole: !exactOk, reason: failures[0].reason };
   } else {
     state.error = null;
   }
   // group identical notes: "Exact, SCM-3: stepped off ..."
   const grouped = new Map();
   for (const n of notes) grouped.set(n.text, [...(grouped.get(n.text) ?? []), n.model]);
-  state.notes = [...grouped].map(([text, who]) => `${who.join(', ')}: ${text}`);
+  state.notes = exactOk ? [...grouped].map(([text, who]) => `${who.join(', ')}: ${text}`) : state.notes;
+  if (!state.firstPicture && exactOk) {
+    state.firstPicture = true;
+    document.body.dataset.ready = 'true';
+  }
   return exactOk;
 }
 
@@ -123,15 +181,15 @@ function frame() {
   rafId = 0;
   stats.frames++;
   if (!state.ready) return;
-  if (state.track) trackStep();
-  if (state.dirty) {
-    state.dirty = false;
-    const ok = solveAll();
-    if (state.track) state.track.fails = ok ? 0 : state.track.fails + 1;
-    renderPanel();
+  if (!state.inFlight) {
+    if (state.track) trackStep();
+    if (state.dirty) {
+      state.dirty = false;
+      startSolve();
+    }
   }
   render();
-  if (state.dirty || state.track) schedule();
+  if (!state.inFlight && (state.dirty || state.track)) schedule();
 }
 
 /**
@@ -210,9 +268,17 @@ function render() {
 
 function stateCell(entry) {
   if (!entry?.nd) return { icon: '⚠', text: 'no result', cls: 'bad' };
-  if (entry.stale) return { icon: '⚠', text: 'not converged, last good shown', cls: 'bad' };
+  if (entry.stale) return { icon: '⚠', text: `${entry.staleReason ?? 'failed'}, last good shown`, cls: 'bad' };
   if (entry.nd.stable === false) return { icon: '⚠', text: 'UNSTABLE', cls: 'bad' };
   return { icon: '✓', text: `stable · ${entry.nd.iterations ?? '?'} it`, cls: 'good' };
+}
+
+/** Short number for the error columns: fixed decimals, or a 2-digit mantissa when tiny. */
+function compact(v, digits) {
+  if (Number.isFinite(v) && v !== 0 && Math.abs(v) < 10 ** -digits) {
+    return v.toExponential(1).replace('e', 'e').replace(/-/g, '−');
+  }
+  return fmt(v, digits);
 }
 
 function renderTable() {
@@ -243,9 +309,9 @@ function renderTable() {
       cells.dtheta.textContent = 'ref.';
     } else if (nd?.tip && ex?.tip) {
       const dr = Math.hypot(nd.tip.x - ex.tip.x, nd.tip.y - ex.tip.y);
-      cells.dr.textContent = `${show(sys, 'length', dr)}`;
-      cells.dr.title = `${fmt(dr * 100, 2)} % of L`;
-      cells.dtheta.textContent = deg(nd.tip.angle - ex.tip.angle);
+      cells.dr.textContent = compact(toDisplay(sys, 'length', dr), sys.length.digits);
+      cells.dr.title = `${fmt(dr * 100, 3)} % of L`;
+      cells.dtheta.textContent = compact(((nd.tip.angle - ex.tip.angle) * 180) / Math.PI, 2);
     } else {
       cells.dr.textContent = '—';
       cells.dtheta.textContent = '—';
@@ -261,12 +327,44 @@ function renderTable() {
   }
 }
 
+function renderComplianceTable() {
+  const sys = state.sys;
+  const body = $('compliance-body');
+  for (const m of MODELS) {
+    let row = $(`crow-${m.id}`);
+    if (!row) {
+      row = document.createElement('tr');
+      row.id = `crow-${m.id}`;
+      row.innerHTML =
+        `<th scope="row"><span class="swatch m-${m.id}" aria-hidden="true"></span>${m.short}</th>` +
+        '<td data-col="major"></td><td data-col="minor"></td><td data-col="axis"></td>';
+      body.appendChild(row);
+    }
+    const e = state.models[m.id]?.nd?.ellipse;
+    const [c1, c2, c3] = row.querySelectorAll('td');
+    const ok = e && Number.isFinite(e.major);
+    c1.textContent = ok ? compact(toDisplay(sys, 'compliance', e.major), sys.compliance.digits) : '—';
+    // an inextensible model has a rank-1 force→tip-position compliance: show round-off as 0
+    const minor = ok && Math.abs(e.minor) < 1e-9 * Math.abs(e.major) ? 0 : e?.minor;
+    c2.textContent = ok ? compact(toDisplay(sys, 'compliance', minor), sys.compliance.digits) : '—';
+    c3.textContent = ok ? fmt((e.angle * 180) / Math.PI, 1) : '—';
+    row.classList.toggle('hidden-model', !state.visible[m.id]);
+    row.classList.toggle('flagged', !!state.models[m.id]?.stale);
+  }
+}
+
 function renderBadges() {
   const out = [];
+  if (state.busy) out.push('<span class="badge busy" data-testid="busy">solving…</span>');
+  if (state.error?.whole) {
+    const why = { 'not converged': 'no equilibrium found', 'timed out': 'solver timed out' }[state.error.reason] ?? 'load rejected';
+    out.push(`<span class="badge bad">⚠ ${why}: last good picture shown</span>`);
+  }
   for (const m of MODELS) {
+    if (state.error?.whole) break;
     const e = state.models[m.id];
     if (!e?.nd) continue;
-    if (e.stale) out.push(`<span class="badge bad">⚠ ${m.short}: not converged, last good shape</span>`);
+    if (e.stale) out.push(`<span class="badge bad">⚠ ${m.short}: ${e.staleReason ?? 'failed'}, last good shape</span>`);
     else if (e.nd.stable === false) out.push(`<span class="badge bad">⚠ ${m.short}: unstable equilibrium</span>`);
   }
   const ex = state.models.exact;
@@ -285,7 +383,13 @@ function renderPanel() {
   if (state.error) {
     msg.hidden = false;
     msg.textContent =
-      (state.error.whole ? 'Solver rejected this load — showing the last good picture. ' : 'Partly failed. ') +
+      (!state.error.whole
+        ? 'Some models failed (their last good shapes are shown faded). '
+        : state.error.reason === 'not converged'
+          ? 'No equilibrium found for this load — showing the last good picture. '
+          : state.error.reason === 'timed out'
+            ? 'The solver took too long for this load — showing the last good picture. '
+            : 'Solver rejected this load — showing the last good picture. ') +
       state.error.text;
   } else {
     msg.hidden = true;
@@ -298,7 +402,12 @@ function renderPanel() {
   }
   $('note').textContent = (state.notes ?? []).join(' · ');
   renderTable();
+  renderComplianceTable();
   renderBadges();
+  for (const p of PRESETS) {
+    const on = LOAD_KEYS.every((k) => state.load[k] === p.load[k]);
+    $(`preset-${p.id}`).setAttribute('aria-pressed', on ? 'true' : 'false');
+  }
   const h = view.handle;
   h.setAttribute(
     'aria-label',
@@ -383,8 +492,10 @@ function wireInputs() {
       if (ev.key === 'Enter') {
         commit();
         const p = parseNumber(inp.value);
-        if (p.ok) {
-          state.load[k] = fromDisplay(state.sys, INPUT_QUANTITY[k], p.value);
+        const v = p.ok ? fromDisplay(state.sys, INPUT_QUANTITY[k], p.value) : NaN;
+        // the input event has usually applied it already: solve again only if it changed
+        if (p.ok && !Object.is(v, state.load[k])) {
+          state.load[k] = v;
           requestSolve();
         }
       } else if (ev.key === 'ArrowUp' || ev.key === 'ArrowDown') {
@@ -569,24 +680,24 @@ async function main() {
   wireView();
   updateUnitLabels();
   try {
-    await init();
+    solver = await createSolver({ timeoutMs: SOLVE_TIMEOUT_MS });
   } catch (e) {
     const msg = $('message');
     msg.hidden = false;
     msg.textContent = `Could not load the solver package (www/pkg): ${e?.message ?? e}. Run \`make build\`.`;
     $('version').textContent = 'not loaded';
+    document.body.dataset.ready = 'error';
     return;
   }
-  $('version').textContent = `flexlab ${version()}`;
+  $('version').textContent = `flexlab ${solver.version}`;
+  $('version').title = solver.inWorker ? 'solving in a web worker' : 'solving in the page';
+  window.flexlabDebug.redraw = () => {
+    renderPanel();
+    render();
+  };
+  window.flexlabDebug.solver = solver;
   state.ready = true;
-  const p = PRESETS.find((x) => x.id === DEFAULT_PRESET);
-  applyPreset(p);
-  // the first picture is drawn synchronously so there is never an empty view
-  state.dirty = false;
-  solveAll();
-  renderPanel();
-  render();
-  document.body.dataset.ready = 'true';
+  applyPreset(PRESETS.find((x) => x.id === DEFAULT_PRESET));
 }
 
 main();

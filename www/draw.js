@@ -59,7 +59,7 @@ export function createView(svg) {
   const gScene = el('g', { 'clip-path': 'url(#world-clip)' }, svg);
 
   // undeformed flexure and clamp
-  const undeformed = el('line', { x1: sx(0), y1: sy(0), x2: sx(1), y2: sy(0), class: 'undeformed' }, gScene);
+  el('line', { x1: sx(0), y1: sy(0), x2: sx(1), y2: sy(0), class: 'undeformed' }, gScene);
   const clamp = el('g', { class: 'clamp', 'data-testid': 'clamp', 'aria-hidden': 'true' }, gScene);
   // engineering-drawing clamp: a wall at x = 0 with short hatch strokes behind it
   el('rect', { x: n2(sx(-0.07)), y: n2(sy(0.17)), width: n2(0.07 * S), height: n2(0.34 * S), class: 'clamp-fill' }, clamp);
@@ -69,7 +69,6 @@ export function createView(svg) {
   }
   el('path', { d: hatchD, class: 'hatch-line', 'clip-path': 'url(#clamp-clip)' }, clamp);
   el('line', { x1: sx(0), y1: sy(0.17), x2: sx(0), y2: sy(-0.17), class: 'clamp-wall' }, clamp);
-  void undeformed;
 
   // per model: ellipse, shape, tip marker
   const gEll = el('g', { class: 'ellipses' }, gScene);
@@ -110,9 +109,6 @@ export function createView(svg) {
   const handleRing = el('circle', { class: 'handle-ring', r: 0 }, handle);
   const handleHit = el('circle', { class: 'handle-hit', r: 0 }, handle);
   const handleKnob = el('circle', { class: 'handle-knob', r: 0 }, handle);
-
-  const badgeLayer = el('g', { class: 'view-badges' }, svg);
-  void badgeLayer;
 
   // CSS px -> viewBox units, updated on resize so text and handles keep a fixed on-screen size
   let k = 1;
