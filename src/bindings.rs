@@ -60,6 +60,8 @@ pub fn solve(scenario: JsValue, previous: JsValue) -> Result<JsValue, JsError> {
             .map(|s| s.q)
     };
     let result = validated.solve(warm.as_deref());
-    let ser = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
+    let ser = serde_wasm_bindgen::Serializer::new()
+        .serialize_maps_as_objects(true)
+        .serialize_missing_as_null(true);
     serde::Serialize::serialize(&result, &ser).map_err(|e| JsError::new(&format!("result: {e}")))
 }

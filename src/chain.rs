@@ -26,7 +26,7 @@ use nalgebra::{DMatrix, DVector, Matrix2, Matrix3};
 
 use crate::elastica::{shoot, Shot};
 use crate::flexure::Flexure;
-use crate::generalised::{continuation, energy, Discretisation};
+use crate::generalised::{continuation, energy, Discretisation, Kinematics};
 use crate::jet::{Jet, PoseJet};
 use crate::minimize::Evaluation;
 use crate::pose::Pose;
@@ -271,89 +271,112 @@ impl Chain {
         }
     }
 
-    fn discretised_locals(&self, d: &dyn Discretisation, q: &[f64], n: usize) -> Vec<PoseJet> {
+    /// Local tip poses of every flexure of a discretised chain, their Jacobians stacked
+    /// block-diagonally (3 per flexure × N per flexure) and the flexures' kinematics.
+    fn reduce(
+        &self,
+        d: &dyn Discretisation,
+        q: &[f64],
+    ) -> (Vec<[f64; 3]>, DMatrix<f64>, Vec<Kinematics>) {
         let nd = d.dofs();
-        self.flexures()
-            .iter()
-            .enumerate()
-            .map(|(e, (_, f))| {
-                let o = e * nd;
-                let k = d.kinematics(&q[o..o + nd]);
-                let l = f.length();
-                let mut p = PoseJet::constant(l * k.tip[0], l * k.tip[1], k.tip[2], n);
-                for i in 0..nd {
-                    p.x.g[o + i] = l * k.jac[(0, i)];
-                    p.y.g[o + i] = l * k.jac[(1, i)];
-                    p.angle.g[o + i] = k.jac[(2, i)];
-                    for j in 0..nd {
-                        p.x.h[(o + i, o + j)] = l * k.hess_x[(i, j)];
-                        p.y.h[(o + i, o + j)] = l * k.hess_y[(i, j)];
-                    }
-                }
-                p
-            })
-            .collect()
+        let fl = self.flexures();
+        let mut jq = DMatrix::zeros(3 * fl.len(), nd * fl.len());
+        let mut poses = Vec::with_capacity(fl.len());
+        let mut kins = Vec::with_capacity(fl.len());
+        for (e, (_, f)) in fl.iter().enumerate() {
+            let mut k = d.kinematics(&q[e * nd..(e + 1) * nd]);
+            let l = f.length();
+            for i in 0..nd {
+                k.jac[(0, i)] *= l;
+                k.jac[(1, i)] *= l;
+            }
+            k.hess_x *= l;
+            k.hess_y *= l;
+            jq.view_mut((3 * e, e * nd), (3, nd)).copy_from(&k.jac);
+            poses.push([l * k.tip[0], l * k.tip[1], k.tip[2]]);
+            kins.push(k);
+        }
+        (poses, jq, kins)
     }
 
     /// Total potential V = Σ U + λΦ of a discretised chain at stacked coordinates q, with
-    /// gradient and Hessian, and the segment end frames.
+    /// gradient and Hessian. Φ is differentiated in jets of the flexures' tip poses g (three
+    /// per flexure) and carried to q by the chain rule, ∇²V = Jᵀ∇²Φ J + Σ ∂Φ/∂g H + ∇²U,
+    /// so the jets stay small whatever the number of coordinates. Also returns the segment
+    /// end frames (jets in g) and J = ∂g/∂q.
     pub fn discretised_potential(
         &self,
         d: &dyn Discretisation,
         lambda: f64,
         q: &[f64],
-    ) -> (Evaluation, Vec<PoseJet>) {
+    ) -> (Evaluation, Vec<PoseJet>, DMatrix<f64>) {
         let nd = d.dofs();
         let fl = self.flexures();
-        let n = nd * fl.len();
-        let frames = self.frames(&self.discretised_locals(d, q, n), n);
-        let phi = self.load_potential(&frames, lambda, n);
-        let mut ev = Evaluation {
-            value: phi.v,
-            grad: phi.g,
-            hess: phi.h,
-        };
+        let ng = 3 * fl.len();
+        let (poses, jq, kins) = self.reduce(d, q);
+        let locals: Vec<PoseJet> = poses
+            .iter()
+            .enumerate()
+            .map(|(e, g)| identity_jet(*g, 3 * e, ng))
+            .collect();
+        let frames = self.frames(&locals, ng);
+        let phi = self.load_potential(&frames, lambda, ng);
+        let mut grad = jq.transpose() * &phi.g;
+        let mut hess = jq.transpose() * &phi.h * &jq;
+        let mut value = phi.v;
         for (e, (_, f)) in fl.iter().enumerate() {
             let ms = f.moment_scale();
+            let o = e * nd;
+            let curv = &kins[e].hess_x * phi.g[3 * e] + &kins[e].hess_y * phi.g[3 * e + 1];
+            let mut block = hess.view_mut((o, o), (nd, nd));
+            block += curv;
             for i in 0..nd {
-                let o = e * nd + i;
                 let k = d.stiffness(i) * ms;
-                ev.value += 0.5 * k * q[o] * q[o];
-                ev.grad[o] += k * q[o];
-                ev.hess[(o, o)] += k;
+                value += 0.5 * k * q[o + i] * q[o + i];
+                grad[o + i] += k * q[o + i];
+                hess[(o + i, o + i)] += k;
             }
         }
-        (ev, frames)
+        (Evaluation { value, grad, hess }, frames, jq)
     }
 
     fn solve_discretised(&self, d: &dyn Discretisation, warm: Option<&[f64]>) -> ChainSolution {
         let nd = d.dofs();
         let fl = self.flexures();
         let n = nd * fl.len();
+        let ng = 3 * fl.len();
         let eval =
             |lambda: f64, q: &DVector<f64>| self.discretised_potential(d, lambda, q.as_slice()).0;
         let side = |_lambda: f64, q: &DVector<f64>, v: &DVector<f64>| {
-            let frames = self.frames(&self.discretised_locals(d, q.as_slice(), n), n);
+            let (poses, jq, _) = self.reduce(d, q.as_slice());
+            let locals: Vec<PoseJet> = poses
+                .iter()
+                .enumerate()
+                .map(|(e, g)| identity_jet(*g, 3 * e, ng))
+                .collect();
+            let frames = self.frames(&locals, ng);
+            let dg = &jq * v;
             let mut score = 0.0;
             for l in &self.loads {
-                let (px, py) = self.point(&frames, &l.point, n);
-                score += l.force[0] * px.g.dot(v) + l.force[1] * py.g.dot(v);
+                let (px, py) = self.point(&frames, &l.point, ng);
+                score += l.force[0] * px.g.dot(&dg) + l.force[1] * py.g.dot(&dg);
             }
             if score != 0.0 {
                 return score;
             }
             match frames.last() {
-                Some(t) if t.y.g.dot(v) != 0.0 => t.y.g.dot(v),
-                Some(t) => t.x.g.dot(v),
+                Some(t) if t.y.g.dot(&dg) != 0.0 => t.y.g.dot(&dg),
+                Some(t) => t.x.g.dot(&dg),
                 None => 1.0,
             }
         };
         let (out, iterations, message) = continuation(n, &eval, &side, self.load_size(), warm);
         let q = out.q.as_slice();
-        let (ev, frames) = self.discretised_potential(d, 1.0, q);
+        let (ev, frames, jq) = self.discretised_potential(d, 1.0, q);
         let lu = ev.hess.clone().lu();
         let compliance = |rows: &[&DVector<f64>]| -> DMatrix<f64> {
-            let j = DMatrix::from_fn(rows.len(), n, |r, c| rows[r][c]);
+            let jg = DMatrix::from_fn(rows.len(), ng, |r, c| rows[r][c]);
+            let j = jg * &jq;
             match lu.solve(&j.transpose()) {
                 Some(x) => &j * x,
                 None => DMatrix::from_element(rows.len(), rows.len(), f64::NAN),
@@ -383,7 +406,7 @@ impl Chain {
             .probes
             .iter()
             .map(|p| {
-                let (px, py) = self.point(&frames, p, n);
+                let (px, py) = self.point(&frames, p, ng);
                 let c = compliance(&[&px.g, &py.g]);
                 (
                     [px.v, py.v],

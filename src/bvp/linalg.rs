@@ -179,8 +179,7 @@ impl Factor {
             for r in 0..n {
                 let row = &w[r * nc..(r + 1) * nc];
                 fac.r[step * nn + r * n..step * nn + (r + 1) * n].copy_from_slice(&row[..n]);
-                fac.s[step * nn + r * n..step * nn + (r + 1) * n]
-                    .copy_from_slice(&row[n..2 * n]);
+                fac.s[step * nn + r * n..step * nn + (r + 1) * n].copy_from_slice(&row[n..2 * n]);
                 fac.t[step * nn + r * n..step * nn + (r + 1) * n]
                     .copy_from_slice(&row[2 * n..3 * n]);
                 fac.u[step * n * k + r * k..step * n * k + (r + 1) * k]
@@ -253,7 +252,14 @@ impl Factor {
         let mut b = vec![0.0; d];
         b[..n].copy_from_slice(&cur[..n]);
         b[n..].copy_from_slice(&rhs[(m - 1) * n..(m - 1) * n + n + k]);
-        lu_solve(&self.lu, d, &self.piv, &self.row_scale, &self.col_scale, &mut b);
+        lu_solve(
+            &self.lu,
+            d,
+            &self.piv,
+            &self.row_scale,
+            &self.col_scale,
+            &mut b,
+        );
         z[..n].copy_from_slice(&b[..n]);
         z[(m - 1) * n..m * n].copy_from_slice(&b[n..2 * n]);
         z[m * n..m * n + k].copy_from_slice(&b[2 * n..]);
@@ -477,12 +483,11 @@ mod tests {
                     bl.b[i * n * n + r * n + r] += 2.0;
                 }
             }
-            for x in bl
-                .p
-                .iter_mut()
-                .chain(bl.ca.iter_mut())
-                .chain(bl.cb.iter_mut())
-                .chain(bl.cp.iter_mut())
+            for x in
+                bl.p.iter_mut()
+                    .chain(bl.ca.iter_mut())
+                    .chain(bl.cb.iter_mut())
+                    .chain(bl.cp.iter_mut())
             {
                 *x = lcg(&mut st);
             }
@@ -497,7 +502,12 @@ mod tests {
             let mut work = Vec::new();
             fac.solve(&rhs, &mut z, &mut work);
             for c in 0..dim {
-                assert!((z[c] - zt[c]).abs() < 1e-10, "{n} {k} {m}: {c} {} {}", z[c], zt[c]);
+                assert!(
+                    (z[c] - zt[c]).abs() < 1e-10,
+                    "{n} {k} {m}: {c} {} {}",
+                    z[c],
+                    zt[c]
+                );
             }
         }
     }
