@@ -23,6 +23,7 @@ use nalgebra::Matrix3;
 use crate::flexure::Flexure;
 use crate::load::{load_size, resultant, step_off_score, Resultant, TipLoad};
 use crate::model::{Equilibrium, FlexureModel, Status};
+use crate::multishoot::{self, System};
 use crate::ode::{self, Settings};
 use crate::pose::Pose;
 
@@ -450,6 +451,10 @@ impl FlexureModel for ExactElastica {
     ) -> Equilibrium {
         let (l, fs) = (flexure.length(), flexure.force_scale());
         let nd: Vec<TipLoad> = loads.iter().map(|t| t.nondimensional(l, fs)).collect();
+        let m = multishoot::segment_count(&nd);
+        if m > 1 {
+            return multi_equilibrium(flexure, &nd, warm, m);
+        }
         let solved = solve_nd(&nd, warm);
         let Some(root) = solved.root else {
             return Equilibrium {
@@ -481,6 +486,147 @@ impl FlexureModel for ExactElastica {
             state: vec![root.kappa0],
             iterations: solved.iterations,
         }
+    }
+}
+
+/// Equilibrium by multiple shooting with `m` segments (large loads; see
+/// [`crate::multishoot`]): warm start, else load continuation from the straight beam with a
+/// secant predictor; where stability is lost at a load small enough for simple shooting,
+/// step off there (as in the single-shooting path) and continue on the stable branch.
+fn multi_equilibrium(
+    flexure: &Flexure,
+    loads: &[TipLoad],
+    warm: Option<&[f64]>,
+    m: usize,
+) -> Equilibrium {
+    let mut iters = 0;
+    let tol = 1e-11 * scale(loads);
+    let n = 2 * m - 1;
+    let mut message = None;
+    let mut found: Option<(Vec<f64>, System)> = None;
+    if let Some(w) = warm.filter(|w| !w.is_empty() && w.iter().all(|v| v.is_finite())) {
+        let z0 = if w.len() == n {
+            Some(w.to_vec())
+        } else if w.len() == 1 {
+            multishoot::propagate(w[0], loads, m)
+        } else {
+            Some(multishoot::resample(w, m))
+        };
+        if let Some(z0) = z0 {
+            if let Some((z, sys)) = multishoot::newton(&z0, loads, tol, &mut iters) {
+                if sys.stable() {
+                    found = Some((z, sys));
+                }
+            }
+        }
+    }
+    if found.is_none() {
+        let mut z = vec![0.0; n];
+        let mut zprev: Option<(Vec<f64>, f64)> = None;
+        let (mut lambda, mut dl) = (0.0f64, (2.0 / scale(loads)).min(1.0));
+        let mut was_stable = true;
+        while lambda < 1.0 {
+            let lt = (lambda + dl).min(1.0);
+            let here = scaled(loads, lt);
+            let guess: Vec<f64> = match &zprev {
+                Some((zp, lp)) if lambda > *lp => {
+                    let w = (lt - lambda) / (lambda - lp);
+                    z.iter().zip(zp).map(|(a, b)| a + w * (a - b)).collect()
+                }
+                _ => z.clone(),
+            };
+            match multishoot::newton(&guess, &here, 1e-11 * scale(&here), &mut iters) {
+                Some((mut zn, mut sys)) => {
+                    let mut jumped = false;
+                    if !sys.stable() && was_stable && multishoot::segment_count(&here) == 1 {
+                        if let Some(root) = newton(zn[0], &here, &mut iters) {
+                            let (r2, moved) = step_off(root, &here, &mut iters);
+                            if moved {
+                                if let Some((z2, s2)) = multishoot::propagate(r2.kappa0, &here, m)
+                                    .and_then(|z0| {
+                                        multishoot::newton(
+                                            &z0,
+                                            &here,
+                                            1e-11 * scale(&here),
+                                            &mut iters,
+                                        )
+                                    })
+                                {
+                                    zn = z2;
+                                    sys = s2;
+                                    jumped = true;
+                                    message = Some(
+                                        "stepped off an unstable equilibrium to a stable one"
+                                            .to_string(),
+                                    );
+                                }
+                            }
+                        }
+                    }
+                    if !sys.stable() && was_stable && dl > 1e-4 {
+                        // Stability lost inside a large step: retry smaller, to follow the
+                        // stable branch or reach the onset where simple shooting can step off.
+                        dl *= 0.5;
+                        continue;
+                    }
+                    was_stable = sys.stable();
+                    zprev = (!jumped).then(|| (z.clone(), lambda));
+                    z = zn;
+                    lambda = lt;
+                    dl = (dl * 2.0).min(1.0);
+                    if lambda >= 1.0 {
+                        found = Some((z.clone(), sys));
+                    }
+                }
+                None => {
+                    dl *= 0.5;
+                    if dl < 1e-7 {
+                        break;
+                    }
+                }
+            }
+        }
+        if found.is_none() {
+            message = Some(format!(
+                "no equilibrium found: load continuation stalled at {:.1}% of the load",
+                100.0 * lambda
+            ));
+        }
+    }
+    let (l, ms) = (flexure.length(), flexure.moment_scale());
+    let Some((z, sys)) = found else {
+        return Equilibrium {
+            status: Status::NotConverged,
+            stable: false,
+            message,
+            tip: Pose::default(),
+            tip_compliance: Matrix3::from_element(f64::NAN),
+            energy: f64::NAN,
+            base_moment: f64::NAN,
+            shape: Vec::new(),
+            state: Vec::new(),
+            iterations: iters,
+        };
+    };
+    let stable = sys.stable();
+    if !stable && message.is_none() {
+        message = Some("the equilibrium reached is unstable".to_string());
+    }
+    let t = sys.tip();
+    Equilibrium {
+        status: Status::Converged,
+        stable,
+        message,
+        tip: Pose::new(t[0], t[1], t[2]).scaled(l),
+        tip_compliance: flexure.scale_compliance(
+            &sys.tip_compliance()
+                .unwrap_or(Matrix3::from_element(f64::NAN)),
+        ),
+        energy: sys.energy() * ms,
+        base_moment: z[0] * ms,
+        shape: sys.shape().iter().map(|p| [p[0] * l, p[1] * l]).collect(),
+        state: z,
+        iterations: iters,
     }
 }
 

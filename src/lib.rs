@@ -30,6 +30,7 @@ pub mod legendre;
 pub mod load;
 pub mod minimize;
 pub mod model;
+pub mod multishoot;
 pub mod ode;
 pub mod pose;
 pub mod prb;

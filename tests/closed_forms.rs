@@ -266,3 +266,73 @@ fn scm_converges_with_modes() {
     }
     assert!(last < 1e-8, "SCM-8 error {last}");
 }
+
+/// Large loads (multiple shooting): the exact solution satisfies the elastica's first
+/// integral. Vertical load α: κ₀² = 2α sin θ_L and x_L = √(2 sin θ_L / α); axial compression
+/// P: κ₀² = 2P(1 − cos θ_L), on the stable folded-back branch.
+#[test]
+fn large_loads_satisfy_the_first_integral() {
+    for alpha in [12.0, 100.0, 1e3, 1e4] {
+        let eq = ExactElastica.equilibrium(&unit(), &[TipLoad::at_tip(0.0, alpha, 0.0)], None);
+        assert_eq!(eq.status, Status::Converged, "α={alpha}");
+        assert!(eq.stable, "α={alpha}");
+        let s = eq.tip.angle.sin();
+        let k0 = eq.base_moment;
+        assert!(
+            (k0 * k0 / (2.0 * alpha * s) - 1.0).abs() < 1e-9,
+            "α={alpha}: κ₀ {k0}"
+        );
+        assert!(
+            (eq.tip.x / (2.0 * s / alpha).sqrt() - 1.0).abs() < 1e-8,
+            "α={alpha}: x {}",
+            eq.tip.x
+        );
+        let c = eq.tip_compliance;
+        assert!(
+            (c - c.transpose()).amax() < 1e-8 * c.amax(),
+            "α={alpha}: {c}"
+        );
+    }
+    for p in [30.0, 1000.0] {
+        let eq = ExactElastica.equilibrium(&unit(), &[TipLoad::at_tip(-p, 0.0, 0.0)], None);
+        assert!(eq.stable, "P={p}: {:?}", eq.message);
+        assert!(eq.tip.angle > 3.0 && eq.tip.y > 0.0, "P={p}: {:?}", eq.tip);
+        let k0 = eq.base_moment;
+        assert!(
+            (k0 * k0 / (2.0 * p * (1.0 - eq.tip.angle.cos())) - 1.0).abs() < 1e-9,
+            "P={p}"
+        );
+    }
+}
+
+/// The multiple-shooting compliance agrees with finite differences of full solves.
+#[test]
+fn large_load_compliance_matches_finite_differences() {
+    let base = [5.0, 40.0, 1.0];
+    let solve = |w: [f64; 3]| {
+        ExactElastica.equilibrium(&unit(), &[TipLoad::at_tip(w[0], w[1], w[2])], None)
+    };
+    let eq = solve(base);
+    assert!(eq.state.len() > 1, "expected the multiple-shooting path");
+    let h = 1e-4;
+    for j in 0..3 {
+        let mut wp = base;
+        let mut wm = base;
+        wp[j] += h;
+        wm[j] -= h;
+        let (p, m) = (solve(wp).tip, solve(wm).tip);
+        let fd = [
+            (p.x - m.x) / (2.0 * h),
+            (p.y - m.y) / (2.0 * h),
+            (p.angle - m.angle) / (2.0 * h),
+        ];
+        for i in 0..3 {
+            assert!(
+                (eq.tip_compliance[(i, j)] - fd[i]).abs() < 1e-7 * (1.0 + fd[i].abs()),
+                "C[{i}{j}] {} vs {}",
+                eq.tip_compliance[(i, j)],
+                fd[i]
+            );
+        }
+    }
+}
