@@ -43,6 +43,8 @@ pub struct Shot {
     pub conjugate_free: bool,
     /// Centre line samples, when recorded.
     pub shape: Vec<[f64; 2]>,
+    /// Largest |θ(s)| over the accepted steps.
+    pub max_angle: f64,
 }
 
 impl Shot {
@@ -100,12 +102,14 @@ pub fn shoot(kappa0: f64, a: f64, b: f64, record: bool) -> Result<Shot, ode::Ode
         d
     };
     let mut conjugate_free = true;
+    let mut max_angle = 0.0f64;
     let mut shape = Vec::new();
     let h0 = (0.2 / (1.0 + kappa0.abs() + a.hypot(b).sqrt())).min(SETTINGS.h_max);
     let y = ode::integrate(rhs, y0, 1.0, h0, &SETTINGS, |t, y| {
         if t > 0.0 && y[5] <= 0.0 {
             conjugate_free = false;
         }
+        max_angle = max_angle.max(y[0].abs());
         if record {
             shape.push([y[2], y[3]]);
         }
@@ -114,11 +118,36 @@ pub fn shoot(kappa0: f64, a: f64, b: f64, record: bool) -> Result<Shot, ode::Ode
         y,
         conjugate_free,
         shape,
+        max_angle,
     })
 }
 
+/// The residual r(κ₀) alone and the largest |θ| (no variational equations; for scans).
+pub(crate) fn quick_residual(kappa0: f64, loads: &[TipLoad]) -> Option<(f64, f64)> {
+    let f = total_force(loads);
+    let (a, b) = (f[0], f[1]);
+    let rhs = |_t: f64, y: &[f64; 2]| {
+        let (s, c) = y[0].sin_cos();
+        [y[1], a * s - b * c]
+    };
+    let settings = Settings {
+        rtol: 1e-10,
+        atol: 1e-10,
+        controlled: 2,
+        ..SETTINGS
+    };
+    let mut max_angle = 0.0f64;
+    let h0 = (0.2 / (1.0 + kappa0.abs() + a.hypot(b).sqrt())).min(SETTINGS.h_max);
+    let y = ode::integrate(rhs, [0.0, kappa0], 1.0, h0, &settings, |_, y| {
+        max_angle = max_angle.max(y[0].abs())
+    })
+    .ok()?;
+    let res = resultant(loads, y[0]);
+    Some((y[1] - res.moment, max_angle))
+}
+
 /// Residual r = κ(1) − M(θ(1)) and its derivative in κ₀, at loads `loads`.
-fn residual(shot: &Shot, loads: &[TipLoad]) -> (f64, f64, Resultant) {
+pub(crate) fn residual(shot: &Shot, loads: &[TipLoad]) -> (f64, f64, Resultant) {
     let res = resultant(loads, shot.angle());
     let r = shot.kappa() - res.moment;
     let dr = shot.d(1, 0) + res.g * shot.d(0, 0);
@@ -127,14 +156,14 @@ fn residual(shot: &Shot, loads: &[TipLoad]) -> (f64, f64, Resultant) {
 
 /// A converged root of the shooting residual.
 #[derive(Debug, Clone)]
-struct Root {
-    kappa0: f64,
-    shot: Shot,
-    dr: f64,
+pub(crate) struct Root {
+    pub(crate) kappa0: f64,
+    pub(crate) shot: Shot,
+    pub(crate) dr: f64,
 }
 
 impl Root {
-    fn stable(&self) -> bool {
+    pub(crate) fn stable(&self) -> bool {
         self.shot.conjugate_free && self.dr > 0.0
     }
 }
@@ -186,13 +215,13 @@ fn newton(k0: f64, loads: &[TipLoad], iters: &mut usize) -> Option<Root> {
     None
 }
 
-fn total_force(loads: &[TipLoad]) -> [f64; 2] {
+pub(crate) fn total_force(loads: &[TipLoad]) -> [f64; 2] {
     resultant(loads, 0.0).force
 }
 
 /// A bound on |κ₀| over all equilibria, from the first integral
 /// κ²/2 + fx cos θ + fy sin θ = const: κ₀² ≤ M̄² + 4|F|.
-fn kappa_bound(loads: &[TipLoad]) -> f64 {
+pub(crate) fn kappa_bound(loads: &[TipLoad]) -> f64 {
     let f = total_force(loads);
     let mbar: f64 = loads
         .iter()
@@ -202,7 +231,7 @@ fn kappa_bound(loads: &[TipLoad]) -> f64 {
 }
 
 /// Find a root of r in [lo, hi] where r changes sign, by safeguarded Newton.
-fn refine(
+pub(crate) fn refine(
     mut lo: f64,
     mut hi: f64,
     mut rlo: f64,
@@ -242,14 +271,10 @@ fn refine(
 
 /// Scan κ₀ from `start` in direction `dir` to the bound, returning the first stable root.
 fn scan_for_stable(start: f64, dir: f64, loads: &[TipLoad], iters: &mut usize) -> Option<Root> {
-    let f = total_force(loads);
     let bound = kappa_bound(loads);
     let n = 400;
     let step = dir * (2.0 * bound).max(1e-3) / n as f64;
-    let eval = |k: f64| -> Option<f64> {
-        let shot = shoot(k, f[0], f[1], false).ok()?;
-        Some(residual(&shot, loads).0)
-    };
+    let eval = |k: f64| quick_residual(k, loads).map(|r| r.0);
     let mut k = start + 1e-6 * step.signum() * (1.0 + start.abs());
     let mut r = eval(k)?;
     for _ in 0..(2 * n) {
@@ -275,13 +300,8 @@ fn scan_for_stable(start: f64, dir: f64, loads: &[TipLoad], iters: &mut usize) -
 /// All roots of r(κ₀) (every equilibrium) found by a scan of κ₀ over its bound with
 /// `samples` intervals, each refined by safeguarded Newton. Non-dimensional loads.
 fn scan_all(loads: &[TipLoad], samples: usize, iters: &mut usize) -> Vec<Root> {
-    let f = total_force(loads);
     let bound = kappa_bound(loads);
-    let eval = |k: f64| {
-        shoot(k, f[0], f[1], false)
-            .ok()
-            .map(|s| residual(&s, loads).0)
-    };
+    let eval = |k: f64| quick_residual(k, loads).map(|r| r.0);
     let mut roots: Vec<Root> = Vec::new();
     let mut prev: Option<(f64, f64)> = None;
     for i in 0..=samples {
@@ -470,22 +490,35 @@ impl FlexureModel for ExactElastica {
                 iterations: solved.iterations,
             };
         };
-        let f = total_force(&nd);
-        let shot = shoot(root.kappa0, f[0], f[1], true).unwrap_or(root.shot.clone());
-        let (_, dr, res) = residual(&shot, &nd);
-        let c_nd = tip_compliance(&shot, dr, res.g);
-        Equilibrium {
-            status: Status::Converged,
-            stable: shot.conjugate_free && dr > 0.0,
-            message: solved.message,
-            tip: Pose::new(shot.y[2], shot.y[3], shot.y[0]).scaled(l),
-            tip_compliance: flexure.scale_compliance(&c_nd),
-            energy: shot.y[4] * flexure.moment_scale(),
-            base_moment: root.kappa0 * flexure.moment_scale(),
-            shape: shot.shape.iter().map(|p| [p[0] * l, p[1] * l]).collect(),
-            state: vec![root.kappa0],
-            iterations: solved.iterations,
-        }
+        from_root(flexure, &nd, &root, solved.iterations, solved.message)
+    }
+}
+
+/// The equilibrium (user units) of a converged simple-shooting root under non-dimensional
+/// loads `nd`.
+pub(crate) fn from_root(
+    flexure: &Flexure,
+    nd: &[TipLoad],
+    root: &Root,
+    iterations: usize,
+    message: Option<String>,
+) -> Equilibrium {
+    let l = flexure.length();
+    let f = total_force(nd);
+    let shot = shoot(root.kappa0, f[0], f[1], true).unwrap_or(root.shot.clone());
+    let (_, dr, res) = residual(&shot, nd);
+    let c_nd = tip_compliance(&shot, dr, res.g);
+    Equilibrium {
+        status: Status::Converged,
+        stable: shot.conjugate_free && dr > 0.0,
+        message,
+        tip: Pose::new(shot.y[2], shot.y[3], shot.y[0]).scaled(l),
+        tip_compliance: flexure.scale_compliance(&c_nd),
+        energy: shot.y[4] * flexure.moment_scale(),
+        base_moment: root.kappa0 * flexure.moment_scale(),
+        shape: shot.shape.iter().map(|p| [p[0] * l, p[1] * l]).collect(),
+        state: vec![root.kappa0],
+        iterations,
     }
 }
 
@@ -586,6 +619,25 @@ fn multi_equilibrium(
                 }
             }
         }
+        if found.is_none() && total_force(loads)[0].hypot(total_force(loads)[1]) <= 200.0 {
+            // The followed branch folds before the full load: jump to the stable
+            // equilibrium nearest the last one followed, found by a scan.
+            let last = z[0];
+            let best = scan_all(loads, 1000, &mut iters)
+                .into_iter()
+                .filter(Root::stable)
+                .min_by(|a, b| (a.kappa0 - last).abs().total_cmp(&(b.kappa0 - last).abs()));
+            if let Some((z2, s2)) = best
+                .and_then(|r| multishoot::propagate(r.kappa0, loads, m))
+                .and_then(|z0| multishoot::newton(&z0, loads, tol, &mut iters))
+            {
+                found = Some((z2, s2));
+                message = Some(format!(
+                    "the branch followed from the unloaded beam folds at {:.1}% of the load; jumped to the nearest stable equilibrium",
+                    100.0 * lambda
+                ));
+            }
+        }
         if found.is_none() {
             message = Some(format!(
                 "no equilibrium found: load continuation stalled at {:.1}% of the load",
@@ -632,7 +684,7 @@ fn multi_equilibrium(
 
 /// Effective tip compliance d(x, y, θ)/d(fx, fy, m) from the variational solution, with the
 /// loads' geometric stiffness `g` held (non-dimensional).
-fn tip_compliance(shot: &Shot, dr: f64, g: f64) -> Matrix3<f64> {
+pub(crate) fn tip_compliance(shot: &Shot, dr: f64, g: f64) -> Matrix3<f64> {
     // Rows: x, y, θ (variables 2, 3, 0); columns: κ₀, fx, fy.
     let var = [2, 3, 0];
     let jg = Matrix3::from_fn(|i, j| shot.d(var[i], j));

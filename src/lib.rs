@@ -37,6 +37,7 @@ pub mod prb;
 pub mod quadrature;
 pub mod scenario;
 pub mod scm;
+pub mod shapes;
 
 pub use elastica::ExactElastica;
 pub use ellipse::Ellipse;

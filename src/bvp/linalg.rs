@@ -91,7 +91,7 @@ pub(crate) struct Factor {
     k: usize,
     m: usize,
     /// Per interior step: the 2n × n Householder block (vectors below the diagonal, unit
-    /// leading entry implied), row-major with stride n.
+    /// leading entry implied), column-major.
     v: Vec<f64>,
     /// Per interior step: n Householder scalars.
     tau: Vec<f64>,
@@ -146,51 +146,55 @@ impl Factor {
         let mut f = bl.b[..nn].to_vec();
         let mut g = bl.p[..n * k].to_vec();
 
-        // Working matrix, 2n rows; columns [Yᵢ (n) | Yᵢ₊₁ (n) | Y₀ (n) | p (k)].
+        // Working matrix, 2n rows, column-major; columns [Yᵢ (n) | Yᵢ₊₁ (n) | Y₀ (n) | p (k)].
+        let rows = 2 * n;
         let nc = 3 * n + k;
-        let mut w = vec![0.0; 2 * n * nc];
+        let mut w = vec![0.0; rows * nc];
         for step in 0..steps {
             let i = step + 1; // the node being eliminated
-            w.iter_mut().for_each(|x| *x = 0.0);
-            for r in 0..n {
-                let row = &mut w[r * nc..(r + 1) * nc];
-                row[..n].copy_from_slice(&f[r * n..(r + 1) * n]);
-                row[2 * n..3 * n].copy_from_slice(&e[r * n..(r + 1) * n]);
-                row[3 * n..].copy_from_slice(&g[r * k..(r + 1) * k]);
-                let row = &mut w[(n + r) * nc..(n + r + 1) * nc];
-                row[..n].copy_from_slice(&bl.a[i * nn + r * n..i * nn + (r + 1) * n]);
-                row[n..2 * n].copy_from_slice(&bl.b[i * nn + r * n..i * nn + (r + 1) * n]);
-                row[3 * n..].copy_from_slice(&bl.p[i * n * k + r * k..i * n * k + (r + 1) * k]);
+            let (ai, bi) = (&bl.a[i * nn..(i + 1) * nn], &bl.b[i * nn..(i + 1) * nn]);
+            let pi = &bl.p[i * n * k..(i + 1) * n * k];
+            for c in 0..n {
+                for r in 0..n {
+                    w[c * rows + r] = f[r * n + c];
+                    w[c * rows + n + r] = ai[r * n + c];
+                    w[(n + c) * rows + r] = 0.0;
+                    w[(n + c) * rows + n + r] = bi[r * n + c];
+                    w[(2 * n + c) * rows + r] = e[r * n + c];
+                    w[(2 * n + c) * rows + n + r] = 0.0;
+                }
             }
-            let scale = frobenius_cols(&w, 2 * n, nc, 0, n);
+            for c in 0..k {
+                for r in 0..n {
+                    w[(3 * n + c) * rows + r] = g[r * k + c];
+                    w[(3 * n + c) * rows + n + r] = pi[r * k + c];
+                }
+            }
+            let scale = w[..n * rows].iter().map(|x| x * x).sum::<f64>().sqrt();
             let tau = &mut fac.tau[step * n..(step + 1) * n];
-            householder_qr(&mut w, 2 * n, nc, n, tau);
+            householder_qr(&mut w, rows, nc, n, tau);
             for j in 0..n {
-                let d = w[j * nc + j];
-                if not_above(d.abs(), SINGULAR * scale) {
+                if not_above(w[j * rows + j].abs(), SINGULAR * scale) {
                     return Err(FactorError::Singular);
                 }
             }
             // Save the reflectors and the pivot rows.
-            let v = &mut fac.v[step * 2 * nn..(step + 1) * 2 * nn];
-            for r in 0..2 * n {
-                v[r * n..(r + 1) * n].copy_from_slice(&w[r * nc..r * nc + n]);
-            }
+            fac.v[step * 2 * nn..(step + 1) * 2 * nn].copy_from_slice(&w[..n * rows]);
+            let (rs, ss) = (&mut fac.r[step * nn..], &mut fac.s[step * nn..]);
+            let ts = &mut fac.t[step * nn..];
             for r in 0..n {
-                let row = &w[r * nc..(r + 1) * nc];
-                fac.r[step * nn + r * n..step * nn + (r + 1) * n].copy_from_slice(&row[..n]);
-                fac.s[step * nn + r * n..step * nn + (r + 1) * n].copy_from_slice(&row[n..2 * n]);
-                fac.t[step * nn + r * n..step * nn + (r + 1) * n]
-                    .copy_from_slice(&row[2 * n..3 * n]);
-                fac.u[step * n * k + r * k..step * n * k + (r + 1) * k]
-                    .copy_from_slice(&row[3 * n..]);
-            }
-            // The rows free of Yᵢ become the running row for Yᵢ₊₁.
-            for r in 0..n {
-                let row = &w[(n + r) * nc..(n + r + 1) * nc];
-                f[r * n..(r + 1) * n].copy_from_slice(&row[n..2 * n]);
-                e[r * n..(r + 1) * n].copy_from_slice(&row[2 * n..3 * n]);
-                g[r * k..(r + 1) * k].copy_from_slice(&row[3 * n..]);
+                for c in 0..n {
+                    rs[r * n + c] = if c >= r { w[c * rows + r] } else { 0.0 };
+                    ss[r * n + c] = w[(n + c) * rows + r];
+                    ts[r * n + c] = w[(2 * n + c) * rows + r];
+                    // The rows free of Yᵢ become the running row for Yᵢ₊₁.
+                    f[r * n + c] = w[(n + c) * rows + n + r];
+                    e[r * n + c] = w[(2 * n + c) * rows + n + r];
+                }
+                for c in 0..k {
+                    fac.u[step * n * k + r * k + c] = w[(3 * n + c) * rows + r];
+                    g[r * k + c] = w[(3 * n + c) * rows + n + r];
+                }
             }
         }
 
@@ -234,14 +238,12 @@ impl Factor {
             let v = &self.v[step * 2 * nn..(step + 1) * 2 * nn];
             let tau = &self.tau[step * n..(step + 1) * n];
             for j in 0..n {
-                let mut s = cur[j];
-                for r in j + 1..2 * n {
-                    s += v[r * n + j] * cur[r];
-                }
-                s *= tau[j];
-                cur[j] -= s;
-                for r in j + 1..2 * n {
-                    cur[r] -= s * v[r * n + j];
+                let vj = &v[j * 2 * n + j + 1..(j + 1) * 2 * n];
+                let (head, tail) = cur[j..2 * n].split_at_mut(1);
+                let s = tau[j] * (head[0] + dot(vj, tail));
+                head[0] -= s;
+                for (c, vr) in tail.iter_mut().zip(vj) {
+                    *c -= s * vr;
                 }
             }
             wsave[step * n..(step + 1) * n].copy_from_slice(&cur[..n]);
@@ -297,28 +299,20 @@ fn not_above(x: f64, threshold: f64) -> bool {
     x.is_nan() || x <= threshold
 }
 
-/// Frobenius norm of columns `c0..c1` of a row-major `rows × nc` matrix.
-fn frobenius_cols(w: &[f64], rows: usize, nc: usize, c0: usize, c1: usize) -> f64 {
-    let mut s = 0.0;
-    for r in 0..rows {
-        for c in c0..c1 {
-            s += w[r * nc + c] * w[r * nc + c];
-        }
-    }
-    s.sqrt()
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// In-place Householder QR of the first `ncols_qr` columns of the row-major `rows × nc`
-/// matrix `w`, applying the reflectors to all its columns. On return the upper triangle
-/// holds R, the part below the diagonal the reflector vectors (unit leading entry implied),
-/// and `tau` the scalars: Hⱼ = I − τⱼ vⱼ vⱼᵀ.
+/// In-place Householder QR of the first `ncols_qr` columns of the column-major
+/// `rows × nc` matrix `w`, applying the reflectors to all its columns. On return the upper
+/// triangle holds R, the part below the diagonal the reflector vectors (unit leading entry
+/// implied), and `tau` the scalars: Hⱼ = I − τⱼ vⱼ vⱼᵀ.
 fn householder_qr(w: &mut [f64], rows: usize, nc: usize, ncols_qr: usize, tau: &mut [f64]) {
     for j in 0..ncols_qr {
-        let alpha = w[j * nc + j];
-        let mut sigma = 0.0;
-        for r in j + 1..rows {
-            sigma += w[r * nc + j] * w[r * nc + j];
-        }
+        let (left, right) = w.split_at_mut((j + 1) * rows);
+        let col = &mut left[j * rows..];
+        let alpha = col[j];
+        let sigma = dot(&col[j + 1..], &col[j + 1..]);
         if sigma == 0.0 {
             tau[j] = 0.0;
             continue;
@@ -327,19 +321,16 @@ fn householder_qr(w: &mut [f64], rows: usize, nc: usize, ncols_qr: usize, tau: &
         let beta = if alpha >= 0.0 { -norm } else { norm };
         tau[j] = (beta - alpha) / beta;
         let scale = 1.0 / (alpha - beta);
-        for r in j + 1..rows {
-            w[r * nc + j] *= scale;
-        }
-        w[j * nc + j] = beta;
-        for c in j + 1..nc {
-            let mut s = w[j * nc + c];
-            for r in j + 1..rows {
-                s += w[r * nc + j] * w[r * nc + c];
-            }
-            s *= tau[j];
-            w[j * nc + c] -= s;
-            for r in j + 1..rows {
-                w[r * nc + c] -= s * w[r * nc + j];
+        col[j + 1..].iter_mut().for_each(|x| *x *= scale);
+        col[j] = beta;
+        let v = &col[j + 1..];
+        for c in 0..nc - j - 1 {
+            let other = &mut right[c * rows + j..(c + 1) * rows];
+            let (head, tail) = other.split_at_mut(1);
+            let s = tau[j] * (head[0] + dot(v, tail));
+            head[0] -= s;
+            for (x, vr) in tail.iter_mut().zip(v) {
+                *x -= s * vr;
             }
         }
     }

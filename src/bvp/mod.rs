@@ -438,6 +438,8 @@ const TAU: f64 = 0.5;
 const TRIALS: usize = 4;
 /// Newton stops at this fraction of the tolerance on the midpoint residual.
 const NEWTON_FRACTION: f64 = 5e-2;
+/// Most nodes inserted into one interval per pass.
+const MAX_INSERT: usize = 7;
 /// Most intervals merged into one per pass.
 const MAX_MERGE: usize = 4;
 
@@ -512,7 +514,7 @@ impl<'a, P: BvpProblem + ?Sized> Solver<'a, P> {
             }
             let bc_ok = ev.max_bc() <= self.opts.bc_tol;
             let ratio = (coarsen_on && out.converged).then_some(self.opts.coarsen_ratio);
-            let plan = plan_mesh(&x, &rms, &refine, self.tol, ratio);
+            let plan = plan_mesh(&x, &rms, &refine, self.tol, out.converged, ratio);
             if plan.added == 0 && bc_ok && (plan.removed == 0 || passes >= self.opts.max_iterations)
             {
                 status = BvpStatus::Converged;
@@ -733,7 +735,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// A mesh change: nodes to insert per interval (0, 1 or 2) and nodes to remove.
+/// A mesh change: nodes to insert per interval and nodes to remove.
 struct Plan {
     insert: Vec<u8>,
     remove: Vec<bool>,
@@ -741,17 +743,34 @@ struct Plan {
     removed: usize,
 }
 
-/// Refine intervals flagged in `refine` (two nodes where the residual exceeds 100·tol), and
-/// with `coarsen = Some(ratio)` merge runs of unflagged intervals whose residual,
-/// extrapolated as r·(H/h)³ to the merged length H, stays below ratio·tol.
-fn plan_mesh(x: &[f64], rms: &[f64], refine: &[bool], tol: f64, coarsen: Option<f64>) -> Plan {
+/// Refine the intervals flagged in `refine`: when the residuals are `trusted` (Newton
+/// converged on this mesh) into q equal parts with r/q³ ≈ tol/2 (at most `MAX_INSERT` new
+/// nodes), else as SciPy does (one node, two where r ≥ 100·tol). With `coarsen = Some(ratio)`
+/// merge runs of unflagged intervals whose residual, extrapolated as r·(H/h)³ to the merged
+/// length H, stays below ratio·tol.
+fn plan_mesh(
+    x: &[f64],
+    rms: &[f64],
+    refine: &[bool],
+    tol: f64,
+    trusted: bool,
+    coarsen: Option<f64>,
+) -> Plan {
     let iv = x.len() - 1;
     let mut insert = vec![0u8; iv];
     let mut remove = vec![false; x.len()];
     let (mut added, mut removed) = (0, 0);
     for i in 0..iv {
         if refine[i] {
-            insert[i] = if rms[i] >= 100.0 * tol { 2 } else { 1 };
+            insert[i] = if trusted {
+                // r ∝ h³: split into q parts with r/q³ ≈ tol/2.
+                let q = (2.0 * rms[i] / tol).cbrt().ceil();
+                (q - 1.0).clamp(1.0, MAX_INSERT as f64) as u8
+            } else if rms[i] >= 100.0 * tol {
+                2
+            } else {
+                1
+            };
             added += insert[i] as usize;
         }
     }
