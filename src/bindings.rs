@@ -59,9 +59,54 @@ pub fn solve(scenario: JsValue, previous: JsValue) -> Result<JsValue, JsError> {
             })
             .map(|s| s.q)
     };
-    let result = validated.solve(warm.as_deref());
+    to_js(&validated.solve(warm.as_deref()))
+}
+
+fn validate(scenario: JsValue) -> Result<crate::scenario::Validated, JsError> {
+    if !scenario.is_object() {
+        return Err(JsError::new("scenario: expected an object"));
+    }
+    let scenario: Scenario = from_js(scenario, "")?;
+    scenario
+        .validate()
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+fn options<T: for<'de> Deserialize<'de> + Default>(options: JsValue) -> Result<T, JsError> {
+    if options.is_undefined() || options.is_null() {
+        Ok(T::default())
+    } else {
+        from_js(options, "options")
+    }
+}
+
+fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
     let ser = serde_wasm_bindgen::Serializer::new()
         .serialize_maps_as_objects(true)
         .serialize_missing_as_null(true);
-    serde::Serialize::serialize(&result, &ser).map_err(|e| JsError::new(&format!("result: {e}")))
+    value
+        .serialize(&ser)
+        .map_err(|e| JsError::new(&format!("result: {e}")))
+}
+
+/// Every equilibrium of a single-flexure scenario under its load (exact elastica), each
+/// with its stability: `{complete, message, equilibria: [{stable, energy, tip, base_moment,
+/// max_angle, shape}]}`. `options.max_angle` (rad, default 2π) bounds |θ(s)|.
+#[wasm_bindgen]
+pub fn equilibria(scenario: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let v = validate(scenario)?;
+    let opts: crate::analysis::EquilibriaOptions = self::options(options)?;
+    let r = crate::analysis::equilibria(&v, &opts).map_err(|e| JsError::new(&e.to_string()))?;
+    to_js(&r)
+}
+
+/// The load path of a scenario as its loads (and tendon tension) grow, λ ∈ [0, options.max]:
+/// `{model, method, branches: [{kind, points: [{lambda, x, y, angle, stable}]}],
+/// bifurcations, folds}`. Options: `max` (default 1), `steps` (default 60).
+#[wasm_bindgen(js_name = loadPath)]
+pub fn load_path(scenario: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let v = validate(scenario)?;
+    let opts: crate::analysis::PathOptions = self::options(options)?;
+    let r = crate::analysis::load_path(&v, &opts).map_err(|e| JsError::new(&e.to_string()))?;
+    to_js(&r)
 }

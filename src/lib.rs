@@ -16,6 +16,7 @@
 // Index loops read better than iterator chains in the numerical kernels.
 #![allow(clippy::needless_range_loop)]
 
+pub mod analysis;
 pub mod bindings;
 pub mod bvp;
 pub mod chain;
@@ -32,6 +33,7 @@ pub mod minimize;
 pub mod model;
 pub mod multishoot;
 pub mod ode;
+pub mod paths;
 pub mod pose;
 pub mod prb;
 pub mod quadrature;

@@ -485,7 +485,7 @@ impl Validated {
     /// flexure without a tendon goes to the single-flexure solvers; anything else to the
     /// chain solver.
     pub fn solve(&self, warm: Option<&[f64]>) -> SolveResult {
-        if self.chain.tendon.is_none() && self.chain.flexures().len() == 1 {
+        if self.is_single() {
             self.solve_single(warm)
         } else {
             self.solve_chain(warm)
@@ -565,16 +565,21 @@ impl Validated {
         }
     }
 
-    fn solve_single(&self, warm: Option<&[f64]>) -> SolveResult {
+    /// One flexure and no tendon: the single-flexure solvers apply.
+    pub fn is_single(&self) -> bool {
+        self.chain.tendon.is_none() && self.chain.flexures().len() == 1
+    }
+
+    /// The flexure, the world pose of its base, and the loads distal to it as tip-frame
+    /// loads in its base frame (single-flexure scenarios).
+    pub fn single_frame(&self) -> (Flexure, Pose, Vec<TipLoad>) {
         let fi = self.flexure_index;
-        // World pose of the flexure base.
         let mut start = self.base;
         for s in &self.segments[..fi] {
             if let Segment::Rigid { length, angle } = s {
                 start = start.compose(&rigid_transform(*length, *angle));
             }
         }
-        // Loads distal to the flexure, in its base frame with tip-frame offsets.
         let tip_loads: Vec<TipLoad> = self
             .loads
             .iter()
@@ -588,10 +593,29 @@ impl Validated {
                 }
             })
             .collect();
-        let eq = self
-            .model
-            .model()
-            .equilibrium(&self.flexure, &tip_loads, warm);
+        (self.flexure, start, tip_loads)
+    }
+
+    /// The same scenario with every load and the tendon tension multiplied by `s`.
+    pub fn scaled(&self, s: f64) -> Validated {
+        let mut v = self.clone();
+        for l in &mut v.loads {
+            l.force = [l.force[0] * s, l.force[1] * s];
+            l.moment *= s;
+        }
+        for l in &mut v.chain.loads {
+            l.force = [l.force[0] * s, l.force[1] * s];
+            l.moment *= s;
+        }
+        if let Some(t) = &mut v.chain.tendon {
+            t.tension *= s;
+        }
+        v
+    }
+
+    fn solve_single(&self, warm: Option<&[f64]>) -> SolveResult {
+        let (flexure, start, tip_loads) = self.single_frame();
+        let eq = self.model.model().equilibrium(&flexure, &tip_loads, warm);
         self.assemble(start, &eq)
     }
 

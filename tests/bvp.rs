@@ -6,7 +6,8 @@ use flexlab::bvp::elastica::{
     shape_guess, solve_rectangular, solve_tip_load, tip_pose, RectangularElastica, TipLoadElastica,
 };
 use flexlab::bvp::{
-    guess_from_fn, solve_bvp, solve_bvp_from, BvpOptions, BvpProblem, BvpStatus, ClosureProblem,
+    guess_from_fn, solve_bvp, solve_bvp_from, BvpOptions, BvpProblem, BvpSolution, BvpStatus,
+    ClosureProblem,
 };
 use flexlab::{ExactElastica, Flexure, FlexureModel, Status, TipLoad};
 use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI};
@@ -29,7 +30,7 @@ fn opts(tol: f64) -> BvpOptions {
 }
 
 /// Largest |sample(x)[c] − exact(x)| over a fine grid.
-fn max_error(sol: &flexlab::bvp::BvpSolution, c: usize, exact: impl Fn(f64) -> f64) -> f64 {
+fn max_error(sol: &BvpSolution, c: usize, exact: impl Fn(f64) -> f64) -> f64 {
     let (a, b) = (sol.x[0], *sol.x.last().unwrap());
     linspace(a, b, 401)
         .into_iter()
@@ -334,25 +335,72 @@ fn shooting(fx: f64, fy: f64, m: f64) -> flexlab::Equilibrium {
     eq
 }
 
-const ELASTICA_CASES: [(f64, f64, f64); 10] = [
-    (0.0, 0.5, 0.0),
-    (0.0, 1.0, 0.0),
-    (0.0, 2.0, 0.0),
-    (0.0, 5.0, 0.0),
-    (0.0, 10.0, 0.0),
-    (-1.0, 2.0, 0.5),
-    (2.0, -3.0, 1.0),
-    (0.0, 0.0, 1.0),
-    (0.0, 0.0, PI),
-    (-2.0, 0.0, 0.3),
-];
+/// Load cases (fx, fy, m) — vertical loads α = 0.5 … 100, combined loads, pure moments, and
+/// every exact-model case of `tests/closed_forms.rs` and `tests/models.rs` — each with the
+/// amplitude A of a first-mode guess θ = A sin(πs/2) for the post-buckled ones (None: the
+/// default linear-beam guess of `solve_tip_load`).
+fn elastica_cases() -> Vec<((f64, f64, f64), Option<f64>)> {
+    let pcr = PI * PI / 4.0;
+    let mut v: Vec<((f64, f64, f64), Option<f64>)> = [
+        (0.0, 0.5, 0.0),
+        (0.0, 1.0, 0.0),
+        (0.0, 2.0, 0.0),
+        (0.0, 3.0, 0.0),
+        (0.0, 5.0, 0.0),
+        (0.0, 10.0, 0.0),
+        (0.0, 100.0, 0.0),
+        (0.0, 1e-3, 0.0),
+        (-1.0, 2.0, 0.5),
+        (2.0, -3.0, 1.0),
+        (-2.0, 0.0, 0.3),
+        (0.7, 1.9, 0.4),
+        (-1.0, 3.0, 0.2),
+        (-0.95, 2.9, 0.2),
+        (1.0, 1.0, 0.5),
+        (5.0, 5.0, 0.0),
+        (0.0, -20.0, -3.0),
+        (0.0, 0.0, 0.3),
+        (0.0, 0.0, 1.0),
+        (0.0, 0.0, FRAC_PI_2),
+        (0.0, 0.0, 3.0),
+        (0.0, 0.0, PI),
+        (0.0, 0.0, 5.5),
+        (-0.9 * pcr, 0.0, 0.0),
+    ]
+    .into_iter()
+    .map(|c| (c, None))
+    .collect();
+    // Past buckling the straight beam (or, with a small side load, a near-straight shape) is
+    // an unstable equilibrium the collocation solver would happily converge to; the stable
+    // buckled shapes the shooting solver steps off to are found from a bent guess.
+    v.push(((-3.437_592_9, 0.0, 0.0), Some(1.5)));
+    v.push(((-1.3 * pcr, 0.0, 0.0), Some(1.0)));
+    v.push(((-1.3 * pcr, -1e-9, 0.0), Some(-1.0)));
+    v.push(((-1.3 * pcr, -0.01, 0.0), Some(-1.0)));
+    v
+}
+
+fn solve_case(fx: f64, fy: f64, m: f64, amp: Option<f64>, o: &BvpOptions) -> BvpSolution {
+    match amp {
+        None => solve_tip_load(fx, fy, m, o),
+        Some(a) => {
+            let (s, y) = shape_guess(
+                11,
+                |s| a * (FRAC_PI_2 * s).sin(),
+                |s| a * FRAC_PI_2 * (FRAC_PI_2 * s).cos(),
+            );
+            solve_bvp(&TipLoadElastica { fx, fy, m }, &s, &y, &[], o)
+        }
+    }
+}
 
 #[test]
 fn elastica_agrees_with_shooting() {
     let o = opts(1e-8);
-    for &(fx, fy, m) in &ELASTICA_CASES {
+    let mut worst = 0.0f64;
+    for ((fx, fy, m), amp) in elastica_cases() {
         let eq = shooting(fx, fy, m);
-        let sol = solve_tip_load(fx, fy, m, &o);
+        let sol = solve_case(fx, fy, m, amp, &o);
         assert_eq!(
             sol.status,
             BvpStatus::Converged,
@@ -366,7 +414,7 @@ fn elastica_agrees_with_shooting() {
             .max((tip.angle - eq.tip.angle).abs());
         let err_m = (sol.y[0][1] - eq.base_moment).abs();
         eprintln!(
-            "elastica ({fx}, {fy}, {m}): tip ({:.6}, {:.6}, {:.6}), |Δtip| {err:.1e}, |Δκ₀| {err_m:.1e}, nodes {}, passes {}, newton {}, jacobians {}",
+            "elastica ({fx:.4}, {fy}, {m:.4}): tip ({:.6}, {:.6}, {:.6}), |Δtip| {err:.1e}, |Δκ₀| {err_m:.1e}, nodes {}, passes {}, newton {}, jacobians {}",
             tip.x, tip.y, tip.angle,
             sol.nodes(),
             sol.mesh_passes,
@@ -375,7 +423,14 @@ fn elastica_agrees_with_shooting() {
         );
         assert!(err < 1e-8, "({fx}, {fy}, {m}): {err}");
         assert!(err_m < 1e-8, "({fx}, {fy}, {m}): {err_m}");
+        worst = worst.max(err).max(err_m);
+        if fx == 0.0 && fy == 0.0 {
+            // A pure moment bends the beam into the arc θ = m s.
+            let (x, y) = (m.sin() / m, (1.0 - m.cos()) / m);
+            assert!((tip.x - x).abs() < 1e-9 && (tip.y - y).abs() < 1e-9);
+        }
     }
+    eprintln!("elastica: worst difference to shooting {worst:.1e}");
 }
 
 /// The same problem with finite-difference derivatives (the trait defaults).
@@ -623,4 +678,42 @@ fn non_finite_input_returns_a_status() {
     // Sampling an invalid solution gives NaNs.
     let inv = solve_bvp(&h, &x, &bad, &[], &o);
     assert!(inv.sample(0.5).iter().all(|v| v.is_nan()));
+}
+
+#[test]
+fn problem_without_solution_does_not_converge() {
+    // Bratu's problem has no solution for λ > 3.5138…
+    let bratu = ClosureProblem::new(
+        2,
+        0,
+        |_x, y, _p, f| {
+            f[0] = y[1];
+            f[1] = -4.0 * y[0].exp();
+        },
+        |ya, yb, _p, g| {
+            g[0] = ya[0];
+            g[1] = yb[0];
+        },
+    );
+    let x = linspace(0.0, 1.0, 5);
+    let y = vec![vec![0.0, 0.0]; x.len()];
+    let sol = solve_bvp(&bratu, &x, &y, &[], &opts(1e-6));
+    eprintln!(
+        "bratu λ = 4: {:?} ({:?}), nodes {}, passes {}",
+        sol.status,
+        sol.message,
+        sol.nodes(),
+        sol.mesh_passes
+    );
+    assert_ne!(sol.status, BvpStatus::Converged);
+    // And an iteration limit is a status too.
+    let few = BvpOptions {
+        max_iterations: 1,
+        ..opts(1e-6)
+    };
+    let x = linspace(0.0, 1.0, 11);
+    let y = guess_from_fn(&x, |t| vec![t, 1.0]);
+    let sol = solve_bvp(&boundary_layer(1e-3), &x, &y, &[], &few);
+    assert_eq!(sol.status, BvpStatus::NotConverged);
+    assert_eq!(sol.mesh_passes, 1);
 }

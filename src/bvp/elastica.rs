@@ -92,7 +92,7 @@ impl BvpProblem for TipLoadElastica {
 }
 
 /// Bernoulli's posing: tip angle θ(1) = `tip_angle` given, κ(1) = 0, fy = 0; the parameter
-/// p = [fx] is unknown.
+/// p = (fx) is unknown.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RectangularElastica {
     /// Prescribed tip angle (rad); π/2 is the rectangular elastica.

@@ -242,7 +242,7 @@ pub struct BvpSolution {
     pub x: Vec<f64>,
     /// Solution values, `y[j]` at `x[j]`.
     pub y: Vec<Vec<f64>>,
-    /// Derivatives f(x[j], y[j], p), the slopes of the cubic interpolant.
+    /// Derivatives `f(x[j], y[j], p)`, the slopes of the cubic interpolant.
     pub yp: Vec<Vec<f64>>,
     /// Unknown parameters.
     pub p: Vec<f64>,
@@ -514,7 +514,11 @@ impl<'a, P: BvpProblem + ?Sized> Solver<'a, P> {
             }
             let bc_ok = ev.max_bc() <= self.opts.bc_tol;
             let ratio = (coarsen_on && out.converged).then_some(self.opts.coarsen_ratio);
-            let plan = plan_mesh(&x, &rms, &refine, self.tol, out.converged, ratio);
+            let mut plan = plan_mesh(&x, &rms, &refine, self.tol, out.converged, ratio);
+            if out.converged && x.len() + plan.added - plan.removed > self.opts.max_nodes {
+                // Near the node limit refine as sparingly as SciPy does before giving up.
+                plan = plan_mesh(&x, &rms, &refine, self.tol, false, ratio);
+            }
             if plan.added == 0 && bc_ok && (plan.removed == 0 || passes >= self.opts.max_iterations)
             {
                 status = BvpStatus::Converged;
@@ -538,8 +542,13 @@ impl<'a, P: BvpProblem + ?Sized> Solver<'a, P> {
             if m_new > self.opts.max_nodes {
                 status = BvpStatus::NodeLimit;
                 message = Some(format!(
-                    "the tolerance needs more than max_nodes = {} nodes",
-                    self.opts.max_nodes
+                    "the tolerance needs more than max_nodes = {} nodes{}",
+                    self.opts.max_nodes,
+                    if out.converged {
+                        ""
+                    } else {
+                        " (Newton had not converged on the last mesh: is there a solution near the guess?)"
+                    }
                 ));
                 break;
             }

@@ -1,0 +1,134 @@
+//! Load paths and several shapes through the scenario API. Runs natively and under Node.
+
+use flexlab::analysis::{equilibria, load_path, EquilibriaOptions, PathOptions};
+use flexlab::Scenario;
+use std::f64::consts::PI;
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+fn single(model: &str, force: [f64; 2], moment: f64) -> Scenario {
+    serde_json::from_str(&format!(
+        r#"{{ "model": "{model}", "segments": [ {{ "flexure": {{ "length": 1, "ei": 1 }} }} ],
+             "loads": [ {{ "segment": 0, "force": [{}, {}], "moment": {moment} }} ] }}"#,
+        force[0], force[1]
+    ))
+    .unwrap()
+}
+
+/// The Bisshopp–Drucker curve: every arclength point is an equilibrium (agrees with a direct
+/// solve at its λ) and the tip deflection grows monotonically.
+#[test]
+fn vertical_load_path_matches_direct_solves() {
+    let v = single("exact", [0.0, 1.0], 0.0).validate().unwrap();
+    let p = load_path(
+        &v,
+        &PathOptions {
+            max: 10.0,
+            steps: 40.0,
+        },
+    )
+    .unwrap();
+    assert_eq!(p.method, "arclength");
+    assert_eq!(p.branches.len(), 1);
+    let pts = &p.branches[0].points;
+    assert!(pts.len() > 10 && pts.last().unwrap().lambda >= 10.0);
+    for w in pts.windows(2) {
+        assert!(w[1].y > w[0].y && w[1].lambda > w[0].lambda);
+    }
+    for q in pts.iter().step_by(5) {
+        let r = v.scaled(q.lambda).solve(None);
+        assert!(
+            (r.tip.x - q.x).abs() < 1e-8 && (r.tip.y - q.y).abs() < 1e-8,
+            "λ={}",
+            q.lambda
+        );
+        assert!(q.stable);
+    }
+}
+
+/// Tip angle against axial compression: the straight branch bifurcates at π²/4, where the
+/// stable post-buckled branches (both sides) start; the straight branch is unstable beyond.
+#[test]
+fn axial_load_bifurcates_at_the_euler_load() {
+    let v = single("exact", [-1.0, 0.0], 0.0).validate().unwrap();
+    let p = load_path(
+        &v,
+        &PathOptions {
+            max: 8.0,
+            steps: 40.0,
+        },
+    )
+    .unwrap();
+    assert_eq!(p.bifurcations.len(), 1);
+    let lb = p.bifurcations[0].lambda;
+    println!("bifurcation at λ = {lb:.12} (π²/4 = {:.12})", PI * PI / 4.0);
+    assert!((lb - PI * PI / 4.0).abs() < 1e-8);
+    let primary = &p.branches[0];
+    assert!(primary.points.iter().all(|q| q.angle.abs() < 1e-12));
+    assert!(primary
+        .points
+        .iter()
+        .filter(|q| q.lambda > lb + 1e-6)
+        .all(|q| !q.stable));
+    assert!(primary
+        .points
+        .iter()
+        .filter(|q| q.lambda < lb - 1e-6)
+        .all(|q| q.stable));
+    let sec: Vec<_> = p
+        .branches
+        .iter()
+        .filter(|b| b.kind == "secondary")
+        .collect();
+    assert_eq!(sec.len(), 2);
+    for b in sec {
+        let last = b.points.last().unwrap();
+        assert!(last.lambda >= 8.0 && last.angle.abs() > 1.5);
+        assert!(b
+            .points
+            .iter()
+            .skip(2)
+            .all(|q| q.stable && q.lambda >= lb - 1e-9));
+    }
+}
+
+/// Other models follow the stable solution by natural continuation.
+#[test]
+fn natural_paths_for_the_other_models() {
+    for m in ["scm", "cc", "prb", "fem"] {
+        let v = single(m, [0.0, 1.0], 0.0).validate().unwrap();
+        let p = load_path(
+            &v,
+            &PathOptions {
+                max: 5.0,
+                steps: 20.0,
+            },
+        )
+        .unwrap();
+        assert_eq!(p.method, "natural");
+        let pts = &p.branches[0].points;
+        assert_eq!(pts.len(), 21, "{m}");
+        assert!(pts.windows(2).all(|w| w[1].y > w[0].y), "{m}");
+    }
+}
+
+#[test]
+fn equilibria_through_the_scenario() {
+    let v = single("exact", [-10.0, 0.0], 0.0).validate().unwrap();
+    let r = equilibria(&v, &EquilibriaOptions::default()).unwrap();
+    assert!(r.complete);
+    assert_eq!(r.equilibria.len(), 3);
+    assert_eq!(r.equilibria.iter().filter(|e| e.stable).count(), 2);
+    assert!(r.equilibria.iter().all(|e| e.shape.x.len() > 10));
+    let bad = load_path(
+        &v,
+        &PathOptions {
+            max: -1.0,
+            steps: 10.0,
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(bad.starts_with("options.max"), "{bad}");
+}
