@@ -67,6 +67,10 @@ fn eval(k: f64, lambda: f64, unit: &[TipLoad]) -> Option<Eval> {
     Some(Eval { r, rk, rl, shot })
 }
 
+/// A followed branch: its points, the bifurcations met (point, tangent, path point) and the
+/// folds met.
+type Followed = (Vec<PathPoint>, Vec<([f64; 2], [f64; 2], PathPoint)>, Vec<PathPoint>);
+
 struct Tracer<'a> {
     unit: &'a [TipLoad],
     /// Weight of λ in the arclength metric.
@@ -132,11 +136,7 @@ impl Tracer<'_> {
         t0: [f64; 2],
         steps: usize,
         detect: bool,
-    ) -> (
-        Vec<PathPoint>,
-        Vec<([f64; 2], [f64; 2], PathPoint)>,
-        Vec<PathPoint>,
-    ) {
+    ) -> Followed {
         let mut pts = Vec::new();
         let mut bifs = Vec::new();
         let mut folds = Vec::new();

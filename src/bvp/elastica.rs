@@ -180,6 +180,12 @@ pub fn shape_guess(
 
 /// Solve the tip-loaded elastica from the linear-beam shape (κ = m + fy (1 − s), with the
 /// tip rotation capped at 1 rad), on an 11-node mesh.
+///
+/// Collocation finds the equilibrium its guess leads to, stable or not, and checks no
+/// stability: past the buckling load (fx < −π²/4 with little transverse load) that is the
+/// straight or near-straight, unstable beam. For a post-buckled shape, start from a bent
+/// guess ([`shape_guess`] with e.g. θ = A sin(πs/2)) and call [`solve_bvp`] with
+/// [`TipLoadElastica`]; [`crate::ExactElastica`] selects stable branches itself.
 pub fn solve_tip_load(fx: f64, fy: f64, m: f64, opts: &BvpOptions) -> BvpSolution {
     let lin_tip = m + 0.5 * fy;
     let cap = if lin_tip.abs() > 1.0 {

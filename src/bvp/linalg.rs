@@ -423,6 +423,9 @@ fn lu_solve(lu: &[f64], d: usize, piv: &[usize], rs: &[f64], cs: &[f64], b: &mut
 mod tests {
     use super::*;
 
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
     /// Deterministic pseudo-random numbers in (−1, 1).
     fn lcg(state: &mut u64) -> f64 {
         *state = state
