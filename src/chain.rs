@@ -141,7 +141,7 @@ fn value(p: &PoseJet) -> Pose {
 }
 
 /// Jets of an independent pose (x, y, angle) = coordinates o, o+1, o+2.
-fn identity_jet(g: [f64; 3], o: usize, n: usize) -> PoseJet {
+pub(crate) fn identity_jet(g: [f64; 3], o: usize, n: usize) -> PoseJet {
     let mut p = PoseJet::constant(g[0], g[1], g[2], n);
     p.x.g[o] = 1.0;
     p.y.g[o + 1] = 1.0;
@@ -163,7 +163,7 @@ impl Chain {
     }
 
     /// World end-frame jets of every segment, given the flexures' local tip-pose jets.
-    fn frames(&self, locals: &[PoseJet], n: usize) -> Vec<PoseJet> {
+    pub(crate) fn frames(&self, locals: &[PoseJet], n: usize) -> Vec<PoseJet> {
         let mut out: Vec<PoseJet> = Vec::with_capacity(self.links.len());
         let mut cur = PoseJet::constant(self.base.x, self.base.y, self.base.angle, n);
         let mut e = 0;
@@ -184,7 +184,7 @@ impl Chain {
         out
     }
 
-    fn point(&self, frames: &[PoseJet], p: &PointRef, n: usize) -> (Jet, Jet) {
+    pub(crate) fn point(&self, frames: &[PoseJet], p: &PointRef, n: usize) -> (Jet, Jet) {
         if p.segment < 0 {
             let w = self.base.transform(p.at);
             (Jet::constant(w[0], n), Jet::constant(w[1], n))
@@ -202,7 +202,7 @@ impl Chain {
     }
 
     /// Φ = −λ Σ (f·p + m θ) + λ T·length, the potential of the loads and the tendon.
-    fn load_potential(&self, frames: &[PoseJet], lambda: f64, n: usize) -> Jet {
+    pub(crate) fn load_potential(&self, frames: &[PoseJet], lambda: f64, n: usize) -> Jet {
         let mut phi = Jet::constant(0.0, n);
         for l in &self.loads {
             let (px, py) = self.point(frames, &l.point, n);

@@ -37,9 +37,11 @@ pub mod paths;
 pub mod pose;
 pub mod prb;
 pub mod quadrature;
+pub mod rig;
 pub mod scenario;
 pub mod scm;
 pub mod shapes;
+pub mod system;
 
 pub use elastica::ExactElastica;
 pub use ellipse::Ellipse;

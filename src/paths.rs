@@ -69,7 +69,11 @@ fn eval(k: f64, lambda: f64, unit: &[TipLoad]) -> Option<Eval> {
 
 /// A followed branch: its points, the bifurcations met (point, tangent, path point) and the
 /// folds met.
-type Followed = (Vec<PathPoint>, Vec<([f64; 2], [f64; 2], PathPoint)>, Vec<PathPoint>);
+type Followed = (
+    Vec<PathPoint>,
+    Vec<([f64; 2], [f64; 2], PathPoint)>,
+    Vec<PathPoint>,
+);
 
 struct Tracer<'a> {
     unit: &'a [TipLoad],
@@ -130,13 +134,7 @@ impl Tracer<'_> {
 
     /// Follow a branch from (k, λ) along tangent t; returns points and the bifurcations and
     /// folds met (bifurcations only when `detect`).
-    fn follow(
-        &self,
-        start: [f64; 2],
-        t0: [f64; 2],
-        steps: usize,
-        detect: bool,
-    ) -> Followed {
+    fn follow(&self, start: [f64; 2], t0: [f64; 2], steps: usize, detect: bool) -> Followed {
         let mut pts = Vec::new();
         let mut bifs = Vec::new();
         let mut folds = Vec::new();

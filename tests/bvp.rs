@@ -272,6 +272,24 @@ fn boundary_layer_is_resolved_by_refinement() {
         "mesh not graded: {last} {hmax}"
     );
     assert!(e < 1e-5, "{e}");
+    // Coarsening takes back the nodes the early, uniform refinement put outside the layer.
+    let plain = solve_bvp(
+        &boundary_layer(eps),
+        &x,
+        &y,
+        &[],
+        &BvpOptions {
+            coarsen: false,
+            ..opts(1e-6)
+        },
+    );
+    assert_eq!(plain.status, BvpStatus::Converged);
+    eprintln!(
+        "boundary layer without coarsening: nodes {}, passes {}",
+        plain.nodes(),
+        plain.mesh_passes
+    );
+    assert!(sol.nodes_removed > 0 && sol.nodes() < plain.nodes());
 }
 
 #[test]

@@ -489,6 +489,10 @@ impl<'a, P: BvpProblem + ?Sized> Solver<'a, P> {
         loop {
             passes += 1;
             let out = self.newton(&x, &mut y, &mut p, &mut ev);
+            if out.failure.is_some() {
+                // Diagnostics of the last accepted iterate (on this mesh).
+                rms = self.ctx.rms_residuals(&x, &y, &p, &ev);
+            }
             match out.failure {
                 Some(FactorError::Singular) => {
                     status = BvpStatus::SingularJacobian;
@@ -558,11 +562,11 @@ impl<'a, P: BvpProblem + ?Sized> Solver<'a, P> {
             x = xn;
             y = yn;
             merged = mn;
+            rms = vec![f64::NAN; x.len() - 1];
             ev = Eval::new(n, k, x.len());
             if !self.ctx.evaluate(&x, &y, &p, &mut ev) {
                 status = BvpStatus::NotConverged;
                 message = Some("f or g is not finite on the new mesh".into());
-                rms = vec![f64::NAN; x.len() - 1];
                 break;
             }
         }
