@@ -166,15 +166,13 @@ fn evaluate(pb: &dyn Problem, y: &[f64]) -> Option<Eval> {
         }
     }
     // F2: constraints; F3: equations.
-    let mut row = 3 * nf;
-    for c in t.constraints.iter().chain(t.equations.iter()) {
+    for (row, c) in (3 * nf..).zip(t.constraints.iter().chain(t.equations.iter())) {
         f[row] = c.v;
         let cg = c.g.rows(0, 3 * nf).transpose() * &blk;
         jac.view_mut((row, 0), (1, 3 * nf)).copy_from(&cg);
         for j in 0..nxi {
             jac[(row, 3 * nf + j)] = c.g[3 * nf + j];
         }
-        row += 1;
     }
     // Scaled residual.
     let mut fs = f.clone();
