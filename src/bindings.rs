@@ -110,3 +110,126 @@ pub fn load_path(scenario: JsValue, options: JsValue) -> Result<JsValue, JsError
     let r = crate::analysis::load_path(&v, &opts).map_err(|e| JsError::new(&e.to_string()))?;
     to_js(&r)
 }
+
+/// The rig's default parameters (paper 002 Table 1), its nominal rod extensions (both
+/// flexures straight without gravity) and the centre used for the circular trajectory:
+/// `{params, nominal_rods, circle_centre}` (SI units).
+#[wasm_bindgen(js_name = rigDefaults)]
+pub fn rig_defaults() -> Result<JsValue, JsError> {
+    let rig = crate::rig::Rig::new(crate::rig::RigParams::default())
+        .map_err(|e| JsError::new(&e.to_string()))?;
+    #[derive(serde::Serialize)]
+    struct Defaults {
+        params: crate::rig::RigParams,
+        nominal_rods: [f64; 2],
+        circle_centre: [f64; 2],
+    }
+    to_js(&Defaults {
+        params: rig.params,
+        nominal_rods: rig.nominal_rods(),
+        circle_centre: crate::rig::CIRCLE_CENTRE,
+    })
+}
+
+fn rig_from(params: JsValue) -> Result<crate::rig::Rig, JsError> {
+    let p: crate::rig::RigParams = if params.is_undefined() || params.is_null() {
+        Default::default()
+    } else {
+        from_js(params, "params")?
+    };
+    crate::rig::Rig::new(p).map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// Static pose of the double flexure–rigid-body system for rod extensions `rods` = [l01, l02]
+/// (m), warm-started from `previous` (an earlier result) when given. Returns the state with
+/// `shapes` (both flexures' centre lines) and `linkage` (rod ends R1, R2 and attachment
+/// points P1, P2), all world coordinates in m.
+#[wasm_bindgen(js_name = rigStatics)]
+pub fn rig_statics(params: JsValue, rods: JsValue, previous: JsValue) -> Result<JsValue, JsError> {
+    let rig = rig_from(params)?;
+    let rods: [f64; 2] = from_js(rods, "rods")?;
+    for (i, r) in rods.iter().enumerate() {
+        if !r.is_finite() {
+            return Err(JsError::new(&format!(
+                "rods[{i}]: must be a finite number, got {r}"
+            )));
+        }
+    }
+    #[derive(Deserialize)]
+    struct Prev {
+        #[serde(default)]
+        unknowns: Vec<f64>,
+    }
+    let warm = if previous.is_undefined() || previous.is_null() {
+        None
+    } else {
+        Some(from_js::<Prev>(previous, "previous")?.unknowns)
+    };
+    let state = rig
+        .statics(rods, warm.as_deref())
+        .or_else(|| rig.statics(rods, None))
+        .ok_or_else(|| JsError::new("rods: no static equilibrium found for these rod extensions (out of the linkage's reach?)"))?;
+    #[derive(serde::Serialize)]
+    struct Out<'a> {
+        #[serde(flatten)]
+        state: &'a crate::rig::RigState,
+        shapes: [crate::scenario::Shape; 2],
+        linkage: [[f64; 2]; 4],
+    }
+    let shapes = rig.flexure_shapes(&state).map(|s| crate::scenario::Shape {
+        x: s.iter().map(|p| p[0]).collect(),
+        y: s.iter().map(|p| p[1]).collect(),
+    });
+    to_js(&Out {
+        state: &state,
+        shapes,
+        linkage: rig.linkage_points(&state),
+    })
+}
+
+/// A tracking run of the rig (paper 002 Section 5) advanced in chunks, so a page can show
+/// progress: feedforward rod extensions from a model, and the flexure system driven by them.
+#[wasm_bindgen(js_name = RigTracker)]
+pub struct RigTracker {
+    inner: crate::rig::Tracker,
+}
+
+#[wasm_bindgen(js_class = RigTracker)]
+impl RigTracker {
+    /// `new RigTracker(params | null, options)`; options: `{trajectory: {kind: "circle",
+    /// centre, radius, period} | {kind: "line", x, amplitude, period}, dt, scheme: "bdf2" |
+    /// "trapezoidal", feedforward: "flexure" | "flexure_dynamic" | "hinge", simulation:
+    /// "dynamic" | "static"}`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue, options: JsValue) -> Result<RigTracker, JsError> {
+        let p: crate::rig::RigParams = if params.is_undefined() || params.is_null() {
+            Default::default()
+        } else {
+            from_js(params, "params")?
+        };
+        let opts: crate::rig::TrackOptions = from_js(options, "options")?;
+        let inner = crate::rig::Tracker::new(p, opts).map_err(|e| JsError::new(&e.to_string()))?;
+        Ok(RigTracker { inner })
+    }
+
+    /// Advance up to `steps` time steps; returns the fraction done (0..1).
+    pub fn advance(&mut self, steps: u32) -> f64 {
+        self.inner.advance(steps as usize)
+    }
+
+    /// The run has finished (or stopped early; see `result().message`).
+    pub fn done(&self) -> bool {
+        self.inner.done()
+    }
+
+    /// Number of time steps in the run.
+    #[wasm_bindgen(getter)]
+    pub fn steps(&self) -> u32 {
+        self.inner.steps() as u32
+    }
+
+    /// Results so far: `{t, demand, rods, end, error, forces, max_error, rms_error, message}`.
+    pub fn result(&self) -> Result<JsValue, JsError> {
+        to_js(self.inner.result())
+    }
+}

@@ -36,6 +36,10 @@ use crate::jet::{Jet, PoseJet};
 use crate::pose::Pose;
 use crate::system::{self, Problem, Solution, Terms};
 
+/// The centre we use for the circular trajectory (a): 1000 mm out, level with the base,
+/// inside the reach of the arm (paper 002 does not give its centre).
+pub const CIRCLE_CENTRE: [f64; 2] = [1.0, 0.0];
+
 /// Parameters of the double system (Table 1 of paper 002 and the flexure of Section 3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -99,7 +103,7 @@ pub enum Scheme {
 }
 
 /// A state of the rig.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RigState {
     /// Rod extensions l_01, l_02 (m).
     pub rods: [f64; 2],
@@ -469,6 +473,45 @@ impl Rig {
         let u = &s.unknowns;
         vec![
             u[0], u[1], u[2], u[3], u[4], u[5], s.rods[0], s.rods[1], u[6], u[7],
+        ]
+    }
+
+    /// Centre lines of both flexures (world coordinates) of a state, for drawing.
+    pub fn flexure_shapes(&self, s: &RigState) -> [Vec<[f64; 2]>; 2] {
+        let bases = [
+            Pose::default(),
+            Pose::new(s.frames[1][0], s.frames[1][1], s.frames[1][2]),
+        ];
+        let l = self.params.flexure_length;
+        [0, 1].map(|e| {
+            let u = &s.unknowns;
+            crate::elastica::shoot(u[3 * e], u[3 * e + 1], u[3 * e + 2], true)
+                .map(|shot| {
+                    shot.shape
+                        .iter()
+                        .map(|q| bases[e].transform([q[0] * l, q[1] * l]))
+                        .collect()
+                })
+                .unwrap_or_default()
+        })
+    }
+
+    /// World positions of the rod ends R₁, R₂ and link attachment points P₁, P₂ of a state.
+    pub fn linkage_points(&self, s: &RigState) -> [[f64; 2]; 4] {
+        let frames: Vec<PoseJet> = s
+            .frames
+            .iter()
+            .map(|p| PoseJet::constant(p[0], p[1], p[2], 0))
+            .collect();
+        let pt = |r: PointRef| {
+            let (x, y) = self.chain.point(&frames, &r, 0);
+            [x.v, y.v]
+        };
+        [
+            pt(self.rod_end(0, s.rods[0])),
+            pt(self.rod_end(1, s.rods[1])),
+            pt(self.attachment(0)),
+            pt(self.attachment(1)),
         ]
     }
 
