@@ -303,7 +303,7 @@ struct Static<'a> {
     rig: &'a Rig,
     rods: [f64; 2],
     gravity_scale: f64,
-    inertia: Option<&'a Inertia>,
+    inertia: Option<Inertia>,
 }
 
 /// Incremental inertial potential of a time step: Π = Σ c (m |x_c − x̃|² + I (θ − θ̃)²)/Δt².
@@ -348,7 +348,7 @@ impl Problem for Static<'_> {
                 .chain
                 .load_potential(frames, self.gravity_scale - 1.0, n);
         }
-        if let Some(inr) = self.inertia {
+        if let Some(inr) = &self.inertia {
             potential = potential.add(&inertial(self.rig, frames, inr, n));
         }
         Terms {
@@ -366,7 +366,7 @@ impl Problem for Static<'_> {
 struct Inverse<'a> {
     rig: &'a Rig,
     target: [f64; 2],
-    inertia: Option<&'a Inertia>,
+    inertia: Option<Inertia>,
 }
 
 impl Problem for Inverse<'_> {
@@ -379,7 +379,7 @@ impl Problem for Inverse<'_> {
     fn terms(&self, frames: &[PoseJet], xi: &[Jet], n: usize) -> Terms {
         let rods = [xi[0].clone(), xi[1].clone()];
         let (ex, ey) = self.rig.end(frames, n);
-        let potential = match self.inertia {
+        let potential = match &self.inertia {
             Some(inr) => inertial(self.rig, frames, inr, n),
             None => Jet::constant(0.0, n),
         };
@@ -568,6 +568,10 @@ pub struct Simulator {
     vel: [[f64; 3]; 2],
     acc: [[f64; 3]; 2],
     last: RigState,
+    /// Inertial target of the step that produced `last` (the bodies themselves for a state
+    /// at rest): with it and `last.rods`, `last` solves the step problem exactly, which
+    /// starts each step's homotopy.
+    last_target: [[f64; 3]; 2],
     t: f64,
 }
 
@@ -583,6 +587,7 @@ impl Simulator {
             vel: [[0.0; 3]; 2],
             acc: [[0.0; 3]; 2],
             last: start,
+            last_target: b,
             t: t0,
         }
     }
@@ -608,7 +613,9 @@ impl Simulator {
             })
         });
         let [_, _, _, last] = states;
+        let last_target = b[3];
         Self {
+            last_target,
             rig: rig.clone(),
             scheme,
             dt,
@@ -685,6 +692,7 @@ impl Simulator {
         }
         self.t += dt;
         self.last = state;
+        self.last_target = inertia.target;
         self.sample()
     }
 
@@ -692,7 +700,7 @@ impl Simulator {
     pub fn step(&mut self, rods: [f64; 2]) -> Option<Sample> {
         let inertia = self.inertia();
         let from = self.last.rods;
-        let rig = &self.rig;
+        let (rig, t0) = (&self.rig, self.last_target);
         let sol = ramp(&self.last.unknowns, |s| {
             let r = [
                 from[0] + s * (rods[0] - from[0]),
@@ -702,7 +710,7 @@ impl Simulator {
                 rig,
                 rods: r,
                 gravity_scale: 1.0,
-                inertia: Some(&inertia),
+                inertia: Some(blend(&inertia, &t0, s)),
             })
         })?;
         let state = self.rig.state(&sol, rods, [sol.y[6], sol.y[7]]);
@@ -715,7 +723,7 @@ impl Simulator {
     pub fn step_inverse(&mut self, target: [f64; 2]) -> Option<Sample> {
         let inertia = self.inertia();
         let from = self.last.end;
-        let rig = &self.rig;
+        let (rig, t0) = (&self.rig, self.last_target);
         let sol = ramp(&self.last.unknowns, |s| {
             let t = [
                 from[0] + s * (target[0] - from[0]),
@@ -724,13 +732,24 @@ impl Simulator {
             Box::new(Inverse {
                 rig,
                 target: t,
-                inertia: Some(&inertia),
+                inertia: Some(blend(&inertia, &t0, s)),
             })
         })?;
         let state = self
             .rig
             .state(&sol, [sol.y[6], sol.y[7]], [sol.y[8], sol.y[9]]);
         Some(self.advance(state, &inertia))
+    }
+}
+
+/// The inertial potential with its target moved a fraction s from `from` to the step's.
+fn blend(step: &Inertia, from: &[[f64; 3]; 2], s: f64) -> Inertia {
+    let target =
+        [0, 1].map(|k| [0, 1, 2].map(|i| from[k][i] + s * (step.target[k][i] - from[k][i])));
+    Inertia {
+        c: step.c,
+        dt: step.dt,
+        target,
     }
 }
 
@@ -756,7 +775,7 @@ fn ramp<'p>(y0: &[f64], at: impl Fn(f64) -> Box<dyn Problem + 'p>) -> Option<Sol
             }
             None => {
                 ds *= 0.5;
-                if ds < 1e-4 {
+                if ds < 1.0 / 64.0 {
                     return None;
                 }
             }
@@ -1263,7 +1282,7 @@ mod tests {
                 rig: &rig,
                 rods: s.rods,
                 gravity_scale: 1.0,
-                inertia: Some(&inr),
+                inertia: Some(inr.clone()),
             };
             let (f, _) = system::residual_and_jacobian(&pb, &s.unknowns).unwrap();
             assert!(f.amax() < 1e-8, "{scheme:?}: {f}");
@@ -1286,7 +1305,7 @@ mod tests {
             rig: &rig,
             rods: s.rods,
             gravity_scale: 0.7,
-            inertia: Some(&inr),
+            inertia: Some(inr.clone()),
         };
         let inv = Inverse {
             rig: &rig,

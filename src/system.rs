@@ -203,6 +203,27 @@ fn evaluate(pb: &dyn Problem, y: &[f64]) -> Option<Eval> {
     })
 }
 
+/// Solve J x = b with row and column equilibration and full pivoting: the Jacobian mixes
+/// flexure stiffnesses, inertia over Δt² and constraint rows of very different sizes.
+fn solve_scaled(j: &DMatrix<f64>, b: &DVector<f64>) -> Option<DVector<f64>> {
+    let n = j.nrows();
+    let rows: Vec<f64> = (0..n).map(|r| 1.0 / j.row(r).amax().max(1e-300)).collect();
+    let mut a = j.clone();
+    for r in 0..n {
+        a.row_mut(r).scale_mut(rows[r]);
+    }
+    let cols: Vec<f64> = (0..n)
+        .map(|c| 1.0 / a.column(c).amax().max(1e-300))
+        .collect();
+    for c in 0..n {
+        a.column_mut(c).scale_mut(cols[c]);
+    }
+    let rhs = DVector::from_iterator(n, (0..n).map(|r| b[r] * rows[r]));
+    let z = a.full_piv_lu().solve(&rhs)?;
+    let x = DVector::from_iterator(n, (0..n).map(|c| z[c] * cols[c]));
+    x.iter().all(|v| v.is_finite()).then_some(x)
+}
+
 /// Residual and Jacobian at y (for tests of the Jacobian).
 pub fn residual_and_jacobian(pb: &dyn Problem, y: &[f64]) -> Option<(DVector<f64>, DMatrix<f64>)> {
     evaluate(pb, y).map(|e| (e.f, e.jac))
@@ -213,8 +234,15 @@ pub fn solve(pb: &dyn Problem, y0: &[f64], tol: f64, max_iter: usize) -> Option<
     let mut y = y0.to_vec();
     let mut ev = evaluate(pb, &y)?;
     let mut iterations = 0;
+    let mut history: Vec<f64> = Vec::new();
     for _ in 0..max_iter {
         let norm = ev.f_scaled.amax();
+        history.push(norm);
+
+        // Stagnation: less than a 10 % decrease over three iterations.
+        if history.len() > 3 && norm > 0.9 * history[history.len() - 4] && norm > 1e4 * tol {
+            return None;
+        }
         if norm <= tol {
             return Some(Solution {
                 y,
@@ -226,10 +254,26 @@ pub fn solve(pb: &dyn Problem, y0: &[f64], tol: f64, max_iter: usize) -> Option<
             });
         }
         iterations += 1;
-        let step = ev.jac.clone().lu().solve(&(-&ev.f))?;
+        let step = solve_scaled(&ev.jac, &(-&ev.f))?;
+        // At the noise floor (integration error amplified by stiff terms such as inertia),
+        // a negligible Newton step with a small residual is convergence.
+        let tiny = step
+            .iter()
+            .zip(&y)
+            .all(|(d, v)| d.abs() <= 1e-11 * (1.0 + v.abs()));
+        if tiny && norm <= 1e4 * tol {
+            return Some(Solution {
+                y,
+                ends: ev.ends,
+                tips: ev.tips,
+                iterations,
+                flexures_stable: ev.flexures_stable,
+                energy: ev.energy,
+            });
+        }
         let mut alpha = 1.0;
         let mut next = None;
-        for _ in 0..20 {
+        for _ in 0..12 {
             let yt: Vec<f64> = y
                 .iter()
                 .zip(step.iter())
@@ -243,7 +287,17 @@ pub fn solve(pb: &dyn Problem, y0: &[f64], tol: f64, max_iter: usize) -> Option<
             }
             alpha *= 0.5;
         }
-        let (yt, et) = next?;
+        let Some((yt, et)) = next else {
+            // No decrease: accept only a residual already at the noise floor.
+            return (norm <= 1e4 * tol).then_some(Solution {
+                y,
+                ends: ev.ends,
+                tips: ev.tips,
+                iterations,
+                flexures_stable: ev.flexures_stable,
+                energy: ev.energy,
+            });
+        };
         y = yt;
         ev = et;
     }

@@ -17,7 +17,7 @@ const LAUNCH_ARGS = [
   '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
   '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
 ];
-const MODELS = ['exact', 'scm', 'cc'];
+const MODELS = ['exact', 'scm', 'cc', 'prb', 'fem'];
 
 let server;
 let browser;
@@ -100,10 +100,10 @@ test('page loads without console or page errors, version shown', async () => {
   assert.deepEqual(problems, []);
 });
 
-test('the three model shapes, clamp, force arrow and handle are drawn; legend and table present', async () => {
+test('the five model shapes, clamp, force arrow and handle are drawn; legend and table present', async () => {
   for (const m of MODELS) {
     const d = await shapeD(m);
-    assert.ok(d && d.length > 50 && /^M[\d.]+ [\d.]+L/.test(d), `shape-${m} has a path, got ${d?.slice(0, 40)}`);
+    assert.ok(d && d.length > (m === 'prb' ? 15 : 50) && /^M[\d.]+ [\d.]+L/.test(d), `shape-${m} has a path, got ${d?.slice(0, 40)}`);
     const box = await page.locator(`#shape-${m}`).boundingBox();
     assert.ok(box && box.width > 50, `shape-${m} is visible with a width, got ${JSON.stringify(box)}`);
     assert.ok(await page.locator(`#toggle-${m}`).isChecked(), `legend toggle for ${m} checked`);
@@ -116,7 +116,7 @@ test('the three model shapes, clamp, force arrow and handle are drawn; legend an
   const ds = await Promise.all(MODELS.map(shapeD));
   assert.notEqual(ds[0], ds[2], 'exact and cc shapes differ for the default load');
   assert.ok(await page.locator('[data-testid="clamp"]').isVisible(), 'clamp drawn');
-  assert.ok(await page.locator('[data-testid="force-arrow"]').isVisible(), 'force arrow drawn');
+  assert.ok(await page.locator('#force-0').isVisible(), 'force arrow drawn');
   assert.match(await text('[data-testid="alpha"]'), /α = \|F\|L²\/EI = 2\.000/);
   assert.match(await text('#badges'), /stable/i);
   // the default preset is fy = 2 EI/L²: exact elastica tip near (0.8394, 0.4935)
@@ -175,7 +175,7 @@ test('the focused handle moves the force with the arrow keys; the focus ring is 
   await page.keyboard.press('PageUp');
   await settled();
   assert.ok(Number(await page.inputValue('#in-m')) > 0, 'PageUp raised the moment');
-  assert.ok(await page.locator('[data-testid="moment"]').isVisible(), 'moment indication drawn');
+  assert.ok(await page.locator('#moment-0').isVisible(), 'moment indication drawn');
   assert.deepEqual(problems, []);
 });
 

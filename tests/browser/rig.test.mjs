@@ -1,0 +1,214 @@
+// Browser test of the flexure-rig page (www/rig.html): statics drawing and readouts, the l01
+// slider by keyboard, a circle-trajectory run in the worker (progress, error table and plots,
+// hinge vs flexure feedforward), playback, cancel, and the 360 px layout.
+// Debian chromium through playwright-core; no browser download.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { startServer } from './server.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const repo = path.resolve(here, '..', '..');
+const www = path.join(repo, 'www');
+const artifacts = path.join(repo, 'artifacts', 'browser');
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const LAUNCH_ARGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
+];
+
+let server;
+let browser;
+let context;
+let page;
+const problems = [];
+
+function watch(p) {
+  p.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`console.error: ${msg.text()}`);
+  });
+  p.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
+  p.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
+  p.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
+  });
+}
+
+before(async () => {
+  assert.ok(
+    fs.existsSync(path.join(www, 'pkg', 'flexlab.js')) && fs.existsSync(path.join(www, 'pkg', 'flexlab_bg.wasm')),
+    'www/pkg/flexlab.js and flexlab_bg.wasm must exist: run `make build` first',
+  );
+  assert.ok(fs.existsSync(CHROMIUM), `chromium not found at ${CHROMIUM}`);
+  fs.mkdirSync(artifacts, { recursive: true });
+  server = await startServer(www);
+  browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
+  context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
+  page = await context.newPage();
+  watch(page);
+  const t0 = Date.now();
+  await page.goto(`${server.url}rig.html`);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
+  console.log(`# rig page ready in ${Date.now() - t0} ms`);
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const num = async (sel) => Number((await page.locator(sel).innerText()).replace('−', '-'));
+
+test('the arm is drawn to scale with its parts and readouts', async () => {
+  const svg = page.locator('#rig');
+  assert.equal(await svg.locator('polyline.flexure').count(), 2, 'two flexure centre lines');
+  assert.ok(await svg.locator('polygon.body').count() >= 2, 'two rigid bodies');
+  assert.ok(await svg.locator('polygon.housing').count() >= 2, 'two actuator housings');
+  assert.equal(await svg.locator('line.link').count(), 2, 'two links');
+  assert.equal(await svg.locator('.com').count(), 2, 'two centres of mass');
+  assert.equal(await svg.locator('[data-testid="end-mark"]').count(), 1, 'end point');
+  assert.equal(await svg.locator('[data-testid="scale-bar"]').count(), 1, 'scale bar');
+  assert.ok(Number(await svg.locator('[data-testid="scale-bar"]').getAttribute('data-mm')) > 0);
+  assert.ok(await page.locator('#inset-1 polyline.flexure').count() >= 1, 'close-up of flexure 1');
+  // Nominal rods: a nearly straight arm ending near (1079, −1.5) mm.
+  const x = await num('#out-x');
+  const y = await num('#out-y');
+  assert.ok(Math.abs(x - 1079.1) < 1, `end x ${x}`);
+  assert.ok(Math.abs(y + 1.54) < 0.5, `end y ${y}`);
+  assert.equal(await page.locator('#out-stable').innerText(), 'stable');
+  assert.ok(await num('#out-f1') > 100, 'FA1 carries the arm');
+  assert.equal(await page.locator('#rig-error').isHidden(), true);
+});
+
+test('moving the l01 slider with the keyboard re-solves and redraws', async () => {
+  const before = {
+    y: await num('#out-y'),
+    t1: await num('#out-t1'),
+    end: await page.locator('[data-testid="end-mark"]').getAttribute('data-y'),
+    flex: await page.locator('#rig polyline.flexure').first().getAttribute('points'),
+  };
+  await page.focus('#l01-range');
+  for (let i = 0; i < 30; i++) await page.keyboard.press('ArrowRight'); // +3 mm
+  await page.waitForFunction((y0) => document.querySelector('#out-y').textContent.replace('−', '-') !== y0, String(before.y));
+  await page.waitForTimeout(100);
+  const l01 = Number(await page.locator('#l01-num').inputValue());
+  assert.ok(Math.abs(l01 - 137.1) < 0.05, `l01 box follows the slider: ${l01}`);
+  const y = await num('#out-y');
+  const t1 = await num('#out-t1');
+  assert.ok(y - before.y > 20, `end rises when rod 1 extends: ${before.y} -> ${y}`);
+  assert.ok(t1 > before.t1, `θf1 grows: ${before.t1} -> ${t1}`);
+  assert.notEqual(await page.locator('[data-testid="end-mark"]').getAttribute('data-y'), before.end, 'end mark moved');
+  assert.notEqual(await page.locator('#rig polyline.flexure').first().getAttribute('points'), before.flex, 'flexure 1 redrawn');
+  // The number box drives the slider too.
+  await page.fill('#l02-num', '120');
+  await page.waitForFunction(() => document.querySelector('#l02-range').value === '120');
+  await page.waitForTimeout(100);
+  assert.ok(await num('#out-y') > y + 50, 'l02 = 120 mm lifts the end further');
+  await page.click('#nominal');
+  await page.waitForTimeout(150);
+  assert.ok(Math.abs(await num('#out-y') + 1.54) < 0.5, 'nominal rods restore the straight arm');
+});
+
+test('circle trajectory: progress, then hinge errors of mm and flexure errors far smaller', async () => {
+  await page.check('#traj-circle');
+  await page.check('#ff-hinge');
+  await page.check('#ff-flexure');
+  await page.uncheck('#ff-flexure-dynamic');
+  await page.selectOption('#sim', 'dynamic');
+  const t0 = Date.now();
+  await page.click('#run');
+  // The progress state is shown at once (the run lives in a worker).
+  assert.equal(await page.locator('#progress').isVisible(), true, 'progress bar shown');
+  assert.equal(await page.locator('#cancel').isEnabled(), true, 'cancel enabled while running');
+  assert.equal(await page.locator('#run').isEnabled(), false, 'run disabled while running');
+  // The page keeps responding while the worker runs.
+  const tick = await page.evaluate(() => new Promise((r) => { const t = performance.now(); requestAnimationFrame(() => r(performance.now() - t)); }));
+  assert.ok(tick < 500, `animation frame within ${tick} ms during the run`);
+  await page.waitForFunction(() => document.querySelector('#run-status').textContent.startsWith('Done'), null, { timeout: 60000 });
+  console.log(`# circle run (hinge + flexure, 2 × 500 steps) in ${Date.now() - t0} ms: ${await page.locator('#run-status').innerText()}`);
+  assert.equal(await page.locator('#progress').isHidden(), true, 'progress hidden when done');
+
+  const cell = async (ff, col) => Number(await page.locator(`#err-table tr[data-ff="${ff}"] td[data-col="${col}"]`).getAttribute('data-m'));
+  const h = { dx: await cell('hinge', 'max-dx'), dy: await cell('hinge', 'max-dy') };
+  const f = { dx: await cell('flexure', 'max-dx'), dy: await cell('flexure', 'max-dy') };
+  console.log(`# max errors: hinge ${h.dx * 1e3} / ${h.dy * 1e3} mm, flexure ${f.dx * 1e6} / ${f.dy * 1e6} µm`);
+  assert.ok(h.dx > 3e-3 && h.dx < 20e-3, `hinge max |Δx| of several mm: ${h.dx}`);
+  assert.ok(h.dy > 8e-3 && h.dy < 40e-3, `hinge max |Δy| of several mm: ${h.dy}`);
+  assert.ok(Math.max(f.dx, f.dy) < 1e-4, `flexure feedforward within 0.1 mm: ${f.dx}, ${f.dy}`);
+  assert.ok(Math.max(f.dx, f.dy) < Math.max(h.dx, h.dy) / 100, 'flexure model far better than hinges');
+  assert.match(await page.locator('#err-table tr[data-ff="hinge"] td[data-col="max-dy"]').innerText(), /mm/);
+
+  for (const id of ['plot-dx', 'plot-dy', 'plot-path', 'plot-l01', 'plot-l02']) {
+    const n = await page.locator(`#${id} svg path.fl-series`).count();
+    assert.ok(n >= 2, `${id}: ${n} series drawn`);
+  }
+  assert.equal(await page.locator('#plot-dx .fl-legend li').count(), 2, 'Δx legend: hinge and flexure');
+  assert.ok(await page.locator('#rig [data-testid="demand-path"]').count() === 1, 'demand path overlaid on the arm');
+
+  // Log scale of |Δ| redraws.
+  await page.check('#log-err');
+  assert.ok((await page.locator('#plot-dy svg text.fl-tick').allTextContents()).some((t) => t.startsWith('10')), 'log ticks');
+  await page.uncheck('#log-err');
+});
+
+test('play animates the arm along the computed motion and the time slider scrubs', async () => {
+  const y0 = await num('#out-y');
+  await page.click('#play');
+  assert.equal(await page.locator('#play').getAttribute('aria-pressed'), 'true');
+  await page.waitForFunction(() => Number(document.querySelector('#time').value) > 30, null, { timeout: 10000 });
+  await page.click('#play'); // pause
+  assert.equal(await page.locator('#play').getAttribute('aria-pressed'), 'false');
+  const i = Number(await page.locator('#time').inputValue());
+  assert.ok(i > 30, `time index advanced: ${i}`);
+  assert.match(await page.locator('#time-out').innerText(), /t = \d+\.\d\d s/);
+  assert.notEqual(await num('#out-y'), y0, 'arm moved with the recorded rods');
+  assert.ok(Math.abs(await num('#out-x') - 1000) < 40, 'end on the circle around x = 1000 mm');
+  assert.equal(await page.locator('#rig .achieved-dot').count(), 1, 'simulated end point marked');
+  assert.equal(await page.locator('#plot-dx .t-cursor').count(), 1, 'time cursor on the error plot');
+  await page.screenshot({ path: path.join(artifacts, 'rig.png'), fullPage: true });
+  // Scrub with the keyboard.
+  await page.focus('#time');
+  await page.keyboard.press('Home');
+  await page.waitForTimeout(100);
+  assert.equal(await page.locator('#time-out').innerText(), 't = 0.00 s');
+  assert.ok(Math.abs(await num('#out-y') + 25) < 25, `t = 0: bottom of the circle, y ${await num('#out-y')}`);
+});
+
+test('a long run can be cancelled', async () => {
+  await page.check('#traj-line');
+  await page.check('#ff-flexure-dynamic');
+  await page.click('#run');
+  await page.waitForFunction(() => document.querySelector('#run-status').textContent.startsWith('Running'), null, { timeout: 10000 });
+  await page.click('#cancel');
+  await page.waitForFunction(() => document.querySelector('#run-status').textContent === 'Cancelled.', null, { timeout: 15000 });
+  assert.equal(await page.locator('#run').isEnabled(), true, 'run enabled again');
+  assert.equal(await page.locator('#progress').isHidden(), true);
+  await page.check('#traj-circle');
+  await page.uncheck('#ff-flexure-dynamic');
+});
+
+test('no console errors or uncaught exceptions', () => {
+  assert.deepEqual(problems, []);
+});
+
+test('360 px wide: no horizontal scroll, dark scheme renders', async () => {
+  const ctx = await browser.newContext({ viewport: { width: 360, height: 780 }, colorScheme: 'dark' });
+  const p = await ctx.newPage();
+  const local = [];
+  p.on('pageerror', (e) => local.push(e.message));
+  p.on('console', (m) => { if (m.type() === 'error') local.push(m.text()); });
+  await p.goto(`${server.url}rig.html`);
+  await p.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
+  const [sw, cw] = await p.evaluate(() => [document.documentElement.scrollWidth, document.documentElement.clientWidth]);
+  assert.ok(sw <= cw, `no horizontal scroll at 360 px: ${sw} > ${cw}`);
+  const bg = await p.evaluate(() => getComputedStyle(document.body).backgroundColor);
+  assert.notEqual(bg, 'rgb(246, 247, 249)', 'dark background');
+  assert.equal(await p.locator('#rig polyline.flexure').count(), 2);
+  assert.ok(await p.locator('a[href="index.html"]').isVisible(), 'link back to the main view');
+  assert.ok(await p.locator('a[href="analysis.html"]').isVisible(), 'link to the analysis page');
+  assert.deepEqual(local, []);
+  await ctx.close();
+});
