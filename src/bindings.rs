@@ -32,8 +32,28 @@ fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T
         } else {
             format!("{root}.{path}")
         };
-        JsError::new(&format!("{field}: {}", e.into_inner()))
+        JsError::new(&format!("{field}: {}", plain(&e.into_inner().to_string())))
     })
+}
+
+/// Deserializer messages in plain words: "invalid type: unit value, expected f64" becomes
+/// "must be a number, got null".
+fn plain(msg: &str) -> String {
+    let msg = msg.trim_start_matches("Error: ");
+    if let Some(rest) = msg.strip_prefix("invalid type: ") {
+        if let Some((got, expected)) = rest.split_once(", expected ") {
+            let got = got
+                .replace("unit value", "null")
+                .replace("floating point", "number");
+            let expected = match expected {
+                "f64" | "i64" | "u64" | "f32" => "a number",
+                e if e.starts_with("a sequence") || e.starts_with("an array") => "an array",
+                e => e,
+            };
+            return format!("must be {expected}, got {got}");
+        }
+    }
+    msg.to_string()
 }
 
 /// Solve a scenario (see the README for the format). `previous`, optional, is an earlier

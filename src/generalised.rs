@@ -78,6 +78,10 @@ pub fn potential<D: Discretisation + ?Sized>(d: &D, q: &[f64], loads: &[TipLoad]
     Evaluation { value, grad, hess }
 }
 
+/// Most Newton iterations one continuation may spend before it reports non-convergence
+/// (keeps a hopeless load from freezing a caller).
+pub const ITERATION_BUDGET: usize = 1500;
+
 /// Scores a step-off direction v at (λ, q): the sign with a positive score is taken.
 pub type SideRule<'a> = &'a dyn Fn(f64, &DVector<f64>, &DVector<f64>) -> f64;
 
@@ -114,6 +118,21 @@ pub fn continuation(
     let mut dl: f64 = (2.0 / (1.0 + size)).min(1.0);
     let mut last = None;
     while lambda < 1.0 {
+        if total > ITERATION_BUDGET {
+            let msg = format!(
+                "no equilibrium found within {ITERATION_BUDGET} Newton iterations (continuation reached {:.1}% of the load)",
+                100.0 * lambda
+            );
+            let out = last.unwrap_or_else(|| at(lambda, q.clone()));
+            return (
+                minimize::Outcome {
+                    converged: false,
+                    ..out
+                },
+                total,
+                Some(msg),
+            );
+        }
         let lt = (lambda + dl).min(1.0);
         let out = at(lt, q.clone());
         total += out.iterations;

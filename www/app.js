@@ -1,90 +1,148 @@
 // Flexlab page: state, events and the solve/draw loop.
 // The mechanics are in the wasm package; this file only moves numbers around.
-import { SYSTEMS, loadToSolver, resultToNondim, fmt, show, fromDisplay, toDisplay, parseNumber } from './units.js';
-import { PRESETS, DEFAULT_PRESET } from './presets.js';
-import { createView, MODELS, FORCE_SCALE, clampToWorld } from './draw.js';
+import { SYSTEMS, mechToSolver, resultToNondim, fmt, show, fromDisplay, toDisplay, parseNumber } from './units.js';
+import { PRESETS, DEFAULT_PRESET, presetById } from './presets.js';
+import { createView, clampToWorld, ASPECT } from './draw.js';
+import { MODELS } from './models.js';
 import { createSolver } from './solver.js';
+import { createEditor, getPath } from './editor.js';
+import { renderTipTable, renderComplianceTable } from './tables.js';
+import * as M from './mechanism.js';
 
 const $ = (id) => document.getElementById(id);
 const LOAD_KEYS = ['fx', 'fy', 'm'];
 const INPUT_QUANTITY = { fx: 'force', fy: 'force', m: 'moment' };
-const KEY_FORCE_STEP = 0.1; // EI/L² per arrow key press
-const KEY_MOMENT_STEP = 0.05; // EI/L per PageUp/PageDown
-const MAX_TRACK_STEP = 2; // EI/L² per frame while following the pointer
+const SOLVE_TIMEOUT_MS = 5000;
+
+/**
+ * The whole UI state, serialisable (JSON): what a URL hash would hold. Everything else in
+ * `state` is derived or transient (results, drags, errors).
+ */
+function defaultUi() {
+  const p = presetById(DEFAULT_PRESET);
+  return {
+    v: 1,
+    preset: p.id,
+    units: 'nondim',
+    mech: p.mech(),
+    visible: Object.fromEntries(MODELS.map((m) => [m.id, true])),
+    ellipseScale: p.view.ellipseScale, // probe force magnitude for the ellipses, EI/L²
+    forceScale: p.view.forceScale, // arrow length, L per EI/L²
+    forceStep: keyStepFor(p.view), // EI/L² per arrow key press
+    tensionMax: p.view.tensionMax,
+    world: { ...p.view.world }, // the fixed world window, in L
+    selected: 0, // selected pad (load panel, keyboard)
+    editPoints: false, // drag routing points and probes instead of loads
+  };
+}
+
+function keyStepFor(view) {
+  return M.niceStep((0.008 * (view.world.x1 - view.world.x0)) / view.forceScale);
+}
 
 const state = {
+  ui: defaultUi(),
   sys: SYSTEMS.nondim,
-  load: { fx: 0, fy: 0, m: 0 }, // requested load, non-dimensional
-  shownLoad: { fx: 0, fy: 0, m: 0 }, // load of the picture on screen
-  visible: { exact: true, scm: true, cc: true },
-  ellipseScale: 1, // probe force magnitude for the ellipses, EI/L²
-  models: {}, // id -> { raw (for warm start), nd (for drawing), stale }
-  cold: true, // next solve without warm start (after a preset or a unit switch)
+  shownMech: null, // mechanism of the picture on screen (last good exact solve)
+  models: {}, // id -> { raw (warm start), nd (drawing), key, stale, staleReason, outdated, ms }
+  cold: true, // next solve without warm start (preset, units, structure)
   dirty: false,
-  drag: null, // { pointerId, offset: {x, y} }
-  track: null, // { target: {x, y}, framesLeft, fails }
-  error: null, // { text, field, whole, reason }
+  drag: null, // { kind: 'pad'|'route'|'probe', index, pointerId, offset, frame }
+  track: null, // { pad, target: {x, y}, framesLeft, fails }
+  error: null, // { text, path, whole, reason }
   notes: [],
-  inFlight: false, // a solve round is running in the worker
+  editNote: null,
+  inFlight: false,
   ready: false,
   firstPicture: false,
+  fitPending: null, // 'fit' (fit + scales) after the next good solve
+  expandPending: false, // grow the window after an interaction if the shape left it
+  busy: false,
 };
 
 // counters for the browser test: solve rounds must never exceed animation frames
-const stats = { frames: 0, solveRounds: 0, solves: 0, lastSolveMs: 0, maxSolveMs: 0 };
+const stats = { frames: 0, solveRounds: 0, solves: 0, lastSolveMs: 0, maxSolveMs: 0, lastRoundModels: 0, roundMs: [] };
 window.flexlabDebug = { state, stats };
 
 let view;
+let editor;
 let rafId = 0;
-// the solver client (module worker with a watchdog), created in main()
 let solver = null;
-const SOLVE_TIMEOUT_MS = 5000;
 
-// ---------------------------------------------------------------- scenario / solve
+const ui = () => state.ui;
+const mech = () => state.ui.mech;
 
-function scenarioFor(modelId, load, sys) {
-  const L = loadToSolver(sys, load);
-  const sc = {
-    model: modelId,
-    segments: [{ flexure: { length: sys.solverLength, ei: sys.solverEI } }],
-    loads: [{ segment: 0, at: [0, 0], force: [L.fx, L.fy], moment: L.m }],
-    probes: [{ segment: 0, at: [0, 0] }],
-  };
-  if (modelId === 'scm') sc.options = { modes: 3 };
-  return sc;
+// ---------------------------------------------------------------- pads (load handles)
+
+const isTip = (mm, p) => p.segment === mm.segments.length - 1 && p.at[0] === 0 && p.at[1] === 0;
+
+function padName(mm, pad, i) {
+  if (isTip(mm, pad.point) && mm.probes.length <= 1 && mm.loads.length <= 1) return 'Tip';
+  if (pad.probe != null) return `Pad ${pad.probe + 1}`;
+  return `Load ${pad.load + 1}`;
 }
 
-/** Which load input does a solver message point at? */
-function fieldOfMessage(text) {
-  if (/force\[0\]/.test(text)) return 'fx';
-  if (/force\[1\]/.test(text)) return 'fy';
-  if (/moment/.test(text)) return 'm';
-  return null;
+function pointText(mm, p) {
+  const s = state.sys;
+  const where = p.segment < 0 ? 'base' : `segment ${p.segment}`;
+  return `${where} at (${show(s, 'length', p.at[0], 3)}, ${show(s, 'length', p.at[1], 3)}) ${s.length.unit}`;
 }
 
-const finitePose = (t) => t && Number.isFinite(t.x) && Number.isFinite(t.y) && Number.isFinite(t.angle);
+/** The load of pad i in mech (created, zero, if the pad has none yet). */
+function padLoad(mm, i, create) {
+  const pad = M.padList(mm)[i];
+  if (!pad) return null;
+  if (pad.load != null) return mm.loads[pad.load];
+  if (!create) return null;
+  const l = { segment: pad.point.segment, at: [...pad.point.at], force: [0, 0], moment: 0 };
+  mm.loads.push(l);
+  return l;
+}
+
+function selectedLoadValues() {
+  const l = padLoad(mech(), ui().selected, false);
+  return { fx: l ? l.force[0] : 0, fy: l ? l.force[1] : 0, m: l ? l.moment : 0 };
+}
+
+function setSelectedLoad(partial) {
+  const l = padLoad(mech(), ui().selected, true);
+  if (!l) return;
+  if ('fx' in partial) l.force[0] = partial.fx;
+  if ('fy' in partial) l.force[1] = partial.fy;
+  if ('m' in partial) l.moment = partial.m;
+}
+
+// ---------------------------------------------------------------- solve
+
+const modelKey = () => `${state.sys.id}|${M.structureKey(mech())}`;
 
 /**
- * Start one solve round (every model once) for state.load, warm-started from the last good
- * result of each model. The exact model goes first; if it fails the whole picture is kept.
- * At most one round is in flight; the frame loop starts the next one with the latest load.
+ * Start one solve round (every shown model once, the exact always, first) for the requested
+ * mechanism, warm-started from the last good result of each model. If the exact model fails
+ * the whole picture is kept. At most one round is in flight; the frame loop starts the next.
  */
 function startSolve() {
   stats.solveRounds++;
-  const load = { ...state.load };
+  const mm = M.clone(mech());
   const sys = state.sys;
+  const key = modelKey();
   const cold = state.cold;
   state.cold = false;
-  const jobs = MODELS.map((m) => ({
-    id: m.id,
-    scenario: scenarioFor(m.id, load, sys),
-    previous: cold ? undefined : state.models[m.id]?.raw,
-    critical: m.id === 'exact',
-  }));
+  const extra = M.padList(mm).filter((p) => p.probe == null).map((p) => ({ segment: p.point.segment, at: [...p.point.at] }));
+  const jobs = MODELS.filter((m) => m.id === 'exact' || ui().visible[m.id]).map((m) => {
+    const e = state.models[m.id];
+    const warm = !cold && e?.raw && e.key === key && !e.outdated;
+    return {
+      id: m.id,
+      scenario: mechToSolver(sys, mm, m.id, m.options, m.id === 'exact' ? extra : []),
+      previous: warm ? { model: e.raw.model, state: e.raw.state } : undefined,
+      critical: m.id === 'exact',
+    };
+  });
   stats.solves += jobs.length;
+  stats.lastRoundModels = jobs.length;
   const t0 = performance.now();
   state.inFlight = true;
-  // a round that takes long gets a visible "solving…" badge
   const busyTimer = setTimeout(() => {
     state.busy = true;
     $('view').setAttribute('aria-busy', 'true');
@@ -93,7 +151,7 @@ function startSolve() {
   solver
     .run(jobs)
     .then(
-      (outcomes) => applyOutcomes(outcomes, load, sys),
+      (outcomes) => applyOutcomes(outcomes, mm, sys, key),
       (e) => {
         // timeout (the worker has been restarted) or a broken worker: keep the picture
         const text = e?.message ?? String(e);
@@ -101,7 +159,7 @@ function startSolve() {
           const en = state.models[m.id];
           if (en) Object.assign(en, { stale: true, staleReason: 'timed out' });
         }
-        state.error = { text: `Exact: ${text}`, field: null, whole: true, reason: 'timed out' };
+        state.error = { text: `Exact: ${text}`, path: null, whole: true, reason: 'timed out' };
         state.cold = true;
         return false;
       },
@@ -109,6 +167,8 @@ function startSolve() {
     .then((ok) => {
       stats.lastSolveMs = performance.now() - t0;
       stats.maxSolveMs = Math.max(stats.maxSolveMs, stats.lastSolveMs);
+      stats.roundMs.push(Math.round(stats.lastSolveMs * 100) / 100);
+      if (stats.roundMs.length > 240) stats.roundMs.shift();
       state.inFlight = false;
       clearTimeout(busyTimer);
       state.busy = false;
@@ -119,7 +179,9 @@ function startSolve() {
     });
 }
 
-function applyOutcomes(outcomes, load, sys) {
+const pathOf = (text) => /^([A-Za-z_][\w.[\]]*): /.exec(text)?.[1] ?? null;
+
+function applyOutcomes(outcomes, mm, sys, key) {
   if (sys !== state.sys) return true; // units switched meanwhile: a new cold solve is queued
   const failures = [];
   const notes = [];
@@ -134,7 +196,8 @@ function applyOutcomes(outcomes, load, sys) {
     let nd = null;
     if (o.ok) {
       nd = resultToNondim(sys, o.result);
-      if (!finitePose(nd.tip)) {
+      const t = nd.tip;
+      if (!t || ![t.x, t.y, t.angle].every(Number.isFinite)) {
         failure = 'the solver returned a non-finite tip pose';
         reason = 'not converged';
       }
@@ -143,32 +206,123 @@ function applyOutcomes(outcomes, load, sys) {
       if (reason === 'skipped') continue;
       failures.push({ model: m, text: failure, reason });
       markStale(m.id, reason);
-      if (m.id === 'exact') {
-        // keep the last good picture untouched: do not advance the approximate models either
-        for (const x of MODELS) markStale(x.id, reason);
-      }
+      if (m.id === 'exact') for (const x of MODELS) markStale(x.id, reason);
       continue;
     }
-    state.models[m.id] = { raw: o.result, nd, stale: false };
+    if (m.id === 'exact') {
+      // the probes the page added at load points that are not probes (for drag tracking)
+      nd.extraProbes = nd.probes.slice(mm.probes.length);
+      nd.probes = nd.probes.slice(0, mm.probes.length);
+    }
+    state.models[m.id] = { raw: o.result, nd, key, stale: false, outdated: false, ms: o.ms };
     if (o.result.message) notes.push({ model: m.short, text: o.result.message });
   }
   const exactOk = !failures.some((f) => f.model.id === 'exact');
-  if (exactOk) state.shownLoad = load; // approximate models that failed keep an older, faded shape
+  if (exactOk) {
+    state.shownMech = mm;
+    for (const m of MODELS) {
+      if (!ui().visible[m.id] && state.models[m.id]) state.models[m.id].outdated = true;
+    }
+  }
   if (failures.length) {
     const text = failures.map((f) => `${f.model.short}: ${f.text}`).join(' · ');
-    state.error = { text, field: fieldOfMessage(text), whole: !exactOk, reason: failures[0].reason };
+    state.error = { text, path: pathOf(failures[0].text), whole: !exactOk, reason: failures[0].reason };
   } else {
     state.error = null;
   }
-  // group identical notes: "Exact, SCM-3: stepped off ..."
   const grouped = new Map();
   for (const n of notes) grouped.set(n.text, [...(grouped.get(n.text) ?? []), n.model]);
-  state.notes = exactOk ? [...grouped].map(([text, who]) => `${who.join(', ')}: ${text}`) : state.notes;
+  if (exactOk) state.notes = [...grouped].map(([text, who]) => `${who.join(', ')}: ${text}`);
+  if (exactOk && !state.drag) {
+    if (state.fitPending) {
+      fitView({ scales: state.fitPending === 'fit+scales' });
+      state.fitPending = null;
+    } else if (state.expandPending) {
+      expandView();
+      state.expandPending = false;
+    }
+  }
   if (!state.firstPicture && exactOk) {
     state.firstPicture = true;
     document.body.dataset.ready = 'true';
   }
   return exactOk;
+}
+
+// ---------------------------------------------------------------- the world window
+
+function contentBox() {
+  const mm = state.shownMech ?? mech();
+  const pts = [];
+  for (const p of M.undeformedPoses(mm)) pts.push([p.start.x, p.start.y], [p.end.x, p.end.y]);
+  for (const m of MODELS) {
+    const nd = state.models[m.id]?.nd;
+    if (!nd || !ui().visible[m.id] || state.models[m.id].stale) continue;
+    for (const s of nd.segments) s.shape.x.forEach((x, i) => pts.push([x, s.shape.y[i]]));
+  }
+  const ex = state.models.exact?.nd;
+  if (ex?.tendon) ex.tendon.path.x.forEach((x, i) => pts.push([x, ex.tendon.path.y[i]]));
+  if (ex) for (const p of mm.probes) { const w = M.pointWorld(mm, ex.segments, p); if (w) pts.push(w); }
+  return M.bbox(pts);
+}
+
+function setWorld(win) {
+  ui().world = win;
+  view.setWorld(win);
+}
+
+/** Fit the window to the mechanism; with scales, also pick arrow, key-step and ellipse scales. */
+function fitView({ scales = false } = {}) {
+  const box = contentBox();
+  if (!box) return;
+  const W0 = ui().world.x1 - ui().world.x0;
+  const win = M.fitWindow(box, ASPECT, 0.12);
+  const W = win.x1 - win.x0;
+  const ex = state.models.exact?.nd;
+  const maj = Math.max(0, ...(ex?.probes ?? []).map((p) => Math.abs(p.ellipse?.major ?? 0)).filter(Number.isFinite));
+  if (scales && maj > 0) {
+    ui().ellipseScale = M.niceStep((0.15 * W) / maj);
+    ui().forceStep = M.niceStep((0.01 * W) / maj);
+    ui().forceScale = Number(((0.008 * W) / ui().forceStep).toPrecision(3));
+    syncEllipseSlider();
+  } else {
+    // keep the arrows the same size on screen
+    ui().forceScale = Number((ui().forceScale * (W / W0)).toPrecision(3));
+  }
+  setWorld(win);
+}
+
+/** Largest major compliance over the probes of the shown models. */
+function maxMajor() {
+  let m = 0;
+  for (const x of MODELS) {
+    if (!ui().visible[x.id]) continue;
+    for (const p of state.models[x.id]?.nd?.probes ?? []) {
+      const v = Math.abs(p.ellipse?.major ?? 0);
+      if (Number.isFinite(v)) m = Math.max(m, v);
+    }
+  }
+  return m;
+}
+
+/**
+ * After an interaction: grow the window (never shrink) if the shapes left it, and shrink the
+ * ellipse scale if an ellipse became larger than the window (e.g. a new probe at a fingertip).
+ */
+function expandView() {
+  const W = ui().world.x1 - ui().world.x0;
+  const maj = maxMajor();
+  if (maj * ui().ellipseScale > 0.6 * W) {
+    ui().ellipseScale = M.niceStep((0.15 * W) / maj);
+    syncEllipseSlider();
+    state.editNote = [state.editNote, 'ellipse size reduced to fit the view'].filter(Boolean).join('; ');
+  }
+  const box = contentBox();
+  const w = ui().world;
+  const tol = 1e-3 * (w.x1 - w.x0);
+  if (!box || M.contains(w, box, tol)) return;
+  const u = { x0: Math.min(w.x0, box.x0), x1: Math.max(w.x1, box.x1), y0: Math.min(w.y0, box.y0), y1: Math.max(w.y1, box.y1) };
+  setWorld(M.fitWindow(u, ASPECT, 0.04));
 }
 
 // ---------------------------------------------------------------- frame loop
@@ -192,36 +346,46 @@ function frame() {
   if (!state.inFlight && (state.dirty || state.track)) schedule();
 }
 
+/** World position of a point in the picture (exact model), or of the undeformed chain. */
+function pictureSegments(mm) {
+  return state.models.exact?.nd?.segments ?? M.undeformedPoses(mm);
+}
+
 /**
- * While dragging: move the load so that the arrow head (exact tip + FORCE_SCALE·F) follows the
- * pointer. One Newton step per frame on head(F) = target, with the Jacobian C + s·I taken from
- * the exact model's tip compliance (falls back to a damped fixed-point step).
+ * While dragging a pad handle: move its load so that the arrow head (exact point + s·F)
+ * follows the pointer. One Newton step per frame on head(F) = target with the Jacobian C + s·I,
+ * C the exact model's compliance at that point (a damped fixed-point step as a fallback).
  */
 function trackStep() {
   const tr = state.track;
-  const exact = state.models.exact?.nd;
-  if (!exact?.tip || tr.fails > 8) {
+  const ex = state.models.exact?.nd;
+  const mm = state.shownMech;
+  const pads = mm ? M.padList(mm) : [];
+  const pad = pads[tr.pad];
+  if (!ex || !pad || tr.fails > 8) {
     state.track = null;
     return;
   }
-  const s = FORCE_SCALE;
-  const F = state.shownLoad;
-  const rx = tr.target.x - (exact.tip.x + s * F.fx);
-  const ry = tr.target.y - (exact.tip.y + s * F.fy);
-  if (Math.hypot(rx, ry) < 2e-4) {
+  const s = ui().forceScale;
+  const W = ui().world.x1 - ui().world.x0;
+  const F = pad.load != null ? mm.loads[pad.load].force : [0, 0];
+  const a = M.pointWorld(mm, ex.segments, pad.point);
+  const rx = tr.target.x - (a[0] + s * F[0]);
+  const ry = tr.target.y - (a[1] + s * F[1]);
+  if (Math.hypot(rx, ry) < 8e-5 * W) {
     if (!state.drag && --tr.framesLeft <= 0) state.track = null;
     return;
   }
+  const probe = pad.probe != null ? ex.probes[pad.probe] : ex.extraProbes?.[pads.slice(0, tr.pad).filter((p) => p.probe == null).length];
+  const C = probe?.compliance;
   let dx;
   let dy;
-  const C = exact.compliance;
-  const ok = C && exact.stable !== false && C.flat().every(Number.isFinite);
-  if (ok) {
-    const a = C[0][0] + s, b = 0.5 * (C[0][1] + C[1][0]), d = C[1][1] + s;
-    const det = a * d - b * b;
-    if (det > 1e-12 && a > 0) {
+  if (C && ex.stable !== false && C.flat().every(Number.isFinite)) {
+    const A = C[0][0] + s, b = 0.5 * (C[0][1] + C[1][0]), d = C[1][1] + s;
+    const det = A * d - b * b;
+    if (det > 1e-12 * (A * d) && A > 0) {
       dx = (d * rx - b * ry) / det;
-      dy = (a * ry - b * rx) / det;
+      dy = (A * ry - b * rx) / det;
     }
   }
   if (dx === undefined) {
@@ -230,140 +394,84 @@ function trackStep() {
   }
   const damp = 0.5 ** tr.fails;
   const n = Math.hypot(dx, dy) * damp;
-  const lim = n > MAX_TRACK_STEP ? MAX_TRACK_STEP / n : 1;
-  state.load.fx = F.fx + dx * damp * lim;
-  state.load.fy = F.fy + dy * damp * lim;
-  state.load.m = F.m;
+  const maxStep = (0.16 * W) / s;
+  const lim = n > maxStep ? maxStep / n : 1;
+  const l = padLoad(mech(), tr.pad, true);
+  l.force = [F[0] + dx * damp * lim, F[1] + dy * damp * lim];
   state.dirty = true;
-  syncInputs();
+  syncLoadInputs();
   if (!state.drag) tr.framesLeft--;
   if (tr.framesLeft <= 0) state.track = null;
 }
 
 // ---------------------------------------------------------------- rendering
 
-function headWorld() {
-  const t = state.models.exact?.nd?.tip ?? { x: 1, y: 0 };
-  return { x: t.x + FORCE_SCALE * state.shownLoad.fx, y: t.y + FORCE_SCALE * state.shownLoad.fy };
-}
-
-function render() {
+function padsForView(mm, segs) {
   const sys = state.sys;
-  const ex = state.models.exact?.nd;
-  const L = state.shownLoad;
-  const alpha = Math.hypot(L.fx, L.fy);
-  view.render({
-    sys,
-    load: L,
-    visible: state.visible,
-    ellipseScale: state.ellipseScale,
-    models: state.models,
-    anchor: ex?.tip ?? { x: 1, y: 0 },
-    anchorAngle: ex?.tip?.angle ?? 0,
-    forceLabel: `α = ${fmt(alpha, 2)}`,
-    momentLabel: `m = ${show(sys, 'moment', L.m, sys.id === 'nondim' ? 3 : 1)} ${sys.moment.unit}`,
-    dragging: !!state.drag,
+  const pads = M.padList(mm);
+  const single = pads.length === 1;
+  return pads.map((pad, i) => {
+    const f = M.frameOf(mm, segs, pad.point.segment);
+    const anchor = f ? M.framePoint(f, pad.point.at) : [0, 0];
+    const load = pad.load != null ? mm.loads[pad.load] : null;
+    const F = load ? Math.hypot(load.force[0], load.force[1]) : 0;
+    const name = padName(mm, pad, i);
+    const tip = isTip(mm, pad.point);
+    const fx = load ? load.force[0] : 0, fy = load ? load.force[1] : 0;
+    return {
+      anchor,
+      angle: f?.angle ?? 0,
+      load,
+      selected: i === ui().selected && !single,
+      id: tip && name === 'Tip' ? 'tip-handle' : `pad-handle-${i}`,
+      forceLabel: single ? `α = ${fmt(F, 2)}` : `${name}: ${show(sys, 'force', F, sys.id === 'nondim' ? 3 : 2)}`,
+      momentLabel: `m = ${show(sys, 'moment', load?.moment ?? 0, sys.id === 'nondim' ? 3 : 1)} ${sys.moment.unit}`,
+      label:
+        `${name === 'Tip' ? 'Tip' : name} force handle` +
+        `${pad.probe != null && name !== 'Tip' ? ` (${pointText(mm, pad.point)})` : ''}: ` +
+        `fx ${show(sys, 'force', fx)}, fy ${show(sys, 'force', fy)} ${sys.force.unit}`,
+    };
   });
 }
 
-function stateCell(entry) {
-  if (!entry?.nd) return { icon: '⚠', text: 'no result', cls: 'bad' };
-  if (entry.stale) return { icon: '⚠', text: `${entry.staleReason ?? 'failed'}, last good shown`, cls: 'bad' };
-  if (entry.nd.stable === false) return { icon: '⚠', text: 'UNSTABLE', cls: 'bad' };
-  return { icon: '✓', text: `stable · ${entry.nd.iterations ?? '?'} it`, cls: 'good' };
-}
-
-/** Short number for the error columns: fixed decimals, or a 2-digit mantissa when tiny. */
-function compact(v, digits) {
-  if (Number.isFinite(v) && v !== 0 && Math.abs(v) < 10 ** -digits) {
-    return v.toExponential(1).replace('e', 'e').replace(/-/g, '−');
-  }
-  return fmt(v, digits);
-}
-
-function renderTable() {
-  const sys = state.sys;
-  const body = $('table-body');
+function render() {
+  const mm = state.shownMech ?? mech();
+  const segs = pictureSegments(mm);
   const ex = state.models.exact?.nd;
-  for (const m of MODELS) {
-    let row = $(`row-${m.id}`);
-    if (!row) {
-      row = document.createElement('tr');
-      row.id = `row-${m.id}`;
-      row.dataset.testid = `row-${m.id}`;
-      row.innerHTML =
-        `<th scope="row"><span class="swatch m-${m.id}" aria-hidden="true"></span>${m.short}</th>` +
-        '<td data-col="x"></td><td data-col="y"></td><td data-col="angle"></td>' +
-        '<td data-col="dr"></td><td data-col="dtheta"></td><td data-col="state"></td>';
-      body.appendChild(row);
-    }
-    const e = state.models[m.id];
-    const nd = e?.nd;
-    const cells = Object.fromEntries([...row.querySelectorAll('td')].map((td) => [td.dataset.col, td]));
-    const deg = (a) => fmt((a * 180) / Math.PI, 2);
-    cells.x.textContent = nd?.tip ? show(sys, 'length', nd.tip.x) : '—';
-    cells.y.textContent = nd?.tip ? show(sys, 'length', nd.tip.y) : '—';
-    cells.angle.textContent = nd?.tip ? deg(nd.tip.angle) : '—';
-    if (m.id === 'exact') {
-      cells.dr.textContent = 'ref.';
-      cells.dtheta.textContent = 'ref.';
-    } else if (nd?.tip && ex?.tip) {
-      const dr = Math.hypot(nd.tip.x - ex.tip.x, nd.tip.y - ex.tip.y);
-      cells.dr.textContent = compact(toDisplay(sys, 'length', dr), sys.length.digits);
-      cells.dr.title = `${fmt(dr * 100, 3)} % of L`;
-      cells.dtheta.textContent = compact(((nd.tip.angle - ex.tip.angle) * 180) / Math.PI, 2);
-    } else {
-      cells.dr.textContent = '—';
-      cells.dtheta.textContent = '—';
-    }
-    const st = stateCell(e);
-    const stHtml = `<span class="st-icon" aria-hidden="true">${st.icon}</span> <span class="st-text">${st.text}</span>`;
-    if (cells.state.innerHTML !== stHtml) cells.state.innerHTML = stHtml;
-    cells.state.className = st.cls;
-    cells.state.title = st.text;
-    cells.state.setAttribute('aria-label', st.text);
-    row.classList.toggle('hidden-model', !state.visible[m.id]);
-    row.classList.toggle('flagged', st.cls === 'bad');
-  }
-}
-
-function renderComplianceTable() {
-  const sys = state.sys;
-  const body = $('compliance-body');
-  for (const m of MODELS) {
-    let row = $(`crow-${m.id}`);
-    if (!row) {
-      row = document.createElement('tr');
-      row.id = `crow-${m.id}`;
-      row.innerHTML =
-        `<th scope="row"><span class="swatch m-${m.id}" aria-hidden="true"></span>${m.short}</th>` +
-        '<td data-col="major"></td><td data-col="minor"></td><td data-col="axis"></td>';
-      body.appendChild(row);
-    }
-    const e = state.models[m.id]?.nd?.ellipse;
-    const [c1, c2, c3] = row.querySelectorAll('td');
-    const ok = e && Number.isFinite(e.major);
-    c1.textContent = ok ? compact(toDisplay(sys, 'compliance', e.major), sys.compliance.digits) : '—';
-    // an inextensible model has a rank-1 force→tip-position compliance: show round-off as 0
-    const minor = ok && Math.abs(e.minor) < 1e-9 * Math.abs(e.major) ? 0 : e?.minor;
-    c2.textContent = ok ? compact(toDisplay(sys, 'compliance', minor), sys.compliance.digits) : '—';
-    c3.textContent = ok ? fmt((e.angle * 180) / Math.PI, 1) : '—';
-    row.classList.toggle('hidden-model', !state.visible[m.id]);
-    row.classList.toggle('flagged', !!state.models[m.id]?.stale);
-  }
+  const route = (mm.tendon?.route ?? []).map((p) => M.pointWorld(mm, segs, p));
+  const probes = mm.probes.map((p) => M.pointWorld(mm, segs, p));
+  view.render({
+    sys: state.sys,
+    mech: mm,
+    undeformed: M.undeformedPoses(mm),
+    visible: ui().visible,
+    ellipseScale: ui().ellipseScale,
+    forceScale: ui().forceScale,
+    momentRange: 20 * Math.PI * ui().forceStep,
+    models: state.models,
+    pads: padsForView(mm, segs),
+    editPoints: ui().editPoints && !!ex,
+    route,
+    probes,
+    pointLabels: {
+      route: (mm.tendon?.route ?? []).map((p, i) => `Tendon routing point ${i + 1} (${pointText(mm, p)})`),
+      probe: mm.probes.map((p, i) => `Probe ${i + 1} (${pointText(mm, p)})`),
+    },
+    drag: state.drag,
+  });
 }
 
 function renderBadges() {
   const out = [];
   if (state.busy) out.push('<span class="badge busy" data-testid="busy">solving…</span>');
   if (state.error?.whole) {
-    const why = { 'not converged': 'no equilibrium found', 'timed out': 'solver timed out' }[state.error.reason] ?? 'load rejected';
+    const why = { 'not converged': 'no equilibrium found', 'timed out': 'solver timed out' }[state.error.reason] ?? 'input rejected';
     out.push(`<span class="badge bad">⚠ ${why}: last good picture shown</span>`);
   }
   for (const m of MODELS) {
     if (state.error?.whole) break;
     const e = state.models[m.id];
-    if (!e?.nd) continue;
+    if (!e?.nd || !ui().visible[m.id]) continue;
     if (e.stale) out.push(`<span class="badge bad">⚠ ${m.short}: ${e.staleReason ?? 'failed'}, last good shape</span>`);
     else if (e.nd.stable === false) out.push(`<span class="badge bad">⚠ ${m.short}: unstable equilibrium</span>`);
   }
@@ -374,57 +482,129 @@ function renderBadges() {
   if (box.innerHTML !== html) box.innerHTML = html;
 }
 
+function probeLabels(mm) {
+  const pads = M.padList(mm);
+  return mm.probes.map((p, j) => {
+    const hasLoad = pads[j]?.load != null;
+    return `Probe ${j + 1} · ${pointText(mm, p)}${hasLoad ? ' · loaded pad' : ''}`;
+  });
+}
+
 function renderPanel() {
   const sys = state.sys;
-  const L = state.load;
+  const L = selectedLoadValues();
   $('alpha').textContent = fmt(Math.hypot(L.fx, L.fy), 3);
   $('beta').textContent = fmt(L.m, 3);
   const msg = $('message');
   if (state.error) {
     msg.hidden = false;
-    msg.textContent =
-      (!state.error.whole
-        ? 'Some models failed (their last good shapes are shown faded). '
-        : state.error.reason === 'not converged'
-          ? 'No equilibrium found for this load — showing the last good picture. '
-          : state.error.reason === 'timed out'
-            ? 'The solver took too long for this load — showing the last good picture. '
-            : 'Solver rejected this load — showing the last good picture. ') +
-      state.error.text;
+    const lead = !state.error.whole
+      ? 'Some models failed (their last good shapes are shown faded). '
+      : state.error.reason === 'not converged'
+        ? 'No equilibrium found — showing the last good picture. '
+        : state.error.reason === 'timed out'
+          ? 'The solver took too long — showing the last good picture. '
+          : state.error.reason === 'parse'
+            ? ''
+            : 'Solver rejected the input — showing the last good picture. ';
+    msg.textContent = lead + state.error.text;
   } else {
     msg.hidden = true;
     msg.textContent = '';
   }
+  editor.jsonSolverError(state.error?.whole && state.error.reason === 'input rejected' ? state.error.text : null);
+  // the load panel inputs point at the selected pad's load
+  const selLoad = M.padList(mech())[ui().selected];
+  const li = selLoad?.load;
+  const paths = { fx: li != null ? `loads[${li}].force[0]` : '', fy: li != null ? `loads[${li}].force[1]` : '', m: li != null ? `loads[${li}].moment` : '' };
+  const errPath = state.error?.path ?? null;
   for (const k of LOAD_KEYS) {
     const inp = $(`in-${k}`);
-    const invalid = inp.dataset.parseError === '1' || (state.error?.field === k);
+    inp.dataset.path = paths[k];
+    const invalid = inp.dataset.parseError === '1' || (errPath && paths[k] && errPath === paths[k]);
     inp.setAttribute('aria-invalid', invalid ? 'true' : 'false');
   }
-  $('note').textContent = (state.notes ?? []).join(' · ');
-  renderTable();
-  renderComplianceTable();
+  const tIn = $('in-tension');
+  tIn.setAttribute('aria-invalid', tIn.dataset.parseError === '1' || errPath === 'tendon.tension' ? 'true' : 'false');
+  $('note').textContent = [state.editNote, ...(state.notes ?? [])].filter(Boolean).join(' · ');
+  renderTipTable($('table-body'), { sys, models: state.models, visible: ui().visible });
+  const mm = state.shownMech ?? mech();
+  renderComplianceTable($('compliance-body'), { sys, models: state.models, visible: ui().visible, probeLabels: probeLabels(mm) });
   renderBadges();
+  renderPresetsPressed();
+  renderKeyStep();
+  renderPadSelect();
+  renderTendon();
+  editor.render(mech(), sys, errPath);
+}
+
+function renderKeyStep() {
+  const sys = state.sys;
+  const v = show(sys, 'force', ui().forceStep, 4);
+  const t = `, ±${v.includes('.') && !v.includes('e') ? v.replace(/0+$/, '').replace(/\.$/, '') : v} ${sys.force.unit} per press`;
+  if ($('key-step').textContent !== t) $('key-step').textContent = t;
+}
+
+function renderPresetsPressed() {
+  const cur = JSON.stringify(mech());
   for (const p of PRESETS) {
-    const on = LOAD_KEYS.every((k) => state.load[k] === p.load[k]);
-    $(`preset-${p.id}`).setAttribute('aria-pressed', on ? 'true' : 'false');
+    const on = JSON.stringify(p.mech()) === cur;
+    const b = $(`preset-${p.id}`);
+    if (b.getAttribute('aria-pressed') !== String(on)) b.setAttribute('aria-pressed', on ? 'true' : 'false');
   }
-  const h = view.handle;
-  h.setAttribute(
-    'aria-label',
-    `Tip force handle: fx ${show(sys, 'force', state.shownLoad.fx)}, fy ${show(sys, 'force', state.shownLoad.fy)} ${sys.force.unit}`,
-  );
+}
+
+function renderPadSelect() {
+  const mm = mech();
+  const pads = M.padList(mm);
+  if (ui().selected >= pads.length) ui().selected = Math.max(0, pads.length - 1);
+  const sel = $('load-target');
+  const html = pads
+    .map((p, i) => `<option value="${i}">${padName(mm, p, i)} (${p.point.segment < 0 ? 'base' : `segment ${p.point.segment}`})</option>`)
+    .join('');
+  if (sel.dataset.html !== html) {
+    sel.innerHTML = html;
+    sel.dataset.html = html;
+  }
+  sel.value = String(ui().selected);
+  const name = pads[ui().selected] ? padName(mm, pads[ui().selected], ui().selected) : null;
+  $('load-title').textContent = !name ? 'Loads' : name === 'Tip' ? 'Tip load' : `Load at ${name.toLowerCase()}`;
+  $('pad-select-field').hidden = pads.length <= 1;
+  const none = pads.length === 0;
+  for (const k of LOAD_KEYS) $(`in-${k}`).disabled = none;
+  $('m-slider').disabled = none;
+}
+
+function renderTendon() {
+  const t = mech().tendon;
+  const sys = state.sys;
+  const sl = $('tension-slider');
+  const inp = $('in-tension');
+  $('no-tendon').hidden = !!t;
+  $('tension-help').hidden = !t;
+  $('tension-fields').hidden = !t;
+  const max = Math.max(ui().tensionMax, t?.tension ?? 0);
+  if (sl.max !== String(max)) sl.max = String(max);
+  if (t && Number.isFinite(t.tension) && document.activeElement !== sl) sl.value = String(t.tension);
+  sl.setAttribute('aria-valuetext', t ? `${show(sys, 'force', t.tension)} ${sys.force.unit}` : 'no tendon');
+  if (!(document.activeElement === inp && inp.dataset.editing === '1')) {
+    const v = t ? String(Number(toDisplay(sys, 'force', t.tension).toPrecision(7))) : '';
+    if (inp.value !== v) inp.value = v;
+    delete inp.dataset.parseError;
+  }
 }
 
 // ---------------------------------------------------------------- inputs
 
 function inputText(k) {
-  const v = toDisplay(state.sys, INPUT_QUANTITY[k], state.load[k]);
+  const v = toDisplay(state.sys, INPUT_QUANTITY[k], selectedLoadValues()[k]);
   if (!Number.isFinite(v)) return String(v);
   return String(Number(v.toPrecision(9)));
 }
 
-/** Write the load into the inputs, except one the user is typing in. */
-function syncInputs() {
+/** Write the selected load into the inputs, except one the user is typing in. */
+function syncLoadInputs() {
+  const L = selectedLoadValues();
   for (const k of LOAD_KEYS) {
     const inp = $(`in-${k}`);
     if (document.activeElement === inp && inp.dataset.editing === '1') continue;
@@ -432,8 +612,28 @@ function syncInputs() {
     delete inp.dataset.parseError;
   }
   const sl = $('m-slider');
-  if (Number.isFinite(state.load.m)) sl.value = String(state.load.m);
-  sl.setAttribute('aria-valuetext', `${show(state.sys, 'moment', state.load.m)} ${state.sys.moment.unit}`);
+  const range = 20 * Math.PI * ui().forceStep;
+  if (sl.max !== String(range)) {
+    sl.min = String(-range);
+    sl.max = String(range);
+    sl.step = String(range / 1250);
+  }
+  if (Number.isFinite(L.m)) sl.value = String(L.m);
+  sl.setAttribute('aria-valuetext', `${show(state.sys, 'moment', L.m)} ${state.sys.moment.unit}`);
+}
+
+/**
+ * An interaction (drag, slider, typed value) has ended: once the picture is up to date, grow
+ * the window if the mechanism left it. Never re-solves by itself.
+ */
+function interactionEnded() {
+  state.expandPending = true;
+  if (!state.inFlight && !state.dirty && !state.track && !state.fitPending && !state.drag && state.firstPicture) {
+    state.expandPending = false;
+    expandView();
+    renderPanel();
+    render();
+  }
 }
 
 function requestSolve() {
@@ -441,27 +641,34 @@ function requestSolve() {
   schedule();
 }
 
-function setLoad(partial, { cold = false } = {}) {
-  Object.assign(state.load, partial);
-  if (cold) state.cold = true;
+/** Apply an edit to the requested mechanism and solve it. */
+function edit(mutate, { structural = false, fit = false, cold = false } = {}) {
+  const note = mutate(mech());
+  state.editNote = typeof note === 'string' ? note : null;
+  if (structural || cold) state.cold = true;
+  // a structural edit makes it a custom mechanism: the next preset brings its own view
+  if (structural || fit) ui().preset = null;
+  if (fit) state.fitPending = 'fit+scales';
+  else state.expandPending = true;
   state.track = null;
-  syncInputs();
+  syncLoadInputs();
   renderPanel();
   requestSolve();
 }
 
 let srTimer = 0;
-function announce() {
+function announce(text) {
   clearTimeout(srTimer);
   srTimer = setTimeout(() => {
     const s = state.sys;
+    const L = selectedLoadValues();
     $('sr-status').textContent =
-      `fx ${show(s, 'force', state.load.fx)}, fy ${show(s, 'force', state.load.fy)} ${s.force.unit}, ` +
-      `m ${show(s, 'moment', state.load.m)} ${s.moment.unit}`;
+      text ??
+      `fx ${show(s, 'force', L.fx)}, fy ${show(s, 'force', L.fy)} ${s.force.unit}, m ${show(s, 'moment', L.m)} ${s.moment.unit}`;
   }, 400);
 }
 
-function wireInputs() {
+function wireLoadInputs() {
   for (const k of LOAD_KEYS) {
     const inp = $(`in-${k}`);
     inp.addEventListener('input', () => {
@@ -469,7 +676,7 @@ function wireInputs() {
       const p = parseNumber(inp.value);
       if (p.ok) {
         delete inp.dataset.parseError;
-        state.load[k] = fromDisplay(state.sys, INPUT_QUANTITY[k], p.value);
+        setSelectedLoad({ [k]: fromDisplay(state.sys, INPUT_QUANTITY[k], p.value) });
         state.track = null;
         requestSolve();
       } else {
@@ -481,7 +688,7 @@ function wireInputs() {
       const p = parseNumber(inp.value);
       if (!p.ok) {
         inp.dataset.parseError = '1';
-        state.error = { text: `${k} ${p.reason}`, field: k, whole: true };
+        state.error = { text: `${k} ${p.reason}`, path: null, whole: true, reason: 'parse' };
         renderPanel();
         return;
       }
@@ -493,21 +700,23 @@ function wireInputs() {
         commit();
         const p = parseNumber(inp.value);
         const v = p.ok ? fromDisplay(state.sys, INPUT_QUANTITY[k], p.value) : NaN;
-        // the input event has usually applied it already: solve again only if it changed
-        if (p.ok && !Object.is(v, state.load[k])) {
-          state.load[k] = v;
+        if (p.ok && !Object.is(v, selectedLoadValues()[k])) {
+          setSelectedLoad({ [k]: v });
           requestSolve();
         }
+        interactionEnded();
       } else if (ev.key === 'ArrowUp' || ev.key === 'ArrowDown') {
         ev.preventDefault();
-        const step = (k === 'm' ? KEY_MOMENT_STEP : KEY_FORCE_STEP) * (ev.shiftKey ? 10 : ev.altKey ? 0.1 : 1);
-        const cur = Number.isFinite(state.load[k]) ? state.load[k] : 0;
-        state.load[k] = cur + (ev.key === 'ArrowUp' ? step : -step);
+        const base = k === 'm' ? ui().forceStep / 2 : ui().forceStep;
+        const step = base * (ev.shiftKey ? 10 : ev.altKey ? 0.1 : 1);
+        const cur = Number.isFinite(selectedLoadValues()[k]) ? selectedLoadValues()[k] : 0;
+        setSelectedLoad({ [k]: cur + (ev.key === 'ArrowUp' ? step : -step) });
         delete inp.dataset.editing;
         inp.value = inputText(k);
         delete inp.dataset.parseError;
         state.track = null;
-        syncInputs();
+        state.expandPending = true;
+        syncLoadInputs();
         requestSolve();
       }
     });
@@ -520,95 +729,253 @@ function wireInputs() {
   }
   const sl = $('m-slider');
   sl.addEventListener('input', () => {
-    state.load.m = Number(sl.value);
+    setSelectedLoad({ m: Number(sl.value) });
     state.track = null;
-    syncInputs();
+    syncLoadInputs();
     renderPanel();
     requestSolve();
   });
+  sl.addEventListener('change', interactionEnded);
+  $('load-target').addEventListener('change', (ev) => {
+    selectPad(Number(ev.target.value));
+  });
 }
 
-function wireHandle() {
-  const h = view.handle;
-  h.addEventListener('pointerdown', (ev) => {
-    if (ev.pointerType === 'mouse' && ev.button !== 0) return;
+function selectPad(i) {
+  if (ui().selected === i) return;
+  ui().selected = i;
+  for (const k of LOAD_KEYS) delete $(`in-${k}`).dataset.editing;
+  syncLoadInputs();
+  renderPanel();
+  render();
+}
+
+function wireTendon() {
+  const sl = $('tension-slider');
+  sl.addEventListener('input', () => {
+    if (!mech().tendon) return;
+    mech().tendon.tension = Number(sl.value);
+    state.track = null;
+    renderTendon();
+    requestSolve();
+  });
+  sl.addEventListener('change', () => {
+    interactionEnded();
+    announce(`tendon tension ${show(state.sys, 'force', mech().tendon?.tension ?? 0)} ${state.sys.force.unit}`);
+  });
+  const inp = $('in-tension');
+  inp.addEventListener('input', () => {
+    inp.dataset.editing = '1';
+    const p = parseNumber(inp.value);
+    if (!p.ok || !mech().tendon) {
+      inp.dataset.parseError = '1';
+      renderPanel();
+      return;
+    }
+    delete inp.dataset.parseError;
+    mech().tendon.tension = fromDisplay(state.sys, 'force', p.value);
+    requestSolve();
+    renderPanel();
+  });
+  inp.addEventListener('keydown', (ev) => {
+    if (ev.key === 'Enter') {
+      delete inp.dataset.editing;
+      interactionEnded();
+    } else if ((ev.key === 'ArrowUp' || ev.key === 'ArrowDown') && mech().tendon) {
+      ev.preventDefault();
+      const step = 0.05 * (ev.shiftKey ? 10 : ev.altKey ? 0.1 : 1);
+      const t = mech().tendon;
+      t.tension = Math.max(0, Number((t.tension + (ev.key === 'ArrowUp' ? step : -step)).toPrecision(10)));
+      delete inp.dataset.editing;
+      state.expandPending = true;
+      renderTendon();
+      requestSolve();
+    }
+  });
+  inp.addEventListener('blur', () => {
+    if (inp.dataset.parseError !== '1') delete inp.dataset.editing;
+    renderTendon();
+  });
+}
+
+// ---------------------------------------------------------------- handles on the drawing
+
+function handleOf(ev) {
+  const h = ev.target.closest?.('.handle');
+  return h && $('view').contains(h) ? h : null;
+}
+
+/** Are the pads of the picture those of the requested mechanism (same points, same order)? */
+function samePads() {
+  const a = M.padList(state.shownMech), b = M.padList(mech());
+  return a.length === b.length && a.every((p, i) => M.samePoint(p.point, b[i].point));
+}
+
+function padHead(i) {
+  const mm = state.shownMech;
+  const ex = state.models.exact?.nd;
+  const pad = M.padList(mm)[i];
+  const a = M.pointWorld(mm, ex.segments, pad.point);
+  const F = pad.load != null ? mm.loads[pad.load].force : [0, 0];
+  return { x: a[0] + ui().forceScale * F[0], y: a[1] + ui().forceScale * F[1] };
+}
+
+/** The point list and index behind a route/probe handle, in the requested mechanism. */
+function editablePoint(kind, i) {
+  return kind === 'route' ? mech().tendon?.route[i] : mech().probes[i];
+}
+
+/** Move a route point / probe to local coordinates `at` (a probe's load moves with it). */
+function movePoint(kind, i, at) {
+  const p = editablePoint(kind, i);
+  if (!p) return;
+  const before = { segment: p.segment, at: [...p.at] };
+  p.at = [M.round4(at[0]), M.round4(at[1])];
+  if (kind === 'probe') for (const l of mech().loads) if (M.samePoint(l, before)) l.at = [...p.at];
+  requestSolve();
+}
+
+function wireHandles() {
+  const svg = $('view');
+  svg.addEventListener('pointerdown', (ev) => {
+    const h = handleOf(ev);
+    if (!h || (ev.pointerType === 'mouse' && ev.button !== 0)) return;
     const p = view.clientToWorld(ev.clientX, ev.clientY);
-    if (!p) return;
+    if (!p || !state.models.exact?.nd || !state.shownMech) return;
     ev.preventDefault();
     h.focus({ preventScroll: true });
     h.setPointerCapture(ev.pointerId);
-    const head = headWorld();
-    state.drag = { pointerId: ev.pointerId, offset: { x: head.x - p.x, y: head.y - p.y } };
-    state.track = { target: clampToWorld(head), framesLeft: 60, fails: 0 };
+    const kind = h.dataset.kind;
+    const i = Number(h.dataset.index);
+    if (kind === 'pad' && !samePads()) return; // the picture is of another mechanism (its last solve failed)
+    if (kind === 'pad') {
+      selectPad(i);
+      const head = padHead(i);
+      state.drag = { kind, index: i, pointerId: ev.pointerId, offset: { x: head.x - p.x, y: head.y - p.y } };
+      state.track = { pad: i, target: clampToWorld(ui().world, head), framesLeft: 60, fails: 0 };
+    } else {
+      const pt = kind === 'route' ? state.shownMech.tendon?.route[i] : state.shownMech.probes[i];
+      if (!pt) return;
+      const f = M.frameOf(state.shownMech, state.models.exact.nd.segments, pt.segment);
+      const w = M.framePoint(f, pt.at);
+      // the point's frame is frozen for the drag: the point follows the pointer in it
+      state.drag = { kind, index: i, pointerId: ev.pointerId, offset: { x: w[0] - p.x, y: w[1] - p.y }, frame: { ...f } };
+    }
     schedule();
   });
-  h.addEventListener('pointermove', (ev) => {
-    if (!state.drag || ev.pointerId !== state.drag.pointerId) return;
-    // coalesce: only remember where the pointer is; the frame loop solves once per frame
+  svg.addEventListener('pointermove', (ev) => {
+    const d = state.drag;
+    if (!d || ev.pointerId !== d.pointerId) return;
     const p = view.clientToWorld(ev.clientX, ev.clientY);
     if (!p) return;
-    const target = clampToWorld({ x: p.x + state.drag.offset.x, y: p.y + state.drag.offset.y });
-    if (!state.track) state.track = { target, framesLeft: 60, fails: 0 };
-    state.track.target = target;
-    state.track.fails = 0;
-    schedule();
+    const target = clampToWorld(ui().world, { x: p.x + d.offset.x, y: p.y + d.offset.y });
+    if (d.kind === 'pad') {
+      // coalesce: only remember where the pointer is; the frame loop solves once per frame
+      if (!state.track) state.track = { pad: d.index, target, framesLeft: 60, fails: 0 };
+      state.track.target = target;
+      state.track.fails = 0;
+      schedule();
+    } else {
+      movePoint(d.kind, d.index, M.toLocal(d.frame, [target.x, target.y]));
+    }
   });
   const end = (ev) => {
-    if (!state.drag || ev.pointerId !== state.drag.pointerId) return;
+    const d = state.drag;
+    if (!d || ev.pointerId !== d.pointerId) return;
     state.drag = null;
     if (state.track) state.track.framesLeft = 60;
-    if (h.hasPointerCapture(ev.pointerId)) h.releasePointerCapture(ev.pointerId);
+    const h = handleOf(ev) ?? ev.target;
+    if (h.hasPointerCapture?.(ev.pointerId)) h.releasePointerCapture(ev.pointerId);
     announce();
+    interactionEnded();
     schedule();
   };
-  h.addEventListener('pointerup', end);
-  h.addEventListener('pointercancel', end);
-  h.addEventListener('lostpointercapture', end);
+  svg.addEventListener('pointerup', end);
+  svg.addEventListener('pointercancel', end);
+  svg.addEventListener('lostpointercapture', end);
 
-  h.addEventListener('keydown', (ev) => {
+  svg.addEventListener('focusin', (ev) => {
+    const h = handleOf(ev);
+    if (h?.dataset.kind === 'pad') selectPad(Number(h.dataset.index));
+  });
+
+  svg.addEventListener('keydown', (ev) => {
+    const h = handleOf(ev);
+    if (!h || !state.shownMech) return;
     const mult = ev.shiftKey ? 10 : ev.altKey ? 0.1 : 1;
-    const f = KEY_FORCE_STEP * mult;
-    const base = { ...state.shownLoad };
+    const i = Number(h.dataset.index);
+    if (h.dataset.kind !== 'pad') {
+      const pt = editablePoint(h.dataset.kind, i);
+      const f = M.frameOf(state.shownMech, state.models.exact?.nd?.segments ?? [], pt?.segment ?? -1);
+      if (!pt || !f) return;
+      const st = 0.004 * (ui().world.x1 - ui().world.x0) * mult;
+      const dxy = { ArrowLeft: [-st, 0], ArrowRight: [st, 0], ArrowUp: [0, st], ArrowDown: [0, -st] }[ev.key];
+      if (!dxy) return;
+      ev.preventDefault();
+      const w = M.framePoint(f, pt.at);
+      movePoint(h.dataset.kind, i, M.toLocal(f, [w[0] + dxy[0], w[1] + dxy[1]]));
+      state.expandPending = true;
+      return;
+    }
+    selectPad(i);
+    const f = ui().forceStep * mult;
+    const pad = M.padList(state.shownMech)[i];
+    const shown = pad?.load != null ? state.shownMech.loads[pad.load] : { force: [0, 0], moment: 0 };
+    const base = { fx: shown.force[0], fy: shown.force[1], m: shown.moment };
     let next = null;
     switch (ev.key) {
       case 'ArrowLeft': next = { fx: base.fx - f }; break;
       case 'ArrowRight': next = { fx: base.fx + f }; break;
       case 'ArrowUp': next = { fy: base.fy + f }; break;
       case 'ArrowDown': next = { fy: base.fy - f }; break;
-      case 'PageUp': case '+': next = { m: base.m + KEY_MOMENT_STEP * mult }; break;
-      case 'PageDown': case '-': next = { m: base.m - KEY_MOMENT_STEP * mult }; break;
+      case 'PageUp': case '+': next = { m: base.m + (ui().forceStep / 2) * mult }; break;
+      case 'PageDown': case '-': next = { m: base.m - (ui().forceStep / 2) * mult }; break;
       case 'Home': next = { fx: 0, fy: 0, m: 0 }; break;
       default: return;
     }
     ev.preventDefault();
-    state.load = { ...base, ...next };
-    setLoad({});
+    setSelectedLoad({ ...base, ...next });
+    state.track = null;
+    state.expandPending = true;
+    syncLoadInputs();
+    renderPanel();
+    requestSolve();
     announce();
   });
-  // scroll on the handle turns the moment (a dial)
-  h.addEventListener('wheel', (ev) => {
+  // scroll on a pad handle turns its moment (a dial)
+  svg.addEventListener('wheel', (ev) => {
+    const h = handleOf(ev);
+    if (!h || h.dataset.kind !== 'pad') return;
     ev.preventDefault();
-    const dir = ev.deltaY < 0 ? 1 : -1;
-    const base = Number.isFinite(state.shownLoad.m) ? state.shownLoad.m : 0;
-    setLoad({ m: base + dir * KEY_MOMENT_STEP * (ev.shiftKey ? 10 : 1) });
+    selectPad(Number(h.dataset.index));
+    const cur = selectedLoadValues().m;
+    setSelectedLoad({ m: (Number.isFinite(cur) ? cur : 0) + (ev.deltaY < 0 ? 1 : -1) * (ui().forceStep / 2) * (ev.shiftKey ? 10 : 1) });
+    syncLoadInputs();
+    renderPanel();
+    requestSolve();
     announce();
   }, { passive: false });
 }
+
+// ---------------------------------------------------------------- legend, presets, view
 
 function buildLegend() {
   const box = $('legend');
   for (const m of MODELS) {
     const label = document.createElement('label');
     label.className = `legend-item m-${m.id}`;
+    label.title = m.title;
     label.innerHTML =
       `<input type="checkbox" id="toggle-${m.id}" data-testid="toggle-${m.id}" checked>` +
       `<svg class="legend-swatch" viewBox="0 0 32 12" aria-hidden="true"><line x1="1" y1="6" x2="31" y2="6" class="shape m-${m.id}"/></svg>` +
       `<span>${m.label}</span>`;
     box.appendChild(label);
-    label.querySelector('input').addEventListener('change', (ev) => {
-      state.visible[m.id] = ev.target.checked;
+    const cb = label.querySelector('input');
+    if (m.id === 'exact') cb.title = 'The exact model is always solved (it is the reference); this only hides it';
+    cb.addEventListener('change', () => {
+      ui().visible[m.id] = cb.checked;
+      if (cb.checked) requestSolve();
       renderPanel();
-      schedule();
       render();
     });
   }
@@ -616,23 +983,54 @@ function buildLegend() {
 
 function buildPresets() {
   const box = $('presets');
-  for (const p of PRESETS) {
-    const b = document.createElement('button');
-    b.type = 'button';
-    b.id = `preset-${p.id}`;
-    b.dataset.testid = `preset-${p.id}`;
-    b.textContent = p.label;
-    b.title = p.title;
-    b.addEventListener('click', () => applyPreset(p));
-    box.appendChild(b);
+  const groups = [['single', 'Single flexure'], ['finger', 'Finger mechanisms']];
+  for (const [family, title] of groups) {
+    const g = document.createElement('div');
+    g.className = 'preset-group';
+    g.setAttribute('role', 'group');
+    g.setAttribute('aria-label', title);
+    g.innerHTML = `<h3>${title}</h3>`;
+    for (const p of PRESETS.filter((x) => x.family === family)) {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.id = `preset-${p.id}`;
+      b.dataset.testid = `preset-${p.id}`;
+      b.textContent = p.label;
+      b.title = p.title;
+      b.addEventListener('click', () => applyPreset(p));
+      g.appendChild(b);
+    }
+    box.appendChild(g);
   }
 }
 
 function applyPreset(p) {
-  state.load = { ...p.load };
+  const prev = presetById(ui().preset);
+  const u = ui();
+  const sameFamily = prev && prev.family === p.family && p.family === 'single';
+  u.preset = p.id;
+  u.mech = p.mech();
+  if (!sameFamily) {
+    // a new family: its own window and scales; within the single-flexure family keep the view
+    u.world = { ...p.view.world };
+    u.forceScale = p.view.forceScale;
+    u.ellipseScale = p.view.ellipseScale;
+    u.forceStep = keyStepFor(p.view);
+    u.tensionMax = p.view.tensionMax;
+    u.selected = p.family === 'single' ? 0 : M.padList(u.mech).length - 1;
+    view.setWorld(u.world);
+    syncEllipseSlider();
+  }
+  state.fitPending = null;
+  state.expandPending = false;
+  state.editNote = null;
   for (const k of LOAD_KEYS) delete $(`in-${k}`).dataset.editing;
-  setLoad({}, { cold: true });
-  announce();
+  state.cold = true;
+  state.track = null;
+  syncLoadInputs();
+  renderPanel();
+  requestSolve();
+  announce(`${p.label}`);
 }
 
 function updateUnitLabels() {
@@ -641,44 +1039,111 @@ function updateUnitLabels() {
     e.textContent = e.classList.contains('u') ? `[${sys[e.dataset.unit].unit}]` : sys[e.dataset.unit].unit;
   });
   $('system-desc').textContent = `${sys.name}: ${sys.description}.`;
+  $('editor-units').textContent =
+    `Lengths and (u, v) in ${sys.length.unit}, EI in ${sys.ei.unit}, bend angles in degrees, forces in ${sys.force.unit}. ` +
+    'Arrow keys in a field nudge it (Shift ×10).';
   updateEllipseOut();
 }
 
 function updateEllipseOut() {
   const sys = state.sys;
-  $('ellipse-scale-out').textContent = `|F| = ${show(sys, 'force', state.ellipseScale, sys.id === 'nondim' ? 2 : 2)} ${sys.force.unit}`;
+  const v = ui().ellipseScale;
+  $('ellipse-scale-out').textContent = `|F| = ${show(sys, 'force', v, v < 0.01 ? 4 : v < 0.1 ? 3 : 2)} ${sys.force.unit}`;
   $('ellipse-scale').setAttribute('aria-valuetext', $('ellipse-scale-out').textContent);
+}
+
+function syncEllipseSlider() {
+  $('ellipse-scale').value = String(Math.log10(ui().ellipseScale));
+  updateEllipseOut();
 }
 
 function wireView() {
   document.querySelectorAll('input[name="units"]').forEach((r) => {
     r.addEventListener('change', () => {
       if (!r.checked) return;
+      ui().units = r.value;
       state.sys = SYSTEMS[r.value];
       for (const k of LOAD_KEYS) delete $(`in-${k}`).dataset.editing;
       updateUnitLabels();
-      setLoad({}, { cold: true });
+      state.cold = true;
+      syncLoadInputs();
+      renderPanel();
+      requestSolve();
     });
   });
   const es = $('ellipse-scale');
   es.addEventListener('input', () => {
-    state.ellipseScale = 10 ** Number(es.value);
+    ui().ellipseScale = Number((10 ** Number(es.value)).toPrecision(4));
     updateEllipseOut();
-    schedule();
     render();
   });
+  $('fit-view').addEventListener('click', () => {
+    fitView();
+    render();
+  });
+  const ep = $('edit-points');
+  ep.addEventListener('change', () => {
+    ui().editPoints = ep.checked;
+    $('point-help').hidden = !ep.checked;
+    $('handle-help').hidden = ep.checked;
+    render();
+  });
+}
+
+// ---------------------------------------------------------------- UI state (serialisable)
+
+/** A JSON-able copy of the whole UI state. */
+function getUiState() {
+  return M.clone(state.ui);
+}
+
+/** Adopt a UI state (e.g. from a URL hash later); throws on a mechanism the page cannot hold. */
+function setUiState(u) {
+  const d = defaultUi();
+  const { mech: mm } = M.normaliseMech(u.mech ?? d.mech);
+  const next = { ...d, ...u, mech: mm, visible: { ...d.visible, ...(u.visible ?? {}) } };
+  if (!SYSTEMS[next.units]) next.units = 'nondim';
+  state.ui = next;
+  state.sys = SYSTEMS[next.units];
+  $(`units-${next.units}`).checked = true;
+  for (const m of MODELS) $(`toggle-${m.id}`).checked = !!next.visible[m.id];
+  $('edit-points').checked = !!next.editPoints;
+  view.setWorld(next.world);
+  updateUnitLabels();
+  syncEllipseSlider();
+  state.cold = true;
+  syncLoadInputs();
+  renderPanel();
+  requestSolve();
 }
 
 // ---------------------------------------------------------------- start
 
 async function main() {
   view = createView($('view'));
+  view.setWorld(ui().world);
+  editor = createEditor($('editor'), {
+    change: (mutate, opts) => edit(mutate, opts),
+    applyJSON: (mm) => {
+      edit((m) => {
+        Object.assign(m, mm);
+        return 'Scenario applied';
+      }, { structural: true, fit: true });
+      ui().selected = Math.min(ui().selected, Math.max(0, M.padList(mech()).length - 1));
+    },
+    parseError: (text) => {
+      state.error = { text, path: null, whole: true, reason: 'parse' };
+      renderPanel();
+    },
+  });
   buildLegend();
   buildPresets();
-  wireInputs();
-  wireHandle();
+  wireLoadInputs();
+  wireTendon();
+  wireHandles();
   wireView();
   updateUnitLabels();
+  syncEllipseSlider();
   try {
     solver = await createSolver({ timeoutMs: SOLVE_TIMEOUT_MS });
   } catch (e) {
@@ -691,13 +1156,18 @@ async function main() {
   }
   $('version').textContent = `flexlab ${solver.version}`;
   $('version').title = solver.inWorker ? 'solving in a web worker' : 'solving in the page';
-  window.flexlabDebug.redraw = () => {
-    renderPanel();
-    render();
-  };
-  window.flexlabDebug.solver = solver;
+  Object.assign(window.flexlabDebug, {
+    redraw: () => {
+      renderPanel();
+      render();
+    },
+    solver,
+    getUiState,
+    setUiState,
+    getPath,
+  });
   state.ready = true;
-  applyPreset(PRESETS.find((x) => x.id === DEFAULT_PRESET));
+  applyPreset(presetById(DEFAULT_PRESET));
 }
 
 main();

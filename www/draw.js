@@ -1,27 +1,16 @@
-// SVG drawing of the flexure view. Pure presentation: it draws what it is given.
-// World coordinates are non-dimensional (lengths in L), y up; the view window is fixed
-// so that shapes do not jump while dragging.
+// SVG drawing of the mechanism view. Pure presentation: it draws what it is given.
+// World coordinates are non-dimensional (lengths in L), y up. The world window is set by the
+// page (setWorld) and stays fixed while the user drags, so that shapes do not jump.
+import { MODELS } from './models.js';
+import { niceStep } from './mechanism.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 
-/** Fixed world window, in L. */
-export const WORLD = { x0: -1.2, x1: 1.3, y0: -1.2, y1: 1.2 };
-/** viewBox units per L. */
-const S = 400;
-const VB_W = (WORLD.x1 - WORLD.x0) * S;
-const VB_H = (WORLD.y1 - WORLD.y0) * S;
+/** viewBox size (the aspect ratio of the drawing). */
+export const VB_W = 1000;
+export const VB_H = 960;
+export const ASPECT = VB_W / VB_H;
 
-/** Length of the force arrow: world length (in L) per unit of force (EI/L²). */
-export const FORCE_SCALE = 0.2;
-
-export const MODELS = [
-  { id: 'exact', label: 'Exact elastica', short: 'Exact' },
-  { id: 'scm', label: 'SCM-3', short: 'SCM-3' },
-  { id: 'cc', label: 'Constant curvature', short: 'CC' },
-];
-
-const sx = (x) => (x - WORLD.x0) * S;
-const sy = (y) => (WORLD.y1 - y) * S;
 const n2 = (v) => (Math.round(v * 100) / 100).toString();
 
 function el(name, attrs = {}, parent = null) {
@@ -32,25 +21,51 @@ function el(name, attrs = {}, parent = null) {
 }
 
 function set(e, attrs) {
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  for (const [k, v] of Object.entries(attrs)) {
+    const s = String(v);
+    if (e.getAttribute(k) !== s) e.setAttribute(k, s);
+  }
 }
 
-/** Keep a point inside the world window (with a margin in L). */
-export function clampToWorld(p, margin = 0.02) {
+const show = (e, on) => {
+  const d = on ? '' : 'none';
+  if (e.style.display !== d) e.style.display = d;
+};
+
+/** Keep a point inside a world window (with a margin as a fraction of its width). */
+export function clampToWorld(win, p, margin = 0.008) {
+  const m = margin * (win.x1 - win.x0);
   return {
-    x: Math.min(WORLD.x1 - margin, Math.max(WORLD.x0 + margin, p.x)),
-    y: Math.min(WORLD.y1 - margin, Math.max(WORLD.y0 + margin, p.y)),
+    x: Math.min(win.x1 - m, Math.max(win.x0 + m, p.x)),
+    y: Math.min(win.y1 - m, Math.max(win.y0 + m, p.y)),
   };
+}
+
+/** Keep a list of child elements in step with a count (reuse, create, remove at the end). */
+function syncList(list, n, make) {
+  while (list.length < n) list.push(make(list.length));
+  while (list.length > n) list.pop().remove();
+  return list;
+}
+
+function arrowHeadPath(tipX, tipY, dirX, dirY, len, half) {
+  const bx = tipX - dirX * len, by = tipY - dirY * len;
+  const px = -dirY, py = dirX;
+  return `M${n2(tipX)} ${n2(tipY)}L${n2(bx + px * half)} ${n2(by + py * half)}L${n2(bx - px * half)} ${n2(by - py * half)}Z`;
 }
 
 export function createView(svg) {
   set(svg, { viewBox: `0 0 ${VB_W} ${VB_H}`, preserveAspectRatio: 'xMidYMid meet' });
+  let world = { x0: -1.2, x1: 1.3, y0: -1.2, y1: 1.2 };
+  let S = 400, ox = 0, oy = 0;
+  const sx = (x) => ox + (x - world.x0) * S;
+  const sy = (y) => oy + (world.y1 - y) * S;
 
   const defs = el('defs', {}, svg);
   const clip = el('clipPath', { id: 'world-clip' }, defs);
   el('rect', { x: 0, y: 0, width: VB_W, height: VB_H }, clip);
-  const clampClip = el('clipPath', { id: 'clamp-clip' }, defs);
-  el('rect', { x: n2(sx(-0.07)), y: n2(sy(0.17)), width: n2(0.07 * S), height: n2(0.34 * S) }, clampClip);
+  const clampClip = el('clipPath', { id: 'clamp-clip', clipPathUnits: 'userSpaceOnUse' }, defs);
+  const clampClipRect = el('rect', {}, clampClip);
 
   el('rect', { x: 0, y: 0, width: VB_W, height: VB_H, class: 'bg' }, svg);
   const gGrid = el('g', { class: 'grid', 'aria-hidden': 'true' }, svg);
@@ -58,62 +73,93 @@ export function createView(svg) {
   const gLabels = el('g', { class: 'tick-labels', 'aria-hidden': 'true' }, svg);
   const gScene = el('g', { 'clip-path': 'url(#world-clip)' }, svg);
 
-  // undeformed flexure and clamp
-  el('line', { x1: sx(0), y1: sy(0), x2: sx(1), y2: sy(0), class: 'undeformed' }, gScene);
+  const undeformed = el('path', { class: 'undeformed', 'data-testid': 'undeformed' }, gScene);
+  const bones = el('path', { class: 'bones', 'aria-hidden': 'true' }, gScene);
   const clamp = el('g', { class: 'clamp', 'data-testid': 'clamp', 'aria-hidden': 'true' }, gScene);
-  // engineering-drawing clamp: a wall at x = 0 with short hatch strokes behind it
-  el('rect', { x: n2(sx(-0.07)), y: n2(sy(0.17)), width: n2(0.07 * S), height: n2(0.34 * S), class: 'clamp-fill' }, clamp);
-  let hatchD = '';
-  for (let y = -0.17; y < 0.17 + 1e-9; y += 0.04) {
-    hatchD += `M${n2(sx(0))} ${n2(sy(y + 0.04))}L${n2(sx(-0.06))} ${n2(sy(y - 0.02))}`;
-  }
-  el('path', { d: hatchD, class: 'hatch-line', 'clip-path': 'url(#clamp-clip)' }, clamp);
-  el('line', { x1: sx(0), y1: sy(0.17), x2: sx(0), y2: sy(-0.17), class: 'clamp-wall' }, clamp);
+  const clampFill = el('rect', { class: 'clamp-fill' }, clamp);
+  const clampHatch = el('path', { class: 'hatch-line', 'clip-path': 'url(#clamp-clip)' }, clamp);
+  const clampWall = el('line', { class: 'clamp-wall' }, clamp);
 
-  // per model: ellipse, shape, tip marker
+  // per model: ellipses (one per probe), shape, tip marker
   const gEll = el('g', { class: 'ellipses' }, gScene);
   const gShapes = el('g', { class: 'shapes' }, gScene);
+  const gTendon = el('g', { class: 'tendon-layer', 'aria-hidden': 'true' }, gScene);
+  const tendonPath = el('path', { class: 'tendon', 'data-testid': 'tendon', id: 'tendon' }, gTendon);
+  const tendonDots = [];
   const gTips = el('g', { class: 'tips' }, gScene);
+  const gProbes = el('g', { class: 'probe-marks', 'aria-hidden': 'true' }, gScene);
+  const probeMarks = [];
   const parts = {};
   for (const m of MODELS) {
     parts[m.id] = {
-      ellipse: el('ellipse', { class: `ellipse m-${m.id}`, 'data-testid': `ellipse-${m.id}`, id: `ellipse-${m.id}`, rx: 0, ry: 0 }, gEll),
+      ellGroup: el('g', { class: `model-ellipses m-${m.id}`, 'data-testid': `ellipse-${m.id}`, id: `ellipse-${m.id}` }, gEll),
+      ellipses: [],
       path: el('path', { class: `shape m-${m.id}`, 'data-testid': `shape-${m.id}`, id: `shape-${m.id}`, d: '' }, gShapes),
       tip: el('circle', { class: `tip m-${m.id}`, r: 0 }, gTips),
     };
   }
 
-  // moment indication
-  const gMoment = el('g', { class: 'moment', 'data-testid': 'moment', 'aria-hidden': 'true' }, gScene);
-  const momentArc = el('path', { class: 'moment-arc' }, gMoment);
-  const momentHead = el('path', { class: 'moment-head' }, gMoment);
-  const momentLabel = el('text', { class: 'moment-label' }, gMoment);
+  // loads: force arrow + moment arc per pad
+  const gLoads = el('g', { class: 'loads', 'aria-hidden': 'true' }, gScene);
+  const loadParts = [];
+  const makeLoad = (i) => {
+    const gForce = el('g', { class: 'force', id: `force-${i}`, 'data-testid': `force-${i}` }, gLoads);
+    const gMoment = el('g', { class: 'moment', id: `moment-${i}`, 'data-testid': `moment-${i}` }, gLoads);
+    return {
+      gForce,
+      line: el('line', { class: 'force-line' }, gForce),
+      head: el('path', { class: 'force-head' }, gForce),
+      label: el('text', { class: 'force-label' }, gForce),
+      gMoment,
+      arc: el('path', { class: 'moment-arc' }, gMoment),
+      mhead: el('path', { class: 'moment-head' }, gMoment),
+      mlabel: el('text', { class: 'moment-label' }, gMoment),
+      remove() { gForce.remove(); gMoment.remove(); },
+    };
+  };
 
-  // force arrow
-  const gForce = el('g', { class: 'force', 'data-testid': 'force-arrow', 'aria-hidden': 'true' }, gScene);
-  const forceLine = el('line', { class: 'force-line' }, gForce);
-  const forceHead = el('path', { class: 'force-head' }, gForce);
-  const forceLabel = el('text', { class: 'force-label' }, gForce);
-
-  // the draggable, focusable handle
-  const handle = el('g', {
-    id: 'tip-handle',
-    'data-testid': 'tip-handle',
-    class: 'handle',
-    tabindex: '0',
-    role: 'button',
-    'aria-roledescription': 'draggable force handle',
-    'aria-label': 'Tip force handle',
-    'aria-describedby': 'handle-help',
-  }, svg);
-  const handleRing = el('circle', { class: 'handle-ring', r: 0 }, handle);
-  const handleHit = el('circle', { class: 'handle-hit', r: 0 }, handle);
-  const handleKnob = el('circle', { class: 'handle-knob', r: 0 }, handle);
+  // draggable, focusable handles (outside the clip so that the ring is never cut)
+  const gHandles = el('g', { class: 'handles' }, svg);
+  const padHandles = [];
+  const makeHandle = (kind, i, cls, label) => {
+    const h = el('g', {
+      class: `handle ${cls}`,
+      tabindex: '0',
+      role: 'button',
+      'data-kind': kind,
+      'data-index': String(i),
+      'aria-roledescription': kind === 'pad' ? 'draggable force handle' : 'draggable point',
+      'aria-label': label,
+      'aria-describedby': kind === 'pad' ? 'handle-help' : 'point-help',
+    }, gHandles);
+    el('circle', { class: 'handle-ring', r: 0 }, h);
+    el('circle', { class: 'handle-hit', r: 0 }, h);
+    if (kind === 'pad') el('circle', { class: 'handle-knob', r: 0 }, h);
+    else el('rect', { class: 'handle-knob' }, h);
+    sizeHandle(h);
+    return h;
+  };
+  const routeHandles = [];
+  const probeHandles = [];
 
   // CSS px -> viewBox units, updated on resize so text and handles keep a fixed on-screen size
   let k = 1;
   let units = null;
   let last = null;
+
+  function sizeHandle(h) {
+    const kind = h.dataset.kind;
+    const ring = h.querySelector('.handle-ring'), hit = h.querySelector('.handle-hit'), knob = h.querySelector('.handle-knob');
+    set(hit, { r: n2((kind === 'pad' ? 22 : 16) * k) });
+    if (kind === 'pad') {
+      set(knob, { r: n2(8 * k) });
+      set(ring, { r: n2(14 * k) });
+    } else {
+      const a = (kind === 'probe' ? 6 : 5) * k;
+      set(knob, { x: n2(-a), y: n2(-a), width: n2(2 * a), height: n2(2 * a), transform: kind === 'probe' ? 'rotate(45)' : '' });
+      set(ring, { r: n2(12 * k) });
+    }
+  }
 
   function measure() {
     const w = svg.clientWidth || svg.getBoundingClientRect().width;
@@ -123,12 +169,19 @@ export function createView(svg) {
     k = Math.max(VB_W / w, VB_H / h);
     svg.style.setProperty('--k', k);
     set(gLabels, { 'font-size': n2(12 * k) });
-    set(forceLabel, { 'font-size': n2(13 * k) });
-    set(momentLabel, { 'font-size': n2(13 * k) });
-    set(handleHit, { r: n2(22 * k) });
-    set(handleKnob, { r: n2(8 * k) });
-    set(handleRing, { r: n2(14 * k) });
+    set(gLoads, { 'font-size': n2(13 * k) });
     for (const m of MODELS) set(parts[m.id].tip, { r: n2(3.5 * k) });
+    for (const h of [...padHandles, ...routeHandles, ...probeHandles]) sizeHandle(h);
+    if (units) drawGrid(units);
+    if (last) render(last);
+  }
+
+  function setWorld(win) {
+    world = { ...win };
+    const w = world.x1 - world.x0, h = world.y1 - world.y0;
+    S = Math.min(VB_W / w, VB_H / h);
+    ox = (VB_W - w * S) / 2;
+    oy = (VB_H - h * S) / 2;
     if (units) drawGrid(units);
     if (last) render(last);
   }
@@ -139,20 +192,23 @@ export function createView(svg) {
     gAxes.replaceChildren();
     gLabels.replaceChildren();
     const f = sys.length.factor; // display units per L
-    const minor = sys.gridMinor / f;
-    const major = sys.gridMajor / f;
-    const eps = 1e-9;
+    const majorShown = niceStep(((world.x1 - world.x0) * f) / 5);
+    const mantissa = Math.round(majorShown / 10 ** Math.floor(Math.log10(majorShown)));
+    const major = majorShown / f;
+    const minor = major / (mantissa === 2 ? 4 : 5);
+    const eps = 1e-9 * major;
     const isMajor = (v) => Math.abs(v / major - Math.round(v / major)) < 1e-6;
-    for (let x = Math.ceil(WORLD.x0 / minor) * minor; x <= WORLD.x1 + eps; x += minor) {
+    for (let i = Math.ceil(world.x0 / minor); i * minor <= world.x1 + eps; i++) {
+      const x = i * minor;
       el('line', { x1: n2(sx(x)), y1: 0, x2: n2(sx(x)), y2: VB_H, class: isMajor(x) ? 'major' : 'minor' }, gGrid);
     }
-    for (let y = Math.ceil(WORLD.y0 / minor) * minor; y <= WORLD.y1 + eps; y += minor) {
+    for (let i = Math.ceil(world.y0 / minor); i * minor <= world.y1 + eps; i++) {
+      const y = i * minor;
       el('line', { x1: 0, y1: n2(sy(y)), x2: VB_W, y2: n2(sy(y)), class: isMajor(y) ? 'major' : 'minor' }, gGrid);
     }
     // axes through the origin
-    el('line', { x1: 0, y1: sy(0), x2: VB_W, y2: sy(0), class: 'axis' }, gAxes);
-    el('line', { x1: sx(0), y1: 0, x2: sx(0), y2: VB_H, class: 'axis' }, gAxes);
-    // tick labels along the bottom and left edges
+    el('line', { x1: 0, y1: n2(sy(0)), x2: VB_W, y2: n2(sy(0)), class: 'axis' }, gAxes);
+    el('line', { x1: n2(sx(0)), y1: 0, x2: n2(sx(0)), y2: VB_H, class: 'axis' }, gAxes);
     const pad = 4 * k;
     const label = (text, x, y, anchor, base) => {
       const t = el('text', { x: n2(x), y: n2(y), 'text-anchor': anchor, 'dominant-baseline': base }, gLabels);
@@ -163,128 +219,213 @@ export function createView(svg) {
       const d = Math.round(v * f * 1000) / 1000;
       return (Object.is(d, -0) ? 0 : d).toString().replace('-', '−');
     };
-    for (let x = Math.ceil(WORLD.x0 / major) * major; x <= WORLD.x1 + eps; x += major) {
-      if (Math.abs(x) < eps) continue;
-      label(fmtTick(x), sx(x), VB_H - pad, 'middle', 'text-after-edge');
+    for (let i = Math.ceil(world.x0 / major); i * major <= world.x1 + eps; i++) {
+      if (i === 0) continue;
+      label(fmtTick(i * major), sx(i * major), VB_H - pad, 'middle', 'text-after-edge');
     }
-    for (let y = Math.ceil(WORLD.y0 / major) * major; y <= WORLD.y1 + eps; y += major) {
-      if (Math.abs(y) < eps) continue;
-      label(fmtTick(y), pad, sy(y), 'start', 'central');
+    for (let i = Math.ceil(world.y0 / major); i * major <= world.y1 + eps; i++) {
+      if (i === 0) continue;
+      label(fmtTick(i * major), pad, sy(i * major), 'start', 'central');
     }
-    label(`x [${sys.axisUnit}]`, VB_W - pad, sy(0) - pad, 'end', 'text-after-edge').classList.add('axis-name');
-    label(`y [${sys.axisUnit}]`, sx(0) + pad, pad, 'start', 'text-before-edge').classList.add('axis-name');
+    const y0 = Math.min(VB_H - 20 * k, Math.max(20 * k, sy(0)));
+    const x0 = Math.min(VB_W - 40 * k, Math.max(30 * k, sx(0)));
+    label(`x [${sys.axisUnit}]`, VB_W - pad, y0 - pad, 'end', 'text-after-edge').classList.add('axis-name');
+    label(`y [${sys.axisUnit}]`, x0 + pad, pad, 'start', 'text-before-edge').classList.add('axis-name');
   }
 
-  function arrowHeadPath(tipX, tipY, dirX, dirY, len, half) {
-    // tip in viewBox coords, dir unit vector in viewBox coords
-    const bx = tipX - dirX * len, by = tipY - dirY * len;
-    const px = -dirY, py = dirX;
-    return `M${n2(tipX)} ${n2(tipY)}L${n2(bx + px * half)} ${n2(by + py * half)}L${n2(bx - px * half)} ${n2(by - py * half)}Z`;
+  const polyD = (xs, ys, d = '') => {
+    for (let i = 0; i < xs.length; i++) d += `${d === '' || i === 0 ? 'M' : 'L'}${n2(sx(xs[i]))} ${n2(sy(ys[i]))}`;
+    return d;
+  };
+
+  function drawClamp(base) {
+    const W = world.x1 - world.x0;
+    const h = 0.068 * W * S, dpt = 0.028 * W * S;
+    set(clamp, { transform: `translate(${n2(sx(base.x))} ${n2(sy(base.y))}) rotate(${n2((-base.angle * 180) / Math.PI)})` });
+    set(clampFill, { x: n2(-dpt), y: n2(-h), width: n2(dpt), height: n2(2 * h) });
+    set(clampClipRect, { x: n2(-dpt), y: n2(-h), width: n2(dpt), height: n2(2 * h) });
+    const step = (2 * h) / 8.5;
+    let d = '';
+    for (let y = -h - step; y < h + step; y += step) d += `M0 ${n2(y - step)}L${n2(-0.86 * dpt)} ${n2(y + 0.5 * step)}`;
+    set(clampHatch, { d });
+    set(clampWall, { x1: 0, y1: n2(-h), x2: 0, y2: n2(h) });
   }
 
-  /**
-   * frame = {
-   *   sys, load: {fx, fy, m} (non-dim), visible: {id: bool}, ellipseScale (non-dim force),
-   *   models: {id: {nd: resultToNondim(...), stale: bool} | undefined},
-   *   anchor: {x, y} (world point where the force arrow starts: the exact tip),
-   *   fmtForceLabel, fmtMomentLabel: strings
-   * }
-   */
-  function render(frame) {
-    last = frame;
-    if (frame.sys !== units) drawGrid(frame.sys);
-    for (const m of MODELS) {
-      const p = parts[m.id];
-      const entry = frame.models[m.id];
-      const visible = frame.visible[m.id] && entry && entry.nd;
-      for (const e of [p.path, p.ellipse, p.tip]) e.style.display = visible ? '' : 'none';
-      p.path.classList.toggle('stale', !!(entry && entry.stale));
-      p.path.classList.toggle('unstable', !!(entry && entry.nd && entry.nd.stable === false));
-      if (!visible) continue;
-      const nd = entry.nd;
-      let d = '';
-      for (const sh of nd.shapes) {
-        for (let i = 0; i < sh.x.length; i++) d += `${i ? 'L' : 'M'}${n2(sx(sh.x[i]))} ${n2(sy(sh.y[i]))}`;
-      }
-      p.path.setAttribute('d', d);
-      if (nd.tip) set(p.tip, { cx: n2(sx(nd.tip.x)), cy: n2(sy(nd.tip.y)) });
-      const ell = nd.ellipse;
-      if (nd.tip && ell && Number.isFinite(ell.major) && Number.isFinite(ell.minor) && Number.isFinite(ell.angle)) {
-        const rx = Math.abs(ell.major) * frame.ellipseScale * S;
-        const ry = Math.abs(ell.minor) * frame.ellipseScale * S;
-        // keep degenerate (inextensible: minor = 0) ellipses visible as a thin line
-        set(p.ellipse, {
-          rx: n2(Math.max(rx, 0.5 * k)),
-          ry: n2(Math.max(ry, 0.5 * k)),
-          transform: `translate(${n2(sx(nd.tip.x))} ${n2(sy(nd.tip.y))}) rotate(${n2((-ell.angle * 180) / Math.PI)})`,
-        });
-        p.ellipse.classList.toggle('indefinite', ell.minor < 0 || ell.major < 0);
-      } else {
-        p.ellipse.style.display = 'none';
-      }
-    }
-
-    // force arrow from the anchor (exact tip)
-    const a = frame.anchor ?? { x: 1, y: 0 };
-    const { fx, fy, m } = frame.load;
-    const head = clampToWorld({ x: a.x + FORCE_SCALE * fx, y: a.y + FORCE_SCALE * fy });
-    const ax = sx(a.x), ay = sy(a.y), hx = sx(head.x), hy = sy(head.y);
+  function drawLoad(lp, pad, frame) {
+    const F = pad.load;
+    const a = pad.anchor;
+    const fx = F ? F.force[0] : 0, fy = F ? F.force[1] : 0, m = F ? F.moment : 0;
+    const s = frame.forceScale;
+    const rawHead = { x: a[0] + s * fx, y: a[1] + s * fy };
+    const head = clampToWorld(world, rawHead);
+    const ax = sx(a[0]), ay = sy(a[1]), hx = sx(head.x), hy = sy(head.y);
     const len = Math.hypot(hx - ax, hy - ay);
-    const clipped = head.x !== a.x + FORCE_SCALE * fx || head.y !== a.y + FORCE_SCALE * fy;
-    gForce.classList.toggle('clipped', clipped);
-    if (len > 1e-6) {
+    lp.gForce.classList.toggle('clipped', head.x !== rawHead.x || head.y !== rawHead.y);
+    lp.gForce.classList.toggle('selected', !!pad.selected);
+    if (len > 1e-6 && Number.isFinite(len)) {
       const ux = (hx - ax) / len, uy = (hy - ay) / len;
       const hl = Math.min(14 * k, len * 0.6);
-      gForce.style.display = '';
-      set(forceLine, { x1: n2(ax), y1: n2(ay), x2: n2(hx - ux * hl * 0.8), y2: n2(hy - uy * hl * 0.8) });
-      set(forceHead, { d: arrowHeadPath(hx, hy, ux, uy, hl, hl * 0.42) });
-      // label beside the arrow midpoint, offset to the left of the arrow direction
-      const ox = uy * 14 * k, oy = -ux * 14 * k;
-      set(forceLabel, { x: n2((ax + hx) / 2 + ox), y: n2((ay + hy) / 2 + oy), 'text-anchor': ox >= 0 ? 'start' : 'end', 'dominant-baseline': 'central' });
-      forceLabel.textContent = frame.forceLabel;
+      show(lp.gForce, true);
+      set(lp.line, { x1: n2(ax), y1: n2(ay), x2: n2(hx - ux * hl * 0.8), y2: n2(hy - uy * hl * 0.8) });
+      set(lp.head, { d: arrowHeadPath(hx, hy, ux, uy, hl, hl * 0.42) });
+      const ox2 = uy * 14 * k, oy2 = -ux * 14 * k;
+      set(lp.label, { x: n2((ax + hx) / 2 + ox2), y: n2((ay + hy) / 2 + oy2), 'text-anchor': ox2 >= 0 ? 'start' : 'end', 'dominant-baseline': 'central' });
+      if (lp.label.textContent !== pad.forceLabel) lp.label.textContent = pad.forceLabel;
     } else {
-      gForce.style.display = 'none';
+      show(lp.gForce, false);
     }
-
-    // moment: a curved arrow around the exact tip, sweep growing with |m|
-    if (Math.abs(m) > 1e-9 && Number.isFinite(m)) {
-      gMoment.style.display = '';
-      const theta = frame.anchorAngle ?? 0;
-      const r = Math.max(0.11 * S, 26 * k);
-      const sweep = Math.sign(m) * Math.min(1.6 * Math.PI, Math.PI / 3 + (Math.abs(m) / (2 * Math.PI)) * 1.25 * Math.PI);
+    // moment: a curved arrow around the point, sweep growing with |m| relative to the scale
+    if (Math.abs(m) > 1e-12 && Number.isFinite(m)) {
+      show(lp.gMoment, true);
+      const theta = pad.angle ?? 0;
+      const r = Math.max(0.044 * (world.x1 - world.x0) * S, 26 * k);
+      const rel = Math.abs(m) / frame.momentRange;
+      const sweep = Math.sign(m) * Math.min(1.6 * Math.PI, Math.PI / 3 + rel * 1.25 * Math.PI);
       const a0 = theta - sweep / 2, a1 = theta + sweep / 2;
-      // world angles (CCW); screen y is flipped
       const pt = (ang) => [ax + r * Math.cos(ang), ay - r * Math.sin(ang)];
       const [x0, y0] = pt(a0);
-      const steps = 32;
-      let d = `M${n2(x0)} ${n2(y0)}`;
       const hl = 12 * k;
-      const endAng = a1 - Math.sign(m) * (hl * 0.7) / r;
-      for (let i = 1; i <= steps; i++) {
-        const [x, y] = pt(a0 + ((endAng - a0) * i) / steps);
+      const endAng = a1 - (Math.sign(m) * (hl * 0.7)) / r;
+      let d = `M${n2(x0)} ${n2(y0)}`;
+      for (let i = 1; i <= 32; i++) {
+        const [x, y] = pt(a0 + ((endAng - a0) * i) / 32);
         d += `L${n2(x)} ${n2(y)}`;
       }
-      momentArc.setAttribute('d', d);
+      set(lp.arc, { d });
       const [ex, ey] = pt(a1);
-      // tangent direction at the end (direction of increasing angle if m > 0)
       const tx = -Math.sin(a1) * Math.sign(m), ty = -Math.cos(a1) * Math.sign(m);
-      momentHead.setAttribute('d', arrowHeadPath(ex, ey, tx, ty, hl, hl * 0.42));
+      set(lp.mhead, { d: arrowHeadPath(ex, ey, tx, ty, hl, hl * 0.42) });
       const lr = r + 10 * k;
       const c = Math.cos(theta), sn = Math.sin(theta);
-      set(momentLabel, {
+      set(lp.mlabel, {
         x: n2(ax + lr * c),
         y: n2(ay - lr * sn),
         'text-anchor': c > 0.35 ? 'start' : c < -0.35 ? 'end' : 'middle',
         'dominant-baseline': sn > 0.35 ? 'text-after-edge' : sn < -0.35 ? 'text-before-edge' : 'central',
       });
-      momentLabel.textContent = frame.momentLabel;
+      if (lp.mlabel.textContent !== pad.momentLabel) lp.mlabel.textContent = pad.momentLabel;
     } else {
-      gMoment.style.display = 'none';
+      show(lp.gMoment, false);
+    }
+    return [hx, hy];
+  }
+
+  /**
+   * frame = {
+   *   sys, mech (of the picture), undeformed: [{start, end}], visible: {id: bool},
+   *   ellipseScale (non-dim force), forceScale (L per EI/L²), momentRange (EI/L),
+   *   models: {id: {nd: resultToNondim(...), stale: bool} | undefined},
+   *   pads: [{ anchor: [x, y], angle, load: {force, moment} | null, selected, forceLabel,
+   *            momentLabel, id, label }],
+   *   editPoints: bool, route: [[x, y]] (exact), probes: [[x, y]] (exact), drag: {kind, index} | null
+   * }
+   */
+  function render(frame) {
+    last = frame;
+    if (frame.sys !== units) drawGrid(frame.sys);
+    drawClamp(frame.mech.base);
+    // undeformed chain
+    const u = frame.undeformed;
+    if (u.length) {
+      const xs = [u[0].start.x, ...u.map((p) => p.end.x)], ys = [u[0].start.y, ...u.map((p) => p.end.y)];
+      set(undeformed, { d: polyD(xs, ys) });
+    }
+    const ex = frame.models.exact;
+    // phalanges (rigid links) of the exact model, as wide translucent bars
+    let bd = '';
+    if (ex?.nd && frame.visible.exact) {
+      for (const s of ex.nd.segments) if (s.kind === 'rigid') bd = polyD(s.shape.x, s.shape.y, bd === '' ? '' : bd + ' ');
+    }
+    set(bones, { d: bd || 'M0 0', 'stroke-width': n2(Math.max(0.6 * S, 6 * k)) });
+    show(bones, !!bd);
+
+    const nProbes = frame.mech.probes.length;
+    for (const m of MODELS) {
+      const p = parts[m.id];
+      const entry = frame.models[m.id];
+      const visible = !!(frame.visible[m.id] && entry && entry.nd);
+      for (const e of [p.path, p.ellGroup, p.tip]) show(e, visible);
+      p.path.classList.toggle('stale', !!(entry && entry.stale));
+      p.path.classList.toggle('unstable', !!(entry && entry.nd && entry.nd.stable === false));
+      syncList(p.ellipses, visible ? Math.min(nProbes, entry.nd.probes.length) : p.ellipses.length, (j) =>
+        el('ellipse', { class: `ellipse m-${m.id}`, id: `ellipse-${m.id}-${j}`, 'data-testid': `ellipse-${m.id}-${j}`, rx: 0, ry: 0 }, p.ellGroup));
+      if (!visible) continue;
+      const nd = entry.nd;
+      let d = '';
+      for (const sh of nd.segments) {
+        const xs = sh.shape.x, ys = sh.shape.y;
+        for (let i = 0; i < xs.length; i++) d += `${d === '' ? 'M' : 'L'}${n2(sx(xs[i]))} ${n2(sy(ys[i]))}`;
+      }
+      set(p.path, { d });
+      if (nd.tip) set(p.tip, { cx: n2(sx(nd.tip.x)), cy: n2(sy(nd.tip.y)) });
+      p.ellipses.forEach((e, j) => {
+        const pr = nd.probes[j];
+        const ell = pr?.ellipse;
+        const ok = pr?.position && ell && [ell.major, ell.minor, ell.angle].every(Number.isFinite);
+        show(e, ok);
+        if (!ok) return;
+        const rx = Math.abs(ell.major) * frame.ellipseScale * S;
+        const ry = Math.abs(ell.minor) * frame.ellipseScale * S;
+        // keep degenerate (rank-1: minor = 0) ellipses visible as a thin line
+        set(e, {
+          rx: n2(Math.min(Math.max(rx, 0.6 * k), 40 * VB_W)),
+          ry: n2(Math.min(Math.max(ry, 0.6 * k), 40 * VB_W)),
+          transform: `translate(${n2(sx(pr.position[0]))} ${n2(sy(pr.position[1]))}) rotate(${n2((-ell.angle * 180) / Math.PI)})`,
+        });
+        e.classList.toggle('indefinite', ell.minor < 0 && Math.abs(ell.minor) > 1e-9 * Math.abs(ell.major));
+        e.classList.toggle('degenerate', Math.abs(ell.minor) <= 1e-6 * Math.abs(ell.major));
+      });
     }
 
-    // handle at the arrow head
-    set(handle, { transform: `translate(${n2(hx)} ${n2(hy)})` });
-    handle.classList.toggle('dragging', !!frame.dragging);
+    // tendon of the exact model
+    const td = ex?.nd?.tendon;
+    const tpts = td ? td.path.x.map((x, i) => [x, td.path.y[i]]) : [];
+    show(tendonPath, tpts.length > 1);
+    if (tpts.length > 1) set(tendonPath, { d: polyD(td.path.x, td.path.y) });
+    syncList(tendonDots, tpts.length, () => el('circle', { class: 'tendon-dot' }, gTendon));
+    tendonDots.forEach((c, i) => set(c, { cx: n2(sx(tpts[i][0])), cy: n2(sy(tpts[i][1])), r: n2((i === tpts.length - 1 ? 4 : 2.6) * k), class: i === tpts.length - 1 ? 'tendon-dot anchor' : 'tendon-dot' }));
+    tendonPath.classList.toggle('slack', !!td && !(td.tension > 0));
+    gTendon.classList.toggle('slack', !!td && !(td.tension > 0));
+
+    // probe markers (exact positions)
+    syncList(probeMarks, frame.probes.length, () => el('path', { class: 'probe-mark' }, gProbes));
+    probeMarks.forEach((pm, j) => {
+      const q = frame.probes[j];
+      const a = 5 * k;
+      set(pm, { d: q ? `M${n2(sx(q[0]) - a)} ${n2(sy(q[1]))}h${n2(2 * a)}M${n2(sx(q[0]))} ${n2(sy(q[1]) - a)}v${n2(2 * a)}` : 'M0 0' });
+    });
+
+    // loads and their handles
+    syncList(loadParts, frame.pads.length, makeLoad);
+    syncList(padHandles, frame.pads.length, (i) => makeHandle('pad', i, 'pad-handle', 'force handle'));
+    frame.pads.forEach((pad, i) => {
+      const [hx, hy] = drawLoad(loadParts[i], pad, frame);
+      const h = padHandles[i];
+      if (h.id !== pad.id) {
+        h.id = pad.id;
+        h.dataset.testid = pad.id;
+      }
+      set(h, { transform: `translate(${n2(hx)} ${n2(hy)})`, 'aria-label': pad.label });
+      h.classList.toggle('dragging', frame.drag?.kind === 'pad' && frame.drag.index === i);
+      h.classList.toggle('selected', !!pad.selected);
+      show(h, !frame.editPoints);
+    });
+
+    // editable points (routing points, probes)
+    const pts = (list, handles, kind) => {
+      syncList(handles, frame.editPoints ? list.length : 0, (i) => makeHandle(kind, i, `${kind}-handle`, ''));
+      handles.forEach((h, i) => {
+        const q = list[i];
+        h.id = `${kind}-handle-${i}`;
+        h.dataset.testid = h.id;
+        show(h, !!q);
+        if (!q) return;
+        set(h, { transform: `translate(${n2(sx(q[0]))} ${n2(sy(q[1]))})`, 'aria-label': frame.pointLabels?.[kind]?.[i] ?? `${kind} ${i + 1}` });
+        h.classList.toggle('dragging', frame.drag?.kind === kind && frame.drag.index === i);
+      });
+    };
+    pts(frame.route, routeHandles, 'route');
+    pts(frame.probes, probeHandles, 'probe');
   }
 
   /** Client (CSS px) coordinates -> world (L). */
@@ -292,12 +433,20 @@ export function createView(svg) {
     const ctm = svg.getScreenCTM();
     if (!ctm) return null;
     const pt = new DOMPoint(clientX, clientY).matrixTransform(ctm.inverse());
-    return { x: pt.x / S + WORLD.x0, y: WORLD.y1 - pt.y / S };
+    return { x: (pt.x - ox) / S + world.x0, y: world.y1 - (pt.y - oy) / S };
   }
 
   const ro = new ResizeObserver(measure);
   ro.observe(svg);
   measure();
 
-  return { render, clientToWorld, handle, setUnits: drawGrid, measure };
+  return {
+    render,
+    clientToWorld,
+    setWorld,
+    setUnits: drawGrid,
+    measure,
+    get world() { return world; },
+    padHandle: (i) => padHandles[i],
+  };
 }

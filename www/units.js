@@ -1,9 +1,9 @@
 // Unit systems and conversions. Only unit bookkeeping lives here, no mechanics.
 //
 // The page keeps its state non-dimensionally (lengths in L, forces in EI/L^2,
-// moments in EI/L, compliances in L^3/EI = L per EI/L^2). A unit system says
-// what flexure is handed to the solver (in the solver's own consistent units)
-// and how quantities are shown to the user.
+// moments in EI/L, compliances in L^3/EI = L per EI/L^2, bending stiffness in EI), where
+// L and EI are those of a reference flexure. A unit system says what the reference flexure
+// is in the solver's own consistent units and how quantities are shown to the user.
 
 /** @typedef {{unit: string, factor: number, digits: number}} Quantity */
 
@@ -20,9 +20,7 @@ export const SYSTEMS = {
     force: { unit: 'EI/L²', factor: 1, digits: 4 },
     moment: { unit: 'EI/L', factor: 1, digits: 4 },
     compliance: { unit: 'L³/EI', factor: 1, digits: 4 },
-    // grid spacing in display units
-    gridMajor: 0.5,
-    gridMinor: 0.1,
+    ei: { unit: 'EI', factor: 1, digits: 4 },
     axisUnit: 'L',
   },
   steel: {
@@ -36,8 +34,7 @@ export const SYSTEMS = {
     force: { unit: 'N', factor: (193e9 * 1.6e-13) / (0.03 * 0.03), digits: 3 },
     moment: { unit: 'N·mm', factor: ((193e9 * 1.6e-13) / 0.03) * 1000, digits: 2 },
     compliance: { unit: 'mm/N', factor: ((0.03 ** 3) / (193e9 * 1.6e-13)) * 1000, digits: 4 },
-    gridMajor: 10,
-    gridMinor: 2,
+    ei: { unit: 'N·mm²', factor: 193e9 * 1.6e-13 * 1e6, digits: 1 },
     axisUnit: 'mm',
   },
 };
@@ -47,16 +44,36 @@ function forceUnit(sys) { return sys.solverEI / (sys.solverLength * sys.solverLe
 function momentUnit(sys) { return sys.solverEI / sys.solverLength; }
 function complianceUnit(sys) { return sys.solverLength ** 3 / sys.solverEI; }
 
-/** Non-dimensional load -> the load in the solver's units. */
-export function loadToSolver(sys, load) {
-  return {
-    fx: load.fx * forceUnit(sys),
-    fy: load.fy * forceUnit(sys),
-    m: load.m * momentUnit(sys),
+const pt2 = (p, Ls) => ({ segment: p.segment, at: [p.at[0] * Ls, p.at[1] * Ls] });
+
+/**
+ * A non-dimensional mechanism (see mechanism.js) -> a scenario in the solver's units for one
+ * model. `extraProbes` (non-dimensional points) are appended after the mechanism's probes.
+ */
+export function mechToSolver(sys, mech, model, options, extraProbes = []) {
+  const Ls = sys.solverLength;
+  const Fu = forceUnit(sys);
+  const sc = {
+    model,
+    base: { x: mech.base.x * Ls, y: mech.base.y * Ls, angle: mech.base.angle },
+    segments: mech.segments.map((s) =>
+      s.flexure
+        ? { flexure: { length: s.flexure.length * Ls, ei: s.flexure.ei * sys.solverEI } }
+        : { rigid: { length: s.rigid.length * Ls, angle: s.rigid.angle ?? 0 } }),
+    loads: mech.loads.map((l) => ({
+      ...pt2(l, Ls),
+      force: [l.force[0] * Fu, l.force[1] * Fu],
+      moment: l.moment * momentUnit(sys),
+    })),
+    probes: [...mech.probes, ...extraProbes].map((p) => pt2(p, Ls)),
   };
+  if (mech.tendon) sc.tendon = { tension: mech.tendon.tension * Fu, route: mech.tendon.route.map((p) => pt2(p, Ls)) };
+  if (options) sc.options = { ...options };
+  return sc;
 }
 
 const arr = (a) => (a == null ? [] : Array.from(a));
+const poseNd = (p, Ls) => (p ? { x: p.x / Ls, y: p.y / Ls, angle: p.angle } : null);
 
 /**
  * A solver result (solver units) -> the same data non-dimensionalised for drawing.
@@ -65,35 +82,30 @@ const arr = (a) => (a == null ? [] : Array.from(a));
 export function resultToNondim(sys, r) {
   const Ls = sys.solverLength;
   const cu = complianceUnit(sys);
-  const seg = (r.segments ?? [])[r.segments.length - 1];
-  const shapes = (r.segments ?? []).map((s) => ({
-    x: arr(s.shape?.x).map((v) => v / Ls),
-    y: arr(s.shape?.y).map((v) => v / Ls),
+  const segments = (r.segments ?? []).map((s) => ({
+    kind: s.kind ?? 'flexure',
+    start: poseNd(s.start, Ls),
+    end: poseNd(s.end, Ls),
+    shape: { x: arr(s.shape?.x).map((v) => v / Ls), y: arr(s.shape?.y).map((v) => v / Ls) },
   }));
-  const tip = r.tip ?? seg?.end;
-  const probe = (r.probes ?? [])[0];
-  let compliance = null;
-  let ellipse = null;
-  if (probe) {
-    if (probe.compliance) compliance = probe.compliance.map((row) => arr(row).map((v) => v * (1 / cu)));
-    if (probe.ellipse) {
-      ellipse = {
-        major: probe.ellipse.major / cu,
-        minor: probe.ellipse.minor / cu,
-        angle: probe.ellipse.angle,
-      };
-    }
-  }
+  const probes = (r.probes ?? []).map((p) => ({
+    position: p.position ? [p.position[0] / Ls, p.position[1] / Ls] : null,
+    compliance: p.compliance ? p.compliance.map((row) => arr(row).map((v) => v / cu)) : null,
+    ellipse: p.ellipse ? { major: p.ellipse.major / cu, minor: p.ellipse.minor / cu, angle: p.ellipse.angle } : null,
+  }));
+  const t = r.tendon;
   return {
     status: r.status,
     message: r.message ?? null,
     stable: r.stable,
     iterations: r.iterations,
     energy: r.energy / (sys.solverEI / Ls),
-    shapes,
-    tip: tip ? { x: tip.x / Ls, y: tip.y / Ls, angle: tip.angle } : null,
-    compliance,
-    ellipse,
+    segments,
+    tip: poseNd(r.tip ?? r.segments?.[r.segments.length - 1]?.end, Ls),
+    probes,
+    tendon: t
+      ? { tension: t.tension / forceUnit(sys), length: t.length / Ls, path: { x: arr(t.path?.x).map((v) => v / Ls), y: arr(t.path?.y).map((v) => v / Ls) } }
+      : null,
   };
 }
 
@@ -109,7 +121,7 @@ export function fmt(v, digits = 4) {
   return s.replace('-', '−');
 }
 
-/** Show a non-dimensional quantity of kind q ('length' | 'force' | 'moment' | 'compliance'). */
+/** Show a non-dimensional quantity of kind q ('length' | 'force' | 'moment' | 'compliance' | 'ei'). */
 export function show(sys, q, vNondim, digits) {
   const d = sys[q];
   return fmt(vNondim * d.factor, digits ?? d.digits);

@@ -1,0 +1,383 @@
+// Analysis page: "same load, different shapes" (every equilibrium of one flexure under a dead
+// tip load, paper 002 Fig. 4) and load paths (tip pose against load for each model). The
+// solver runs in analysis-worker.js; plots via plot.js. Non-dimensional: EI = L = 1.
+
+import { linePlot } from './plot.js';
+
+const $ = (id) => document.getElementById(id);
+const DEG = 180 / Math.PI;
+// Paper 002's flexure, for the load in SI units.
+const PAPER = { L: 0.03, EI: 193e9 * 1.6e-13 };
+
+const MODELS = {
+  exact: { label: 'exact', color: 'var(--c-exact)', width: 3.2 },
+  scm: { label: 'SCM', color: 'var(--c-scm)', width: 2, dash: '8 5' },
+  cc: { label: 'CC', color: 'var(--c-cc)', width: 2, dash: '2 4' },
+  prb: { label: 'PRB', color: 'var(--c-prb)', width: 2, dash: '10 3 2 3' },
+  fem: { label: 'FEM', color: 'var(--c-fem)', width: 1.6, dash: '3 6' },
+};
+const MODEL_ORDER = ['exact', 'scm', 'cc', 'prb', 'fem'];
+const SHAPE_COLORS = [1, 2, 3, 4, 5, 6, 7, 8].map((i) => `var(--s${i})`);
+
+const PRESETS = [
+  { id: 'fx10', label: 'f<sub>x</sub> = −10 (3 shapes)', load: [-10, 0, 0] },
+  { id: 'fx25', label: 'f<sub>x</sub> = −25 (5 shapes)', load: [-25, 0, 0] },
+  { id: 'fy5m3', label: 'f<sub>y</sub> = 5, m = −3 (3 shapes)', load: [0, 5, -3] },
+  { id: 'fig4a', label: 'Fig. 4 style: f<sub>y</sub> = 10, m = −2', load: [0, 10, -2] },
+  { id: 'fig4b', label: 'Fig. 4 style: f<sub>y</sub> = 15, m = 1', load: [0, 15, 1] },
+  { id: 'fig4c', label: 'Fig. 4 style: f<sub>y</sub> = 8, m = −4', load: [0, 8, -4] },
+  { id: 'rect', label: 'rectangular elastica (f<sub>x</sub> = −3.44)', load: [-3.4375929, 0, 0] },
+  { id: 'moment', label: 'pure moment m = 5', load: [0, 0, 5] },
+];
+
+const worker = new Worker(new URL('./analysis-worker.js', import.meta.url), { type: 'module' });
+let reqId = 0;
+const latest = { eq: 0, paths: 0 };
+const plots = {};
+
+function fmt(v, d = 3) {
+  if (!Number.isFinite(v)) return '–';
+  return v.toFixed(d).replace('-', '−');
+}
+
+function put(id, spec) {
+  if (plots[id]) plots[id].update(spec);
+  else plots[id] = linePlot($(id), spec);
+}
+
+const scenario = (fx, fy, m, model = 'exact', options) => ({
+  model,
+  ...(options ? { options } : {}),
+  segments: [{ flexure: { length: 1, ei: 1 } }],
+  loads: [{ segment: 0, at: [0, 0], force: [fx, fy], moment: m }],
+});
+
+// ------------------------------------------------------------------ same load, different shapes
+
+function readLoad() {
+  const vals = ['fx', 'fy', 'm', 'max-angle'].map((id) => {
+    const inp = $(id);
+    const v = Number(inp.value);
+    const ok = inp.value.trim() !== '' && Number.isFinite(v) && (id !== 'max-angle' || (v > 0 && v <= 30));
+    inp.setAttribute('aria-invalid', ok ? 'false' : 'true');
+    return ok ? v : null;
+  });
+  return vals.includes(null) ? null : vals;
+}
+
+function showAlpha(fx, fy, m) {
+  $('alpha').textContent = fmt(Math.hypot(fx, fy), 3);
+  const F = PAPER.EI / PAPER.L ** 2;
+  const M = PAPER.EI / PAPER.L;
+  $('si-load').textContent = `· in paper 002's 30 mm steel flexure: Fx = ${fmt(fx * F, 1)} N, Fy = ${fmt(fy * F, 1)} N, Fθ = ${fmt(m * M, 3)} N·m`;
+}
+
+let eqTimer = 0;
+function requestEquilibria() {
+  clearTimeout(eqTimer);
+  eqTimer = setTimeout(sendEquilibria, 120);
+}
+
+function sendEquilibria() {
+  const l = readLoad();
+  for (const b of document.querySelectorAll('#presets button')) {
+    const p = PRESETS.find((q) => q.id === b.dataset.preset);
+    b.setAttribute('aria-pressed', l && p.load.every((v, i) => Math.abs(v - l[i]) < 1e-9) ? 'true' : 'false');
+  }
+  if (!l) {
+    $('eq-error').hidden = false;
+    $('eq-error').textContent = 'Enter finite numbers (max angle between 0 and 30 rad).';
+    return;
+  }
+  const [fx, fy, m, maxAngle] = l;
+  showAlpha(fx, fy, m);
+  const id = ++reqId;
+  latest.eq = id;
+  $('shapes-section').setAttribute('aria-busy', 'true');
+  $('eq-busy').hidden = false;
+  worker.postMessage({ id, channel: 'eq', type: 'equilibria', scenario: scenario(fx, fy, m), options: { max_angle: maxAngle }, load: l });
+}
+
+function dashFor(stable) { return stable ? false : '7 5'; }
+
+function showEquilibria(msg) {
+  if (msg.id !== latest.eq) return;
+  $('shapes-section').setAttribute('aria-busy', 'false');
+  $('eq-busy').hidden = true;
+  const err = $('eq-error');
+  if (!msg.ok) {
+    err.hidden = false;
+    err.textContent = msg.message;
+    return;
+  }
+  err.hidden = true;
+  const res = msg.result;
+  const eqs = [...res.equilibria].sort((a, b) => a.energy - b.energy);
+  const series = eqs.map((e, i) => ({
+    id: `eq-${i}-${e.stable ? 'stable' : 'unstable'}`,
+    label: `#${i + 1} ${e.stable ? 'stable' : 'unstable'}`,
+    x: e.shape.x,
+    y: e.shape.y,
+    color: SHAPE_COLORS[i % SHAPE_COLORS.length],
+    width: e.stable ? 2.8 : 2,
+    dash: dashFor(e.stable),
+  }));
+  put('eq-plot', {
+    title: 'Equilibrium shapes',
+    xLabel: 'x / L',
+    yLabel: 'y / L',
+    equal: true,
+    maxHeight: 460,
+    minHeight: 220,
+    xDomain: [-1.1, 1.1],
+    yDomain: [-1.1, 1.1],
+    series,
+    legend: false,
+    emptyText: 'no equilibrium within the angle bound',
+    points: [
+      { x: 0, y: 0, shape: 'square', size: 4, color: 'var(--fg)', title: 'clamped base' },
+      ...eqs.map((e, i) => ({ x: e.tip.x, y: e.tip.y, color: SHAPE_COLORS[i % SHAPE_COLORS.length], size: 3.5, label: `${i + 1}` })),
+    ],
+    ariaLabel: `${eqs.length} equilibrium shapes: ${eqs.filter((e) => e.stable).length} stable, ${eqs.filter((e) => !e.stable).length} unstable`,
+  });
+  const nS = eqs.filter((e) => e.stable).length;
+  $('eq-summary').textContent = `(${eqs.length}: ${nS} stable, ${eqs.length - nS} unstable${res.complete ? '' : '; search incomplete'} · ${msg.ms.toFixed(0)} ms)`;
+  $('eq-list').innerHTML = eqs.map((e, i) => {
+    const c = SHAPE_COLORS[i % SHAPE_COLORS.length];
+    const dash = e.stable ? '' : ' stroke-dasharray="6 4"';
+    return `<li data-stable="${e.stable}"><svg viewBox="0 0 28 12" aria-hidden="true"><line x1="1" y1="6" x2="27" y2="6" style="stroke:${c};stroke-width:${e.stable ? 3 : 2}px"${dash}/></svg>`
+      + `<span class="st ${e.stable ? 'good' : 'bad'}">#${i + 1} ${e.stable ? 'stable' : 'unstable'}</span>`
+      + `<span>U = ${fmt(e.energy, 3)}</span><span>θ<sub>tip</sub> = ${fmt(e.tip.angle * DEG, 1)}°</span>`
+      + `<span>tip (${fmt(e.tip.x, 3)}, ${fmt(e.tip.y, 3)})</span><span>max |θ| = ${fmt(e.max_angle * DEG, 1)}°</span>`
+      + `<span>M<sub>base</sub> = ${fmt(e.base_moment, 3)}</span></li>`;
+  }).join('') || '<li>No equilibrium with |θ(s)| within the bound: raise the max angle.</li>';
+  if (res.message) {
+    err.hidden = false;
+    err.textContent = res.message;
+  }
+}
+
+// ------------------------------------------------------------------ load paths
+
+function modelOptions(key) {
+  if (key === 'scm') return { modes: Math.round(Number($('scm-modes').value)) };
+  if (key === 'fem') return { elements: Math.round(Number($('fem-elements').value)) };
+  return undefined;
+}
+
+function selectedModels() {
+  return MODEL_ORDER.filter((k) => document.querySelector(`input[name="model"][value="${k}"]`).checked);
+}
+
+let pathTimer = 0;
+function requestPaths() {
+  clearTimeout(pathTimer);
+  pathTimer = setTimeout(sendPaths, 200);
+}
+
+function num(id, lo, hi) {
+  const inp = $(id);
+  const v = Number(inp.value);
+  const ok = inp.value.trim() !== '' && Number.isFinite(v) && v >= lo && v <= hi;
+  inp.setAttribute('aria-invalid', ok ? 'false' : 'true');
+  return ok ? v : null;
+}
+
+function sendPaths() {
+  const vmax = num('vmax', 0.1, 100);
+  const amax = num('amax', 0.1, 100);
+  const steps = num('steps', 4, 400);
+  const modes = num('scm-modes', 1, 12);
+  const elements = num('fem-elements', 1, 256);
+  if ([vmax, amax, steps, modes, elements].includes(null)) {
+    $('paths-error').hidden = false;
+    $('paths-error').textContent = 'Check the highlighted inputs.';
+    return;
+  }
+  const models = selectedModels();
+  const n = Math.round(steps);
+  const jobs = [{ key: 'vgrid:exact', grid: { scenario: scenario(0, 1, 0), lambdas: Array.from({ length: n }, (_, i) => ((i + 1) * vmax) / n) } }];
+  for (const k of models) {
+    const opt = modelOptions(k);
+    jobs.push({ key: `v:${k}`, scenario: scenario(0, 1, 0, k, opt), options: { max: vmax, steps: Math.round(steps) } });
+    jobs.push({ key: `a:${k}`, scenario: scenario(-1, 0, 0, k, opt), options: { max: amax, steps: Math.round(steps) } });
+  }
+  const id = ++reqId;
+  latest.paths = id;
+  $('paths-section').setAttribute('aria-busy', 'true');
+  $('paths-busy').hidden = false;
+  worker.postMessage({ id, channel: 'paths', type: 'loadPaths', jobs, meta: { vmax, amax, models } });
+  pendingMeta.set(id, { vmax, amax, models });
+}
+const pendingMeta = new Map();
+
+/** Split a branch into runs of equal stability (sharing the switch point), as series. */
+function branchSeries(points, fy, base) {
+  const out = [];
+  let run = [];
+  let st = null;
+  for (const p of points) {
+    if (st !== null && p.stable !== st) {
+      run.push(p);
+      out.push({ stable: st, pts: run });
+      run = [p];
+    } else run.push(p);
+    st = p.stable;
+  }
+  if (run.length) out.push({ stable: st, pts: run });
+  return out.map((r, i) => ({
+    ...base,
+    id: `${base.id}-${i}-${r.stable ? 'stable' : 'unstable'}`,
+    x: r.pts.map((p) => p.lambda),
+    y: r.pts.map(fy),
+    dash: r.stable ? base.dash ?? false : '5 4',
+    opacity: r.stable ? base.opacity : 0.9,
+    legend: false,
+  }));
+}
+
+/** Linear interpolation of y(λ) on a branch sorted by λ. */
+function interp(xs, ys, x) {
+  if (x < xs[0] || x > xs[xs.length - 1]) return NaN;
+  let lo = 0;
+  let hi = xs.length - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (xs[mid] <= x) lo = mid; else hi = mid;
+  }
+  const t = xs[hi] === xs[lo] ? 0 : (x - xs[lo]) / (xs[hi] - xs[lo]);
+  return ys[lo] + t * (ys[hi] - ys[lo]);
+}
+
+function showPaths(msg) {
+  if (msg.id !== latest.paths) return;
+  const meta = pendingMeta.get(msg.id);
+  pendingMeta.clear();
+  $('paths-section').setAttribute('aria-busy', 'false');
+  $('paths-busy').hidden = true;
+  const err = $('paths-error');
+  if (!msg.ok) { err.hidden = false; err.textContent = msg.message; return; }
+  const R = msg.result;
+  const failed = Object.entries(R).filter(([, v]) => !v.ok).map(([k, v]) => `${k}: ${v.message}`);
+  err.hidden = !failed.length;
+  err.textContent = failed.join(' · ');
+  const models = meta.models.filter((k) => R[`v:${k}`]?.ok);
+
+  // (1) vertical load.
+  const legendSeries = models.map((k) => ({ id: `legend-${k}`, label: MODELS[k].label, x: [], y: [], color: MODELS[k].color, width: MODELS[k].width, dash: MODELS[k].dash }));
+  const vSeries = (f) => [
+    ...legendSeries,
+    ...models.flatMap((k) => R[`v:${k}`].path.branches.flatMap((b, j) => branchSeries(b.points, f, { id: `v-${k}-${j}`, color: MODELS[k].color, width: MODELS[k].width, dash: MODELS[k].dash }))),
+  ];
+  const common = { xLabel: 'α = f_y L²/EI', xDomain: [0, meta.vmax], minHeight: 220, aspect: 0.6 };
+  put('plot-vy', { ...common, title: 'Tip deflection y/L', yLabel: 'y / L', series: vSeries((p) => p.y) });
+  put('plot-vx', { ...common, title: 'Tip shortening 1 − x/L', yLabel: '1 − x / L', series: vSeries((p) => 1 - p.x) });
+  put('plot-vangle', { ...common, title: 'Tip angle', yLabel: 'θ_{tip} (°)', series: vSeries((p) => p.angle * DEG) });
+
+  // Error against exact, from exact solves at the natural-continuation load steps (the
+  // arclength points of the exact path sit elsewhere; interpolating them would add its own error).
+  const ex = R['vgrid:exact']?.ok ? R['vgrid:exact'].points : null;
+  if (ex) {
+    const xs = ex.map((p) => p.lambda);
+    const exx = ex.map((p) => p.x);
+    const exy = ex.map((p) => p.y);
+    const near = (l) => {
+      const i = xs.findIndex((x) => Math.abs(x - l) < 1e-9 * Math.max(1, l));
+      return i >= 0 ? [exx[i], exy[i]] : [interp(xs, exx, l), interp(xs, exy, l)];
+    };
+    const errSeries = models.filter((k) => k !== 'exact').map((k) => {
+      const pts = R[`v:${k}`].path.branches[0].points.filter((p) => p.lambda > 0);
+      return {
+        id: `verr-${k}`,
+        label: MODELS[k].label,
+        x: pts.map((p) => p.lambda),
+        y: pts.map((p) => { const e = near(p.lambda); return Math.hypot(p.x - e[0], p.y - e[1]); }),
+        color: MODELS[k].color,
+        width: 2,
+        dash: MODELS[k].dash,
+      };
+    });
+    put('plot-verr', { ...common, title: 'Tip position error against exact', yLabel: '|Δp| / L', yScale: 'log', series: errSeries, emptyText: 'tick another model' });
+  }
+
+  // (2) axial compression.
+  const ax = R['a:exact']?.ok ? R['a:exact'].path : null;
+  const aSeries = (f) => {
+    const s = [...legendSeries];
+    if (ax) {
+      ax.branches.forEach((b, j) => s.push(...branchSeries(b.points, f, { id: `a-exact-${b.kind}-${j}`, color: MODELS.exact.color, width: b.kind === 'primary' ? 3.2 : 2.6 })));
+    }
+    for (const k of models.filter((q) => q !== 'exact')) {
+      const p = R[`a:${k}`];
+      if (!p?.ok) continue;
+      p.path.branches.forEach((b, j) => s.push(...branchSeries(b.points, f, { id: `a-${k}-${j}`, color: MODELS[k].color, width: MODELS[k].width, dash: MODELS[k].dash })));
+    }
+    return s;
+  };
+  const bifs = ax ? ax.bifurcations : [];
+  const bifLabel = (l) => {
+    const n = Math.round(Math.sqrt((4 * l) / (Math.PI * Math.PI)));
+    const tag = n === 1 ? 'π²/4' : `${n * n}π²/4`;
+    return Math.abs(l - (n * n * Math.PI * Math.PI) / 4) < 1e-3 ? `λ = ${tag} = ${l.toFixed(3)}` : `λ = ${l.toFixed(3)}`;
+  };
+  const bifPoints = (f) => bifs.map((b) => ({
+    x: b.lambda, y: f(b), shape: 'diamond', size: 5.5, color: 'var(--fg)', className: 'bifurcation',
+    label: bifLabel(b.lambda), title: `bifurcation at λ = ${b.lambda.toFixed(4)}`, data: { lambda: b.lambda.toFixed(6) },
+  }));
+  const foldPoints = (f) => (ax?.folds ?? []).map((b) => ({
+    x: b.lambda, y: f(b), shape: 'triangle', size: 5, color: 'var(--bad)', className: 'fold', label: `fold λ = ${b.lambda.toFixed(3)}`, data: { lambda: b.lambda.toFixed(6) },
+  }));
+  const axCommon = { xLabel: 'λ = −f_x L²/EI', xDomain: [0, meta.amax], minHeight: 240, aspect: 0.62 };
+  put('plot-axial', {
+    ...axCommon,
+    title: 'Tip angle under axial compression',
+    yLabel: 'θ_{tip} (°)',
+    series: aSeries((p) => p.angle * DEG),
+    points: [...bifPoints((p) => p.angle * DEG), ...foldPoints((p) => p.angle * DEG)],
+  });
+  put('plot-axial-x', {
+    ...axCommon,
+    title: 'Tip x/L under axial compression',
+    yLabel: 'x / L',
+    series: aSeries((p) => p.x),
+    points: [...bifPoints((p) => p.x), ...foldPoints((p) => p.x)],
+  });
+  const times = Object.entries(R).filter(([k]) => !k.startsWith('vgrid')).map(([k, v]) => `${k.replace('v:', 'vertical ').replace('a:', 'axial ')} ${v.ms.toFixed(0)} ms`);
+  $('paths-timing').textContent = `Solid: stable; dashed (thin): unstable. ◆ bifurcation of the exact model. Computed in ${msg.ms.toFixed(0)} ms (${times.join(', ')}). Exact: ${ax?.method ?? '?'} continuation.`;
+}
+
+// ------------------------------------------------------------------ start
+
+worker.onmessage = (ev) => {
+  const msg = ev.data;
+  if (msg.type === 'ready') { document.documentElement.dataset.flexlab = msg.version; return; }
+  if (msg.type === 'error') {
+    for (const id of ['eq-error', 'paths-error']) { $(id).hidden = false; $(id).textContent = msg.message; }
+    return;
+  }
+  if (msg.channel === 'eq') showEquilibria(msg);
+  else if (msg.channel === 'paths') showPaths(msg);
+  if ($('eq-busy').hidden && $('paths-busy').hidden) document.body.dataset.ready = 'true';
+};
+worker.onerror = (e) => {
+  for (const id of ['eq-error', 'paths-error']) { $(id).hidden = false; $(id).textContent = `Worker error: ${e.message ?? e}`; }
+};
+
+const presets = $('presets');
+for (const p of PRESETS) {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.dataset.preset = p.id;
+  b.dataset.testid = `preset-${p.id}`;
+  b.innerHTML = p.label;
+  b.setAttribute('aria-pressed', 'false');
+  b.addEventListener('click', () => {
+    [$('fx').value, $('fy').value, $('m').value] = p.load.map(String);
+    sendEquilibria();
+  });
+  presets.appendChild(b);
+}
+for (const id of ['fx', 'fy', 'm', 'max-angle']) $(id).addEventListener('input', requestEquilibria);
+for (const inp of document.querySelectorAll('#paths-form input')) inp.addEventListener('input', requestPaths);
+sendEquilibria();
+sendPaths();

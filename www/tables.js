@@ -1,0 +1,153 @@
+// The two result tables: tip pose per model, and the compliance at every probe per model
+// (paper 001, Table 1: max/min compliance and major-axis angle, with the difference from the
+// exact elastica). Presentation only.
+import { MODELS } from './models.js';
+import { fmt, show, toDisplay } from './units.js';
+
+const deg = (a) => (a * 180) / Math.PI;
+
+/** Short number for the error columns: fixed decimals, or a 2-digit mantissa when tiny. */
+export function compact(v, digits) {
+  if (Number.isFinite(v) && v !== 0 && Math.abs(v) < 10 ** -digits) return v.toExponential(1).replace(/-/g, '−');
+  return fmt(v, digits);
+}
+
+/** Four significant digits, exponent for very small or large values. */
+export function sig(v, n = 4) {
+  if (v == null || Number.isNaN(v)) return '—';
+  if (!Number.isFinite(v)) return v > 0 ? '∞' : '−∞';
+  if (v === 0) return '0';
+  const a = Math.abs(v);
+  const s = a >= 1e-3 && a < 1e4 ? v.toPrecision(n) : v.toExponential(n - 2);
+  return s.replace(/-/g, '−').replace('e+', 'e');
+}
+
+/** Signed percentage / degree difference. */
+function pct(v, ref) {
+  if (!Number.isFinite(v) || !Number.isFinite(ref) || Math.abs(ref) < 1e-300) return '—';
+  const p = ((v - ref) / Math.abs(ref)) * 100;
+  const a = Math.abs(p);
+  const s = a < 0.01 ? p.toExponential(0) : a < 10 ? p.toFixed(2) : a < 1000 ? p.toFixed(1) : p.toExponential(1);
+  return `${p > 0 ? '+' : ''}${s.replace(/-/g, '−').replace('e+', 'e')} %`;
+}
+
+/** Difference of two undirected axis angles, wrapped to (−90°, 90°]. */
+export function axisDiff(a, b) {
+  let d = deg(a - b);
+  d = ((((d + 90) % 180) + 180) % 180) - 90;
+  return d === -90 ? 90 : d;
+}
+
+export function stateCell(entry, visible) {
+  if (!visible && entry?.outdated) return { icon: '–', text: 'hidden, not solved', cls: 'muted' };
+  if (!entry?.nd) return { icon: '⚠', text: visible ? 'no result' : 'hidden, not solved', cls: visible ? 'bad' : 'muted' };
+  if (entry.stale) return { icon: '⚠', text: `${entry.staleReason ?? 'failed'}, last good shown`, cls: 'bad' };
+  if (entry.nd.stable === false) return { icon: '⚠', text: 'UNSTABLE', cls: 'bad' };
+  const ms = Number.isFinite(entry.ms) ? ` · ${entry.ms < 0.01 ? '<0.01' : entry.ms < 1 ? entry.ms.toFixed(2) : entry.ms.toFixed(1)} ms` : '';
+  return { icon: '✓', text: `stable · ${entry.nd.iterations ?? '?'} it${ms}`, cls: 'good' };
+}
+
+function setText(e, t) {
+  if (e.textContent !== t) e.textContent = t;
+}
+
+export function renderTipTable(body, { sys, models, visible }) {
+  const ex = models.exact?.nd;
+  for (const m of MODELS) {
+    let row = document.getElementById(`row-${m.id}`);
+    if (!row) {
+      row = document.createElement('tr');
+      row.id = `row-${m.id}`;
+      row.dataset.testid = `row-${m.id}`;
+      row.innerHTML =
+        `<th scope="row" title="${m.title}"><span class="swatch m-${m.id}" aria-hidden="true"></span>${m.short}</th>` +
+        '<td data-col="x"></td><td data-col="y"></td><td data-col="angle"></td>' +
+        '<td data-col="dr"></td><td data-col="dtheta"></td><td data-col="state"></td>';
+      body.appendChild(row);
+    }
+    const e = models[m.id];
+    const nd = e?.nd;
+    const cells = Object.fromEntries([...row.querySelectorAll('td')].map((td) => [td.dataset.col, td]));
+    setText(cells.x, nd?.tip ? show(sys, 'length', nd.tip.x) : '—');
+    setText(cells.y, nd?.tip ? show(sys, 'length', nd.tip.y) : '—');
+    setText(cells.angle, nd?.tip ? fmt(deg(nd.tip.angle), 2) : '—');
+    if (m.id === 'exact') {
+      setText(cells.dr, 'ref.');
+      setText(cells.dtheta, 'ref.');
+    } else if (nd?.tip && ex?.tip) {
+      const dr = Math.hypot(nd.tip.x - ex.tip.x, nd.tip.y - ex.tip.y);
+      setText(cells.dr, compact(toDisplay(sys, 'length', dr), sys.length.digits));
+      cells.dr.title = `${fmt(dr * 100, 3)} % of L`;
+      setText(cells.dtheta, compact(deg(nd.tip.angle - ex.tip.angle), 2));
+    } else {
+      setText(cells.dr, '—');
+      setText(cells.dtheta, '—');
+    }
+    const st = stateCell(e, visible[m.id]);
+    const stHtml = `<span class="st-icon" aria-hidden="true">${st.icon}</span> <span class="st-text">${st.text}</span>`;
+    if (cells.state.innerHTML !== stHtml) cells.state.innerHTML = stHtml;
+    cells.state.className = st.cls;
+    cells.state.title = st.text;
+    cells.state.setAttribute('aria-label', st.text);
+    row.classList.toggle('hidden-model', !visible[m.id]);
+    row.classList.toggle('flagged', st.cls === 'bad');
+  }
+}
+
+/** probeLabels: one label per probe ("Pad 1 · segment 1 at (−1.5, 0.3) L"). */
+export function renderComplianceTable(body, { sys, models, visible, probeLabels }) {
+  const nProbes = probeLabels.length;
+  const sigKey = `${nProbes}`;
+  if (body.dataset.sig !== sigKey) {
+    body.dataset.sig = sigKey;
+    let html = '';
+    for (let j = 0; j < nProbes; j++) {
+      html += `<tr class="probe-head" id="probe-head-${j}"><th scope="colgroup" colspan="4" id="probe-th-${j}"></th></tr>`;
+      for (const m of MODELS) {
+        html +=
+          `<tr id="c-${j}-${m.id}" data-testid="c-${j}-${m.id}" data-probe="${j}" data-model="${m.id}">` +
+          `<th scope="row" headers="probe-th-${j}" title="${m.title}"><span class="swatch m-${m.id}" aria-hidden="true"></span>${m.short}</th>` +
+          '<td data-col="max"><span class="v"></span><span class="d"></span></td>' +
+          '<td data-col="min"><span class="v"></span><span class="d"></span></td>' +
+          '<td data-col="angle"><span class="v"></span><span class="d"></span></td></tr>';
+      }
+    }
+    if (nProbes === 0) html = '<tr><td colspan="4" class="empty">No probes: add one in the editor.</td></tr>';
+    body.innerHTML = html;
+  }
+  const cu = (v) => toDisplay(sys, 'compliance', v);
+  for (let j = 0; j < nProbes; j++) {
+    setText(document.getElementById(`probe-th-${j}`), probeLabels[j]);
+    const exE = models.exact?.nd?.probes?.[j]?.ellipse;
+    for (const m of MODELS) {
+      const row = document.getElementById(`c-${j}-${m.id}`);
+      const entry = models[m.id];
+      const e = entry?.nd?.probes?.[j]?.ellipse;
+      const [cMax, cMin, cAng] = row.querySelectorAll('td');
+      const ok = e && Number.isFinite(e.major) && Number.isFinite(e.minor);
+      // a rank-1 compliance (one DOF reaching the point): round-off minor shown as 0
+      const rank1 = ok && Math.abs(e.minor) <= 1e-9 * Math.abs(e.major);
+      const minor = rank1 ? 0 : e?.minor;
+      const exMinor = exE && Math.abs(exE.minor) <= 1e-9 * Math.abs(exE.major) ? 0 : exE?.minor;
+      const zero = ok && Math.abs(e.major) < 1e-300;
+      setText(cMax.firstChild, ok ? sig(cu(e.major)) : '—');
+      setText(cMin.firstChild, ok ? (rank1 && !zero ? '0' : sig(cu(minor))) : '—');
+      setText(cAng.firstChild, ok && !zero ? fmt(deg(e.angle), 1) : '—');
+      cMin.classList.toggle('rank1', !!(rank1 && !zero));
+      cMin.title = rank1 && !zero ? 'rank 1: this model moves the point along one direction only' : '';
+      if (m.id === 'exact') {
+        setText(cMax.lastChild, ok ? 'ref.' : '');
+        setText(cMin.lastChild, ok ? (rank1 && !zero ? 'rank 1' : 'ref.') : '');
+        setText(cAng.lastChild, ok ? 'ref.' : '');
+      } else {
+        const have = ok && exE && !zero;
+        setText(cMax.lastChild, have ? pct(e.major, exE.major) : '');
+        setText(cMin.lastChild, have ? (rank1 ? 'rank 1' : pct(minor, exMinor)) : '');
+        const da = have ? axisDiff(e.angle, exE.angle) : 0;
+        setText(cAng.lastChild, have ? `${da >= 0 ? '+' : ''}${compact(da, 1)}°` : '');
+      }
+      row.classList.toggle('hidden-model', !visible[m.id]);
+      row.classList.toggle('flagged', !!entry?.stale);
+    }
+  }
+}
