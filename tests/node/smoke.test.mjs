@@ -1,5 +1,5 @@
 // Smoke test of the built wasm package (www/pkg, from `make build`) under Node, against the
-// JS API contract in docs/api.md. Run: node --test tests/node/
+// JS API contract in README.md (JS API). Run: node --test tests/node/
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -18,7 +18,7 @@ const flexlab = await import(pathToFileURL(jsPath).href);
 const { initSync, solve, version } = flexlab;
 initSync({ module: fs.readFileSync(wasmPath) });
 
-/** The single-flexure example scenario of docs/api.md. */
+/** The single-flexure example scenario of the README. */
 function validScenario() {
   return {
     model: 'exact',
@@ -105,7 +105,7 @@ test('solve() rejects a negative flexure length with an Error naming the field, 
   assert.equal(typeof version(), 'string', 'the module still works after bad calls');
 });
 
-test('solve() on the docs/api.md example converges', () => {
+test('solve() on the README example converges', () => {
   const result = solve(validScenario());
   assert.equal(typeof result, 'object');
   assert.notEqual(result, null);
