@@ -86,16 +86,13 @@ test-browser:
 	  echo "tests/browser/package.json does not exist yet: skipping the browser tests"; \
 	fi
 
-bench: $(if $(wildcard bench/node-bench.mjs),build)
-	$(call header,benchmarks)
-	@if compgen -G 'benches/*.rs' >/dev/null || grep -q '^\[\[bench\]\]' Cargo.toml; then \
-	  echo '--- cargo bench'; cargo bench; \
-	else \
-	  echo 'no cargo benches (benches/*.rs or [[bench]] in Cargo.toml): skipping cargo bench'; \
-	fi
-	@if [ -f bench/node-bench.mjs ]; then \
-	  echo '--- node bench/node-bench.mjs'; node bench/node-bench.mjs; \
-	fi
+bench: build
+	$(call header,benchmarks (native, Node wasm, and their ratio))
+	@mkdir -p target/bench
+	@echo '--- cargo bench --bench solve (native)'; BENCH_JSON=target/bench/native.json cargo bench --bench solve
+	@echo '--- cargo bench --bench bvp (collocation vs shooting)'; cargo bench --bench bvp
+	@echo '--- node bench/node-bench.mjs (wasm)'; node bench/node-bench.mjs --json target/bench/node.json
+	@node bench/compare.mjs target/bench/native.json target/bench/node.json
 
 clean:
 	cargo clean

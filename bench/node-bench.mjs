@@ -51,6 +51,16 @@ function measure(fn) {
   return { calls: times.length, median_us: q(0.5), p90_us: q(0.9), min_us: times[0] };
 }
 
+function finger(model, pad) {
+  return {
+    model, options: { modes: 3, elements: 16 },
+    segments: [{ flexure: { length: 1, ei: 1 } }, { rigid: { length: 3 } }, { flexure: { length: 1, ei: 1 } }, { rigid: { length: 2.5 } }],
+    loads: [{ segment: 3, at: [-1.25, 0.3], force: [0, pad], moment: 0 }],
+    tendon: { tension: 1.5, route: [{ segment: -1, at: [-0.2, 0.3] }, { segment: 1, at: [-2.9, 0.3] }, { segment: 1, at: [-0.1, 0.3] }, { segment: 3, at: [-2.4, 0.3] }] },
+    probes: [{ segment: 1, at: [-1.5, 0.3] }, { segment: 3, at: [-1.25, 0.3] }],
+  };
+}
+
 const rows = [];
 for (const c of cases) {
   const row = { case: c.name };
@@ -66,6 +76,24 @@ for (const c of cases) {
     row.warm = measure((i) => {
       const fy = c.fy * (0.9 + (0.1 * (i % frames)) / frames);
       prev = solve(scenario(c.model, fy, c.extra), prev);
+    });
+  } catch (e) {
+    row.error = String(e && e.message ? e.message : e);
+  }
+  rows.push(row);
+}
+
+for (const model of ['exact', 'scm', 'cc', 'prb', 'fem']) {
+  const row = { case: `finger ${model}` };
+  try {
+    const s = finger(model, -0.05);
+    const first = solve(s);
+    row.status = first.status;
+    row.iterations = first.iterations;
+    row.cold = measure(() => solve(s));
+    let prev = first;
+    row.warm = measure((i) => {
+      prev = solve(finger(model, -0.05 * (0.9 + (0.1 * (i % 60)) / 60)), prev);
     });
   } catch (e) {
     row.error = String(e && e.message ? e.message : e);

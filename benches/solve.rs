@@ -85,6 +85,42 @@ fn main() {
             cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
         ));
     }
+    // The two-link finger (paper 001 Fig. 7): equilibrium and both pad compliances, per model.
+    let finger = |model: &str| -> Scenario {
+        serde_json::from_str(&format!(
+            r#"{{ "model": "{model}", "options": {{ "modes": 3, "elements": 16 }},
+  "segments": [ {{ "flexure": {{ "length": 1, "ei": 1 }} }}, {{ "rigid": {{ "length": 3 }} }},
+                {{ "flexure": {{ "length": 1, "ei": 1 }} }}, {{ "rigid": {{ "length": 2.5 }} }} ],
+  "loads":  [ {{ "segment": 3, "at": [-1.25, 0.3], "force": [0, -0.05], "moment": 0 }} ],
+  "tendon": {{ "tension": 1.5, "route": [ {{ "segment": -1, "at": [-0.2, 0.3] }},
+              {{ "segment": 1, "at": [-2.9, 0.3] }}, {{ "segment": 1, "at": [-0.1, 0.3] }},
+              {{ "segment": 3, "at": [-2.4, 0.3] }} ] }},
+  "probes": [ {{ "segment": 1, "at": [-1.5, 0.3] }}, {{ "segment": 3, "at": [-1.25, 0.3] }} ] }}"#
+        ))
+        .unwrap()
+    };
+    for model in ["exact", "scm", "cc", "prb", "fem"] {
+        let name = format!("finger {model}");
+        let s = finger(model);
+        let cold = measure(budget, |_| {
+            std::hint::black_box(solve(&s, None).unwrap());
+        });
+        let mut moving = finger(model);
+        let mut prev = solve(&moving, None).unwrap().state.q;
+        let warm = measure(budget, |i| {
+            moving.loads[0].force[1] = -0.05 * (0.9 + 0.1 * (i as f64 % 60.0) / 60.0);
+            let r = solve(&moving, Some(&prev)).unwrap();
+            prev = r.state.q;
+        });
+        println!(
+            "{name:<20}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
+            cold.median_us, cold.p90_us, warm.median_us, warm.p90_us
+        );
+        json.push(format!(
+            r#"{{"case":"{name}","cold":{{"median_us":{},"p90_us":{},"calls":{}}},"warm":{{"median_us":{},"p90_us":{},"calls":{}}}}}"#,
+            cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
+        ));
+    }
     if let Ok(path) = std::env::var("BENCH_JSON") {
         if let Some(dir) = std::path::Path::new(&path).parent() {
             std::fs::create_dir_all(dir).ok();

@@ -261,3 +261,56 @@ fn chain_errors_name_their_field() {
     let r = solve(js(FINGER), JsValue::UNDEFINED).unwrap();
     assert_eq!(get(&r, &["status"]).as_string().unwrap(), "converged");
 }
+
+#[wasm_bindgen_test]
+fn analyses_and_rig_through_the_boundary() {
+    use flexlab::bindings::{equilibria, load_path, rig_defaults, rig_statics, RigTracker};
+    let single = r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ],
+                     "loads": [ { "segment": 0, "force": [-10, 0] } ] }"#;
+    let e = equilibria(js(single), JsValue::UNDEFINED).unwrap();
+    assert_eq!(Array::from(&get(&e, &["equilibria"])).length(), 3);
+    let p = load_path(js(single), js(r#"{ "max": 0.5, "steps": 20 }"#)).unwrap();
+    let lb = num(&p, &["bifurcations", "0", "lambda"]);
+    assert!(
+        (10.0 * lb - std::f64::consts::PI.powi(2) / 4.0).abs() < 1e-6,
+        "{lb}"
+    );
+    let msg = error_message_of(load_path(js(single), js(r#"{ "max": -1 }"#)));
+    assert!(msg.starts_with("options.max"), "{msg}");
+    let msg = error_message_of(equilibria(js(FINGER), JsValue::UNDEFINED));
+    assert!(msg.starts_with("segments"), "{msg}");
+
+    let d = rig_defaults().unwrap();
+    let nominal = get(&d, &["nominal_rods"]);
+    let s = rig_statics(JsValue::NULL, nominal.clone(), JsValue::UNDEFINED).unwrap();
+    assert!(num(&s, &["end", "0"]) > 1.0);
+    assert!(num(&s, &["forces", "0"]) > 100.0);
+    assert!(Array::from(&get(&s, &["shapes", "0", "x"])).length() > 10);
+    let again = rig_statics(JsValue::NULL, nominal, s.clone()).unwrap();
+    assert!((num(&again, &["end", "1"]) - num(&s, &["end", "1"])).abs() < 1e-9);
+    let msg = error_message_of(rig_statics(JsValue::NULL, js("[0.1]"), JsValue::UNDEFINED));
+    assert!(msg.starts_with("rods"), "{msg}");
+    let opts = js(
+        r#"{ "trajectory": { "kind": "circle", "centre": [1.0, 0.0], "radius": 0.025, "period": 5 },
+                      "dt": 0.25, "feedforward": "hinge", "simulation": "static" }"#,
+    );
+    let mut t = RigTracker::new(JsValue::NULL, opts).unwrap();
+    assert_eq!(t.steps(), 20);
+    while !t.done() {
+        t.advance(5);
+    }
+    let r = t.result().unwrap();
+    assert_eq!(Array::from(&get(&r, &["t"])).length(), 21);
+    assert!(num(&r, &["max_error", "1"]) > 5e-3);
+    let bad = js(r#"{ "trajectory": { "kind": "spiral" }, "feedforward": "hinge" }"#);
+    let msg = RigTracker::new(JsValue::NULL, bad).err().map(|e| {
+        let v: JsValue = e.into();
+        String::from(v.dyn_into::<js_sys::Error>().unwrap().message())
+    });
+    assert!(msg.unwrap().starts_with("options"));
+}
+
+fn error_message_of(r: Result<JsValue, wasm_bindgen::JsError>) -> String {
+    let v: JsValue = r.expect_err("should be rejected").into();
+    String::from(v.dyn_into::<js_sys::Error>().unwrap().message())
+}
