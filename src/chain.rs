@@ -149,6 +149,40 @@ pub(crate) fn identity_jet(g: [f64; 3], o: usize, n: usize) -> PoseJet {
     p
 }
 
+/// The linearisation of one exact flexure at its shooting parameters (user units): tip pose g,
+/// ∂g/∂p, the tip wrench w it carries and ∂w/∂p.
+pub(crate) struct FlexureLinearisation {
+    pub(crate) g: [f64; 3],
+    pub(crate) jp: Matrix3<f64>,
+    pub(crate) w: [f64; 3],
+    pub(crate) dwdp: Matrix3<f64>,
+}
+
+/// Linearise flexure `f` from its shot with force (a, b) (non-dimensional).
+pub(crate) fn linearise(f: &Flexure, shot: &Shot, a: f64, b: f64) -> FlexureLinearisation {
+    let (l, fs, ms) = (f.length(), f.force_scale(), f.moment_scale());
+    FlexureLinearisation {
+        g: [l * shot.y[2], l * shot.y[3], shot.y[0]],
+        jp: Matrix3::from_fn(|i, j| match i {
+            0 => l * shot.d(2, j),
+            1 => l * shot.d(3, j),
+            _ => shot.d(0, j),
+        }),
+        w: [a * fs, b * fs, shot.kappa() * ms],
+        dwdp: Matrix3::new(
+            0.0,
+            fs,
+            0.0,
+            0.0,
+            0.0,
+            fs,
+            ms * shot.d(1, 0),
+            ms * shot.d(1, 1),
+            ms * shot.d(1, 2),
+        ),
+    }
+}
+
 impl Chain {
     /// (segment index, flexure) of every flexure, in order.
     pub fn flexures(&self) -> Vec<(usize, Flexure)> {
@@ -470,27 +504,13 @@ impl Chain {
         for (e, (_, f)) in fl.iter().enumerate() {
             let (k0, a, b) = (p[3 * e], p[3 * e + 1], p[3 * e + 2]);
             let shot = shoot(k0, a, b, false).ok()?;
-            let (l, fs, ms) = (f.length(), f.force_scale(), f.moment_scale());
-            let g = [l * shot.y[2], l * shot.y[3], shot.y[0]];
-            jp.push(Matrix3::from_fn(|i, j| match i {
-                0 => l * shot.d(2, j),
-                1 => l * shot.d(3, j),
-                _ => shot.d(0, j),
-            }));
-            dwdp.push(Matrix3::new(
-                0.0,
-                fs,
-                0.0,
-                0.0,
-                0.0,
-                fs,
-                ms * shot.d(1, 0),
-                ms * shot.d(1, 1),
-                ms * shot.d(1, 2),
-            ));
-            w[3 * e] = a * fs;
-            w[3 * e + 1] = b * fs;
-            w[3 * e + 2] = shot.kappa() * ms;
+            let lin = linearise(f, &shot, a, b);
+            let g = lin.g;
+            jp.push(lin.jp);
+            dwdp.push(lin.dwdp);
+            w[3 * e] = lin.w[0];
+            w[3 * e + 1] = lin.w[1];
+            w[3 * e + 2] = lin.w[2];
             locals.push(identity_jet(g, 3 * e, n));
             shots.push(shot);
         }

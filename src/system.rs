@@ -10,9 +10,9 @@
 //! incremental inertial potential of a time step, for dynamics). Everything is evaluated in
 //! jets of (g, ξ), so the Newton Jacobian is exact.
 
-use nalgebra::{DMatrix, DVector, Matrix3};
+use nalgebra::{DMatrix, DVector};
 
-use crate::chain::{identity_jet, Chain};
+use crate::chain::{identity_jet, linearise, Chain};
 use crate::elastica::shoot;
 use crate::jet::{Jet, PoseJet};
 
@@ -90,29 +90,15 @@ fn evaluate(pb: &dyn Problem, y: &[f64]) -> Option<Eval> {
         let (k0, a, b) = (y[3 * e], y[3 * e + 1], y[3 * e + 2]);
         let s = shoot(k0, a, b, false).ok()?;
         flexures_stable &= s.conjugate_free && s.d(1, 0) > 0.0;
-        let (l, fs, ms) = (f.length(), f.force_scale(), f.moment_scale());
-        let g = [l * s.y[2], l * s.y[3], s.y[0]];
+        let lin = linearise(f, &s, a, b);
+        let g = lin.g;
         tips.push(g);
-        energy += s.y[4] * ms;
-        jp.push(Matrix3::from_fn(|i, j| match i {
-            0 => l * s.d(2, j),
-            1 => l * s.d(3, j),
-            _ => s.d(0, j),
-        }));
-        dwdp.push(Matrix3::new(
-            0.0,
-            fs,
-            0.0,
-            0.0,
-            0.0,
-            fs,
-            ms * s.d(1, 0),
-            ms * s.d(1, 1),
-            ms * s.d(1, 2),
-        ));
-        w[3 * e] = a * fs;
-        w[3 * e + 1] = b * fs;
-        w[3 * e + 2] = s.kappa() * ms;
+        energy += s.y[4] * f.moment_scale();
+        jp.push(lin.jp);
+        dwdp.push(lin.dwdp);
+        w[3 * e] = lin.w[0];
+        w[3 * e + 1] = lin.w[1];
+        w[3 * e + 2] = lin.w[2];
         locals.push(identity_jet(g, 3 * e, n));
     }
     let xi: Vec<Jet> = (0..nxi)
