@@ -253,3 +253,49 @@ impl RigTracker {
         to_js(self.inner.result())
     }
 }
+
+/// The model curves of paper 002 Fig. 7: the single flexure driven through its actuator
+/// linkage, for rod extensions `options.from`..`options.to` (m, default 56.6–166.6 mm) in
+/// `options.steps` steps: `[{extension, force, tip_angle, link_angle}]` (SI units).
+#[wasm_bindgen(js_name = linkageCurve)]
+pub fn linkage_curve(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let p: crate::linkage::LinkageParams = if params.is_undefined() || params.is_null() {
+        Default::default()
+    } else {
+        from_js(params, "params")?
+    };
+    #[derive(Deserialize)]
+    #[serde(default)]
+    struct Opts {
+        from: f64,
+        to: f64,
+        steps: f64,
+    }
+    impl Default for Opts {
+        fn default() -> Self {
+            Self {
+                from: 0.0566,
+                to: 0.1666,
+                steps: 22.0,
+            }
+        }
+    }
+    let o: Opts = if options.is_undefined() || options.is_null() {
+        Opts::default()
+    } else {
+        from_js(options, "options")?
+    };
+    if !(o.from.is_finite() && o.to.is_finite() && o.to > o.from) {
+        return Err(JsError::new(
+            "options.to: must be a finite extension above options.from",
+        ));
+    }
+    if !(o.steps.is_finite() && (2.0..=1000.0).contains(&o.steps)) {
+        return Err(JsError::new(&format!(
+            "options.steps: must be from 2 to 1000, got {}",
+            o.steps
+        )));
+    }
+    let lk = crate::linkage::Linkage::new(p).map_err(|e| JsError::new(&e.to_string()))?;
+    to_js(&lk.curve(o.from, o.to, o.steps as usize))
+}

@@ -28,6 +28,7 @@ pub mod flexure;
 pub mod generalised;
 pub mod jet;
 pub mod legendre;
+pub mod linkage;
 pub mod load;
 pub mod minimize;
 pub mod model;
