@@ -2,7 +2,7 @@
 // system under two actuators, live; trajectory tracking runs in a worker (rig-worker.js).
 // Everything from the solver is SI (m, N, rad); the page shows mm, N and degrees.
 
-import init, { rigDefaults, rigStatics, version } from './pkg/flexlab.js';
+import init, { rigDefaults, rigStatics, linkageCurve, version } from './pkg/flexlab.js';
 import { linePlot } from './plot.js';
 
 const $ = (id) => document.getElementById(id);
@@ -568,6 +568,28 @@ function onWorkerMessage(ev) {
   }
 }
 
+// ------------------------------------------------------------------ linkage (Fig. 7)
+
+/** The single flexure driven through its linkage: θf and FA against l0 (paper 002 Fig. 7). */
+function drawLinkage() {
+  let curve;
+  try {
+    curve = linkageCurve(null, { from: 0.0566, to: 0.1666, steps: 44 });
+  } catch (e) {
+    $('plot-link-angle').textContent = `Linkage curve failed: ${e.message}`;
+    return;
+  }
+  const l0 = curve.map((c) => c.extension * MM);
+  linePlot($('plot-link-angle'), {
+    title: 'Tip angle θf against rod extension l0 (Fig. 7a)', xLabel: 'l0 (mm)', yLabel: 'θf (deg)',
+    series: [{ id: 'theta', label: 'flexure model', x: l0, y: curve.map((c) => (c.tip_angle * 180) / Math.PI), color: '#1f6feb', width: 2.2 }],
+  });
+  linePlot($('plot-link-force'), {
+    title: 'Actuator force FA against rod extension l0 (Fig. 7b)', xLabel: 'l0 (mm)', yLabel: 'FA (N)',
+    series: [{ id: 'force', label: 'flexure model', x: l0, y: curve.map((c) => c.force), color: '#d1242f', width: 2.2 }],
+  });
+}
+
 // ------------------------------------------------------------------ result plots
 
 function tableRow(key, r) {
@@ -753,6 +775,7 @@ function stopPlay({ clearCursor = false } = {}) {
 
 async function main() {
   await init();
+  drawLinkage();
   D = rigDefaults();
   P = D.params;
   document.documentElement.dataset.flexlab = version();

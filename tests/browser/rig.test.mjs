@@ -73,6 +73,9 @@ test('the arm is drawn to scale with its parts and readouts', async () => {
   assert.equal(await svg.locator('[data-testid="scale-bar"]').count(), 1, 'scale bar');
   assert.ok(Number(await svg.locator('[data-testid="scale-bar"]').getAttribute('data-mm')) > 0);
   assert.ok(await page.locator('#inset-1 polyline.flexure').count() >= 1, 'close-up of flexure 1');
+  // Fig. 7: the single-flexure linkage curves are plotted.
+  assert.ok(await page.locator('#plot-link-angle svg').count() >= 1, 'θf(l0) plot');
+  assert.ok(await page.locator('#plot-link-force svg').count() >= 1, 'FA(l0) plot');
   // Nominal rods: a nearly straight arm ending near (1079, −1.5) mm.
   const x = await num('#out-x');
   const y = await num('#out-y');
