@@ -1,0 +1,127 @@
+//! Hostile input: arbitrary scenarios with extreme or non-finite numbers and odd structures
+//! either solve or are rejected with an error naming a field — never a panic — and a reference
+//! case still solves correctly afterwards (native; proptest).
+#![cfg(not(target_arch = "wasm32"))]
+
+use flexlab::scenario::{Load, ModelOptions, Point, Segment, TendonIn};
+use flexlab::{solve, Scenario};
+use proptest::prelude::*;
+
+fn number() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        4 => -3.0f64..3.0,
+        1 => Just(0.0),
+        1 => Just(f64::NAN),
+        1 => Just(f64::INFINITY),
+        1 => Just(-1e300),
+        1 => Just(1e-300),
+        1 => Just(1e6),
+    ]
+}
+
+fn segment() -> impl Strategy<Value = Segment> {
+    prop_oneof![
+        (number(), number()).prop_map(|(length, ei)| Segment::Flexure { length, ei }),
+        (number(), number()).prop_map(|(length, angle)| Segment::Rigid { length, angle }),
+    ]
+}
+
+fn point() -> impl Strategy<Value = Point> {
+    (-2i64..6, number(), number()).prop_map(|(segment, u, v)| Point {
+        segment,
+        at: [u, v],
+    })
+}
+
+fn scenario() -> impl Strategy<Value = Scenario> {
+    (
+        prop_oneof![
+            Just("exact"),
+            Just("scm"),
+            Just("cc"),
+            Just("prb"),
+            Just("fem"),
+            Just("nope")
+        ],
+        prop::collection::vec(segment(), 0..5),
+        prop::collection::vec((point(), number(), number(), number()), 0..3),
+        prop::option::of((number(), prop::collection::vec(point(), 0..4))),
+        prop::collection::vec(point(), 0..3),
+        prop::option::of(number()),
+    )
+        .prop_map(|(model, segments, loads, tendon, probes, modes)| Scenario {
+            model: Some(model.to_string()),
+            options: modes.map(|m| ModelOptions {
+                modes: Some(m),
+                elements: Some(m),
+            }),
+            base: None,
+            segments,
+            loads: loads
+                .into_iter()
+                .map(|(p, fx, fy, m)| Load {
+                    segment: p.segment,
+                    at: p.at,
+                    force: [fx, fy],
+                    moment: m,
+                })
+                .collect(),
+            probes,
+            tendon: tendon.map(|(tension, route)| TendonIn { tension, route }),
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn never_panics_and_errors_name_a_field(s in scenario()) {
+        match solve(&s, None) {
+            Ok(r) => {
+                prop_assert!(r.status == "converged" || r.status == "not_converged");
+                prop_assert_eq!(r.segments.len(), s.segments.len());
+            }
+            Err(e) => {
+                let msg = e.to_string();
+                let field = msg.split(':').next().unwrap_or("");
+                prop_assert!(
+                    ["model", "options", "base", "segments", "loads", "probes", "tendon"].iter().any(|f| field.starts_with(f)),
+                    "message does not name a field: {}", msg
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn still_right_after_hostile_calls() {
+    let good: Scenario = serde_json::from_str(
+        r#"{ "segments": [ { "flexure": { "length": 1, "ei": 1 } } ], "loads": [ { "segment": 0, "force": [0, 0.001] } ] }"#,
+    )
+    .unwrap();
+    let r = solve(&good, None).unwrap();
+    assert!((r.tip.y - 0.001 / 3.0).abs() < 1e-7);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(60))]
+
+    /// Valid but extreme single-flexure and finger loads always return a result (converged or
+    /// not), in every model.
+    #[test]
+    fn extreme_valid_loads_return(fx in -1e4f64..1e4, fy in -1e4f64..1e4, m in -50.0f64..50.0, model in 0usize..5) {
+        let model = ["exact", "scm", "cc", "prb", "fem"][model];
+        let s: Scenario = serde_json::from_str(&format!(
+            r#"{{ "model": "{model}", "segments": [ {{ "flexure": {{ "length": 1, "ei": 1 }} }} ],
+                 "loads": [ {{ "segment": 0, "force": [{fx}, {fy}], "moment": {m} }} ],
+                 "probes": [ {{ "segment": 0 }} ] }}"#
+        )).unwrap();
+        let r = solve(&s, None).unwrap();
+        if r.status == "converged" {
+            prop_assert!(r.tip.x.is_finite() && r.tip.y.is_finite());
+            prop_assert!(r.tip.x.hypot(r.tip.y) <= 1.0 + 1e-9, "inextensible: {:?}", r.tip);
+        } else {
+            prop_assert!(r.message.is_some());
+        }
+    }
+}
