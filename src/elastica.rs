@@ -70,37 +70,44 @@ const SETTINGS: Settings = Settings {
     controlled: 4,
 };
 
+/// Right-hand side of the elastica θ′ = κ, κ′ = a sin θ − b cos θ, x′ = cos θ, y′ = sin θ,
+/// energy′ = κ²/2 (non-dimensional), followed by the variational equations of (θ, κ, x, y) in
+/// (D − 5)/4 parameters; the last two parameters are the force components (a, b), the others
+/// enter through the initial values only. Shared by simple and multiple shooting.
+pub(crate) fn variational_rhs<const D: usize>(y: &[f64; D], a: f64, b: f64) -> [f64; D] {
+    let blocks = (D - 5) / 4;
+    let (s, c) = y[0].sin_cos();
+    let mut d = [0.0; D];
+    d[0] = y[1];
+    d[1] = a * s - b * c;
+    d[2] = c;
+    d[3] = s;
+    d[4] = 0.5 * y[1] * y[1];
+    let q = a * c + b * s;
+    for j in 0..blocks {
+        let o = 5 + 4 * j;
+        let forcing = if j + 2 == blocks {
+            s
+        } else if j + 1 == blocks {
+            -c
+        } else {
+            0.0
+        };
+        d[o] = y[o + 1];
+        d[o + 1] = q * y[o] + forcing;
+        d[o + 2] = -s * y[o];
+        d[o + 3] = c * y[o];
+    }
+    d
+}
+
 /// Integrate the elastica with base curvature `kappa0` under total force (a, b)
 /// (non-dimensional), with variational equations.
 pub fn shoot(kappa0: f64, a: f64, b: f64, record: bool) -> Result<Shot, ode::OdeError> {
     let mut y0 = [0.0; D];
     y0[1] = kappa0;
     y0[5 + 1] = 1.0; // ∂κ(0)/∂κ₀
-    let rhs = |_t: f64, y: &[f64; D]| {
-        let (s, c) = y[0].sin_cos();
-        let mut d = [0.0; D];
-        d[0] = y[1];
-        d[1] = a * s - b * c;
-        d[2] = c;
-        d[3] = s;
-        d[4] = 0.5 * y[1] * y[1];
-        let q = a * c + b * s;
-        for j in 0..3 {
-            let o = 5 + 4 * j;
-            d[o] = y[o + 1];
-            d[o + 1] = q * y[o]
-                + if j == 1 {
-                    s
-                } else if j == 2 {
-                    -c
-                } else {
-                    0.0
-                };
-            d[o + 2] = -s * y[o];
-            d[o + 3] = c * y[o];
-        }
-        d
-    };
+    let rhs = |_t: f64, y: &[f64; D]| variational_rhs(y, a, b);
     let mut conjugate_free = true;
     let mut max_angle = 0.0f64;
     let mut shape = Vec::new();

@@ -13,6 +13,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3};
 
+use crate::elastica::variational_rhs;
 use crate::load::{resultant, TipLoad};
 use crate::ode::{self, Settings};
 
@@ -57,31 +58,7 @@ pub fn segment(theta: f64, kappa: f64, a: f64, b: f64, len: f64) -> Result<Segme
     y0[1] = kappa;
     y0[5] = 1.0; // ∂θ/∂θₛ
     y0[5 + 4 + 1] = 1.0; // ∂κ/∂κₛ
-    let rhs = |_t: f64, y: &[f64; D]| {
-        let (s, c) = y[0].sin_cos();
-        let mut d = [0.0; D];
-        d[0] = y[1];
-        d[1] = a * s - b * c;
-        d[2] = c;
-        d[3] = s;
-        d[4] = 0.5 * y[1] * y[1];
-        let q = a * c + b * s;
-        for p in 0..4 {
-            let o = 5 + 4 * p;
-            d[o] = y[o + 1];
-            d[o + 1] = q * y[o]
-                + if p == 2 {
-                    s
-                } else if p == 3 {
-                    -c
-                } else {
-                    0.0
-                };
-            d[o + 2] = -s * y[o];
-            d[o + 3] = c * y[o];
-        }
-        d
-    };
+    let rhs = |_t: f64, y: &[f64; D]| variational_rhs(y, a, b);
     let mut steps = Vec::new();
     let h0 = (0.2 / (1.0 + kappa.abs() + a.hypot(b).sqrt()))
         .min(len)
