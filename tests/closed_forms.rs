@@ -172,28 +172,15 @@ fn pure_moment_tip_compliance() {
 #[test]
 fn exact_compliance_matches_finite_differences() {
     let base = [0.7, 1.9, 0.4];
-    let solve = |w: [f64; 3]| {
-        ExactElastica.equilibrium(&unit(), &[TipLoad::at_tip(w[0], w[1], w[2])], None)
-    };
-    let eq = solve(base);
-    let h = 1e-5;
+    let eq = exact_at(base);
+    let fd = fd_tip_compliance(base, 1e-5);
     for j in 0..3 {
-        let mut wp = base;
-        let mut wm = base;
-        wp[j] += h;
-        wm[j] -= h;
-        let (p, m) = (solve(wp).tip, solve(wm).tip);
-        let fd = [
-            (p.x - m.x) / (2.0 * h),
-            (p.y - m.y) / (2.0 * h),
-            (p.angle - m.angle) / (2.0 * h),
-        ];
         for i in 0..3 {
             assert!(
-                (eq.tip_compliance[(i, j)] - fd[i]).abs() < 1e-7,
+                (eq.tip_compliance[(i, j)] - fd[i][j]).abs() < 1e-7,
                 "C[{i}{j}] {} vs fd {}",
                 eq.tip_compliance[(i, j)],
-                fd[i]
+                fd[i][j]
             );
         }
     }
@@ -309,30 +296,39 @@ fn large_loads_satisfy_the_first_integral() {
 #[test]
 fn large_load_compliance_matches_finite_differences() {
     let base = [5.0, 40.0, 1.0];
-    let solve = |w: [f64; 3]| {
-        ExactElastica.equilibrium(&unit(), &[TipLoad::at_tip(w[0], w[1], w[2])], None)
-    };
-    let eq = solve(base);
+    let eq = exact_at(base);
     assert!(eq.state.len() > 1, "expected the multiple-shooting path");
-    let h = 1e-4;
+    let fd = fd_tip_compliance(base, 1e-4);
+    for j in 0..3 {
+        for i in 0..3 {
+            assert!(
+                (eq.tip_compliance[(i, j)] - fd[i][j]).abs() < 1e-7 * (1.0 + fd[i][j].abs()),
+                "C[{i}{j}] {} vs {}",
+                eq.tip_compliance[(i, j)],
+                fd[i][j]
+            );
+        }
+    }
+}
+
+/// The exact equilibrium of the unit flexure under tip wrench w = (fx, fy, m).
+fn exact_at(w: [f64; 3]) -> flexlab::Equilibrium {
+    ExactElastica.equilibrium(&unit(), &[TipLoad::at_tip(w[0], w[1], w[2])], None)
+}
+
+/// Central differences of the exact tip pose (x, y, angle) in the tip wrench at `base`:
+/// fd[i][j] = ∂pose_i/∂w_j.
+fn fd_tip_compliance(base: [f64; 3], h: f64) -> [[f64; 3]; 3] {
+    let mut fd = [[0.0; 3]; 3];
     for j in 0..3 {
         let mut wp = base;
         let mut wm = base;
         wp[j] += h;
         wm[j] -= h;
-        let (p, m) = (solve(wp).tip, solve(wm).tip);
-        let fd = [
-            (p.x - m.x) / (2.0 * h),
-            (p.y - m.y) / (2.0 * h),
-            (p.angle - m.angle) / (2.0 * h),
-        ];
-        for i in 0..3 {
-            assert!(
-                (eq.tip_compliance[(i, j)] - fd[i]).abs() < 1e-7 * (1.0 + fd[i].abs()),
-                "C[{i}{j}] {} vs {}",
-                eq.tip_compliance[(i, j)],
-                fd[i]
-            );
-        }
+        let (p, m) = (exact_at(wp).tip, exact_at(wm).tip);
+        fd[0][j] = (p.x - m.x) / (2.0 * h);
+        fd[1][j] = (p.y - m.y) / (2.0 * h);
+        fd[2][j] = (p.angle - m.angle) / (2.0 * h);
     }
+    fd
 }
