@@ -100,6 +100,9 @@ pub enum ChainModel<'a> {
     Discretised(&'a dyn Discretisation),
 }
 
+/// A probe's world position and its 2×2 compliance.
+pub type ProbeCompliance = ([f64; 2], Matrix2<f64>);
+
 /// A solved chain, in world coordinates.
 #[derive(Debug, Clone)]
 pub struct ChainSolution {
@@ -122,7 +125,7 @@ pub struct ChainSolution {
     /// Bending moment at the base of the first flexure.
     pub base_moment: f64,
     /// Position and 2×2 compliance of every probe.
-    pub probes: Vec<([f64; 2], Matrix2<f64>)>,
+    pub probes: Vec<ProbeCompliance>,
     /// 3×3 compliance of the last segment's end frame to a wrench applied there.
     pub tip_compliance: Matrix3<f64>,
     /// Tendon path (world points) and length.
@@ -297,6 +300,31 @@ impl Chain {
         s
     }
 
+    /// Every probe's position and 2×2 compliance, and the 3×3 compliance of the last segment's
+    /// end frame, from `compliance`, which maps rows of ∂(point)/∂g (jets of dimension n) to
+    /// J K⁻¹ Jᵀ for the model at hand.
+    fn compliances(
+        &self,
+        frames: &[PoseJet],
+        n: usize,
+        compliance: &dyn Fn(&[&DVector<f64>]) -> DMatrix<f64>,
+    ) -> (Vec<ProbeCompliance>, DMatrix<f64>) {
+        let probes = self
+            .probes
+            .iter()
+            .map(|p| {
+                let (px, py) = self.point(frames, p, n);
+                let c = compliance(&[&px.g, &py.g]);
+                (
+                    [px.v, py.v],
+                    Matrix2::new(c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]),
+                )
+            })
+            .collect();
+        let tip = frames.last().expect("a chain has segments");
+        (probes, compliance(&[&tip.x.g, &tip.y.g, &tip.angle.g]))
+    }
+
     /// Solve the chain with `model`, warm-starting from a previous `state` when given.
     pub fn solve(&self, model: ChainModel, warm: Option<&[f64]>) -> ChainSolution {
         match model {
@@ -436,20 +464,7 @@ impl Chain {
             starts.push(start);
             start = end;
         }
-        let probes = self
-            .probes
-            .iter()
-            .map(|p| {
-                let (px, py) = self.point(&frames, p, ng);
-                let c = compliance(&[&px.g, &py.g]);
-                (
-                    [px.v, py.v],
-                    Matrix2::new(c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]),
-                )
-            })
-            .collect();
-        let tip = frames.last().expect("a chain has segments");
-        let ct = compliance(&[&tip.x.g, &tip.y.g, &tip.angle.g]);
+        let (probes, ct) = self.compliances(&frames, ng, &compliance);
         let energy = fl
             .iter()
             .enumerate()
@@ -785,20 +800,7 @@ impl Chain {
             starts.push(start);
             start = end;
         }
-        let probes = self
-            .probes
-            .iter()
-            .map(|pr| {
-                let (px, py) = self.point(frames, pr, n);
-                let c = compliance(&[&px.g, &py.g]);
-                (
-                    [px.v, py.v],
-                    Matrix2::new(c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]),
-                )
-            })
-            .collect();
-        let tip = frames.last().expect("a chain has segments");
-        let ct = compliance(&[&tip.x.g, &tip.y.g, &tip.angle.g]);
+        let (probes, ct) = self.compliances(frames, n, &compliance);
         ChainSolution {
             converged,
             stable,
