@@ -11,9 +11,11 @@ use crate::shapes::all_equilibria;
 
 /// Options of [`equilibria`].
 #[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct EquilibriaOptions {
     /// Keep shapes whose |θ(s)| stays below this (rad); default 2π.
     #[serde(default = "two_pi")]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub max_angle: f64,
 }
 
@@ -31,6 +33,7 @@ impl Default for EquilibriaOptions {
 
 /// One of several shapes.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ShapeResult {
     /// Stable.
     pub stable: bool,
@@ -48,6 +51,7 @@ pub struct ShapeResult {
 
 /// Every equilibrium under the scenario's load.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct EquilibriaResult {
     /// The search is believed complete.
     pub complete: bool,
@@ -106,12 +110,15 @@ pub fn equilibria(
 
 /// Options of [`load_path`].
 #[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PathOptions {
     /// Largest load factor λ (the scenario's loads and tension times λ); default 1.
     #[serde(default = "one")]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub max: f64,
     /// Points per branch, about; default 60.
     #[serde(default = "sixty")]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub steps: f64,
 }
 
@@ -133,6 +140,7 @@ impl Default for PathOptions {
 
 /// A load-path point (world tip pose of the last segment).
 #[derive(Debug, Clone, Copy, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PointResult {
     /// Load factor.
     pub lambda: f64,
@@ -148,8 +156,10 @@ pub struct PointResult {
 
 /// A branch.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BranchResult {
     /// "primary" or "secondary".
+    #[cfg_attr(feature = "ts", ts(type = r#""primary" | "secondary""#))]
     pub kind: &'static str,
     /// Points.
     pub points: Vec<PointResult>,
@@ -157,11 +167,14 @@ pub struct BranchResult {
 
 /// A load path.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PathResult {
     /// Model used.
+    #[cfg_attr(feature = "ts", ts(as = "crate::scenario::ModelName"))]
     pub model: &'static str,
     /// "arclength" (exact, one flexure: folds passed, bifurcations switched) or "natural"
     /// (a warm-started solve at each λ, following the stable solution).
+    #[cfg_attr(feature = "ts", ts(type = r#""arclength" | "natural""#))]
     pub method: &'static str,
     /// Branches.
     pub branches: Vec<BranchResult>,

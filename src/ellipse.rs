@@ -5,6 +5,7 @@ use serde::Serialize;
 
 /// Principal compliances and the major-axis direction of a symmetric 2×2 compliance.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Ellipse {
     /// Largest eigenvalue (length/force).
     pub major: f64,

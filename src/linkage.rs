@@ -27,6 +27,7 @@ use crate::system::{self, Problem, Terms};
 
 /// The linkage rig of Fig. 5 (SI units).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(default)]
 pub struct LinkageParams {
     /// Flexure length (m).
@@ -61,6 +62,7 @@ impl Default for LinkageParams {
 
 /// A state of the linkage rig.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct LinkageState {
     /// Rod extension l₀ (m).
     pub extension: f64,

@@ -7,6 +7,7 @@ use serde::Serialize;
 
 /// A planar pose: position (x, y) and tangent angle, in the parent frame.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Pose {
     /// x position (length units).
     pub x: f64,

@@ -42,6 +42,7 @@ pub const CIRCLE_CENTRE: [f64; 2] = [1.0, 0.0];
 
 /// Parameters of the double system (Table 1 of paper 002 and the flexure of Section 3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(default)]
 pub struct RigParams {
     /// Flexure length (m).
@@ -94,6 +95,7 @@ impl Default for RigParams {
 
 /// Time-stepping scheme.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum Scheme {
     /// Second-order backward differences (paper 002, eq. 4.5).
@@ -104,6 +106,7 @@ pub enum Scheme {
 
 /// A state of the rig.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct RigState {
     /// Rod extensions l_01, l_02 (m).
     pub rods: [f64; 2],
@@ -786,6 +789,7 @@ fn ramp<'p>(y0: &[f64], at: impl Fn(f64) -> Box<dyn Problem + 'p>) -> Option<Sol
 
 /// Demanded end-point trajectories of paper 002, Section 5.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(tag = "kind", rename_all = "lowercase")]
 pub enum Trajectory {
     /// (a) a circle of `radius` (m) around `centre` in `period` (s), starting at the bottom:
@@ -919,6 +923,7 @@ impl<'a> HingeModel<'a> {
 
 /// Which model computes the feedforward rod extensions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Feedforward {
     /// The flexure model at rest at every instant (quasi-static).
@@ -931,6 +936,7 @@ pub enum Feedforward {
 
 /// How the driven flexure system is simulated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Simulation {
     /// With the bodies' inertia.
@@ -941,19 +947,23 @@ pub enum Simulation {
 
 /// Options of a tracking run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TrackOptions {
     /// Demanded end-point trajectory.
     pub trajectory: Trajectory,
     /// Time step (s); default 0.01.
     #[serde(default = "default_dt")]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub dt: f64,
     /// Time scheme of the simulation; default BDF2 (the paper's).
     #[serde(default = "default_scheme")]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub scheme: Scheme,
     /// Feedforward model.
     pub feedforward: Feedforward,
     /// Simulation of the driven system; default dynamic.
     #[serde(default = "default_simulation")]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub simulation: Simulation,
 }
 
@@ -969,6 +979,7 @@ fn default_simulation() -> Simulation {
 
 /// Time series of a tracking run (SI units).
 #[derive(Debug, Clone, Default, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Tracking {
     /// Times.
     pub t: Vec<f64>,

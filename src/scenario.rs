@@ -20,11 +20,30 @@ use crate::pose::{rotate, Pose};
 use crate::prb::PseudoRigidBody;
 use crate::scm::SmoothCurvature;
 
+/// The model names of the JS API (a TypeScript type only: the core keeps a string).
+#[cfg(feature = "ts")]
+#[derive(ts_rs::TS)]
+#[ts(rename_all = "lowercase")]
+pub enum ModelName {
+    /// Exact elastica.
+    Exact,
+    /// Smooth curvature model.
+    Scm,
+    /// Constant curvature.
+    Cc,
+    /// Pseudo-rigid-body.
+    Prb,
+    /// Many-element model.
+    Fem,
+}
+
 /// A scenario as given by the user.
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(optional_fields = nullable))]
 pub struct Scenario {
     /// "exact" (default), "scm", "cc", "prb" or "fem".
     #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(as = "Option<ModelName>", optional = nullable))]
     pub model: Option<String>,
     /// Model options.
     #[serde(default)]
@@ -36,9 +55,11 @@ pub struct Scenario {
     pub segments: Vec<Segment>,
     /// Dead loads.
     #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub loads: Vec<Load>,
     /// Compliance probes.
     #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub probes: Vec<Point>,
     /// A frictionless tendon at constant tension.
     #[serde(default)]
@@ -48,6 +69,7 @@ pub struct Scenario {
 /// A tendon as given by the user: constant `tension` ≥ 0, routed through `route` in order
 /// and anchored at the last point. Its potential is tension × path length.
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TendonIn {
     /// Tension T ≥ 0 (force units).
     pub tension: f64,
@@ -57,6 +79,7 @@ pub struct TendonIn {
 
 /// Model options.
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq, Default)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(optional_fields = nullable))]
 pub struct ModelOptions {
     /// Curvature modes of the smooth curvature model (1..=12, default 3).
     #[serde(default)]
@@ -68,20 +91,25 @@ pub struct ModelOptions {
 
 /// A pose as given by the user.
 #[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PoseIn {
     /// x.
     #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub x: f64,
     /// y.
     #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub y: f64,
     /// Angle (rad).
     #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub angle: f64,
 }
 
 /// One segment of the chain.
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum Segment {
     /// An elastic flexure.
@@ -98,33 +126,40 @@ pub enum Segment {
         length: f64,
         /// Fixed bend at the start (rad).
         #[serde(default)]
+        #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
         angle: f64,
     },
 }
 
 /// A dead load on the mechanism at a point fixed in a segment's end frame.
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Load {
     /// Segment index; −1 is the fixed base.
     pub segment: i64,
     /// (u, v) in the segment's end frame (default [0, 0]).
     #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub at: [f64; 2],
     /// World-fixed force (default [0, 0]).
     #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub force: [f64; 2],
     /// Moment (default 0).
     #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub moment: f64,
 }
 
 /// A point fixed in a segment's end frame.
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Point {
     /// Segment index; −1 is the fixed base.
     pub segment: i64,
     /// (u, v) in the segment's end frame (default [0, 0]).
     #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub at: [f64; 2],
 }
 
@@ -169,12 +204,15 @@ impl ModelKind {
 
 /// Solution of a scenario.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SolveResult {
     /// "converged" or "not_converged".
+    #[cfg_attr(feature = "ts", ts(type = r#""converged" | "not_converged""#))]
     pub status: &'static str,
     /// What happened, when worth saying.
     pub message: Option<String>,
     /// The model used.
+    #[cfg_attr(feature = "ts", ts(as = "ModelName"))]
     pub model: &'static str,
     /// Stable equilibrium.
     pub stable: bool,
@@ -200,6 +238,7 @@ pub struct SolveResult {
 
 /// A tendon's solution.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TendonResult {
     /// Tension.
     pub tension: f64,
@@ -211,8 +250,10 @@ pub struct TendonResult {
 
 /// One segment of a solution.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SegmentResult {
     /// "flexure" or "rigid".
+    #[cfg_attr(feature = "ts", ts(type = r#""flexure" | "rigid""#))]
     pub kind: &'static str,
     /// Pose where the segment starts.
     pub start: Pose,
@@ -224,6 +265,7 @@ pub struct SegmentResult {
 
 /// A sampled curve.
 #[derive(Debug, Clone, Serialize, Default)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Shape {
     /// x samples.
     pub x: Vec<f64>,
@@ -233,6 +275,7 @@ pub struct Shape {
 
 /// A probe's result.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ProbeResult {
     /// World position.
     pub position: [f64; 2],
@@ -244,6 +287,7 @@ pub struct ProbeResult {
 
 /// Warm-start state.
 #[derive(Debug, Clone, Serialize, Deserialize, Default, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct State {
     /// The model's generalised coordinates.
     pub q: Vec<f64>,
