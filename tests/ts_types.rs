@@ -1,0 +1,133 @@
+//! The TypeScript declarations of the JS API types, generated from the Rust types with ts-rs
+//! (`--features ts`), and checked against the committed `ts/flexlab-types.d.ts` so that it
+//! can never go stale. `src/bindings.rs` includes that file in the wasm package's `.d.ts`.
+//!
+//!   cargo test --features ts --test ts_types                         check
+//!   FLEXLAB_UPDATE_TYPES=1 cargo test --features ts --test ts_types  regenerate
+#![cfg(feature = "ts")]
+
+use std::path::PathBuf;
+
+use ts_rs::{Config, TS};
+
+use flexlab::analysis::{
+    BranchResult, EquilibriaOptions, EquilibriaResult, PathOptions, PathResult, PointResult,
+    ShapeResult,
+};
+use flexlab::ellipse::Ellipse;
+use flexlab::linkage::{LinkageParams, LinkageState};
+use flexlab::pose::Pose;
+use flexlab::rig::{
+    Feedforward, RigParams, RigState, Scheme, Simulation, TrackOptions, Tracking, Trajectory,
+};
+use flexlab::scenario::{
+    Load, ModelName, ModelOptions, Point, PoseIn, ProbeResult, Scenario, Segment, SegmentResult,
+    Shape, SolveResult, State, TendonIn, TendonResult,
+};
+
+fn decl<T: TS>(cfg: &Config) -> String {
+    let d = T::decl(cfg);
+    // ts-rs puts the doc comment first: export the declaration itself
+    match d.find("type ") {
+        Some(i) if d[..i].trim_end().is_empty() || d[..i].trim_end().ends_with("*/") => {
+            format!("{}export {}", &d[..i], &d[i..])
+        }
+        _ => panic!("unexpected declaration from ts-rs: {d}"),
+    }
+}
+
+/// Every declaration, in a fixed order (inputs first, then results).
+fn generate() -> String {
+    // i64 (segment indices) are plain numbers in JS, not bigint
+    let cfg = Config::new().with_large_int("number");
+    let decls = [
+        // solve: input
+        decl::<ModelName>(&cfg),
+        decl::<Scenario>(&cfg),
+        decl::<ModelOptions>(&cfg),
+        decl::<PoseIn>(&cfg),
+        decl::<Segment>(&cfg),
+        decl::<Load>(&cfg),
+        decl::<Point>(&cfg),
+        decl::<TendonIn>(&cfg),
+        // solve: result
+        decl::<SolveResult>(&cfg),
+        decl::<SegmentResult>(&cfg),
+        decl::<Pose>(&cfg),
+        decl::<Shape>(&cfg),
+        decl::<ProbeResult>(&cfg),
+        decl::<Ellipse>(&cfg),
+        decl::<TendonResult>(&cfg),
+        decl::<State>(&cfg),
+        // equilibria, loadPath
+        decl::<EquilibriaOptions>(&cfg),
+        decl::<EquilibriaResult>(&cfg),
+        decl::<ShapeResult>(&cfg),
+        decl::<PathOptions>(&cfg),
+        decl::<PathResult>(&cfg),
+        decl::<BranchResult>(&cfg),
+        decl::<PointResult>(&cfg),
+        // the rig (paper 002) and its linkage
+        decl::<RigParams>(&cfg),
+        decl::<RigState>(&cfg),
+        decl::<TrackOptions>(&cfg),
+        decl::<Trajectory>(&cfg),
+        decl::<Scheme>(&cfg),
+        decl::<Feedforward>(&cfg),
+        decl::<Simulation>(&cfg),
+        decl::<Tracking>(&cfg),
+        decl::<LinkageParams>(&cfg),
+        decl::<LinkageState>(&cfg),
+    ];
+    let mut out = String::from(
+        "// Generated from the Rust types by ts-rs (tests/ts_types.rs): do not edit by hand.\n\
+         // Regenerate: FLEXLAB_UPDATE_TYPES=1 cargo test --features ts --test ts_types\n",
+    );
+    for d in decls {
+        out.push('\n');
+        out.push_str(d.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+fn path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("ts/flexlab-types.d.ts")
+}
+
+#[test]
+fn committed_typescript_declarations_are_up_to_date() {
+    let fresh = generate();
+    let p = path();
+    if std::env::var_os("FLEXLAB_UPDATE_TYPES").is_some() {
+        std::fs::write(&p, &fresh).unwrap();
+        return;
+    }
+    let committed = std::fs::read_to_string(&p).unwrap_or_default();
+    assert!(
+        committed == fresh,
+        "{} is stale (or missing): regenerate it with\n  FLEXLAB_UPDATE_TYPES=1 cargo test --features ts --test ts_types",
+        p.display()
+    );
+}
+
+#[test]
+fn declarations_describe_what_serde_accepts() {
+    let t = generate();
+    // optional inputs (serde defaults) are optional in TypeScript
+    for needle in [
+        "model?: ModelName | null",
+        "loads?: Array<Load>",
+        "probes?: Array<Point>",
+        "at?: [number, number]",
+        "moment?: number",
+        "angle?: number",
+        "segment: number",
+        "\"flexure\": { ",
+        "\"kind\": \"circle\"",
+        "status: \"converged\" | \"not_converged\"",
+        "message: string | null",
+    ] {
+        assert!(t.contains(needle), "expected {needle:?} in\n{t}");
+    }
+}
