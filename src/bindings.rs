@@ -6,6 +6,11 @@ use wasm_bindgen::prelude::*;
 
 use crate::scenario::{Scenario, State};
 
+// TypeScript declarations of the scenario and result types, generated from the Rust types by
+// ts-rs (tests/ts_types.rs, `--features ts`), included in the package's `.d.ts`.
+#[wasm_bindgen(typescript_custom_section)]
+const TYPES: &str = include_str!("../ts/flexlab-types.d.ts");
+
 /// The crate version.
 #[wasm_bindgen]
 pub fn version() -> String {
@@ -58,8 +63,14 @@ fn plain(msg: &str) -> String {
 
 /// Solve a scenario (see the README for the format). `previous`, optional, is an earlier
 /// result of the same scenario shape, used as a warm start.
-#[wasm_bindgen]
-pub fn solve(scenario: JsValue, previous: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "SolveResult")]
+pub fn solve(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
+    #[wasm_bindgen(
+        unchecked_optional_param_type = "{ model?: string | null; state?: State | null } | null"
+    )]
+    previous: JsValue,
+) -> Result<JsValue, JsError> {
     if !scenario.is_object() {
         return Err(JsError::new("scenario: expected an object"));
     }
@@ -112,8 +123,11 @@ fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
 /// Every equilibrium of a single-flexure scenario under its load (exact elastica), each
 /// with its stability: `{complete, message, equilibria: [{stable, energy, tip, base_moment,
 /// max_angle, shape}]}`. `options.max_angle` (rad, default 2π) bounds |θ(s)|.
-#[wasm_bindgen]
-pub fn equilibria(scenario: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "EquilibriaResult")]
+pub fn equilibria(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "EquilibriaOptions | null")] options: JsValue,
+) -> Result<JsValue, JsError> {
     let v = validate(scenario)?;
     let opts: crate::analysis::EquilibriaOptions = self::options(options)?;
     let r = crate::analysis::equilibria(&v, &opts).map_err(|e| JsError::new(&e.to_string()))?;
@@ -123,8 +137,11 @@ pub fn equilibria(scenario: JsValue, options: JsValue) -> Result<JsValue, JsErro
 /// The load path of a scenario as its loads (and tendon tension) grow, λ ∈ [0, options.max]:
 /// `{model, method, branches: [{kind, points: [{lambda, x, y, angle, stable}]}],
 /// bifurcations, folds}`. Options: `max` (default 1), `steps` (default 60).
-#[wasm_bindgen(js_name = loadPath)]
-pub fn load_path(scenario: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = loadPath, unchecked_return_type = "PathResult")]
+pub fn load_path(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "PathOptions | null")] options: JsValue,
+) -> Result<JsValue, JsError> {
     let v = validate(scenario)?;
     let opts: crate::analysis::PathOptions = self::options(options)?;
     let r = crate::analysis::load_path(&v, &opts).map_err(|e| JsError::new(&e.to_string()))?;
@@ -134,7 +151,10 @@ pub fn load_path(scenario: JsValue, options: JsValue) -> Result<JsValue, JsError
 /// The rig's default parameters (paper 002 Table 1), its nominal rod extensions (both
 /// flexures straight without gravity) and the centre used for the circular trajectory:
 /// `{params, nominal_rods, circle_centre}` (SI units).
-#[wasm_bindgen(js_name = rigDefaults)]
+#[wasm_bindgen(
+    js_name = rigDefaults,
+    unchecked_return_type = "{ params: RigParams; nominal_rods: [number, number]; circle_centre: [number, number] }"
+)]
 pub fn rig_defaults() -> Result<JsValue, JsError> {
     let rig = crate::rig::Rig::new(crate::rig::RigParams::default())
         .map_err(|e| JsError::new(&e.to_string()))?;
@@ -164,8 +184,16 @@ fn rig_from(params: JsValue) -> Result<crate::rig::Rig, JsError> {
 /// (m), warm-started from `previous` (an earlier result) when given. Returns the state with
 /// `shapes` (both flexures' centre lines) and `linkage` (rod ends R1, R2 and attachment
 /// points P1, P2), all world coordinates in m.
-#[wasm_bindgen(js_name = rigStatics)]
-pub fn rig_statics(params: JsValue, rods: JsValue, previous: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(
+    js_name = rigStatics,
+    unchecked_return_type = "RigState & { shapes: [Shape, Shape]; linkage: [[number, number], [number, number], [number, number], [number, number]] }"
+)]
+pub fn rig_statics(
+    #[wasm_bindgen(unchecked_param_type = "Partial<RigParams> | null | undefined")] params: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "[number, number]")] rods: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "{ unknowns?: number[] } | null")]
+    previous: JsValue,
+) -> Result<JsValue, JsError> {
     let rig = rig_from(params)?;
     let rods: [f64; 2] = from_js(rods, "rods")?;
     for (i, r) in rods.iter().enumerate() {
@@ -221,7 +249,11 @@ impl RigTracker {
     /// "trapezoidal", feedforward: "flexure" | "flexure_dynamic" | "hinge", simulation:
     /// "dynamic" | "static"}`.
     #[wasm_bindgen(constructor)]
-    pub fn new(params: JsValue, options: JsValue) -> Result<RigTracker, JsError> {
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "Partial<RigParams> | null | undefined")]
+        params: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TrackOptions")] options: JsValue,
+    ) -> Result<RigTracker, JsError> {
         let p: crate::rig::RigParams = if params.is_undefined() || params.is_null() {
             Default::default()
         } else {
@@ -249,6 +281,7 @@ impl RigTracker {
     }
 
     /// Results so far: `{t, demand, rods, end, error, forces, max_error, rms_error, message}`.
+    #[wasm_bindgen(unchecked_return_type = "Tracking")]
     pub fn result(&self) -> Result<JsValue, JsError> {
         to_js(self.inner.result())
     }
@@ -257,8 +290,15 @@ impl RigTracker {
 /// The model curves of paper 002 Fig. 7: the single flexure driven through its actuator
 /// linkage, for rod extensions `options.from`..`options.to` (m, default 56.6–166.6 mm) in
 /// `options.steps` steps: `[{extension, force, tip_angle, link_angle}]` (SI units).
-#[wasm_bindgen(js_name = linkageCurve)]
-pub fn linkage_curve(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = linkageCurve, unchecked_return_type = "LinkageState[]")]
+pub fn linkage_curve(
+    #[wasm_bindgen(unchecked_optional_param_type = "Partial<LinkageParams> | null")]
+    params: JsValue,
+    #[wasm_bindgen(
+        unchecked_optional_param_type = "{ from?: number; to?: number; steps?: number } | null"
+    )]
+    options: JsValue,
+) -> Result<JsValue, JsError> {
     let p: crate::linkage::LinkageParams = if params.is_undefined() || params.is_null() {
         Default::default()
     } else {
