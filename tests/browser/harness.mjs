@@ -1,0 +1,124 @@
+// Shared scaffolding of the browser suites: the static server for www/, Debian chromium through
+// playwright-core (no browser download), console / page-error capture, "settled" waits and
+// screenshots into artifacts/browser/.
+//
+//   import { openBrowser } from './harness.mjs';
+//   const h = await openBrowser();                 // server + chromium
+//   const { page, problems } = await h.newPage({ viewport: { width: 1280, height: 900 } });
+//   await page.goto(h.url);  await ready(page);  ...  await h.close();
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { startServer } from './server.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+export const repo = path.resolve(here, '..', '..');
+export const www = path.join(repo, 'www');
+export const artifacts = path.join(repo, 'artifacts', 'browser');
+export const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+export const LAUNCH_ARGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
+];
+export const MODELS = ['exact', 'scm', 'cc', 'prb', 'fem'];
+
+/** Record console errors, uncaught page errors, failed requests and HTTP errors into `problems`. */
+export function watch(page, problems = []) {
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`console.error: ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
+  page.on('requestfailed', (req) => {
+    // a download link's blob URL or an aborted navigation is not a problem of the page
+    if (req.url().startsWith('blob:') || req.failure()?.errorText === 'net::ERR_ABORTED') return;
+    problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`);
+  });
+  page.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
+  });
+  return problems;
+}
+
+/** Start the server and chromium. Returns { url, browser, newPage(options), close() }. */
+export async function openBrowser() {
+  assert.ok(
+    fs.existsSync(path.join(www, 'pkg', 'flexlab.js')) && fs.existsSync(path.join(www, 'pkg', 'flexlab_bg.wasm')),
+    'www/pkg/flexlab.js and flexlab_bg.wasm must exist: run `make build` first',
+  );
+  assert.ok(fs.existsSync(CHROMIUM), `chromium not found at ${CHROMIUM} (apt-get install -y chromium)`);
+  fs.mkdirSync(artifacts, { recursive: true });
+  const server = await startServer(www);
+  const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
+  return {
+    url: server.url,
+    browser,
+    /** A new context + page with problem capture. options: Playwright context options. */
+    async newPage(options = {}) {
+      const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1, ...options });
+      const page = await context.newPage();
+      const problems = watch(page);
+      return { context, page, problems };
+    },
+    async close() {
+      await browser.close();
+      await server.close();
+    },
+  };
+}
+
+/** Wait for the main page's first picture. */
+export async function ready(page, timeout = 20000) {
+  await page.waitForSelector('body[data-ready="true"]', { timeout });
+}
+
+/** Next two animation frames (whatever was just computed is drawn). */
+export const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+/** Wait until the main page has no pending solve, drag tracking or drag; then one more frame. */
+export async function settled(page, timeout = 15000) {
+  await page.waitForFunction(
+    () => {
+      const s = window.flexlabDebug?.state;
+      return s && !s.dirty && !s.track && !s.drag && !s.inFlight;
+    },
+    null,
+    { timeout },
+  );
+  await frames(page);
+}
+
+/** Also wait for the load-sweep plots to be up to date with the picture. */
+export async function sweepSettled(page, timeout = 20000) {
+  await settled(page, timeout);
+  await page.waitForFunction(() => window.flexlabDebug?.sweepIdle?.() !== false, null, { timeout });
+  await frames(page);
+}
+
+/** Full-page screenshot into artifacts/browser/<name>.png; returns the path. */
+export async function screenshot(page, name, options = {}) {
+  const file = path.join(artifacts, `${name}.png`);
+  await page.screenshot({ path: file, fullPage: true, ...options });
+  return file;
+}
+
+/** Numbers in a text (unicode minus understood). */
+export function numbersIn(s) {
+  return (String(s).replace(/−/g, '-').match(/-?\d+(\.\d+)?(e-?\d+)?/g) ?? []).map(Number);
+}
+
+/** Centre of an element's bounding box. */
+export async function centre(page, selector) {
+  const box = await page.locator(selector).boundingBox();
+  assert.ok(box, `${selector} has a bounding box`);
+  return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+}
+
+/** A mouse drag from `from` to `to` in `steps` moves. */
+export async function drag(page, from, to, steps = 20) {
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (let i = 1; i <= steps; i++) await page.mouse.move(from.x + ((to.x - from.x) * i) / steps, from.y + ((to.y - from.y) * i) / steps);
+  await page.mouse.up();
+}

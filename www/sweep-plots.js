@@ -1,0 +1,144 @@
+// The three load-sweep plots of the main page (presentation only): tip (pad) deflection against
+// the load, each model's error against the exact elastica, and the compliance (major / minor)
+// at that point, with the state on screen marked. Drawn with the page's own SVG linePlot.
+import { linePlot } from './plot.js';
+import { MODELS } from './models.js';
+import { fmt } from './units.js';
+
+const DASH = { exact: null, scm: '7 4', cc: '2 3', prb: '8 3 2 3', fem: '4 2.5' };
+const WIDTH = { exact: 3, scm: 2, cc: 2.2, prb: 2, fem: 1.6 };
+
+/**
+ * Derived curves (display units) from sweep data.
+ * data = { sys, lambdas, xBase (display units at λ = 1), pad, p0: [x, y] (undeformed, nondim),
+ *          models: { id: [ {ok, lambda, probes: [{position, ellipse}], stable} | {ok: false} ] } }
+ * -> { x: [...], models: { id: { defl, err, major, minor, fail: {lambda, error} | null } } }
+ */
+export function curvesOf(data) {
+  const { sys, lambdas, xBase, pad, p0 } = data;
+  const L = sys.length.factor;
+  const C = sys.compliance.factor;
+  const x = lambdas.map((l) => l * xBase);
+  const pos = (pt) => (pt?.ok ? pt.probes?.[pad]?.position : null);
+  const ex = data.models.exact ?? [];
+  const out = { x, models: {} };
+  for (const [id, pts] of Object.entries(data.models)) {
+    const defl = [], err = [], major = [], minor = [];
+    let fail = null;
+    pts.forEach((pt, i) => {
+      const p = pos(pt);
+      const e = pt?.ok ? pt.probes?.[pad]?.ellipse : null;
+      defl.push(p ? Math.hypot(p[0] - p0[0], p[1] - p0[1]) * L : NaN);
+      const q = pos(ex[i]);
+      err.push(p && q && id !== 'exact' ? Math.hypot(p[0] - q[0], p[1] - q[1]) * L : NaN);
+      const rank1 = e && Math.abs(e.minor) <= 1e-9 * Math.abs(e.major);
+      major.push(e && Number.isFinite(e.major) ? e.major * C : NaN);
+      minor.push(e && Number.isFinite(e.minor) ? (rank1 ? 0 : e.minor * C) : NaN);
+      if (pt && !pt.ok && lambdas[i] > 1 && (!fail || lambdas[i] < fail.lambda)) fail = { lambda: lambdas[i], error: pt.error };
+      if (pt && !pt.ok && lambdas[i] < 1 && !fail) fail = { lambda: lambdas[i], error: pt.error, below: true };
+    });
+    out.models[id] = { defl, err, major, minor, fail };
+  }
+  return out;
+}
+
+/** The plots section: create once, then update(data, current). */
+export function createSweepPlots(root) {
+  const boxes = {
+    defl: root.querySelector('#plot-defl'),
+    err: root.querySelector('#plot-err'),
+    comp: root.querySelector('#plot-comp'),
+  };
+  const plots = {};
+  const notes = root.querySelector('#sweep-notes');
+  let last = null;
+
+  /**
+   * data: see curvesOf (or null: nothing to sweep, with data.empty text);
+   * current: { x (display), models: { id: { defl, err, major, minor } } } for the markers;
+   * labels: { x, length, compliance, pad };  visible: { id: bool }
+   */
+  function update({ data, current, labels, visible, emptyText }) {
+    const curves = data ? curvesOf(data) : null;
+    last = { curves, current };
+    const shown = MODELS.filter((m) => visible[m.id] && (curves?.models[m.id] || current?.models?.[m.id]));
+    const series = (key, opts = {}) =>
+      shown
+        .filter((m) => curves?.models[m.id] && !(opts.skipExact && m.id === 'exact'))
+        .map((m) => ({
+          id: `${m.id}-${key}`,
+          label: m.short,
+          x: curves.x,
+          y: curves.models[m.id][key],
+          color: `var(--c-${m.id})`,
+          dash: opts.dash ?? DASH[m.id],
+          width: opts.width ?? WIDTH[m.id],
+          legend: false,
+        }));
+    const marks = (key, opts = {}) =>
+      shown
+        .filter((m) => current?.models?.[m.id] && Number.isFinite(current.models[m.id][key]) && !(opts.skipExact && m.id === 'exact'))
+        .map((m) => ({
+          x: current.x,
+          y: current.models[m.id][key],
+          color: `var(--c-${m.id})`,
+          shape: m.id === 'exact' ? 'circle' : 'diamond',
+          size: m.id === 'exact' ? 5 : 4,
+          className: 'now',
+          title: `${m.short}, now: ${fmt(current.models[m.id][key], 4)}`,
+          data: { model: m.id, key, x: current.x, y: current.models[m.id][key] },
+        }));
+    const xs = [...(curves?.x ?? []), current?.x].filter(Number.isFinite);
+    const xDomain = xs.length ? [0, Math.max(...xs) * 1.02 || 1] : [0, 1];
+    const common = { xLabel: labels.x, xDomain, legend: false, aspect: 0.72, minHeight: 190, maxHeight: 300, emptyText };
+    const errSeries = series('err', { skipExact: true });
+    const specs = {
+      defl: {
+        ...common,
+        title: `Deflection at ${labels.pad}`,
+        yLabel: `|Δr| [${labels.length}]`,
+        ariaLabel: `Deflection of ${labels.pad} against ${labels.x}, one curve per model; the state on screen is marked`,
+        series: series('defl'),
+        points: marks('defl'),
+        testId: 'plot-defl',
+      },
+      err: {
+        ...common,
+        title: 'Error against the exact elastica',
+        yLabel: `|r − r_{exact}| [${labels.length}]`,
+        yScale: 'log',
+        ariaLabel: `Distance of each model's ${labels.pad} from the exact elastica's, against ${labels.x} (log scale)`,
+        series: errSeries,
+        points: marks('err', { skipExact: true }),
+        testId: 'plot-err',
+      },
+      comp: {
+        ...common,
+        title: `Compliance at ${labels.pad}: major —, minor - -`,
+        yLabel: `C [${labels.compliance}]`,
+        ariaLabel: `Major (solid) and minor (dashed) compliance at ${labels.pad} against ${labels.x}, per model`,
+        series: [...series('major', { dash: null }), ...series('minor', { dash: '5 4', width: 1.5 })],
+        points: [...marks('major'), ...marks('minor')],
+        testId: 'plot-comp',
+      },
+    };
+    for (const k of Object.keys(specs)) {
+      if (!plots[k]) plots[k] = linePlot(boxes[k], specs[k]);
+      else plots[k].update(specs[k]);
+    }
+    // what the sweep could not follow
+    const lines = [];
+    if (curves) {
+      for (const m of shown) {
+        const f = curves.models[m.id]?.fail;
+        if (!f) continue;
+        const at = fmt(f.lambda * (data.xBase ?? 1), 3);
+        lines.push(`${m.short}: ${f.below ? 'lost' : 'not followed'} ${f.below ? 'below' : 'beyond'} ${at} (${f.error})`);
+      }
+    }
+    const text = lines.join(' · ');
+    if (notes.textContent !== text) notes.textContent = text;
+  }
+
+  return { update, get last() { return last; } };
+}

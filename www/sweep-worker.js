@@ -1,0 +1,99 @@
+// Module worker for the load sweeps behind the page's plots: the current loads (and tendon
+// tension) times λ on a grid, every model, warm-started along the sweep outward from the
+// current equilibrium (λ = 1), so that each curve passes through the state on screen. It runs
+// beside the drag solver's worker, never in its way; a newer request supersedes an older one
+// at the next model boundary. No mechanics here beyond scaling the loads: the wasm `solve`.
+import init, { solve } from './pkg/flexlab.js';
+
+let latest = 0;
+const ready = init().then(
+  () => self.postMessage({ type: 'ready' }),
+  (e) => self.postMessage({ type: 'error', message: e?.message ?? String(e) }),
+);
+
+const yieldNow = () => new Promise((r) => setTimeout(r, 0));
+
+function scaled(sc, lambda) {
+  const s = structuredClone(sc);
+  for (const l of s.loads ?? []) {
+    l.force = [l.force[0] * lambda, l.force[1] * lambda];
+    l.moment = (l.moment ?? 0) * lambda;
+  }
+  if (s.tendon) s.tendon.tension *= lambda;
+  return s;
+}
+
+/** What the plots need of a result: tip, probe points and compliances, stability. */
+function slim(r) {
+  return {
+    tip: r.tip,
+    stable: r.stable,
+    message: r.message ?? null,
+    probes: (r.probes ?? []).map((p) => ({ position: p.position, ellipse: p.ellipse })),
+  };
+}
+
+function one(sc, prev) {
+  try {
+    const r = prev ? solve(sc, prev) : solve(sc);
+    if (r && r.status === 'converged') return { ok: true, r };
+    return { ok: false, error: r?.message || `status "${r?.status}"` };
+  } catch (e) {
+    return { ok: false, error: e?.message ?? String(e) };
+  }
+}
+
+/**
+ * job = { id, scenario, seed: {model, state} | undefined }; lambdas sorted, lambdas[i0] = 1.
+ * -> points[i] = { ok, lambda, ...slim } | { ok: false, lambda, error }. A direction stops after
+ * two failures in a row (past a fold or a limit the model cannot follow): the rest are gaps.
+ */
+function sweepModel(job, lambdas, i0) {
+  const pts = new Array(lambdas.length).fill(null);
+  const run = (from, to, step, prev0) => {
+    let prev = prev0;
+    let fails = 0;
+    for (let i = from; i !== to; i += step) {
+      if (fails >= 2) {
+        pts[i] = { ok: false, lambda: lambdas[i], error: 'not followed past the last failure' };
+        continue;
+      }
+      const o = one(scaled(job.scenario, lambdas[i]), prev);
+      if (o.ok) {
+        pts[i] = { ok: true, lambda: lambdas[i], ...slim(o.r) };
+        prev = { model: o.r.model, state: o.r.state };
+        fails = 0;
+      } else {
+        pts[i] = { ok: false, lambda: lambdas[i], error: o.error };
+        fails++;
+      }
+    }
+    return prev;
+  };
+  // λ = 1 from the shown equilibrium, then up, then down (each from λ = 1)
+  const at1 = run(i0, i0 + 1, 1, job.seed);
+  const start = pts[i0]?.ok ? at1 : job.seed;
+  run(i0 + 1, lambdas.length, 1, start);
+  run(i0 - 1, -1, -1, start);
+  return pts;
+}
+
+self.onmessage = async (ev) => {
+  const { seq, jobs, lambdas, i0 } = ev.data;
+  latest = seq;
+  await ready;
+  const t0 = performance.now();
+  const out = {};
+  const ms = {};
+  for (const job of jobs) {
+    await yieldNow();
+    if (seq !== latest) {
+      self.postMessage({ type: 'sweep', seq, cancelled: true });
+      return;
+    }
+    const t = performance.now();
+    out[job.id] = sweepModel(job, lambdas, i0);
+    ms[job.id] = performance.now() - t;
+  }
+  self.postMessage({ type: 'sweep', seq, models: out, ms, totalMs: performance.now() - t0 });
+};
