@@ -26,7 +26,7 @@ use flexlab::scenario::{
 };
 
 fn decl<T: TS>(cfg: &Config) -> String {
-    let d = T::decl(cfg);
+    let d = layout(&T::decl(cfg));
     // ts-rs puts the doc comment first: export the declaration itself
     match d.find("type ") {
         Some(i) if d[..i].trim_end().is_empty() || d[..i].trim_end().ends_with("*/") => {
@@ -34,6 +34,92 @@ fn decl<T: TS>(cfg: &Config) -> String {
         }
         _ => panic!("unexpected declaration from ts-rs: {d}"),
     }
+}
+
+/// ts-rs writes `{ a: A, b: B, }` bodies on few lines; give every field its own line and
+/// indent by brace depth (tools that re-indent, e.g. wasm-bindgen's `.d.ts`, then agree).
+fn layout(decl: &str) -> String {
+    let mut lines: Vec<String> = Vec::new();
+    let mut cur = String::new();
+    let mut depth = 0usize;
+    let indent = |d: usize| "  ".repeat(d);
+    let flush = |cur: &mut String, lines: &mut Vec<String>| {
+        let t = cur.trim_end().to_string();
+        if !t.trim().is_empty() {
+            lines.push(t);
+        }
+        cur.clear();
+    };
+    for raw in decl.lines() {
+        let line = raw.trim();
+        if line.starts_with("/**") || line.starts_with('*') {
+            flush(&mut cur, &mut lines);
+            let pad = if line.starts_with('*') { " " } else { "" };
+            lines.push(format!("{}{pad}{line}", indent(depth)));
+            continue;
+        }
+        let mut nest = 0usize; // [ ] < > ( ) inside a type
+        let mut in_str = false;
+        let mut chars = line.chars().peekable();
+        while let Some(c) = chars.next() {
+            if cur.is_empty() {
+                if c == ' ' {
+                    continue;
+                }
+                cur.push_str(&indent(depth));
+            }
+            if in_str {
+                cur.push(c);
+                in_str = c != '"';
+                continue;
+            }
+            match c {
+                '"' => {
+                    in_str = true;
+                    cur.push(c);
+                }
+                '[' | '<' | '(' => {
+                    nest += 1;
+                    cur.push(c);
+                }
+                ']' | '>' | ')' => {
+                    nest = nest.saturating_sub(1);
+                    cur.push(c);
+                }
+                '{' => {
+                    cur.push('{');
+                    flush(&mut cur, &mut lines);
+                    depth += 1;
+                }
+                '}' => {
+                    flush(&mut cur, &mut lines);
+                    depth = depth.saturating_sub(1);
+                    cur.push_str(&indent(depth));
+                    cur.push('}');
+                }
+                ',' if nest == 0 => {
+                    cur.push(',');
+                    flush(&mut cur, &mut lines);
+                }
+                _ => cur.push(c),
+            }
+        }
+        flush(&mut cur, &mut lines);
+    }
+    // `}` followed by `;`, `|` or `}` on the next line: keep them together
+    let mut out: Vec<String> = Vec::new();
+    for l in lines {
+        let t = l.trim_start();
+        let glue = t.starts_with(';') || t.starts_with('|');
+        match out.last_mut() {
+            Some(prev) if glue && prev.trim_end().ends_with('}') => {
+                prev.push(' ');
+                prev.push_str(t);
+            }
+            _ => out.push(l),
+        }
+    }
+    out.join("\n")
 }
 
 /// Every declaration, in a fixed order (inputs first, then results).
@@ -123,10 +209,12 @@ fn declarations_describe_what_serde_accepts() {
         "moment?: number",
         "angle?: number",
         "segment: number",
-        "\"flexure\": { ",
-        "\"kind\": \"circle\"",
+        "\"flexure\": {\n",
+        "\"kind\": \"circle\",",
+        "} | {",
         "status: \"converged\" | \"not_converged\"",
         "message: string | null",
+        "export type Trajectory = {",
     ] {
         assert!(t.contains(needle), "expected {needle:?} in\n{t}");
     }

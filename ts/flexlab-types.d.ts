@@ -3,506 +3,540 @@
 
 export type ModelName = "exact" | "scm" | "cc" | "prb" | "fem";
 
-export type Scenario = { 
-/**
- * "exact" (default), "scm", "cc", "prb" or "fem".
- */
-model?: ModelName | null, 
-/**
- * Model options.
- */
-options?: ModelOptions | null, 
-/**
- * Pose of the clamped base in the world (default: origin, tangent along +x).
- */
-base?: PoseIn | null, 
-/**
- * The segments, from the base outward.
- */
-segments: Array<Segment>, 
-/**
- * Dead loads.
- */
-loads?: Array<Load>, 
-/**
- * Compliance probes.
- */
-probes?: Array<Point>, 
-/**
- * A frictionless tendon at constant tension.
- */
-tendon?: TendonIn | null, };
+export type Scenario = {
+  /**
+   * "exact" (default), "scm", "cc", "prb" or "fem".
+   */
+  model?: ModelName | null,
+  /**
+   * Model options.
+   */
+  options?: ModelOptions | null,
+  /**
+   * Pose of the clamped base in the world (default: origin, tangent along +x).
+   */
+  base?: PoseIn | null,
+  /**
+   * The segments, from the base outward.
+   */
+  segments: Array<Segment>,
+  /**
+   * Dead loads.
+   */
+  loads?: Array<Load>,
+  /**
+   * Compliance probes.
+   */
+  probes?: Array<Point>,
+  /**
+   * A frictionless tendon at constant tension.
+   */
+  tendon?: TendonIn | null,
+};
 
-export type ModelOptions = { 
-/**
- * Curvature modes of the smooth curvature model (1..=12, default 3).
- */
-modes?: number | null, 
-/**
- * Elements per flexure of the many-element model (1..=256, default 16).
- */
-elements?: number | null, };
+export type ModelOptions = {
+  /**
+   * Curvature modes of the smooth curvature model (1..=12, default 3).
+   */
+  modes?: number | null,
+  /**
+   * Elements per flexure of the many-element model (1..=256, default 16).
+   */
+  elements?: number | null,
+};
 
-export type PoseIn = { 
-/**
- * x.
- */
-x?: number, 
-/**
- * y.
- */
-y?: number, 
-/**
- * Angle (rad).
- */
-angle?: number, };
+export type PoseIn = {
+  /**
+   * x.
+   */
+  x?: number,
+  /**
+   * y.
+   */
+  y?: number,
+  /**
+   * Angle (rad).
+   */
+  angle?: number,
+};
 
-export type Segment = { "flexure": { 
-/**
- * Length L > 0.
- */
-length: number, 
-/**
- * Bending stiffness EI > 0.
- */
-ei: number, } } | { "rigid": { 
-/**
- * Length ≥ 0.
- */
-length: number, 
-/**
- * Fixed bend at the start (rad).
- */
-angle?: number, } };
+export type Segment = {
+  "flexure": {
+    /**
+     * Length L > 0.
+     */
+    length: number,
+    /**
+     * Bending stiffness EI > 0.
+     */
+    ei: number,
+  }
+} | {
+  "rigid": {
+    /**
+     * Length ≥ 0.
+     */
+    length: number,
+    /**
+     * Fixed bend at the start (rad).
+     */
+    angle?: number,
+  }
+};
 
-export type Load = { 
-/**
- * Segment index; −1 is the fixed base.
- */
-segment: number, 
-/**
- * (u, v) in the segment's end frame (default [0, 0]).
- */
-at?: [number, number], 
-/**
- * World-fixed force (default [0, 0]).
- */
-force?: [number, number], 
-/**
- * Moment (default 0).
- */
-moment?: number, };
+export type Load = {
+  /**
+   * Segment index; −1 is the fixed base.
+   */
+  segment: number,
+  /**
+   * (u, v) in the segment's end frame (default [0, 0]).
+   */
+  at?: [number, number],
+  /**
+   * World-fixed force (default [0, 0]).
+   */
+  force?: [number, number],
+  /**
+   * Moment (default 0).
+   */
+  moment?: number,
+};
 
-export type Point = { 
-/**
- * Segment index; −1 is the fixed base.
- */
-segment: number, 
-/**
- * (u, v) in the segment's end frame (default [0, 0]).
- */
-at?: [number, number], };
+export type Point = {
+  /**
+   * Segment index; −1 is the fixed base.
+   */
+  segment: number,
+  /**
+   * (u, v) in the segment's end frame (default [0, 0]).
+   */
+  at?: [number, number],
+};
 
-export type TendonIn = { 
-/**
- * Tension T ≥ 0 (force units).
- */
-tension: number, 
-/**
- * Route points (at least two).
- */
-route: Array<Point>, };
+export type TendonIn = {
+  /**
+   * Tension T ≥ 0 (force units).
+   */
+  tension: number,
+  /**
+   * Route points (at least two).
+   */
+  route: Array<Point>,
+};
 
-export type SolveResult = { 
-/**
- * "converged" or "not_converged".
- */
-status: "converged" | "not_converged", 
-/**
- * What happened, when worth saying.
- */
-message: string | null, 
-/**
- * The model used.
- */
-model: ModelName, 
-/**
- * Stable equilibrium.
- */
-stable: boolean, 
-/**
- * Elastic energy.
- */
-energy: number, 
-/**
- * Newton iterations.
- */
-iterations: number, 
-/**
- * Every segment's start and end pose and shape.
- */
-segments: Array<SegmentResult>, 
-/**
- * End pose of the last segment.
- */
-tip: Pose, 
-/**
- * Bending moment in the flexure at its base.
- */
-base_moment: number, 
-/**
- * 3×3 tip compliance d(x, y, angle)/d(fx, fy, m) of the flexure's tip (world axes).
- */
-tip_compliance: [[number, number, number], [number, number, number], [number, number, number]], 
-/**
- * Probe results, in order.
- */
-probes: Array<ProbeResult>, 
-/**
- * The tendon's path, length and tension, when there is one.
- */
-tendon: TendonResult | null, 
-/**
- * Generalised coordinates for warm starts.
- */
-state: State, };
+export type SolveResult = {
+  /**
+   * "converged" or "not_converged".
+   */
+  status: "converged" | "not_converged",
+  /**
+   * What happened, when worth saying.
+   */
+  message: string | null,
+  /**
+   * The model used.
+   */
+  model: ModelName,
+  /**
+   * Stable equilibrium.
+   */
+  stable: boolean,
+  /**
+   * Elastic energy.
+   */
+  energy: number,
+  /**
+   * Newton iterations.
+   */
+  iterations: number,
+  /**
+   * Every segment's start and end pose and shape.
+   */
+  segments: Array<SegmentResult>,
+  /**
+   * End pose of the last segment.
+   */
+  tip: Pose,
+  /**
+   * Bending moment in the flexure at its base.
+   */
+  base_moment: number,
+  /**
+   * 3×3 tip compliance d(x, y, angle)/d(fx, fy, m) of the flexure's tip (world axes).
+   */
+  tip_compliance: [[number, number, number], [number, number, number], [number, number, number]],
+  /**
+   * Probe results, in order.
+   */
+  probes: Array<ProbeResult>,
+  /**
+   * The tendon's path, length and tension, when there is one.
+   */
+  tendon: TendonResult | null,
+  /**
+   * Generalised coordinates for warm starts.
+   */
+  state: State,
+};
 
-export type SegmentResult = { 
-/**
- * "flexure" or "rigid".
- */
-kind: "flexure" | "rigid", 
-/**
- * Pose where the segment starts.
- */
-start: Pose, 
-/**
- * Pose at its end.
- */
-end: Pose, 
-/**
- * Sampled centre line.
- */
-shape: Shape, };
+export type SegmentResult = {
+  /**
+   * "flexure" or "rigid".
+   */
+  kind: "flexure" | "rigid",
+  /**
+   * Pose where the segment starts.
+   */
+  start: Pose,
+  /**
+   * Pose at its end.
+   */
+  end: Pose,
+  /**
+   * Sampled centre line.
+   */
+  shape: Shape,
+};
 
-export type Pose = { 
-/**
- * x position (length units).
- */
-x: number, 
-/**
- * y position (length units).
- */
-y: number, 
-/**
- * Tangent angle (rad), counter-clockwise from +x.
- */
-angle: number, };
+export type Pose = {
+  /**
+   * x position (length units).
+   */
+  x: number,
+  /**
+   * y position (length units).
+   */
+  y: number,
+  /**
+   * Tangent angle (rad), counter-clockwise from +x.
+   */
+  angle: number,
+};
 
-export type Shape = { 
-/**
- * x samples.
- */
-x: Array<number>, 
-/**
- * y samples.
- */
-y: Array<number>, };
+export type Shape = {
+  /**
+   * x samples.
+   */
+  x: Array<number>,
+  /**
+   * y samples.
+   */
+  y: Array<number>,
+};
 
-export type ProbeResult = { 
-/**
- * World position.
- */
-position: [number, number], 
-/**
- * 2×2 compliance d position / d force at the point (world axes).
- */
-compliance: [[number, number], [number, number]], 
-/**
- * Its ellipse.
- */
-ellipse: Ellipse, };
+export type ProbeResult = {
+  /**
+   * World position.
+   */
+  position: [number, number],
+  /**
+   * 2×2 compliance d position / d force at the point (world axes).
+   */
+  compliance: [[number, number], [number, number]],
+  /**
+   * Its ellipse.
+   */
+  ellipse: Ellipse,
+};
 
-export type Ellipse = { 
-/**
- * Largest eigenvalue (length/force).
- */
-major: number, 
-/**
- * Smallest eigenvalue (length/force).
- */
-minor: number, 
-/**
- * Angle of the major axis from +x (rad), in (−π/2, π/2].
- */
-angle: number, };
+export type Ellipse = {
+  /**
+   * Largest eigenvalue (length/force).
+   */
+  major: number,
+  /**
+   * Smallest eigenvalue (length/force).
+   */
+  minor: number,
+  /**
+   * Angle of the major axis from +x (rad), in (−π/2, π/2].
+   */
+  angle: number,
+};
 
-export type TendonResult = { 
-/**
- * Tension.
- */
-tension: number, 
-/**
- * Path length.
- */
-length: number, 
-/**
- * World route points in order.
- */
-path: Shape, };
+export type TendonResult = {
+  /**
+   * Tension.
+   */
+  tension: number,
+  /**
+   * Path length.
+   */
+  length: number,
+  /**
+   * World route points in order.
+   */
+  path: Shape,
+};
 
-export type State = { 
-/**
- * The model's generalised coordinates.
- */
-q: Array<number>, };
+export type State = {
+  /**
+   * The model's generalised coordinates.
+   */
+  q: Array<number>,
+};
 
-export type EquilibriaOptions = { 
-/**
- * Keep shapes whose |θ(s)| stays below this (rad); default 2π.
- */
-max_angle?: number, };
+export type EquilibriaOptions = {
+  /**
+   * Keep shapes whose |θ(s)| stays below this (rad); default 2π.
+   */
+  max_angle?: number,
+};
 
-export type EquilibriaResult = { 
-/**
- * The search is believed complete.
- */
-complete: boolean, 
-/**
- * A note, or null.
- */
-message: string | null, 
-/**
- * The shapes, by increasing base moment.
- */
-equilibria: Array<ShapeResult>, };
+export type EquilibriaResult = {
+  /**
+   * The search is believed complete.
+   */
+  complete: boolean,
+  /**
+   * A note, or null.
+   */
+  message: string | null,
+  /**
+   * The shapes, by increasing base moment.
+   */
+  equilibria: Array<ShapeResult>,
+};
 
-export type ShapeResult = { 
-/**
- * Stable.
- */
-stable: boolean, 
-/**
- * Elastic energy.
- */
-energy: number, 
-/**
- * Tip pose (world).
- */
-tip: Pose, 
-/**
- * Bending moment at the base.
- */
-base_moment: number, 
-/**
- * Largest |θ(s)| relative to the base tangent (rad).
- */
-max_angle: number, 
-/**
- * Centre line (world).
- */
-shape: Shape, };
+export type ShapeResult = {
+  /**
+   * Stable.
+   */
+  stable: boolean,
+  /**
+   * Elastic energy.
+   */
+  energy: number,
+  /**
+   * Tip pose (world).
+   */
+  tip: Pose,
+  /**
+   * Bending moment at the base.
+   */
+  base_moment: number,
+  /**
+   * Largest |θ(s)| relative to the base tangent (rad).
+   */
+  max_angle: number,
+  /**
+   * Centre line (world).
+   */
+  shape: Shape,
+};
 
-export type PathOptions = { 
-/**
- * Largest load factor λ (the scenario's loads and tension times λ); default 1.
- */
-max?: number, 
-/**
- * Points per branch, about; default 60.
- */
-steps?: number, };
+export type PathOptions = {
+  /**
+   * Largest load factor λ (the scenario's loads and tension times λ); default 1.
+   */
+  max?: number,
+  /**
+   * Points per branch, about; default 60.
+   */
+  steps?: number,
+};
 
-export type PathResult = { 
-/**
- * Model used.
- */
-model: ModelName, 
-/**
- * "arclength" (exact, one flexure: folds passed, bifurcations switched) or "natural"
- * (a warm-started solve at each λ, following the stable solution).
- */
-method: "arclength" | "natural", 
-/**
- * Branches.
- */
-branches: Array<BranchResult>, 
-/**
- * Bifurcation points.
- */
-bifurcations: Array<PointResult>, 
-/**
- * Fold points.
- */
-folds: Array<PointResult>, };
+export type PathResult = {
+  /**
+   * Model used.
+   */
+  model: ModelName,
+  /**
+   * "arclength" (exact, one flexure: folds passed, bifurcations switched) or "natural"
+   * (a warm-started solve at each λ, following the stable solution).
+   */
+  method: "arclength" | "natural",
+  /**
+   * Branches.
+   */
+  branches: Array<BranchResult>,
+  /**
+   * Bifurcation points.
+   */
+  bifurcations: Array<PointResult>,
+  /**
+   * Fold points.
+   */
+  folds: Array<PointResult>,
+};
 
-export type BranchResult = { 
-/**
- * "primary" or "secondary".
- */
-kind: "primary" | "secondary", 
-/**
- * Points.
- */
-points: Array<PointResult>, };
+export type BranchResult = {
+  /**
+   * "primary" or "secondary".
+   */
+  kind: "primary" | "secondary",
+  /**
+   * Points.
+   */
+  points: Array<PointResult>,
+};
 
-export type PointResult = { 
-/**
- * Load factor.
- */
-lambda: number, 
-/**
- * Tip x.
- */
-x: number, 
-/**
- * Tip y.
- */
-y: number, 
-/**
- * Tip angle.
- */
-angle: number, 
-/**
- * Stable.
- */
-stable: boolean, };
+export type PointResult = {
+  /**
+   * Load factor.
+   */
+  lambda: number,
+  /**
+   * Tip x.
+   */
+  x: number,
+  /**
+   * Tip y.
+   */
+  y: number,
+  /**
+   * Tip angle.
+   */
+  angle: number,
+  /**
+   * Stable.
+   */
+  stable: boolean,
+};
 
-export type RigParams = { 
-/**
- * Flexure length (m).
- */
-flexure_length: number, 
-/**
- * Flexure bending stiffness E I (N m²): 193 GPa × 1.6e-13 m⁴.
- */
-flexure_ei: number, 
-/**
- * Rigid body lengths l_r (m).
- */
-body_length: [number, number], 
-/**
- * Flexure clamp lengths l_p (m).
- */
-clamp: [number, number], 
-/**
- * Masses (kg).
- */
-mass: [number, number], 
-/**
- * Centre of mass along the centreline from the flexure tip, x_a (m).
- */
-com_along: [number, number], 
-/**
- * Centre of mass below the centreline, y_a (m).
- */
-com_below: [number, number], 
-/**
- * Moments of inertia about the centres of mass (kg m²).
- */
-inertia: [number, number], 
-/**
- * Actuator rod offsets κ (m).
- */
-rod_offset: [number, number], 
-/**
- * Link lengths l_1 (m).
- */
-link: [number, number], 
-/**
- * Linkage l_2 (m).
- */
-l2: [number, number], 
-/**
- * Linkage l_v (m).
- */
-lv: [number, number], 
-/**
- * Gravity (m/s²).
- */
-gravity: number, };
+export type RigParams = {
+  /**
+   * Flexure length (m).
+   */
+  flexure_length: number,
+  /**
+   * Flexure bending stiffness E I (N m²): 193 GPa × 1.6e-13 m⁴.
+   */
+  flexure_ei: number,
+  /**
+   * Rigid body lengths l_r (m).
+   */
+  body_length: [number, number],
+  /**
+   * Flexure clamp lengths l_p (m).
+   */
+  clamp: [number, number],
+  /**
+   * Masses (kg).
+   */
+  mass: [number, number],
+  /**
+   * Centre of mass along the centreline from the flexure tip, x_a (m).
+   */
+  com_along: [number, number],
+  /**
+   * Centre of mass below the centreline, y_a (m).
+   */
+  com_below: [number, number],
+  /**
+   * Moments of inertia about the centres of mass (kg m²).
+   */
+  inertia: [number, number],
+  /**
+   * Actuator rod offsets κ (m).
+   */
+  rod_offset: [number, number],
+  /**
+   * Link lengths l_1 (m).
+   */
+  link: [number, number],
+  /**
+   * Linkage l_2 (m).
+   */
+  l2: [number, number],
+  /**
+   * Linkage l_v (m).
+   */
+  lv: [number, number],
+  /**
+   * Gravity (m/s²).
+   */
+  gravity: number,
+};
 
-export type RigState = { 
-/**
- * Rod extensions l_01, l_02 (m).
- */
-rods: [number, number], 
-/**
- * Actuator forces F_A1, F_A2 (N), along the rods, positive pushing.
- */
-forces: [number, number], 
-/**
- * End point (m).
- */
-end: [number, number], 
-/**
- * Flexure tip poses in their base frames (m, rad), as in the paper's (x_f, y_f, θ_f).
- */
-flexure_tips: [[number, number, number], [number, number, number]], 
-/**
- * World poses of flexure 1 tip, flexure 2 base, flexure 2 tip, end.
- */
-frames: [[number, number, number], [number, number, number], [number, number, number], [number, number, number]], 
-/**
- * Both flexures stable as cantilevers under their tip wrenches.
- */
-stable: boolean, 
-/**
- * Elastic energy (J).
- */
-energy: number, 
-/**
- * The solver's unknowns, for warm starts.
- */
-unknowns: Array<number>, };
+export type RigState = {
+  /**
+   * Rod extensions l_01, l_02 (m).
+   */
+  rods: [number, number],
+  /**
+   * Actuator forces F_A1, F_A2 (N), along the rods, positive pushing.
+   */
+  forces: [number, number],
+  /**
+   * End point (m).
+   */
+  end: [number, number],
+  /**
+   * Flexure tip poses in their base frames (m, rad), as in the paper's (x_f, y_f, θ_f).
+   */
+  flexure_tips: [[number, number, number], [number, number, number]],
+  /**
+   * World poses of flexure 1 tip, flexure 2 base, flexure 2 tip, end.
+   */
+  frames: [[number, number, number], [number, number, number], [number, number, number], [number, number, number]],
+  /**
+   * Both flexures stable as cantilevers under their tip wrenches.
+   */
+  stable: boolean,
+  /**
+   * Elastic energy (J).
+   */
+  energy: number,
+  /**
+   * The solver's unknowns, for warm starts.
+   */
+  unknowns: Array<number>,
+};
 
-export type TrackOptions = { 
-/**
- * Demanded end-point trajectory.
- */
-trajectory: Trajectory, 
-/**
- * Time step (s); default 0.01.
- */
-dt?: number, 
-/**
- * Time scheme of the simulation; default BDF2 (the paper's).
- */
-scheme?: Scheme, 
-/**
- * Feedforward model.
- */
-feedforward: Feedforward, 
-/**
- * Simulation of the driven system; default dynamic.
- */
-simulation?: Simulation, };
+export type TrackOptions = {
+  /**
+   * Demanded end-point trajectory.
+   */
+  trajectory: Trajectory,
+  /**
+   * Time step (s); default 0.01.
+   */
+  dt?: number,
+  /**
+   * Time scheme of the simulation; default BDF2 (the paper's).
+   */
+  scheme?: Scheme,
+  /**
+   * Feedforward model.
+   */
+  feedforward: Feedforward,
+  /**
+   * Simulation of the driven system; default dynamic.
+   */
+  simulation?: Simulation,
+};
 
-export type Trajectory = { "kind": "circle", 
-/**
- * Centre (m).
- */
-centre: [number, number], 
-/**
- * Radius (m).
- */
-radius: number, 
-/**
- * Period (s).
- */
-period: number, } | { "kind": "line", 
-/**
- * x (m).
- */
-x: number, 
-/**
- * Amplitude (m).
- */
-amplitude: number, 
-/**
- * Period (s).
- */
-period: number, };
+export type Trajectory = {
+  "kind": "circle",
+  /**
+   * Centre (m).
+   */
+  centre: [number, number],
+  /**
+   * Radius (m).
+   */
+  radius: number,
+  /**
+   * Period (s).
+   */
+  period: number,
+} | {
+  "kind": "line",
+  /**
+   * x (m).
+   */
+  x: number,
+  /**
+   * Amplitude (m).
+   */
+  amplitude: number,
+  /**
+   * Period (s).
+   */
+  period: number,
+};
 
 export type Scheme = "bdf2" | "trapezoidal";
 
@@ -510,88 +544,91 @@ export type Feedforward = "flexure" | "flexure_dynamic" | "hinge";
 
 export type Simulation = "dynamic" | "static";
 
-export type Tracking = { 
-/**
- * Times.
- */
-t: Array<number>, 
-/**
- * Demanded end point.
- */
-demand: Array<[number, number]>, 
-/**
- * Feedforward rod extensions.
- */
-rods: Array<[number, number]>, 
-/**
- * Simulated end point.
- */
-end: Array<[number, number]>, 
-/**
- * Tracking error (Δx, Δy) = simulated − demanded.
- */
-error: Array<[number, number]>, 
-/**
- * Actuator forces in the simulation.
- */
-forces: Array<[number, number]>, 
-/**
- * Largest |Δx|, |Δy|.
- */
-max_error: [number, number], 
-/**
- * RMS of Δx, Δy.
- */
-rms_error: [number, number], 
-/**
- * Why the run stopped early, if it did.
- */
-message: string | null, };
+export type Tracking = {
+  /**
+   * Times.
+   */
+  t: Array<number>,
+  /**
+   * Demanded end point.
+   */
+  demand: Array<[number, number]>,
+  /**
+   * Feedforward rod extensions.
+   */
+  rods: Array<[number, number]>,
+  /**
+   * Simulated end point.
+   */
+  end: Array<[number, number]>,
+  /**
+   * Tracking error (Δx, Δy) = simulated − demanded.
+   */
+  error: Array<[number, number]>,
+  /**
+   * Actuator forces in the simulation.
+   */
+  forces: Array<[number, number]>,
+  /**
+   * Largest |Δx|, |Δy|.
+   */
+  max_error: [number, number],
+  /**
+   * RMS of Δx, Δy.
+   */
+  rms_error: [number, number],
+  /**
+   * Why the run stopped early, if it did.
+   */
+  message: string | null,
+};
 
-export type LinkageParams = { 
-/**
- * Flexure length (m).
- */
-flexure_length: number, 
-/**
- * Flexure E I (N m²).
- */
-flexure_ei: number, 
-/**
- * Flexure clamp length l_p (m).
- */
-clamp: number, 
-/**
- * Link length l₁ (m).
- */
-link: number, 
-/**
- * l₂ (m).
- */
-l2: number, 
-/**
- * l_v (m).
- */
-lv: number, 
-/**
- * Rod offset κ (m).
- */
-rod_offset: number, };
+export type LinkageParams = {
+  /**
+   * Flexure length (m).
+   */
+  flexure_length: number,
+  /**
+   * Flexure E I (N m²).
+   */
+  flexure_ei: number,
+  /**
+   * Flexure clamp length l_p (m).
+   */
+  clamp: number,
+  /**
+   * Link length l₁ (m).
+   */
+  link: number,
+  /**
+   * l₂ (m).
+   */
+  l2: number,
+  /**
+   * l_v (m).
+   */
+  lv: number,
+  /**
+   * Rod offset κ (m).
+   */
+  rod_offset: number,
+};
 
-export type LinkageState = { 
-/**
- * Rod extension l₀ (m).
- */
-extension: number, 
-/**
- * Actuator force F_A (N), pushing positive.
- */
-force: number, 
-/**
- * Flexure tip angle θ_f (rad).
- */
-tip_angle: number, 
-/**
- * Link angle φ (rad).
- */
-link_angle: number, };
+export type LinkageState = {
+  /**
+   * Rod extension l₀ (m).
+   */
+  extension: number,
+  /**
+   * Actuator force F_A (N), pushing positive.
+   */
+  force: number,
+  /**
+   * Flexure tip angle θ_f (rad).
+   */
+  tip_angle: number,
+  /**
+   * Link angle φ (rad).
+   */
+  link_angle: number,
+};
