@@ -1,20 +1,29 @@
-//! Native timing of the collocation BVP solver on the elastica, against the shooting solver
-//! (`ExactElastica`), cold and warm-started. Prints a table (median of repeated runs).
+//! Native timing of the collocation BVP solver on the elastica cases of
+//! `bench/elastica-cases.json`, against the shooting solver (`ExactElastica`), cold and
+//! warm-started; the same cases, guesses and accuracy as SciPy's solve_bvp in
+//! `bench/scipy_bvp.py`. Prints a table (median of repeated runs); with BENCH_JSON=path also
+//! writes JSON for `bench/table.mjs`.
+//!
+//! Collocation is run at the largest `tol` in 1e-3 … 1e-10 whose tip error (against
+//! shooting, itself ~3e-11 from the closed forms) is at most `target_error` (matched
+//! accuracy), from a straight beam on 11 nodes (a bent one, θ = 2s − s², for the axial case
+//! and wherever the straight guess leads to another equilibrium), and warm from the solution
+//! at `warm_factor` × the load.
 //!
 //! `cargo bench --bench bvp` (needs `[[bench]] name = "bvp" harness = false`).
 
 use std::time::Instant;
 
-use flexlab::bvp::elastica::{solve_rectangular, solve_tip_load, tip_pose, TipLoadElastica};
-use flexlab::bvp::{solve_bvp_from, BvpOptions, BvpSolution};
-use flexlab::{ExactElastica, Flexure, FlexureModel, TipLoad};
+use flexlab::bvp::elastica::{shape_guess, solve_rectangular, tip_pose, TipLoadElastica};
+use flexlab::bvp::{solve_bvp, solve_bvp_from, BvpOptions, BvpSolution};
+use flexlab::{ExactElastica, Flexure, FlexureModel, Pose, TipLoad};
 
-/// Median wall time of `f` in microseconds, over at least `reps` runs and ~0.2 s.
-fn median_us(reps: usize, mut f: impl FnMut()) -> f64 {
+/// Median wall time of `f` in microseconds, over at least `reps` runs and ~`budget` s.
+fn median_us(reps: usize, budget: f64, mut f: impl FnMut()) -> f64 {
     f();
     let mut t = Vec::new();
     let start = Instant::now();
-    while t.len() < reps || start.elapsed().as_secs_f64() < 0.2 {
+    while t.len() < reps || start.elapsed().as_secs_f64() < budget {
         let s = Instant::now();
         f();
         t.push(s.elapsed().as_secs_f64() * 1e6);
@@ -23,85 +32,144 @@ fn median_us(reps: usize, mut f: impl FnMut()) -> f64 {
     t[t.len() / 2]
 }
 
+fn err(a: &Pose, b: &Pose) -> f64 {
+    (a.x - b.x)
+        .abs()
+        .max((a.y - b.y).abs())
+        .max((a.angle - b.angle).abs())
+}
+
+fn pose_json(p: &Pose) -> String {
+    format!(r#"{{"x":{},"y":{},"angle":{}}}"#, p.x, p.y, p.angle)
+}
+
 fn main() {
+    let budget: f64 = std::env::var("BENCH_SECONDS")
+        .ok()
+        .and_then(|s| s.parse::<f64>().ok())
+        .unwrap_or(0.5)
+        .min(0.5);
+    let spec: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/bench/elastica-cases.json"
+        ))
+        .expect("bench/elastica-cases.json"),
+    )
+    .expect("elastica-cases.json is JSON");
+    let warm_factor = spec["warm_factor"].as_f64().unwrap_or(0.99);
+    let target = spec["target_error"].as_f64().unwrap_or(1e-10);
     let unit = Flexure::new(1.0, 1.0).expect("unit flexure");
-    let cases: [(&str, f64, f64, f64); 8] = [
-        ("vertical a=0.5", 0.0, 0.5, 0.0),
-        ("vertical a=1", 0.0, 1.0, 0.0),
-        ("vertical a=2", 0.0, 2.0, 0.0),
-        ("vertical a=5", 0.0, 5.0, 0.0),
-        ("vertical a=10", 0.0, 10.0, 0.0),
-        ("combined", -1.0, 2.0, 0.5),
-        ("pure moment 1", 0.0, 0.0, 1.0),
-        ("pure moment pi", 0.0, 0.0, std::f64::consts::PI),
-    ];
     println!(
-        "{:<16} {:>10} | {:>5} {:>9} {:>8} | {:>5} {:>9} {:>8} | {:>9} {:>6}",
-        "case",
-        "shoot µs",
-        "nodes",
-        "bvp8 µs",
-        "err",
-        "nodes",
-        "bvp6 µs",
-        "err",
-        "warm8 µs",
-        "newton"
+        "{:<20} {:>9} {:>9} | {:>6} {:>5} {:>9} {:>8} {:>9} {:>8} | {}",
+        "case", "shoot µs", "warm µs", "tol", "nodes", "bvp µs", "err", "warm µs", "err", "guess"
     );
-    for (name, fx, fy, m) in cases {
+    let mut json = Vec::new();
+    for c in spec["cases"].as_array().expect("cases") {
+        let name = c["name"].as_str().unwrap_or("?");
+        let (fx, fy, m) = (
+            c["fx"].as_f64().unwrap_or(0.0),
+            c["fy"].as_f64().unwrap_or(0.0),
+            c["m"].as_f64().unwrap_or(0.0),
+        );
+        let bent = c["bent_guess"].as_bool().unwrap_or(false);
+        // Shooting (the model, without the scenario layer), cold and warm.
         let loads = [TipLoad::at_tip(fx, fy, m)];
         let eq = ExactElastica.equilibrium(&unit, &loads, None);
-        let t_shoot = median_us(20, || {
+        let t_shoot = median_us(20, budget, || {
             std::hint::black_box(ExactElastica.equilibrium(&unit, &loads, None));
         });
-        let err = |s: &BvpSolution| {
-            let t = tip_pose(s);
-            (t.x - eq.tip.x)
-                .abs()
-                .max((t.y - eq.tip.y).abs())
-                .max((t.angle - eq.tip.angle).abs())
+        let before = [TipLoad::at_tip(
+            warm_factor * fx,
+            warm_factor * fy,
+            warm_factor * m,
+        )];
+        let prev = ExactElastica.equilibrium(&unit, &before, None).state;
+        let t_shoot_warm = median_us(20, budget, || {
+            std::hint::black_box(ExactElastica.equilibrium(&unit, &loads, Some(&prev)));
+        });
+        // Collocation from the same guesses as SciPy.
+        let guess = |bent: bool| {
+            if bent {
+                shape_guess(11, |s| 2.0 * s - s * s, |s| 2.0 - 2.0 * s)
+            } else {
+                shape_guess(11, |_| 0.0, |_| 0.0)
+            }
         };
-        let mut row = Vec::new();
-        let mut sol8 = None;
-        for tol in [1e-8, 1e-6] {
-            let o = BvpOptions {
-                tol,
-                bc_tol: 1e-11,
-                ..BvpOptions::default()
-            };
-            let sol = solve_tip_load(fx, fy, m, &o);
-            let t = median_us(20, || {
-                std::hint::black_box(solve_tip_load(fx, fy, m, &o));
-            });
-            row.push((sol.nodes(), t, err(&sol)));
-            if tol == 1e-8 {
-                sol8 = Some((sol, o));
+        let problem = TipLoadElastica { fx, fy, m };
+        let opts = |tol: f64| BvpOptions {
+            tol,
+            bc_tol: 1e-12,
+            max_nodes: 200_000,
+            ..BvpOptions::default()
+        };
+        let mut use_bent = bent;
+        let (s0, y0) = guess(false);
+        if !bent {
+            let first = solve_bvp(&problem, &s0, &y0, &[], &opts(1e-8));
+            if !first.converged() || err(&tip_pose(&first), &eq.tip) > 1e-3 {
+                use_bent = true;
             }
         }
-        // Warm start: the load changed by 1 %, from the previous solution.
-        let (prev, o) = sol8.expect("tol 1e-8 solved");
-        let next = TipLoadElastica {
-            fx: 1.01 * fx,
-            fy: 1.01 * fy,
-            m: 1.01 * m,
-        };
-        let warm = solve_bvp_from(&next, &prev, &o);
-        let t_warm = median_us(20, || {
-            std::hint::black_box(solve_bvp_from(&next, &prev, &o));
+        let (s0, y0) = guess(use_bent);
+        let tols = [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10];
+        let mut chosen = None;
+        let mut best = (f64::INFINITY, 1e-8);
+        for tol in tols {
+            let sol = solve_bvp(&problem, &s0, &y0, &[], &opts(tol));
+            let e = err(&tip_pose(&sol), &eq.tip);
+            if sol.converged() && e < best.0 {
+                best = (e, tol);
+            }
+            if sol.converged() && e <= target {
+                chosen = Some(tol);
+                break;
+            }
+        }
+        let tol = chosen.unwrap_or(best.1);
+        let o = opts(tol);
+        let sol: BvpSolution = solve_bvp(&problem, &s0, &y0, &[], &o);
+        let t_bvp = median_us(20, budget, || {
+            std::hint::black_box(solve_bvp(&problem, &s0, &y0, &[], &o));
         });
+        let prev_problem = TipLoadElastica {
+            fx: warm_factor * fx,
+            fy: warm_factor * fy,
+            m: warm_factor * m,
+        };
+        let prev_sol = solve_bvp(&prev_problem, &s0, &y0, &[], &o);
+        let warm = solve_bvp_from(&problem, &prev_sol, &o);
+        let t_warm = median_us(20, budget, || {
+            std::hint::black_box(solve_bvp_from(&problem, &prev_sol, &o));
+        });
+        let (e_cold, e_warm) = (
+            err(&tip_pose(&sol), &eq.tip),
+            err(&tip_pose(&warm), &eq.tip),
+        );
+        let guess_name = if use_bent { "bent" } else { "straight" };
         println!(
-            "{:<16} {:>10.1} | {:>5} {:>9.1} {:>8.1e} | {:>5} {:>9.1} {:>8.1e} | {:>9.1} {:>6}",
+            "{:<20} {:>9.1} {:>9.1} | {:>6.0e} {:>5} {:>9.1} {:>8.1e} {:>9.1} {:>8.1e} | {}",
             name,
             t_shoot,
-            row[0].0,
-            row[0].1,
-            row[0].2,
-            row[1].0,
-            row[1].1,
-            row[1].2,
+            t_shoot_warm,
+            tol,
+            sol.nodes(),
+            t_bvp,
+            e_cold,
             t_warm,
-            warm.iterations
+            e_warm,
+            guess_name
         );
+        json.push(format!(
+            r#"{{"case":"{name}","shooting":{{"cold_us":{t_shoot},"warm_us":{t_shoot_warm},"tip":{},"status":"{:?}"}},"collocation":{{"tol":{tol},"guess":"{guess_name}","converged":{},"nodes":{},"cold_us":{t_bvp},"warm_us":{t_warm},"tip":{},"warm_tip":{},"warm_converged":{}}}}}"#,
+            pose_json(&eq.tip),
+            eq.status,
+            sol.converged(),
+            sol.nodes(),
+            pose_json(&tip_pose(&sol)),
+            pose_json(&tip_pose(&warm)),
+            warm.converged()
+        ));
     }
     let o = BvpOptions {
         tol: 1e-8,
@@ -109,7 +177,7 @@ fn main() {
         ..BvpOptions::default()
     };
     let sol = solve_rectangular(std::f64::consts::FRAC_PI_2, &o);
-    let t = median_us(20, || {
+    let t = median_us(20, budget, || {
         std::hint::black_box(solve_rectangular(std::f64::consts::FRAC_PI_2, &o));
     });
     println!(
@@ -117,4 +185,11 @@ fn main() {
         sol.nodes(),
         sol.p[0]
     );
+    if let Ok(path) = std::env::var("BENCH_JSON") {
+        if let Some(dir) = std::path::Path::new(&path).parent() {
+            std::fs::create_dir_all(dir).ok();
+        }
+        std::fs::write(&path, format!(r#"{{"rows":[{}]}}"#, json.join(","))).unwrap();
+        println!("wrote {path}");
+    }
 }

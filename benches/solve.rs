@@ -1,14 +1,15 @@
-//! Native benchmark of `flexlab::solve` on the cases of `bench/node-bench.mjs`, cold and
-//! warm-started (a page-like drag). Prints a table; with BENCH_JSON=path also writes JSON,
-//! which `bench/compare.mjs` puts beside the Node (wasm) figures as ratios.
+//! Native benchmark of `flexlab::solve` on the cases of `bench/cases.mjs` (the Node and
+//! Chromium benches), cold and warm-started (a page-like drag), and on the exact elastica
+//! cases of `bench/elastica-cases.json`. Prints a table; with BENCH_JSON=path also writes
+//! JSON, which `bench/table.mjs` puts beside the Node and Chromium (wasm) figures as ratios.
 
 use std::time::Instant;
 
 use flexlab::{solve, Scenario};
 
-fn scenario(model: &str, fy: f64, modes: Option<usize>) -> Scenario {
-    let opts = modes
-        .map(|m| format!(r#""options": {{ "modes": {m} }},"#))
+fn scenario(model: &str, fy: f64, opts: Option<&str>) -> Scenario {
+    let opts = opts
+        .map(|o| format!(r#""options": {{ {o} }},"#))
         .unwrap_or_default();
     serde_json::from_str(&format!(
         r#"{{ "model": "{model}", {opts} "segments": [ {{ "flexure": {{ "length": 1.0, "ei": 1.0 }} }} ],
@@ -51,16 +52,22 @@ fn main() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(0.5);
-    let cases: [(&str, &str, f64, Option<usize>); 5] = [
+    let cases: [(&str, &str, f64, Option<&str>); 6] = [
         ("exact, fy=1", "exact", 1.0, None),
         ("exact, fy=5", "exact", 5.0, None),
-        ("scm modes=3, fy=1", "scm", 1.0, Some(3)),
-        ("scm modes=12, fy=5", "scm", 5.0, Some(12)),
+        ("scm modes=3, fy=1", "scm", 1.0, Some(r#""modes": 3"#)),
+        ("scm modes=12, fy=5", "scm", 5.0, Some(r#""modes": 12"#)),
         ("cc, fy=1", "cc", 1.0, None),
+        (
+            "fem elements=16, fy=1",
+            "fem",
+            1.0,
+            Some(r#""elements": 16"#),
+        ),
     ];
     let mut json = Vec::new();
     println!(
-        "{:<20}  {:>11}  {:>8}  {:>11}  {:>8}",
+        "{:<22}  {:>11}  {:>8}  {:>11}  {:>8}",
         "case (native)", "cold med µs", "cold p90", "warm med µs", "warm p90"
     );
     for (name, model, fy, modes) in cases {
@@ -77,7 +84,7 @@ fn main() {
             prev = r.state.q;
         });
         println!(
-            "{name:<20}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
+            "{name:<22}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
             cold.median_us, cold.p90_us, warm.median_us, warm.p90_us
         );
         json.push(format!(
@@ -106,6 +113,7 @@ fn main() {
             std::hint::black_box(solve(&s, None).unwrap());
         });
         let mut moving = finger(model);
+        moving.loads[0].force[1] = -0.05 * 0.9;
         let mut prev = solve(&moving, None).unwrap().state.q;
         let warm = measure(budget, |i| {
             moving.loads[0].force[1] = -0.05 * (0.9 + 0.1 * (i as f64 % 60.0) / 60.0);
@@ -113,7 +121,7 @@ fn main() {
             prev = r.state.q;
         });
         println!(
-            "{name:<20}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
+            "{name:<22}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
             cold.median_us, cold.p90_us, warm.median_us, warm.p90_us
         );
         json.push(format!(
@@ -121,11 +129,67 @@ fn main() {
             cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
         ));
     }
+    // The exact single-flexure elastica cases (bench/elastica-cases.json): cold, and warm from
+    // the solution at warm_factor × the load (the same previous for every call).
+    let spec: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/bench/elastica-cases.json"
+        ))
+        .expect("bench/elastica-cases.json"),
+    )
+    .expect("elastica-cases.json is JSON");
+    let warm_factor = spec["warm_factor"].as_f64().unwrap_or(0.99);
+    let mut elastica = Vec::new();
+    for c in spec["cases"].as_array().expect("cases") {
+        let name = c["name"].as_str().unwrap_or("?");
+        let (fx, fy, m) = (
+            c["fx"].as_f64().unwrap_or(0.0),
+            c["fy"].as_f64().unwrap_or(0.0),
+            c["m"].as_f64().unwrap_or(0.0),
+        );
+        let make = |k: f64| -> Scenario {
+            serde_json::from_str(&format!(
+                r#"{{ "model": "exact", "segments": [ {{ "flexure": {{ "length": 1.0, "ei": 1.0 }} }} ],
+                     "loads": [ {{ "segment": 0, "at": [0, 0], "force": [{}, {}], "moment": {} }} ] }}"#,
+                k * fx,
+                k * fy,
+                k * m
+            ))
+            .unwrap()
+        };
+        let s = make(1.0);
+        let r = solve(&s, None).unwrap();
+        let cold = measure(budget, |_| {
+            std::hint::black_box(solve(&s, None).unwrap());
+        });
+        let prev = solve(&make(warm_factor), None).unwrap().state.q;
+        let warm = measure(budget, |_| {
+            std::hint::black_box(solve(&s, Some(&prev)).unwrap());
+        });
+        println!(
+            "{name:<22}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
+            cold.median_us, cold.p90_us, warm.median_us, warm.p90_us
+        );
+        elastica.push(format!(
+            r#"{{"case":"{name}","status":"{}","tip":{{"x":{},"y":{},"angle":{}}},"cold":{{"median_us":{},"p90_us":{},"calls":{}}},"warm":{{"median_us":{},"p90_us":{},"calls":{}}}}}"#,
+            r.status, r.tip.x, r.tip.y, r.tip.angle,
+            cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
+        ));
+    }
     if let Ok(path) = std::env::var("BENCH_JSON") {
         if let Some(dir) = std::path::Path::new(&path).parent() {
             std::fs::create_dir_all(dir).ok();
         }
-        std::fs::write(&path, format!(r#"{{"rows":[{}]}}"#, json.join(","))).unwrap();
+        std::fs::write(
+            &path,
+            format!(
+                r#"{{"rows":[{}],"elastica":[{}]}}"#,
+                json.join(","),
+                elastica.join(",")
+            ),
+        )
+        .unwrap();
         println!("wrote {path}");
     }
 }
