@@ -6,6 +6,7 @@
 #                Node smoke test of www/pkg, browser tests (tests/browser)
 #   make build   wasm-pack --target web -> www/pkg/flexlab.js, www/pkg/flexlab_bg.wasm
 #   make bench   cargo bench (if benches exist) + node bench/node-bench.mjs (if present)
+#   make package the npm package: target/npm/flexlab/ and target/npm/flexlab-<version>.tgz
 
 SHELL := bash
 .SHELLFLAGS := -euo pipefail -c
@@ -34,10 +35,10 @@ T0 := $(shell date +%s)
 # $(call header,title)
 header = @printf '\n==> %s   [t+%ss]\n' '$(1)' "$$(( $$(date +%s) - $(T0) ))"
 
-.PHONY: help setup build serve test lint test-native test-wasm test-node test-browser bench clean
+.PHONY: help setup build serve test lint test-native test-wasm test-node test-browser bench clean package
 
 help:
-	@sed -n '1,9p' Makefile | sed 's/^# \{0,1\}//'
+	@sed -n '1,10p' Makefile | sed 's/^# \{0,1\}//'
 
 setup:
 	$(call header,setup (installs only what is missing))
@@ -64,10 +65,19 @@ lint:
 	cargo fmt --check
 	$(call header,cargo clippy --all-targets -- -D warnings)
 	cargo clippy --all-targets -- -D warnings
+	$(call header,cargo clippy --features ts --lib --test ts_types -- -D warnings)
+	cargo clippy --features ts --lib --test ts_types -- -D warnings
 
 test-native:
 	$(call header,native tests (cargo test: unit, tests/, doctests))
 	cargo test
+	$(call header,TypeScript declarations up to date (cargo test --features ts --test ts_types))
+	cargo test --features ts --test ts_types
+
+# The npm package from www/pkg (tests/node/examples.test.mjs also rebuilds it).
+package: $(PKG)
+	$(call header,npm package (scripts/package.sh))
+	@bash scripts/package.sh
 
 test-wasm:
 	$(call header,wasm32 tests under Node (wasm-bindgen-test-runner))

@@ -158,6 +158,20 @@ else
   command -v wasm-pack >/dev/null 2>&1 || die "wasm-pack not on PATH after cargo install"
 fi
 
+# ---------------------------------------------------------------- tests/node npm packages (tsc)
+ndir="$FLEXLAB_ROOT/tests/node"
+if [ -f "$ndir/package.json" ]; then
+  nstamp="$ndir/node_modules/.flexlab-setup-stamp"
+  nfingerprint() { cat "$ndir/package.json" "$ndir/package-lock.json" 2>/dev/null | sha256sum | cut -d' ' -f1; }
+  if [ -f "$nstamp" ] && [ "$(cat "$nstamp")" = "$(nfingerprint)" ]; then
+    ok "tests/node npm packages (up to date)"
+  else
+    doing "tests/node: npm ci (typescript, for the type check of the npm package)"
+    (cd "$ndir" && if [ -f package-lock.json ]; then npm ci --no-audit --no-fund; else npm install --no-audit --no-fund; fi)
+    nfingerprint >"$nstamp"
+  fi
+fi
+
 # ---------------------------------------------------------------- tests/browser npm packages
 if [ "$want_browser" -eq 1 ]; then
   bdir="$FLEXLAB_ROOT/tests/browser"
