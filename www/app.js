@@ -2,12 +2,17 @@
 // The mechanics are in the wasm package; this file only moves numbers around.
 import { SYSTEMS, mechToSolver, resultToNondim, fmt, show, fromDisplay, toDisplay, parseNumber } from './units.js';
 import { PRESETS, DEFAULT_PRESET, presetById } from './presets.js';
-import { createView, clampToWorld, ASPECT } from './draw.js';
+import { createView, clampToWorld, ASPECT, VB_W, VB_H } from './draw.js';
 import { MODELS } from './models.js';
 import { createSolver } from './solver.js';
 import { createEditor, getPath } from './editor.js';
 import { renderTipTable, renderComplianceTable } from './tables.js';
 import * as M from './mechanism.js';
+import { encodeState, decodeHash } from './share.js';
+import { applyTheme, storedTheme, wireThemeSelect, effectiveTheme } from './theme.js';
+import { standaloneSvg, svgToPng, toCSV, download } from './export.js';
+import { createSweeper } from './sweep.js';
+import { createSweepPlots, curvesOf } from './sweep-plots.js';
 
 const $ = (id) => document.getElementById(id);
 const LOAD_KEYS = ['fx', 'fy', 'm'];
@@ -33,6 +38,8 @@ function defaultUi() {
     world: { ...p.view.world }, // the fixed world window, in L
     selected: 0, // selected pad (load panel, keyboard)
     editPoints: false, // drag routing points and probes instead of loads
+    theme: storedTheme(), // 'auto' (system) | 'light' | 'dark'
+    plots: { open: true, lambdaMax: 1.5 }, // load sweep: λ ∈ [0, lambdaMax] times the current loads
   };
 }
 
@@ -58,6 +65,8 @@ const state = {
   fitPending: null, // 'fit' (fit + scales) after the next good solve
   expandPending: false, // grow the window after an interaction if the shape left it
   busy: false,
+  seed: null, // { key, q: {model: [q…]} } from a link: warm start of the next cold solve
+  fromLink: false, // the state on screen came from the URL
 };
 
 // counters for the browser test: solve rounds must never exceed animation frames
@@ -66,6 +75,7 @@ window.flexlabDebug = { state, stats };
 
 let view;
 let editor;
+let themeSelect = null;
 let rafId = 0;
 let solver = null;
 
@@ -129,13 +139,16 @@ function startSolve() {
   const cold = state.cold;
   state.cold = false;
   const extra = M.padList(mm).filter((p) => p.probe == null).map((p) => ({ segment: p.point.segment, at: [...p.point.at] }));
+  // a state restored from a link starts from the equilibria it was saved with (same branch)
+  const seed = cold && state.seed?.key === key ? state.seed.q : null;
+  state.seed = null;
   const jobs = MODELS.filter((m) => m.id === 'exact' || ui().visible[m.id]).map((m) => {
     const e = state.models[m.id];
     const warm = !cold && e?.raw && e.key === key && !e.outdated;
     return {
       id: m.id,
-      scenario: mechToSolver(sys, mm, m.id, m.options, m.id === 'exact' ? extra : []),
-      previous: warm ? { model: e.raw.model, state: e.raw.state } : undefined,
+      scenario: mechToSolver(sys, mm, m.id, m.options, extra),
+      previous: warm ? { model: e.raw.model, state: e.raw.state } : seed?.[m.id] ? { model: m.id, state: { q: seed[m.id] } } : undefined,
       critical: m.id === 'exact',
     };
   });
@@ -161,6 +174,7 @@ function startSolve() {
         }
         state.error = { text: `Exact: ${text}`, path: null, whole: true, reason: 'timed out' };
         state.cold = true;
+        if (!state.firstPicture && state.fromLink) linkFailed(`the link's scenario could not be solved (${text})`);
         return false;
       },
     )
@@ -175,6 +189,7 @@ function startSolve() {
       $('view').removeAttribute('aria-busy');
       if (state.track) state.track.fails = ok ? 0 : state.track.fails + 1;
       renderPanel();
+      renderPlots();
       schedule();
     });
 }
@@ -209,11 +224,9 @@ function applyOutcomes(outcomes, mm, sys, key) {
       if (m.id === 'exact') for (const x of MODELS) markStale(x.id, reason);
       continue;
     }
-    if (m.id === 'exact') {
-      // the probes the page added at load points that are not probes (for drag tracking)
-      nd.extraProbes = nd.probes.slice(mm.probes.length);
-      nd.probes = nd.probes.slice(0, mm.probes.length);
-    }
+    // the probes the page added at load points that are not probes (drag tracking, plots)
+    nd.extraProbes = nd.probes.slice(mm.probes.length);
+    nd.probes = nd.probes.slice(0, mm.probes.length);
     state.models[m.id] = { raw: o.result, nd, key, stale: false, outdated: false, ms: o.ms };
     if (o.result.message) notes.push({ model: m.short, text: o.result.message });
   }
@@ -246,6 +259,8 @@ function applyOutcomes(outcomes, mm, sys, key) {
     state.firstPicture = true;
     document.body.dataset.ready = 'true';
   }
+  if (exactOk) requestSweep();
+  else if (!state.firstPicture && state.fromLink) linkFailed(`the link's scenario could not be solved (${failures[0]?.text ?? 'no result'})`);
   return exactOk;
 }
 
@@ -459,6 +474,7 @@ function render() {
     },
     drag: state.drag,
   });
+  scheduleHash();
 }
 
 function renderBadges() {
@@ -748,6 +764,7 @@ function selectPad(i) {
   syncLoadInputs();
   renderPanel();
   render();
+  renderPlots();
 }
 
 function wireTendon() {
@@ -977,6 +994,7 @@ function buildLegend() {
       if (cb.checked) requestSolve();
       renderPanel();
       render();
+      renderPlots();
     });
   }
 }
@@ -1027,6 +1045,7 @@ function applyPreset(p) {
   for (const k of LOAD_KEYS) delete $(`in-${k}`).dataset.editing;
   state.cold = true;
   state.track = null;
+  state.drag = null; // a preset chosen mid-drag ends the drag
   syncLoadInputs();
   renderPanel();
   requestSolve();
@@ -1097,14 +1116,30 @@ function getUiState() {
   return M.clone(state.ui);
 }
 
-/** Adopt a UI state (e.g. from a URL hash later); throws on a mechanism the page cannot hold. */
-function setUiState(u) {
+/**
+ * Adopt a UI state (e.g. from the URL hash); throws on a mechanism the page cannot hold.
+ * `seed` ({model: [q…]}): the equilibria to start the first solve from (a link's branch).
+ */
+function setUiState(u, seed = null) {
   const d = defaultUi();
   const { mech: mm } = M.normaliseMech(u.mech ?? d.mech);
-  const next = { ...d, ...u, mech: mm, visible: { ...d.visible, ...(u.visible ?? {}) } };
+  const next = { ...d, ...u, mech: mm, visible: { ...d.visible, ...(u.visible ?? {}) }, plots: { ...d.plots, ...(u.plots ?? {}) } };
   if (!SYSTEMS[next.units]) next.units = 'nondim';
+  // a drag or a typed value in progress belongs to the old state
+  state.drag = null;
+  state.track = null;
+  state.error = null;
+  state.editNote = null;
+  state.fitPending = null;
+  state.expandPending = false;
+  for (const k of LOAD_KEYS) delete $(`in-${k}`).dataset.editing;
   state.ui = next;
   state.sys = SYSTEMS[next.units];
+  state.seed = seed ? { key: `${state.sys.id}|${M.structureKey(next.mech)}`, q: seed } : null;
+  applyTheme(next.theme, { remember: !state.fromLink });
+  themeSelect?.set(next.theme);
+  $('point-help').hidden = !next.editPoints;
+  $('handle-help').hidden = !!next.editPoints;
   $(`units-${next.units}`).checked = true;
   for (const m of MODELS) $(`toggle-${m.id}`).checked = !!next.visible[m.id];
   $('edit-points').checked = !!next.editPoints;
@@ -1114,7 +1149,466 @@ function setUiState(u) {
   state.cold = true;
   syncLoadInputs();
   renderPanel();
+  renderPlots();
   requestSolve();
+}
+
+// ---------------------------------------------------------------- the link (URL hash)
+
+const KNOWN = { presets: PRESETS.map((p) => p.id), units: Object.keys(SYSTEMS), models: MODELS.map((m) => m.id) };
+let hashTimer = 0;
+let lastHash = null;
+
+/** Generalised coordinates of every model's equilibrium on screen (for the link). */
+function seedOf() {
+  const key = modelKey();
+  const out = {};
+  for (const m of MODELS) {
+    const e = state.models[m.id];
+    const q = e?.raw?.state?.q;
+    if (e && !e.stale && !e.outdated && e.key === key && q && q.length) out[m.id] = Array.from(q);
+  }
+  return out;
+}
+
+function linkHash() {
+  return encodeState(ui(), seedOf());
+}
+
+/** Debounced: the hash follows the state (history.replaceState, no new history entries). */
+function scheduleHash() {
+  if (hashTimer || !state.firstPicture) return;
+  hashTimer = setTimeout(writeHash, 300);
+}
+
+function writeHash(force = false) {
+  clearTimeout(hashTimer);
+  hashTimer = 0;
+  if (!force && (state.dirty || state.inFlight || state.track || state.drag)) {
+    scheduleHash();
+    return;
+  }
+  if (state.error?.whole && !force) return; // the request cannot be solved: keep the last good link
+  const h = linkHash();
+  if (!h) return;
+  lastHash = h;
+  if (location.hash.slice(1) === h) return;
+  try {
+    history.replaceState(history.state, '', `${location.pathname}${location.search}#${h}`);
+  } catch {
+    // a sandboxed frame may refuse: the link button still shows the link
+  }
+}
+
+function linkMessage(text, kind = 'bad') {
+  const el = $('link-message');
+  el.hidden = !text;
+  el.classList.toggle('note-box', kind !== 'bad');
+  el.querySelector('.text').textContent = text ?? '';
+}
+
+/** Adopt the state in location.hash, if any. Returns true if one was adopted. */
+function restoreFromHash() {
+  let d;
+  try {
+    d = decodeHash(location.hash, defaultUi(), KNOWN);
+  } catch (e) {
+    linkFailed(e?.message ?? String(e));
+    return false;
+  }
+  if (!d) return false;
+  lastHash = location.hash.slice(1);
+  state.fromLink = true;
+  setUiState(d.ui, d.seed);
+  linkMessage(d.notes.length ? `Link opened; ${d.notes.join('; ')}.` : null, 'note');
+  announce('State restored from the link');
+  return true;
+}
+
+function linkFailed(reason) {
+  state.fromLink = false;
+  linkMessage(`This link could not be opened: ${reason}. Showing the default preset instead.`);
+  setUiState(defaultUi());
+}
+
+async function copyLink() {
+  writeHash(true);
+  const h = lastHash ?? linkHash();
+  const url = `${location.origin}${location.pathname}${location.search}${h ? `#${h}` : ''}`;
+  const field = $('link-field');
+  field.value = url;
+  $('link-box').hidden = false;
+  let ok = false;
+  try {
+    if (navigator.clipboard?.writeText) {
+      await navigator.clipboard.writeText(url);
+      ok = true;
+    }
+  } catch {
+    ok = false;
+  }
+  if (!ok) {
+    field.focus();
+    field.select();
+    try {
+      ok = document.execCommand('copy');
+    } catch {
+      ok = false;
+    }
+  }
+  $('share-status').textContent = ok
+    ? 'Link copied: it opens this picture (scenario, models, units, view) in a fresh tab.'
+    : 'Copy the link below (it is selected: Ctrl+C / ⌘C).';
+  return url;
+}
+
+// ---------------------------------------------------------------- exports
+
+/** JSON.stringify that writes typed arrays as arrays. */
+const jsonText = (v, indent) => JSON.stringify(v, (k, x) => (ArrayBuffer.isView(x) ? Array.from(x) : x), indent);
+
+function exportBase() {
+  const stamp = new Date().toISOString().replace(/\..*$/, '').replace(/[-:]/g, '').replace('T', '-');
+  return `flexlab-${ui().preset ?? 'custom'}-${stamp}`;
+}
+
+function exportMeta() {
+  writeHash(true);
+  return {
+    flexlab: solver?.version ?? null,
+    exported: new Date().toISOString(),
+    units: { id: state.sys.id, name: state.sys.name, description: state.sys.description },
+    link: lastHash ? `${location.origin}${location.pathname}#${lastHash}` : null,
+    ui: getUiState(),
+  };
+}
+
+/** The drawing as standalone SVG text (theme colours resolved, a legend, the state in metadata). */
+function drawingSvg() {
+  const svg = $('view');
+  return standaloneSvg(svg, {
+    metadata: exportMeta(),
+    drop: '.handles',
+    decorate: (clone) => {
+      const NS = 'http://www.w3.org/2000/svg';
+      const g = document.createElementNS(NS, 'g');
+      g.setAttribute('id', 'export-legend');
+      const shown = MODELS.filter((m) => ui().visible[m.id] && state.models[m.id]?.nd);
+      const fg = getComputedStyle(svg).color;
+      const bg = getComputedStyle(svg.querySelector('.bg')).fill;
+      const box = document.createElementNS(NS, 'rect');
+      Object.entries({ x: 14, y: 14, width: 250, height: 14 + 26 * shown.length, rx: 6 }).forEach(([k, v]) => box.setAttribute(k, v));
+      box.setAttribute('style', `fill:${bg};fill-opacity:0.9;stroke:${fg};stroke-opacity:0.3`);
+      g.appendChild(box);
+      shown.forEach((m, i) => {
+        const cs = getComputedStyle($(`shape-${m.id}`));
+        const y = 34 + 26 * i;
+        const line = document.createElementNS(NS, 'line');
+        Object.entries({ x1: 26, x2: 86, y1: y, y2: y }).forEach(([k, v]) => line.setAttribute(k, v));
+        line.setAttribute('style', `stroke:${cs.stroke};stroke-width:${cs.strokeWidth};stroke-dasharray:${cs.strokeDasharray};fill:none;stroke-linecap:round`);
+        const t = document.createElementNS(NS, 'text');
+        t.setAttribute('x', 98);
+        t.setAttribute('y', y + 6);
+        t.setAttribute('style', `fill:${fg};font:17px system-ui, sans-serif`);
+        t.textContent = `${m.label}${state.models[m.id].stale ? ' (last good)' : ''}`;
+        g.append(line, t);
+      });
+      clone.appendChild(g);
+    },
+  });
+}
+
+async function exportPng() {
+  const text = drawingSvg();
+  const bg = getComputedStyle($('view').querySelector('.bg')).fill;
+  const blob = await svgToPng(text, { width: VB_W, height: VB_H, scale: 2, bg, text: jsonText(exportMeta()) });
+  download(blob, `${exportBase()}.png`);
+}
+
+/** Results in the units shown: tip poses, segment poses, shapes, probe compliances, sweep curves. */
+function exportTables() {
+  const sys = state.sys;
+  const L = (v) => toDisplay(sys, 'length', v);
+  const Cu = (v) => toDisplay(sys, 'compliance', v);
+  const deg = (a) => (a * 180) / Math.PI;
+  const lu = sys.length.unit, cu = sys.compliance.unit;
+  const mm = state.shownMech ?? mech();
+  const ex = state.models.exact?.nd;
+  const shown = MODELS.filter((m) => state.models[m.id]?.nd);
+  const tips = [], poses = [], shapes = [], comps = [], loads = [];
+  for (const m of shown) {
+    const e = state.models[m.id];
+    const nd = e.nd;
+    const t = nd.tip;
+    const dr = ex?.tip && t ? Math.hypot(t.x - ex.tip.x, t.y - ex.tip.y) : NaN;
+    tips.push([m.id, e.stale ? `stale (${e.staleReason})` : nd.status, nd.stable, L(t?.x), L(t?.y), deg(t?.angle), L(dr), deg(t.angle - (ex?.tip?.angle ?? NaN)), nd.iterations, nd.message ?? '']);
+    nd.segments.forEach((sg, i) => {
+      poses.push([m.id, i, sg.kind, L(sg.start?.x), L(sg.start?.y), deg(sg.start?.angle), L(sg.end?.x), L(sg.end?.y), deg(sg.end?.angle)]);
+      sg.shape.x.forEach((x, k) => shapes.push([m.id, i, sg.kind, k, L(x), L(sg.shape.y[k])]));
+    });
+    nd.probes.forEach((p, j) => {
+      const c = p.compliance ?? [[NaN, NaN], [NaN, NaN]];
+      comps.push([m.id, j, L(p.position?.[0]), L(p.position?.[1]), Cu(c[0][0]), Cu(c[0][1]), Cu(c[1][0]), Cu(c[1][1]), Cu(p.ellipse?.major), Cu(p.ellipse?.minor), deg(p.ellipse?.angle)]);
+    });
+  }
+  mm.loads.forEach((l, i) => loads.push([i, l.segment, L(l.at[0]), L(l.at[1]), toDisplay(sys, 'force', l.force[0]), toDisplay(sys, 'force', l.force[1]), toDisplay(sys, 'moment', l.moment)]));
+  const sections = [
+    { title: 'Loads (on the mechanism drawn)', header: ['load', 'segment', `u [${lu}]`, `v [${lu}]`, `fx [${sys.force.unit}]`, `fy [${sys.force.unit}]`, `m [${sys.moment.unit}]`], rows: loads },
+    { title: 'Tip poses (end of the last segment)', header: ['model', 'status', 'stable', `x_tip [${lu}]`, `y_tip [${lu}]`, 'theta_tip [deg]', `dr_vs_exact [${lu}]`, 'dtheta_vs_exact [deg]', 'iterations', 'message'], rows: tips },
+    { title: 'Segment poses', header: ['model', 'segment', 'kind', `x_start [${lu}]`, `y_start [${lu}]`, 'angle_start [deg]', `x_end [${lu}]`, `y_end [${lu}]`, 'angle_end [deg]'], rows: poses },
+    { title: 'Probe compliances (C = J K^-1 J^T, paper 001 eq. 24)', header: ['model', 'probe', `x [${lu}]`, `y [${lu}]`, `c_xx [${cu}]`, `c_xy [${cu}]`, `c_yx [${cu}]`, `c_yy [${cu}]`, `major [${cu}]`, `minor [${cu}]`, 'major_axis [deg]'], rows: comps },
+  ];
+  const cv = plotCurves();
+  if (cv) {
+    const rows = [];
+    for (const [id, c] of Object.entries(cv.curves.models)) {
+      cv.curves.x.forEach((x, i) => rows.push([id, cv.lambdas[i], x, c.defl[i], c.err[i], c.major[i], c.minor[i]]));
+    }
+    sections.push({
+      title: `Load sweep at ${cv.labels.pad}: loads x lambda; x = ${cv.labels.x}; empty = no equilibrium followed`,
+      header: ['model', 'lambda', 'load', `deflection [${lu}]`, `error_vs_exact [${lu}]`, `c_major [${cu}]`, `c_minor [${cu}]`],
+      rows,
+    });
+  }
+  sections.push({ title: 'Shapes (points along each segment)', header: ['model', 'segment', 'kind', 'i', `x [${lu}]`, `y [${lu}]`], rows: shapes });
+  return sections;
+}
+
+function exportCsv() {
+  const meta = exportMeta();
+  const text = toCSV(
+    [`Flexlab ${meta.flexlab} export, ${meta.exported}`, `units: ${state.sys.name} (${state.sys.description})`, `link: ${meta.link ?? ''}`],
+    exportTables(),
+  );
+  download(new Blob([text], { type: 'text/csv' }), `${exportBase()}.csv`);
+  return text;
+}
+
+function exportJsonData() {
+  const meta = exportMeta();
+  const mm = state.shownMech ?? mech();
+  const results = {};
+  for (const m of MODELS) {
+    const e = state.models[m.id];
+    if (!e?.raw) continue;
+    results[m.id] = { stale: !!e.stale, staleReason: e.staleReason ?? null, hidden: !ui().visible[m.id], ms: e.ms, ...e.raw };
+  }
+  const cv = plotCurves();
+  return {
+    format: 'flexlab-export',
+    formatVersion: 1,
+    ...meta,
+    note: 'scenario and results are in the solver units of the chosen system (non-dimensional: L = EI = 1; steel: m, N, N·m); curves in the units shown',
+    scenario: mechToSolver(state.sys, mm, 'exact', undefined, []),
+    results,
+    curves: cv ? { pad: cv.labels.pad, x: cv.labels.x, lengthUnit: state.sys.length.unit, complianceUnit: state.sys.compliance.unit, lambda: cv.lambdas, load: cv.curves.x, models: cv.curves.models } : null,
+  };
+}
+
+function exportJson() {
+  const text = jsonText(exportJsonData(), 1);
+  download(new Blob([text], { type: 'application/json' }), `${exportBase()}.json`);
+  return text;
+}
+
+function wireShare() {
+  $('copy-link').addEventListener('click', () => { copyLink(); });
+  $('link-field').addEventListener('focus', (ev) => ev.target.select());
+  const guard = (f, what) => async () => {
+    try {
+      await f();
+      $('share-status').textContent = `${what} exported.`;
+    } catch (e) {
+      $('share-status').textContent = `${what} export failed: ${e?.message ?? e}`;
+    }
+  };
+  $('export-svg').addEventListener('click', guard(() => download(new Blob([drawingSvg()], { type: 'image/svg+xml' }), `${exportBase()}.svg`), 'SVG'));
+  $('export-png').addEventListener('click', guard(exportPng, 'PNG'));
+  $('export-csv').addEventListener('click', guard(exportCsv, 'CSV'));
+  $('export-json').addEventListener('click', guard(exportJson, 'JSON'));
+  $('link-message').querySelector('button').addEventListener('click', () => linkMessage(null));
+  window.addEventListener('hashchange', () => {
+    if (location.hash.slice(1) === lastHash) return;
+    restoreFromHash();
+  });
+}
+
+// ---------------------------------------------------------------- load sweep and its plots
+
+let sweeper = null;
+let plots = null;
+const sweep = { data: null, busy: false, error: null, busyTimer: 0, lastMs: null, count: 0, lastStart: -1e9, deferTimer: 0 };
+const SWEEP_PER_UNIT = 16; // λ grid points per unit of λ
+// while dragging, a sweep at most this often: the sweep worker shares the cores with the drag's solves
+const SWEEP_DRAG_INTERVAL_MS = 250;
+
+const hasLoad = (mm) => mm.loads.some((l) => l.force[0] || l.force[1] || l.moment) || (mm.tendon?.tension ?? 0) > 0;
+
+/** The sweep's x axis for the selected pad: what grows with λ, in display units at λ = 1. */
+function sweepAxis(mm, padIdx) {
+  const sys = state.sys;
+  const pads = M.padList(mm);
+  const pad = pads[padIdx];
+  const name = pad ? padName(mm, pad, padIdx).toLowerCase() : '';
+  const T = mm.tendon?.tension ?? 0;
+  if (mm.tendon && T > 0) return { value: toDisplay(sys, 'force', T), label: `tendon tension T [${sys.force.unit}]` };
+  const l = pad?.load != null ? mm.loads[pad.load] : null;
+  const F = l ? Math.hypot(l.force[0], l.force[1]) : 0;
+  const unit = M.isUnitFlexure(mm) && sys.id === 'nondim';
+  if (F > 0) return { value: toDisplay(sys, 'force', F), label: unit ? 'α = |F|L²/EI' : `|F| at the ${name} [${sys.force.unit}]` };
+  const m = l ? Math.abs(l.moment) : 0;
+  if (m > 0) return { value: toDisplay(sys, 'moment', m), label: unit ? '|m|L/EI' : `|m| at the ${name} [${sys.moment.unit}]` };
+  return { value: 1, label: 'load factor λ' };
+}
+
+function lambdaGrid() {
+  const n = Math.max(SWEEP_PER_UNIT, Math.round(SWEEP_PER_UNIT * ui().plots.lambdaMax));
+  return { lambdas: Array.from({ length: n + 1 }, (_, i) => i / SWEEP_PER_UNIT), i0: SWEEP_PER_UNIT };
+}
+
+/** After a good solve round: sweep the loads of the picture (latest request wins). */
+function requestSweep() {
+  const mm = state.shownMech;
+  if (!sweeper || !mm || !ui().plots.open) return;
+  clearTimeout(sweep.deferTimer);
+  const wait = sweep.lastStart + SWEEP_DRAG_INTERVAL_MS - performance.now();
+  if ((state.drag || state.track) && (wait > 0 || sweeper.busy)) {
+    sweep.deferTimer = setTimeout(requestSweep, Math.max(wait, 40));
+    return;
+  }
+  if (!hasLoad(mm)) {
+    sweep.data = null;
+    return;
+  }
+  const sys = state.sys;
+  const pads = M.padList(mm).map((p) => ({ segment: p.point.segment, at: [...p.point.at] }));
+  const models = MODELS.filter((m) => m.id === 'exact' || ui().visible[m.id]);
+  const { lambdas, i0 } = lambdaGrid();
+  const key = JSON.stringify([sys.id, mm, lambdas.length, models.map((m) => m.id)]);
+  const jobs = models.map((m) => {
+    const e = state.models[m.id];
+    const ok = e?.raw && !e.stale && !e.outdated;
+    return {
+      id: m.id,
+      scenario: mechToSolver(sys, { ...mm, probes: pads }, m.id, m.options),
+      seed: ok ? { model: e.raw.model, state: e.raw.state } : undefined,
+    };
+  });
+  if (sweeper.request({ key, jobs, lambdas, i0, meta: { mm, sys, padsKey: JSON.stringify(pads) } })) sweep.lastStart = performance.now();
+}
+
+function onSweep(d, req) {
+  if (!d) {
+    sweep.error = req.error;
+    renderPlots();
+    return;
+  }
+  sweep.error = null;
+  sweep.count++;
+  sweep.lastMs = d.totalMs;
+  const sys = req.meta.sys;
+  const Ls = sys.solverLength;
+  const cu = sys.solverLength ** 3 / sys.solverEI;
+  const models = {};
+  for (const [id, pts] of Object.entries(d.models)) {
+    models[id] = pts.map((p) =>
+      p?.ok
+        ? {
+            ...p,
+            probes: p.probes.map((q) => ({
+              position: q.position ? [q.position[0] / Ls, q.position[1] / Ls] : null,
+              ellipse: q.ellipse ? { major: q.ellipse.major / cu, minor: q.ellipse.minor / cu, angle: q.ellipse.angle } : null,
+            })),
+          }
+        : p);
+  }
+  sweep.data = { mm: req.meta.mm, sys, padsKey: req.meta.padsKey, lambdas: req.lambdas, models, ms: d.ms };
+  renderPlots();
+}
+
+function onSweepState(busy) {
+  sweep.busy = busy;
+  clearTimeout(sweep.busyTimer);
+  const sec = $('plots');
+  if (busy) {
+    sweep.busyTimer = setTimeout(() => {
+      sec.setAttribute('aria-busy', 'true');
+      $('sweep-status').textContent = 'updating…';
+    }, 200);
+  } else {
+    sec.setAttribute('aria-busy', 'false');
+    $('sweep-status').textContent = sweep.error ? `Load sweep failed: ${sweep.error}` : '';
+  }
+}
+
+/** A pad's point in a result (nd): a probe, or one of the points added for load pads. */
+function padPoint(nd, pads, i) {
+  const pad = pads[i];
+  if (!nd || !pad) return null;
+  if (pad.probe != null) return nd.probes?.[pad.probe] ?? null;
+  return nd.extraProbes?.[pads.slice(0, i).filter((p) => p.probe == null).length] ?? null;
+}
+
+/** Everything the plots show: curves (display units), the current state, labels. */
+function plotCurves() {
+  const mm = state.shownMech;
+  if (!mm) return null;
+  const sys = state.sys;
+  const pads = M.padList(mm);
+  if (!pads.length) return null;
+  const pi = Math.min(ui().selected, pads.length - 1);
+  const padsKey = JSON.stringify(pads.map((p) => ({ segment: p.point.segment, at: [...p.point.at] })));
+  const name = padName(mm, pads[pi], pi).toLowerCase();
+  const axisNow = sweepAxis(mm, pi);
+  const p0 = M.pointWorld(mm, M.undeformedPoses(mm), pads[pi].point);
+  const labels = { x: axisNow.label, length: sys.length.unit, compliance: sys.compliance.unit, pad: `the ${name}` };
+  const sd = sweep.data;
+  let data = null;
+  if (sd && sd.sys === sys && sd.padsKey === padsKey && hasLoad(mm)) {
+    const ax = sweepAxis(sd.mm, pi);
+    if (ax.label === axisNow.label) data = { sys, lambdas: sd.lambdas, xBase: ax.value, pad: pi, p0, models: sd.models };
+  }
+  const L = sys.length.factor, C = sys.compliance.factor;
+  const cur = { x: hasLoad(mm) ? axisNow.value : NaN, models: {} };
+  const exP = padPoint(state.models.exact?.nd, pads, pi)?.position;
+  for (const m of MODELS) {
+    const e = state.models[m.id];
+    if (!e?.nd || e.stale || !ui().visible[m.id]) continue;
+    const pp = padPoint(e.nd, pads, pi);
+    const p = pp?.position;
+    if (!p) continue;
+    const el = pp.ellipse;
+    const rank1 = el && Math.abs(el.minor) <= 1e-9 * Math.abs(el.major);
+    cur.models[m.id] = {
+      defl: Math.hypot(p[0] - p0[0], p[1] - p0[1]) * L,
+      err: exP && m.id !== 'exact' ? Math.hypot(p[0] - exP[0], p[1] - exP[1]) * L : NaN,
+      major: el ? el.major * C : NaN,
+      minor: el ? (rank1 ? 0 : el.minor * C) : NaN,
+    };
+  }
+  const curves = data ? curvesOf(data) : null;
+  return { data, curves, current: cur, labels, lambdas: data?.lambdas ?? [] };
+}
+
+let plotsRaf = 0;
+/** Redraw the plots (at most once per frame). */
+function renderPlots() {
+  if (!plots || plotsRaf) return;
+  plotsRaf = requestAnimationFrame(() => {
+    plotsRaf = 0;
+    const mm = state.shownMech;
+    const cv = plotCurves();
+    const emptyText = !mm ? 'no picture yet' : !hasLoad(mm) ? 'no load: nothing to sweep' : sweep.error ? 'sweep failed' : 'computing…';
+    plots.update({
+      data: cv?.data ?? null,
+      current: cv?.current ?? null,
+      labels: cv?.labels ?? { x: 'load', length: state.sys.length.unit, compliance: state.sys.compliance.unit, pad: 'the tip' },
+      visible: ui().visible,
+      emptyText,
+    });
+    const lm = ui().plots.lambdaMax;
+    $('sweep-desc').textContent = `(the loads on screen${mm?.tendon ? ' and the tendon tension' : ''} × λ, λ = 0 … ${lm}; ◆● = now)`;
+  });
 }
 
 // ---------------------------------------------------------------- start
@@ -1142,6 +1636,19 @@ async function main() {
   wireTendon();
   wireHandles();
   wireView();
+  wireShare();
+  applyTheme(ui().theme, { remember: false });
+  themeSelect = wireThemeSelect($('theme'), (t) => {
+    ui().theme = t;
+    scheduleHash();
+    announce(`${t === 'auto' ? `system theme (${effectiveTheme(t)})` : `${t} theme`}`);
+  });
+  plots = createSweepPlots($('plots'));
+  try {
+    sweeper = createSweeper({ onResult: onSweep, onState: onSweepState });
+  } catch {
+    sweeper = null; // no workers: the plots stay empty, the page works
+  }
   updateUnitLabels();
   syncEllipseSlider();
   try {
@@ -1165,9 +1672,17 @@ async function main() {
     getUiState,
     setUiState,
     getPath,
+    sweep,
+    sweepIdle: () => !sweeper || (!sweeper.busy && !plotsRaf),
+    plotCurves,
+    linkHash: () => (writeHash(true), lastHash),
+    copyLink,
+    exportSvgText: drawingSvg,
+    exportCsvText: () => toCSV([], exportTables()),
+    exportJsonData,
   });
   state.ready = true;
-  applyPreset(presetById(DEFAULT_PRESET));
+  if (!restoreFromHash()) applyPreset(presetById(DEFAULT_PRESET));
 }
 
 main();

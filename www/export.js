@@ -11,13 +11,14 @@ const OWN = { opacity: '1', 'vector-effect': 'none', filter: 'none' };
 
 /**
  * A live <svg> -> standalone SVG text: computed styles (theme colours resolved) inlined,
- * hidden parts dropped, `metadata` (an object) as JSON in <metadata id="flexlab-state">.
+ * hidden parts and those matching `drop` (a selector) left out, `decorate(clone)` may add
+ * elements, `metadata` (an object) as JSON in <metadata id="flexlab-state">.
  */
-export function standaloneSvg(svg, { metadata = null, width, height, drop = '' } = {}) {
+export function standaloneSvg(svg, { metadata = null, width, height, drop = '', decorate = null } = {}) {
   const clone = svg.cloneNode(true);
   const walk = (src, dst, parentStyle) => {
     const cs = getComputedStyle(src);
-    if (cs.display === 'none') {
+    if (cs.display === 'none' || (drop && src.matches(drop))) {
       dst.remove();
       return;
     }
@@ -41,7 +42,7 @@ export function standaloneSvg(svg, { metadata = null, width, height, drop = '' }
     });
   };
   walk(svg, clone, null);
-  if (drop) clone.querySelectorAll(drop).forEach((e) => e.remove());
+  decorate?.(clone);
   const vb = svg.viewBox.baseVal;
   clone.setAttribute('xmlns', 'http://www.w3.org/2000/svg');
   clone.setAttribute('width', String(width ?? vb.width));

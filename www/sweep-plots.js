@@ -6,7 +6,20 @@ import { MODELS } from './models.js';
 import { fmt } from './units.js';
 
 const DASH = { exact: null, scm: '7 4', cc: '2 3', prb: '8 3 2 3', fem: '4 2.5' };
-const WIDTH = { exact: 3, scm: 2, cc: 2.2, prb: 2, fem: 1.6 };
+const WIDTH = { exact: 5, scm: 2, cc: 2.2, prb: 2, fem: 1.6 };
+const OPACITY = { exact: 0.5 }; // the reference as a wide pale band under the others, as in the drawing
+
+/** Log-axis window: the data's decades, at most 7 of them below the largest value. */
+function logDomain(series, points) {
+  const ys = [...series.flatMap((s) => s.y), ...points.map((p) => p.y)].filter((v) => Number.isFinite(v) && v > 0);
+  if (!ys.length) return undefined;
+  const hi = Math.max(...ys);
+  const lo = Math.max(Math.min(...ys), hi * 1e-7);
+  const e1 = Math.ceil(Math.log10(hi));
+  let e0 = Math.floor(Math.log10(lo));
+  if (e1 - e0 < 2) e0 = e1 - 2;
+  return [10 ** e0, 10 ** e1];
+}
 
 /**
  * Derived curves (display units) from sweep data.
@@ -73,6 +86,7 @@ export function createSweepPlots(root) {
           color: `var(--c-${m.id})`,
           dash: opts.dash ?? DASH[m.id],
           width: opts.width ?? WIDTH[m.id],
+          opacity: OPACITY[m.id],
           legend: false,
         }));
     const marks = (key, opts = {}) =>
@@ -92,6 +106,7 @@ export function createSweepPlots(root) {
     const xDomain = xs.length ? [0, Math.max(...xs) * 1.02 || 1] : [0, 1];
     const common = { xLabel: labels.x, xDomain, legend: false, aspect: 0.72, minHeight: 190, maxHeight: 300, emptyText };
     const errSeries = series('err', { skipExact: true });
+    const errPoints = marks('err', { skipExact: true });
     const specs = {
       defl: {
         ...common,
@@ -109,13 +124,14 @@ export function createSweepPlots(root) {
         yScale: 'log',
         ariaLabel: `Distance of each model's ${labels.pad} from the exact elastica's, against ${labels.x} (log scale)`,
         series: errSeries,
-        points: marks('err', { skipExact: true }),
+        points: errPoints,
+        yDomain: logDomain(errSeries, errPoints),
         testId: 'plot-err',
       },
       comp: {
         ...common,
-        title: `Compliance at ${labels.pad}: major —, minor - -`,
-        yLabel: `C [${labels.compliance}]`,
+        title: `Compliance at ${labels.pad}`,
+        yLabel: `C_{max} —, C_{min} - - [${labels.compliance}]`,
         ariaLabel: `Major (solid) and minor (dashed) compliance at ${labels.pad} against ${labels.x}, per model`,
         series: [...series('major', { dash: null }), ...series('minor', { dash: '5 4', width: 1.5 })],
         points: [...marks('major'), ...marks('minor')],
