@@ -5,7 +5,7 @@
 #   make test    setup, fmt + clippy, native tests, wasm32 tests under Node, build,
 #                Node smoke test of www/pkg, browser tests (tests/browser)
 #   make build   wasm-pack --target web -> www/pkg/flexlab.js, www/pkg/flexlab_bg.wasm
-#   make bench   cargo bench (if benches exist) + node bench/node-bench.mjs (if present)
+#   make bench   native/SciPy/Node/Chromium benchmarks: table with targets (target/bench/)
 #   make package the npm package: target/npm/flexlab/ and target/npm/flexlab-<version>.tgz
 
 SHELL := bash
@@ -96,13 +96,18 @@ test-browser:
 	  echo "tests/browser/package.json does not exist yet: skipping the browser tests"; \
 	fi
 
+# Every part fails soft (its table row then says why); the table is target/bench/table.md.
+BENCH_PARTS := native.json bvp.json scipy.json node.json browser.json
+bench: SETUP_FLAGS += --browser
 bench: build
-	$(call header,benchmarks (native, Node wasm, and their ratio))
-	@mkdir -p target/bench
-	@echo '--- cargo bench --bench solve (native)'; BENCH_JSON=target/bench/native.json cargo bench --bench solve
-	@echo '--- cargo bench --bench bvp (collocation vs shooting)'; cargo bench --bench bvp
-	@echo '--- node bench/node-bench.mjs (wasm)'; node bench/node-bench.mjs --json target/bench/node.json
-	@node bench/compare.mjs target/bench/native.json target/bench/node.json
+	$(call header,benchmarks: native + SciPy + Node wasm + headless Chromium -> table with the targets)
+	@mkdir -p target/bench && cd target/bench && rm -f $(BENCH_PARTS) table.md
+	@echo '--- cargo bench --bench solve (native)'; BENCH_JSON=target/bench/native.json cargo bench --bench solve || echo '--- native bench FAILED (its rows say not available)'
+	@echo '--- cargo bench --bench bvp (collocation vs shooting, native)'; BENCH_JSON=target/bench/bvp.json cargo bench --bench bvp || echo '--- bvp bench FAILED'
+	@echo '--- bench/scipy.sh (SciPy solve_bvp, venv in target/bench/venv)'; bash bench/scipy.sh target/bench/scipy.json || echo '--- SciPy bench FAILED'
+	@echo '--- node bench/node-bench.mjs (wasm in Node)'; node bench/node-bench.mjs --json target/bench/node.json || echo '--- Node bench FAILED'
+	@echo '--- node bench/browser-bench.mjs (headless Chromium: solves, start-up, drag)'; node bench/browser-bench.mjs --json target/bench/browser.json || echo '--- Chromium bench FAILED'
+	@echo '--- node bench/table.mjs'; node bench/table.mjs target/bench
 
 clean:
 	cargo clean

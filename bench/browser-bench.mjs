@@ -1,0 +1,395 @@
+// Headless Chromium benchmarks (Debian chromium through playwright-core, from
+// tests/browser/node_modules; installed there with `npm ci` if missing). Three parts, each
+// failing soft (its JSON entry is then {error}):
+//
+//  solve    the cases of bench/cases.mjs in bench/solve-page.html (main thread, cross-origin
+//           isolated so performance.now() ticks at 5 µs), as in Node and natively;
+//  startup  www/index.html loaded STARTUP_RUNS times, each in a fresh context (empty cache):
+//           the time from navigation start to the end of the first frame that draws the
+//           exact shape (the rAF callback after the first good solve, plus the browser's
+//           style/layout/paint of that frame: a MessageChannel task posted from the rAF
+//           callback runs after it), and the bytes served for that load (every response body,
+//           the worker's wasm included);
+//  drag     the finger preset (all five models, ellipses on), the distal pad's force handle
+//           dragged along a closed loop, one pointer move per 16.7 ms for DRAG_FRAMES moves.
+//           Measured from outside the page (an init script): the worker's solve time per
+//           round (the sum of the per-job `ms` the worker reports, all models), the main
+//           thread's handling of the result (result message listener start to the end of its
+//           promise chain: a second listener registered after the page's runs after the
+//           chain's microtasks), the next animation frame's callback plus rendering (draw),
+//           and the interval between animation frames (dropped = longer than 1.5 × 16.7 ms).
+//           Served cross-origin isolated (COOP/COEP), so the worker's timers tick at 5 µs.
+//
+// Usage: node bench/browser-bench.mjs [--json FILE]. Environment: BENCH_SECONDS (solve
+// budget per case, default 0.5), CHROMIUM (default /usr/bin/chromium), DRAG_FRAMES (300),
+// STARTUP_RUNS (5), BROWSER_PARTS (e.g. "drag,startup"; default all).
+import fs from 'node:fs';
+import path from 'node:path';
+import { execFileSync } from 'node:child_process';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { startServer } from './static-server.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const root = path.resolve(here, '..');
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const LAUNCH_ARGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
+];
+const budgetMs = 1000 * Number(process.env.BENCH_SECONDS ?? 0.5);
+const DRAG_FRAMES = Number(process.env.DRAG_FRAMES ?? 300);
+const STARTUP_RUNS = Number(process.env.STARTUP_RUNS ?? 5);
+const jsonArg = process.argv.indexOf('--json');
+const jsonOut = jsonArg >= 0 ? process.argv[jsonArg + 1] : null;
+const FRAME_MS = 1000 / 60;
+
+async function playwright() {
+  const dir = path.join(root, 'tests', 'browser');
+  const entry = path.join(dir, 'node_modules', 'playwright-core', 'index.mjs');
+  if (!fs.existsSync(entry)) {
+    console.log('browser bench: installing playwright-core (npm ci --prefix tests/browser)');
+    execFileSync('npm', ['ci', '--prefix', dir, '--no-audit', '--no-fund'], {
+      stdio: 'inherit',
+      env: { ...process.env, PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD: '1' },
+    });
+  }
+  return (await import(pathToFileURL(entry).href)).chromium;
+}
+
+// ---------------------------------------------------------------- page instrumentation
+
+/** Runs in the page before its scripts (page.addInitScript). */
+function instrument() {
+  const B = (window.__bench = { rafs: [], handled: [], rounds: [], firstShape: null, recording: false });
+  const raf = window.requestAnimationFrame.bind(window);
+  const mc = new MessageChannel();
+  let pending = [];
+  mc.port1.onmessage = () => {
+    const t = performance.now();
+    for (const r of pending) r.paint = t;
+    pending = [];
+  };
+  window.requestAnimationFrame = (cb) =>
+    raf((ts) => {
+      const start = performance.now();
+      try {
+        cb(ts);
+      } finally {
+        const rec = { ts, start, end: performance.now(), name: cb.name || "anonymous" };
+        let track = B.recording;
+        if (B.recording) B.rafs.push(rec);
+        if (!B.firstShape && window.flexlabDebug?.state?.firstPicture && document.querySelector('#shape-exact')?.getAttribute('d')) {
+          B.firstShape = rec;
+          track = true;
+        }
+        if (track) {
+          pending.push(rec);
+          mc.port2.postMessage(0);
+        }
+      }
+    });
+  const W = window.Worker;
+  if (!W) return;
+  const add = W.prototype.addEventListener;
+  const rem = W.prototype.removeEventListener;
+  const wrapped = new WeakMap();
+  let resultStart = 0;
+  W.prototype.addEventListener = function (type, fn, opts) {
+    if (type !== 'message' || typeof fn !== 'function') return add.call(this, type, fn, opts);
+    const w = function (ev) {
+      const t = performance.now();
+      if (ev.data?.type === 'result') resultStart = t;
+      return fn.call(this, ev);
+    };
+    wrapped.set(fn, w);
+    add.call(this, type, w, opts);
+    // the end marker runs after the page's listener and its promise chain (microtasks)
+    if (!this.__benchEnd) {
+      this.__benchEnd = (ev) => {
+        if (ev.data?.type === 'result' && B.recording) B.handled.push({ start: resultStart, end: performance.now() });
+      };
+    }
+    rem.call(this, 'message', this.__benchEnd);
+    add.call(this, 'message', this.__benchEnd);
+  };
+  W.prototype.removeEventListener = function (type, fn, opts) {
+    return rem.call(this, type, wrapped.get(fn) ?? fn, opts);
+  };
+}
+
+/** After the page is ready: time every solve round through flexlabDebug.solver.run. */
+function wrapSolver() {
+  const B = window.__bench;
+  const s = window.flexlabDebug.solver;
+  const orig = s.run;
+  s.run = function (jobs) {
+    const t0 = performance.now();
+    const p = orig.call(this, jobs);
+    p.then(
+      (out) => {
+        if (!B.recording) return;
+        B.rounds.push({
+          t0,
+          resolved: performance.now(),
+          solveMs: out.reduce((a, o) => a + (o.ms || 0), 0),
+          models: Object.fromEntries(out.map((o) => [o.id, o.ms])),
+          ok: out.every((o) => o.ok),
+        });
+      },
+      () => B.recording && B.rounds.push({ t0, failed: true }),
+    );
+    return p;
+  };
+  return !!s.inWorker;
+}
+
+// ---------------------------------------------------------------- helpers
+
+const quantile = (xs, p) => {
+  if (!xs.length) return null;
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor(p * s.length))];
+};
+const stats = (xs) => ({ n: xs.length, median: quantile(xs, 0.5), p99: quantile(xs, 0.99), max: xs.length ? Math.max(...xs) : null });
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+async function newPage(browser) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && problems.push(`console.error: ${m.text()}`));
+  return { context, page, problems };
+}
+
+// ---------------------------------------------------------------- parts
+
+async function solvePart(browser, server) {
+  const { context, page } = await newPage(browser);
+  try {
+    await page.goto(`${server.url}bench/solve-page.html?budget=${budgetMs}`);
+    const r = await page.evaluate(() => window.benchDone);
+    if (r.error) throw new Error(r.error);
+    return r;
+  } finally {
+    await context.close();
+  }
+}
+
+async function startupPart(browser, server) {
+  const runs = [];
+  for (let i = 0; i < STARTUP_RUNS; i++) {
+    const { context, page, problems } = await newPage(browser);
+    try {
+      await page.addInitScript(instrument);
+      server.log.length = 0;
+      await page.goto(`${server.url}www/index.html`);
+      await page.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
+      await page.waitForFunction(() => window.__bench.firstShape?.paint, null, { timeout: 30000 });
+      await sleep(300); // anything still loading after the first picture counts too
+      const m = await page.evaluate(() => {
+        const nav = performance.getEntriesByType('navigation')[0];
+        const fcp = performance.getEntriesByName('first-contentful-paint')[0];
+        return {
+          firstShapeMs: window.__bench.firstShape.paint,
+          firstShapeJsMs: window.__bench.firstShape.end,
+          domContentLoadedMs: nav?.domContentLoadedEventEnd,
+          loadMs: nav?.loadEventEnd,
+          fcpMs: fcp?.startTime,
+        };
+      });
+      m.bytes = server.log.reduce((a, r) => a + r.bytes, 0);
+      m.requests = server.log.length;
+      m.files = server.log.map((r) => r.path);
+      if (problems.length) m.problems = problems;
+      runs.push(m);
+    } finally {
+      await context.close();
+    }
+  }
+  // gzip -9 of what was served (what a compressing server would send)
+  const zlib = await import('node:zlib');
+  const files = [...new Set(runs.flatMap((r) => r.files))];
+  const gzipBytes = files.reduce((a, f) => {
+    const p = path.join(root, f);
+    return a + (fs.existsSync(p) ? zlib.gzipSync(fs.readFileSync(p), { level: 9 }).length : 0);
+  }, 0);
+  return {
+    runs: runs.map(({ files: _f, ...r }) => r),
+    files,
+    firstShapeMs: stats(runs.map((r) => r.firstShapeMs)),
+    bytes: quantile(runs.map((r) => r.bytes), 0.5),
+    gzipBytes,
+    requests: quantile(runs.map((r) => r.requests), 0.5),
+  };
+}
+
+async function dragPart(browser, server) {
+  const { context, page, problems } = await newPage(browser);
+  server.isolated = true; // cross-origin isolated: the worker's per-job times tick at 5 µs, not 100 µs
+  try {
+    await page.addInitScript(instrument);
+    await page.goto(`${server.url}www/index.html`);
+    await page.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
+    const inWorker = await page.evaluate(wrapSolver);
+    await page.click('#preset-finger-closing');
+    const settled = () =>
+      page.waitForFunction(() => {
+        const s = window.flexlabDebug.state;
+        return !s.dirty && !s.track && !s.drag && !s.inFlight && s.models.exact && !s.models.exact.stale;
+      }, null, { timeout: 20000 });
+    await settled();
+    await sleep(300);
+    const setup = await page.evaluate(() => {
+      const st = window.flexlabDebug.state;
+      return {
+        visible: st.ui.visible,
+        ellipses: document.querySelectorAll('.model-ellipses ellipse').length,
+        preset: st.ui.preset,
+      };
+    });
+    const box = await page.locator('#pad-handle-1').boundingBox();
+    const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+    await page.mouse.move(c.x, c.y);
+    await page.evaluate(() => {
+      const B = window.__bench;
+      B.rafs.length = B.handled.length = B.rounds.length = 0;
+      B.recording = true;
+    });
+    await page.mouse.down();
+    const t0 = Date.now();
+    const R = 70; // px: a closed loop through the start point
+    for (let i = 1; i <= DRAG_FRAMES; i++) {
+      const t = i / DRAG_FRAMES;
+      await page.mouse.move(c.x + R * Math.sin(2 * Math.PI * t), c.y + 0.6 * R * Math.sin(4 * Math.PI * t));
+      const wait = t0 + i * FRAME_MS - Date.now();
+      if (wait > 0) await sleep(wait);
+    }
+    await page.evaluate(() => new Promise((r) => setTimeout(r, 50)));
+    const B = await page.evaluate(() => {
+      window.__bench.recording = false;
+      return window.__bench;
+    });
+    await page.mouse.up();
+    const seconds = (Date.now() - t0) / 1000;
+    await settled().catch(() => {});
+    const after = await page.evaluate(() => ({ error: window.flexlabDebug.state.error?.text ?? null, stats: { ...window.flexlabDebug.stats, roundMs: undefined } }));
+
+    // Animation frames: the rAF callbacks sharing one frame timestamp (the page's `frame` and
+    // any other, e.g. plots), from the first callback's start to the paint marker.
+    const groups = new Map();
+    for (const r of B.rafs) {
+      if (r.paint === undefined) continue;
+      const g = groups.get(r.ts) ?? { ts: r.ts, start: r.start, paint: r.paint, app: 0, other: 0, hasApp: false };
+      g.start = Math.min(g.start, r.start);
+      g.paint = Math.max(g.paint, r.paint);
+      if (r.name === 'frame') {
+        g.app += r.end - r.start;
+        g.hasApp = true;
+      } else g.other += r.end - r.start;
+      groups.set(r.ts, g);
+    }
+    const frames = [...groups.values()].sort((x, y) => x.ts - y.ts);
+    for (const g of frames) {
+      // result handling that ran inside the frame (before the paint marker) is not drawing
+      const overlap = B.handled.filter((x) => x.start >= g.start && x.start < g.paint).reduce((a, x) => a + (x.end - x.start), 0);
+      g.draw = Math.max(0, g.paint - g.start - overlap);
+      g.render = Math.max(0, g.draw - g.app - g.other); // style, layout, paint
+    }
+    const rounds = B.rounds.filter((r) => !r.failed);
+    const perRound = [];
+    for (const r of rounds) {
+      const h = B.handled.find((x) => x.start >= r.t0 - 0.01);
+      if (!h) continue;
+      // the frame that draws this result: the first after its handling
+      const f = frames.find((x) => x.start >= h.end - 0.01);
+      if (!f) continue;
+      const handling = h.end - h.start;
+      perRound.push({
+        solve: r.solveMs, handling, draw: f.draw, app: f.app, other: f.other, render: f.render,
+        main: handling + f.draw, frame: r.solveMs + handling + f.draw, roundTrip: h.end - r.t0,
+      });
+    }
+    // dropped: the page's own frame callbacks (named `frame` in app.js) further apart than
+    // 1.5 frames; if none is found by that name, every animation frame
+    const appFrames = frames.some((g) => g.hasApp) ? frames.filter((g) => g.hasApp) : frames;
+    const intervals = [];
+    for (let i = 1; i < appFrames.length; i++) intervals.push(appFrames[i].ts - appFrames[i - 1].ts);
+    const models = {};
+    for (const id of Object.keys(rounds[0]?.models ?? {})) models[id] = stats(rounds.map((r) => r.models[id]).filter(Number.isFinite));
+    return {
+      inWorker,
+      setup,
+      moves: DRAG_FRAMES,
+      seconds,
+      frames: frames.length,
+      appFrames: appFrames.length,
+      rounds: rounds.length,
+      failedRounds: B.rounds.length - rounds.length + rounds.filter((r) => !r.ok).length,
+      solve: stats(perRound.map((r) => r.solve)),
+      handling: stats(perRound.map((r) => r.handling)),
+      draw: stats(perRound.map((r) => r.draw)),
+      drawApp: stats(perRound.map((r) => r.app)),
+      drawOther: stats(perRound.map((r) => r.other)),
+      drawRender: stats(perRound.map((r) => r.render)),
+      main: stats(perRound.map((r) => r.main)),
+      frame: stats(perRound.map((r) => r.frame)),
+      roundTrip: stats(perRound.map((r) => r.roundTrip)),
+      models,
+      interval: stats(intervals),
+      dropped: intervals.filter((x) => x > 1.5 * FRAME_MS).length,
+      intervals: intervals.length,
+      after,
+      problems,
+      isolated: await page.evaluate(() => self.crossOriginIsolated).catch(() => null),
+      raw: process.env.BENCH_RAW ? B : undefined,
+    };
+  } finally {
+    server.isolated = false;
+    await context.close();
+  }
+}
+
+// ---------------------------------------------------------------- main
+
+const out = {};
+let browser;
+let server;
+try {
+  if (!fs.existsSync(CHROMIUM)) throw new Error(`chromium not found at ${CHROMIUM} (apt-get install -y chromium, or CHROMIUM=...)`);
+  if (!fs.existsSync(path.join(root, 'www', 'pkg', 'flexlab_bg.wasm'))) throw new Error('www/pkg not built: run make build');
+  const chromium = await playwright();
+  server = await startServer(root);
+  browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
+  out.browser = browser.version();
+  const only = process.env.BROWSER_PARTS ? process.env.BROWSER_PARTS.split(',') : null;
+  for (const [name, part] of [['solve', solvePart], ['startup', startupPart], ['drag', dragPart]]) {
+    if (only && !only.includes(name)) continue;
+    const t = Date.now();
+    try {
+      out[name] = await part(browser, server);
+      console.log(`browser bench: ${name} done in ${((Date.now() - t) / 1000).toFixed(1)} s`);
+    } catch (e) {
+      out[name] = { error: String(e?.message ?? e).split('\n')[0] };
+      console.log(`browser bench: ${name} failed: ${out[name].error}`);
+    }
+  }
+} catch (e) {
+  out.error = String(e?.message ?? e).split('\n')[0];
+  console.log(`browser bench: not run: ${out.error}`);
+} finally {
+  await browser?.close();
+  await server?.close();
+}
+const d = out.drag;
+if (d && !d.error) {
+  const f = (s) => `median ${s.median?.toFixed(2)} p99 ${s.p99?.toFixed(2)} ms`;
+  console.log(`drag: ${d.rounds} rounds in ${d.frames} frames; solve ${f(d.solve)}; main ${f(d.main)}; frame ${f(d.frame)}; dropped ${d.dropped}/${d.intervals}`);
+}
+const s = out.startup;
+if (s && !s.error) console.log(`startup: first shape median ${s.firstShapeMs.median.toFixed(0)} ms, ${s.bytes} bytes in ${s.requests} requests`);
+if (jsonOut) {
+  fs.mkdirSync(path.dirname(path.resolve(jsonOut)), { recursive: true });
+  fs.writeFileSync(jsonOut, JSON.stringify(out, null, 1));
+  console.log(`wrote ${jsonOut}`);
+}
