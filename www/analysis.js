@@ -3,6 +3,9 @@
 // solver runs in analysis-worker.js; plots via plot.js. Non-dimensional: EI = L = 1.
 
 import { linePlot } from './plot.js';
+import { initPageTheme } from './theme.js';
+
+initPageTheme();
 
 const $ = (id) => document.getElementById(id);
 const DEG = 180 / Math.PI;

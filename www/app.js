@@ -1297,17 +1297,19 @@ function drawingSvg() {
       const fg = getComputedStyle(svg).color;
       const bg = getComputedStyle(svg.querySelector('.bg')).fill;
       const box = document.createElementNS(NS, 'rect');
-      Object.entries({ x: 14, y: 14, width: 250, height: 14 + 26 * shown.length, rx: 6 }).forEach(([k, v]) => box.setAttribute(k, v));
+      // bottom left, above the x tick labels (the top left holds the y axis name)
+      const top = VB_H - 44 - (14 + 26 * shown.length);
+      Object.entries({ x: 46, y: top, width: 250, height: 14 + 26 * shown.length, rx: 6 }).forEach(([k, v]) => box.setAttribute(k, v));
       box.setAttribute('style', `fill:${bg};fill-opacity:0.9;stroke:${fg};stroke-opacity:0.3`);
       g.appendChild(box);
       shown.forEach((m, i) => {
         const cs = getComputedStyle($(`shape-${m.id}`));
-        const y = 34 + 26 * i;
+        const y = top + 20 + 26 * i;
         const line = document.createElementNS(NS, 'line');
-        Object.entries({ x1: 26, x2: 86, y1: y, y2: y }).forEach(([k, v]) => line.setAttribute(k, v));
+        Object.entries({ x1: 58, x2: 118, y1: y, y2: y }).forEach(([k, v]) => line.setAttribute(k, v));
         line.setAttribute('style', `stroke:${cs.stroke};stroke-width:${cs.strokeWidth};stroke-dasharray:${cs.strokeDasharray};fill:none;stroke-linecap:round`);
         const t = document.createElementNS(NS, 'text');
-        t.setAttribute('x', 98);
+        t.setAttribute('x', 130);
         t.setAttribute('y', y + 6);
         t.setAttribute('style', `fill:${fg};font:17px system-ui, sans-serif`);
         t.textContent = `${m.label}${state.models[m.id].stale ? ' (last good)' : ''}`;

@@ -4,6 +4,9 @@
 
 import init, { rigDefaults, rigStatics, linkageCurve, version } from './pkg/flexlab.js';
 import { linePlot } from './plot.js';
+import { initPageTheme } from './theme.js';
+
+initPageTheme();
 
 const $ = (id) => document.getElementById(id);
 const MM = 1000;
