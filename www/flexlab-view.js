@@ -1,0 +1,646 @@
+// <flexlab-view>: a Flexlab flexure view for any page, from one module script and no build
+// step. Every element on a page shares one solver (a module worker with a watchdog, loaded
+// once); each element has its own scenario, models, drag state and results.
+//
+//   <script type="module" src="flexlab/flexlab-view.js"></script>
+//   <flexlab-view preset="vertical-load" models="exact scm cc"></flexlab-view>
+//
+// Attributes (all optional; changes are picked up live):
+//   preset     a preset id of presets.js: rect-elastica, pure-moment, vertical-load, unloaded,
+//              finger-closing, finger-slack, finger-three (default vertical-load)
+//   scenario   an inline scenario as JSON (the JS API format; "model"/"options" are ignored,
+//              see `models`), instead of a preset; or a child <script type="application/json">
+//   models     models to draw, in order: exact scm cc prb fem, with scm-N / fem-N for N modes /
+//              elements (default "exact scm cc")
+//   controls   any of: drag (drag the loads, also with the arrow keys), tension (a slider, when
+//              there is a tendon), models (toggles), readout (table of tip poses), or none
+//              (default "drag tension models readout")
+//   units      nondim (default: EI = L = 1) or steel (the paper-002 steel flexure; an inline
+//              scenario is then in m, N, N·m²)
+//   width, height   CSS lengths or pixels (default 100% × 360px)
+//   label      accessible name (default: the preset's label)
+//
+// JS API: el.scenario (get: the current scenario in solver units; set: replace it),
+// el.results ({model: result}, the raw solve() results), el.result (the first model's),
+// el.settled() (a promise resolved when no solve is pending), events "solve" (detail:
+// {results}) and "flexlab-error" (detail: {message}).
+import { createSolver } from './solver.js';
+import { modelById } from './models.js';
+import { presetById, PRESETS, DEFAULT_PRESET } from './presets.js';
+import { SYSTEMS, mechToSolver, resultToNondim, show } from './units.js';
+import { normaliseMech, undeformedPoses, pointWorld, bbox, fitWindow, clone, structureKey } from './mechanism.js';
+
+const NS = 'http://www.w3.org/2000/svg';
+const COLORS = { exact: '#1f5fbf', scm: '#e07b00', cc: '#0f9d6e', prb: '#8e44ad', fem: '#d62728' };
+const DASH = { exact: '', scm: '9 6', cc: '2 5', prb: '11 4 2 4', fem: '3 7' };
+const CONTROLS = ['drag', 'tension', 'models', 'readout', 'none'];
+
+// ---------------------------------------------------------------- one solver per page
+let solverPromise = null;
+/** The page's shared solver (created on first use; a failed start is retried next time). */
+export function sharedSolver() {
+  if (!solverPromise) {
+    solverPromise = createSolver({ timeoutMs: 4000 });
+    solverPromise.catch(() => { solverPromise = null; });
+  }
+  return solverPromise;
+}
+
+class AttrError extends Error {}
+
+/** "exact scm-8 fem" -> [{key, id, label, options}] */
+function parseModels(text) {
+  const out = [];
+  for (const tok of String(text).trim().split(/[\s,]+/).filter(Boolean)) {
+    const m = /^(exact|scm|cc|prb|fem)(?:-(\d+))?$/i.exec(tok);
+    if (!m) throw new AttrError(`models: unknown model "${tok}" (use exact, scm, cc, prb, fem, scm-N, fem-N)`);
+    const id = m[1].toLowerCase();
+    const base = modelById(id);
+    let options = base.options ? { ...base.options } : undefined;
+    let label = base.short;
+    if (m[2]) {
+      if (id !== 'scm' && id !== 'fem') throw new AttrError(`models: "${tok}": only scm-N and fem-N take a number`);
+      const n = Number(m[2]);
+      options = id === 'scm' ? { modes: n } : { elements: n };
+      label = `${id.toUpperCase()}-${n}`;
+    }
+    const key = m[2] ? `${id}-${m[2]}` : id;
+    if (!out.some((x) => x.key === key)) out.push({ key, id, label, options, title: base.title });
+  }
+  if (!out.length) throw new AttrError('models: give at least one model');
+  return out;
+}
+
+function parseControls(text) {
+  const toks = String(text).trim().split(/[\s,]+/).filter(Boolean);
+  for (const t of toks) if (!CONTROLS.includes(t)) throw new AttrError(`controls: unknown control "${t}" (use ${CONTROLS.join(', ')})`);
+  return new Set(toks.includes('none') ? [] : toks);
+}
+
+/** A scenario in the solver units of `sys` -> the non-dimensional mechanism (mechanism.js). */
+function scenarioToMech(sys, obj) {
+  const { mech } = normaliseMech(obj);
+  const L = sys.solverLength, EI = sys.solverEI, F = EI / (L * L), M = EI / L;
+  const pt = (p) => ({ segment: p.segment, at: [p.at[0] / L, p.at[1] / L] });
+  return {
+    base: { x: mech.base.x / L, y: mech.base.y / L, angle: mech.base.angle },
+    segments: mech.segments.map((s) => (s.flexure
+      ? { flexure: { length: s.flexure.length / L, ei: s.flexure.ei / EI } }
+      : { rigid: { length: s.rigid.length / L, angle: s.rigid.angle } })),
+    loads: mech.loads.map((l) => ({ ...pt(l), force: [l.force[0] / F, l.force[1] / F], moment: l.moment / M })),
+    probes: mech.probes.map(pt),
+    tendon: mech.tendon ? { tension: mech.tendon.tension / F, route: mech.tendon.route.map(pt) } : null,
+  };
+}
+
+const cssSize = (v, dflt) => {
+  if (v == null || v === '') return dflt;
+  return /^\d+(\.\d+)?$/.test(v.trim()) ? `${v.trim()}px` : v.trim();
+};
+
+const STYLE = `
+:host { display: block; width: 100%; height: 360px; box-sizing: border-box; font: 13px/1.35 system-ui, sans-serif;
+  color: var(--flexlab-fg, #1d2733); background: var(--flexlab-bg, #fff); border: 1px solid var(--flexlab-border, #d5dbe1);
+  border-radius: 6px; overflow: hidden; contain: content; }
+:host([hidden]) { display: none; }
+.wrap { display: flex; flex-direction: column; height: 100%; }
+.stage { position: relative; flex: 1 1 auto; min-height: 80px; }
+svg { position: absolute; inset: 0; width: 100%; height: 100%; display: block; touch-action: none; user-select: none; }
+.bar { display: flex; flex-wrap: wrap; gap: 4px 12px; align-items: center; padding: 4px 8px; border-top: 1px solid var(--flexlab-border, #e3e7eb); }
+.bar:empty { display: none; }
+.bar label { display: inline-flex; align-items: center; gap: 4px; white-space: nowrap; cursor: pointer; }
+.sw { display: inline-block; width: 18px; height: 0; border-top: 3px solid; vertical-align: middle; }
+input[type=range] { width: 110px; }
+table { border-collapse: collapse; font-variant-numeric: tabular-nums; font-size: 12px; margin: 0 8px 4px; }
+th, td { padding: 1px 8px 1px 0; text-align: right; white-space: nowrap; }
+th:first-child, td:first-child { text-align: left; }
+th { font-weight: 600; color: var(--flexlab-muted, #5a6672); }
+.msg { margin: 4px 8px; padding: 4px 8px; border-radius: 4px; background: #fdecea; color: #8a1c12; white-space: pre-wrap; }
+.msg[hidden] { display: none; }
+.note { color: var(--flexlab-muted, #5a6672); }
+.grid { stroke: var(--flexlab-grid, #eef1f4); stroke-width: 1; vector-effect: non-scaling-stroke; }
+.axis { stroke: var(--flexlab-axis, #c5ccd3); stroke-width: 1; vector-effect: non-scaling-stroke; }
+.undeformed { fill: none; stroke: #9aa5b1; stroke-width: 1; stroke-dasharray: 4 4; vector-effect: non-scaling-stroke; }
+.shape { fill: none; stroke-linecap: round; stroke-linejoin: round; vector-effect: non-scaling-stroke; }
+.shape.stale { opacity: 0.35; }
+.bone { fill: none; stroke: #1f5fbf; stroke-opacity: 0.12; stroke-linecap: round; }
+.ellipse { fill-opacity: 0.06; stroke-width: 1.2; vector-effect: non-scaling-stroke; }
+.tendon { fill: none; stroke: var(--c-tendon, #6d4c41); stroke-width: 1.4; vector-effect: non-scaling-stroke; }
+.clamp { fill: #c9d0d7; stroke: #6b7782; stroke-width: 1; vector-effect: non-scaling-stroke; }
+.force { stroke: var(--c-force, #2f3b45); stroke-width: 2; vector-effect: non-scaling-stroke; fill: none; }
+.head { fill: var(--c-force, #2f3b45); }
+.handle { cursor: grab; outline: none; }
+.handle circle.knob { fill: #fff; stroke: var(--c-force, #2f3b45); stroke-width: 2; vector-effect: non-scaling-stroke; }
+.handle circle.hit { fill: transparent; }
+.handle:focus-visible circle.knob, .handle.dragging circle.knob { stroke: #1f5fbf; stroke-width: 3; fill: #dbe8ff; }
+.handle.dragging { cursor: grabbing; }
+`;
+
+function svgEl(name, attrs = {}, parent = null) {
+  const e = document.createElementNS(NS, name);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
+  if (parent) parent.appendChild(e);
+  return e;
+}
+const n4 = (v) => (Math.round(v * 1e4) / 1e4).toString();
+const poly = (xs, ys) => xs.map((x, i) => `${i ? 'L' : 'M'}${n4(x)} ${n4(-ys[i])}`).join('');
+
+let uid = 0;
+
+export class FlexlabView extends HTMLElement {
+  static observedAttributes = ['preset', 'scenario', 'models', 'controls', 'units', 'width', 'height', 'label'];
+
+  constructor() {
+    super();
+    this._id = ++uid;
+    this._root = this.attachShadow({ mode: 'open' });
+    this._root.innerHTML = `<style>${STYLE}</style>
+      <div class="wrap" part="wrap">
+        <div class="stage"><svg part="view" role="img"></svg></div>
+        <div class="bar" part="controls"></div>
+        <div class="readout" part="readout" aria-live="polite"></div>
+        <div class="msg" part="message" role="alert" hidden></div>
+      </div>`;
+    this._svg = this._root.querySelector('svg');
+    this._bar = this._root.querySelector('.bar');
+    this._readout = this._root.querySelector('.readout');
+    this._msg = this._root.querySelector('.msg');
+    this._results = {}; // key -> raw result of the last successful solve
+    this._stale = {}; // key -> the last solve of this model failed
+    this._hidden = new Set(); // model keys toggled off
+    this._pending = false;
+    this._busy = false;
+    this._waiters = [];
+    this._drag = null;
+    this._config = null;
+    this._scheduled = false;
+    this._ro = new ResizeObserver(() => this._draw());
+  }
+
+  connectedCallback() {
+    this._ro.observe(this);
+    if (!this._config) this._configure();
+    // a child <script type="application/json"> may be parsed after the element
+    if (!this.hasAttribute('scenario') && !this.hasAttribute('preset') && !this._jsonChild()) {
+      queueMicrotask(() => { if (this._jsonChild()) this._configure(); });
+    }
+  }
+
+  disconnectedCallback() { this._ro.disconnect(); }
+
+  attributeChangedCallback(name, oldV, newV) {
+    if (oldV === newV || !this.isConnected) return;
+    if (name === 'width' || name === 'height') return this._size();
+    this._configure({ keepScenario: name === 'models' || name === 'controls' || name === 'label' });
+  }
+
+  // ---------------------------------------------------------------- public API
+  /** The current scenario in solver units (without model/options). */
+  get scenario() { return this._config ? mechToSolver(this._config.sys, this._config.mech, undefined) : null; }
+  set scenario(obj) {
+    this._override = obj == null ? null : clone(obj);
+    this._configure();
+  }
+  /** {modelKey: result} of the last solve (raw solve() results, solver units). */
+  get results() { return { ...this._results }; }
+  /** The first shown model's result. */
+  get result() { const m = this._config?.models[0]; return m ? this._results[m.key] ?? null : null; }
+  /** Resolves when no solve is pending. */
+  settled() {
+    if (!this._busy && !this._pending) return Promise.resolve();
+    return new Promise((r) => this._waiters.push(r));
+  }
+
+  // ---------------------------------------------------------------- configuration
+  _jsonChild() { return this.querySelector(':scope > script[type="application/json"]'); }
+
+  _configure({ keepScenario = false } = {}) {
+    this._size();
+    let cfg;
+    try {
+      const unitsId = (this.getAttribute('units') || 'nondim').trim();
+      const sys = SYSTEMS[unitsId];
+      if (!sys) throw new AttrError(`units: unknown unit system "${unitsId}" (use ${Object.keys(SYSTEMS).join(' or ')})`);
+      const models = parseModels(this.getAttribute('models') ?? 'exact scm cc');
+      const controls = parseControls(this.getAttribute('controls') ?? 'drag tension models readout');
+      let mech, view, label;
+      if (keepScenario && this._config && this._config.sys === sys) {
+        ({ mech, view, label } = this._config);
+      } else if (this._override || this.hasAttribute('scenario') || (!this.hasAttribute('preset') && this._jsonChild())) {
+        let obj = this._override;
+        if (!obj) {
+          const text = this.getAttribute('scenario') ?? this._jsonChild().textContent;
+          try {
+            obj = JSON.parse(text);
+          } catch (e) {
+            throw new AttrError(`scenario: not valid JSON (${e.message})`);
+          }
+        }
+        try {
+          mech = scenarioToMech(sys, obj);
+        } catch (e) {
+          throw new AttrError(`scenario: ${e.message}`);
+        }
+        view = null;
+        label = 'Custom flexure scenario';
+      } else {
+        const id = (this.getAttribute('preset') || DEFAULT_PRESET).trim();
+        const p = presetById(id);
+        if (!p) throw new AttrError(`preset: unknown preset "${id}" (use ${PRESETS.map((q) => q.id).join(', ')})`);
+        mech = p.mech();
+        view = p.view;
+        label = p.label;
+      }
+      cfg = { sys, models, controls, mech, view, label: this.getAttribute('label') || label };
+    } catch (e) {
+      if (!(e instanceof AttrError)) throw e;
+      this._config = null;
+      this._results = {};
+      this._fail(e.message);
+      this._svg.replaceChildren();
+      this._bar.replaceChildren();
+      this._readout.replaceChildren();
+      return;
+    }
+    const structureChanged = !this._config || structureKey(this._config.mech) !== structureKey(cfg.mech) || !keepScenario;
+    this._config = cfg;
+    if (structureChanged) {
+      this._results = {};
+      this._world = null;
+    }
+    this.setAttribute('role', 'figure');
+    this.setAttribute('aria-label', cfg.label);
+    this._svg.setAttribute('aria-label', `${cfg.label}: ${cfg.models.map((m) => m.label).join(', ')}`);
+    this._msg.hidden = true;
+    this._buildControls();
+    this._request();
+  }
+
+  _size() {
+    this.style.width = cssSize(this.getAttribute('width'), '');
+    this.style.height = cssSize(this.getAttribute('height'), '');
+  }
+
+  _fail(message) {
+    this._msg.textContent = message;
+    this._msg.hidden = false;
+    this.dispatchEvent(new CustomEvent('flexlab-error', { detail: { message } }));
+  }
+
+  _buildControls() {
+    const { controls, models, mech } = this._config;
+    this._bar.replaceChildren();
+    if (controls.has('models')) {
+      for (const m of models) {
+        const lab = document.createElement('label');
+        lab.title = m.title;
+        const cb = document.createElement('input');
+        cb.type = 'checkbox';
+        cb.checked = !this._hidden.has(m.key);
+        cb.dataset.model = m.key;
+        cb.addEventListener('change', () => {
+          if (cb.checked) this._hidden.delete(m.key);
+          else this._hidden.add(m.key);
+          this._draw();
+        });
+        const sw = document.createElement('span');
+        sw.className = 'sw';
+        sw.style.borderTopColor = `var(--c-${m.id}, ${COLORS[m.id]})`;
+        if (DASH[m.id]) sw.style.borderTopStyle = 'dashed';
+        lab.append(cb, sw, m.label);
+        this._bar.append(lab);
+      }
+    } else {
+      // a legend without toggles
+      for (const m of models) {
+        const s = document.createElement('span');
+        s.className = 'note';
+        const sw = document.createElement('span');
+        sw.className = 'sw';
+        sw.style.borderTopColor = `var(--c-${m.id}, ${COLORS[m.id]})`;
+        s.append(sw, ` ${m.label}`);
+        this._bar.append(s);
+      }
+    }
+    if (controls.has('tension') && mech.tendon) {
+      const lab = document.createElement('label');
+      const max = this._config.view?.tensionMax ?? Math.max(4, 2 * mech.tendon.tension);
+      const r = document.createElement('input');
+      Object.assign(r, { type: 'range', min: 0, max, step: max / 200, value: mech.tendon.tension });
+      r.setAttribute('aria-label', 'Tendon tension');
+      const out = document.createElement('output');
+      const fmtT = () => { out.textContent = `${show(this._config.sys, 'force', mech.tendon.tension)} ${this._config.sys.force.unit}`; };
+      fmtT();
+      r.addEventListener('input', () => {
+        mech.tendon.tension = Number(r.value);
+        fmtT();
+        this._request();
+      });
+      lab.append('Tension', r, out);
+      this._bar.append(lab);
+    }
+  }
+
+  // ---------------------------------------------------------------- solving
+  _request() {
+    this._pending = true;
+    if (!this._busy) this._round();
+  }
+
+  async _round() {
+    const cfg = this._config;
+    if (!cfg) return;
+    this._busy = true;
+    this._pending = false;
+    const skey = structureKey(cfg.mech);
+    const jobs = cfg.models.map((m) => ({
+      id: m.key,
+      scenario: mechToSolver(cfg.sys, cfg.mech, m.id, m.options),
+      previous: this._results[m.key] && this._resultsKey === skey ? { model: this._results[m.key].model, state: this._results[m.key].state } : null,
+      critical: false,
+    }));
+    let outcomes = null, error = null;
+    try {
+      const solver = await sharedSolver();
+      outcomes = await solver.run(jobs);
+    } catch (e) {
+      error = e?.message ?? String(e);
+    }
+    if (cfg === this._config) {
+      if (error) this._fail(`The solver failed: ${error}`);
+      else {
+        const problems = [];
+        for (const o of outcomes) {
+          if (o.ok) {
+            this._results[o.id] = o.result;
+            this._stale[o.id] = false;
+          } else {
+            this._stale[o.id] = true;
+            problems.push(`${cfg.models.find((m) => m.key === o.id)?.label}: ${o.error}`);
+          }
+        }
+        this._resultsKey = skey;
+        if (problems.length) this._fail(problems.join('\n'));
+        else this._msg.hidden = true;
+        this._draw();
+        this.dispatchEvent(new CustomEvent('solve', { detail: { results: this.results, problems } }));
+      }
+    }
+    this._busy = false;
+    if (this._pending && this._config) {
+      this._round();
+    } else {
+      this._pending = false;
+      const w = this._waiters.splice(0);
+      w.forEach((r) => r());
+    }
+  }
+
+  // ---------------------------------------------------------------- drawing
+  _nd() {
+    const out = {};
+    for (const m of this._config.models) {
+      const r = this._results[m.key];
+      if (r) out[m.key] = resultToNondim(this._config.sys, r);
+    }
+    return out;
+  }
+
+  _windowFor(nd) {
+    const { mech, view } = this._config;
+    if (view?.world) return { ...view.world };
+    const pts = [];
+    for (const p of undeformedPoses(mech)) pts.push([p.start.x, p.start.y], [p.end.x, p.end.y]);
+    for (const r of Object.values(nd)) for (const s of r.segments) s.shape.x.forEach((x, i) => pts.push([x, s.shape.y[i]]));
+    const heads = this._loadHeads(nd);
+    for (const h of heads) if (h) pts.push(h.head);
+    const box = bbox(pts);
+    const w = this._svg.clientWidth || 400, h = this._svg.clientHeight || 300;
+    return fitWindow(box, w / h, 0.14);
+  }
+
+  _forceScale() {
+    const { mech, view } = this._config;
+    if (view?.forceScale) return view.forceScale;
+    if (this._fscale) return this._fscale;
+    const R = mech.segments.reduce((a, s) => a + (s.flexure ? s.flexure.length : s.rigid.length), 0) || 1;
+    const fmax = Math.max(1e-9, ...mech.loads.map((l) => Math.hypot(l.force[0], l.force[1])));
+    this._fscale = (0.3 * R) / Math.max(fmax, 1);
+    return this._fscale;
+  }
+
+  /** Anchor (on the exact or first model's solution) and arrow head of every load. */
+  _loadHeads(nd) {
+    const { mech, models } = this._config;
+    const ref = nd[models.find((m) => nd[m.key])?.key];
+    const s = this._forceScale();
+    return mech.loads.map((l) => {
+      const segs = ref ? ref.segments : undeformedPoses(mech);
+      const a = pointWorld(mech, segs, l);
+      if (!a) return null;
+      return { anchor: a, head: [a[0] + s * l.force[0], a[1] + s * l.force[1]] };
+    });
+  }
+
+  _draw() {
+    if (this._scheduled) return;
+    this._scheduled = true;
+    requestAnimationFrame(() => {
+      this._scheduled = false;
+      if (this._config) this._render();
+    });
+  }
+
+  _render() {
+    const cfg = this._config;
+    const svg = this._svg;
+    const nd = this._nd();
+    const pw = svg.clientWidth, ph = svg.clientHeight;
+    if (!pw || !ph) return;
+    if (!this._world || this._worldAspect !== pw / ph) {
+      if (!Object.keys(nd).length && !cfg.view) return; // wait for the first solve to frame it
+      this._world = this._windowFor(nd);
+      if (cfg.view?.world) this._world = fitWindow(cfg.view.world, pw / ph, 0);
+      this._worldAspect = pw / ph;
+    }
+    const W = this._world;
+    const k = (W.x1 - W.x0) / pw; // world units per CSS px
+    svg.setAttribute('viewBox', `${n4(W.x0)} ${n4(-W.y1)} ${n4(W.x1 - W.x0)} ${n4(W.y1 - W.y0)}`);
+    svg.setAttribute('preserveAspectRatio', 'xMidYMid meet');
+    const focused = this._root.activeElement?.dataset?.load;
+    svg.replaceChildren();
+    // grid
+    const step = niceGrid((W.x1 - W.x0) / 6);
+    const g = svgEl('g', { 'aria-hidden': 'true' }, svg);
+    for (let x = Math.ceil(W.x0 / step) * step; x <= W.x1; x += step) svgEl('line', { class: Math.abs(x) < 1e-9 ? 'axis' : 'grid', x1: n4(x), x2: n4(x), y1: n4(-W.y1), y2: n4(-W.y0) }, g);
+    for (let y = Math.ceil(W.y0 / step) * step; y <= W.y1; y += step) svgEl('line', { class: Math.abs(y) < 1e-9 ? 'axis' : 'grid', y1: n4(-y), y2: n4(-y), x1: n4(W.x0), x2: n4(W.x1) }, g);
+    // clamp
+    const b = cfg.mech.base;
+    const ch = 14 * k, cw = 7 * k;
+    svgEl('rect', { class: 'clamp', x: n4(-cw), y: n4(-ch), width: n4(cw), height: n4(2 * ch), transform: `translate(${n4(b.x)} ${n4(-b.y)}) rotate(${n4((-b.angle * 180) / Math.PI)})` }, g);
+    // undeformed
+    const u = undeformedPoses(cfg.mech);
+    svgEl('path', { class: 'undeformed', d: poly([u[0].start.x, ...u.map((p) => p.end.x)], [u[0].start.y, ...u.map((p) => p.end.y)]) }, g);
+    const shown = cfg.models.filter((m) => nd[m.key] && !this._hidden.has(m.key));
+    // rigid links of the first model as wide bars, ellipses, shapes
+    const first = shown[0] && nd[shown[0].key];
+    if (first) {
+      for (const s of first.segments) if (s.kind === 'rigid') svgEl('path', { class: 'bone', d: poly(s.shape.x, s.shape.y), 'stroke-width': n4(9 * k) }, svg);
+      const t = first.tendon;
+      if (t) svgEl('path', { class: 'tendon', d: poly(t.path.x, t.path.y), 'data-testid': 'tendon' }, svg);
+    }
+    const es = this._ellipseScale(nd);
+    for (const m of shown.slice().reverse()) {
+      const r = nd[m.key];
+      const color = `var(--c-${m.id}, ${COLORS[m.id]})`;
+      for (const p of r.probes) {
+        if (!p.ellipse || !p.position) continue;
+        const a = Math.abs(p.ellipse.major) * es, c = Math.max(Math.abs(p.ellipse.minor) * es, 0.6 * k);
+        svgEl('ellipse', { class: 'ellipse', rx: n4(a), ry: n4(c), stroke: color, fill: color, transform: `translate(${n4(p.position[0])} ${n4(-p.position[1])}) rotate(${n4((-p.ellipse.angle * 180) / Math.PI)})` }, svg);
+      }
+    }
+    for (const m of shown) {
+      const r = nd[m.key];
+      const d = r.segments.map((s) => poly(s.shape.x, s.shape.y)).join('');
+      svgEl('path', {
+        class: `shape${this._stale[m.key] ? ' stale' : ''}`, d, stroke: `var(--c-${m.id}, ${COLORS[m.id]})`,
+        'stroke-width': m.id === 'exact' ? 4.5 : 2.2, 'stroke-opacity': m.id === 'exact' ? 0.8 : 1, 'stroke-dasharray': DASH[m.id], 'data-model': m.key,
+      }, svg);
+    }
+    // loads and their handles
+    const heads = this._loadHeads(nd);
+    const canDrag = cfg.controls.has('drag');
+    heads.forEach((h, i) => {
+      if (!h) return;
+      const [ax, ay] = h.anchor, [hx, hy] = h.head;
+      const len = Math.hypot(hx - ax, hy - ay);
+      if (len > 2 * k) {
+        const ux = (hx - ax) / len, uy = (hy - ay) / len, hl = Math.min(12 * k, 0.6 * len), hw = 0.45 * hl;
+        svgEl('line', { class: 'force', x1: n4(ax), y1: n4(-ay), x2: n4(hx - ux * hl * 0.8), y2: n4(-(hy - uy * hl * 0.8)) }, svg);
+        const bx = hx - ux * hl, by = hy - uy * hl;
+        svgEl('path', { class: 'head', d: `M${n4(hx)} ${n4(-hy)}L${n4(bx - uy * hw)} ${n4(-(by + ux * hw))}L${n4(bx + uy * hw)} ${n4(-(by - ux * hw))}Z` }, svg);
+      }
+      if (!canDrag) return;
+      const l = cfg.mech.loads[i];
+      const sys = cfg.sys;
+      const hg = svgEl('g', {
+        class: `handle${this._drag?.index === i ? ' dragging' : ''}`, tabindex: 0, role: 'button', 'data-load': i,
+        'aria-roledescription': 'draggable force handle',
+        'aria-label': `Load ${i + 1}: force (${show(sys, 'force', l.force[0])}, ${show(sys, 'force', l.force[1])}) ${sys.force.unit}. Drag, or use the arrow keys (Shift: larger steps).`,
+        transform: `translate(${n4(hx)} ${n4(-hy)})`,
+      }, svg);
+      svgEl('circle', { class: 'hit', r: n4(18 * k) }, hg);
+      svgEl('circle', { class: 'knob', r: n4(7 * k) }, hg);
+      hg.addEventListener('pointerdown', (ev) => this._dragStart(ev, i, hg));
+      hg.addEventListener('keydown', (ev) => this._key(ev, i));
+      if (focused === String(i)) hg.focus({ preventScroll: true });
+    });
+    this._renderReadout(nd);
+  }
+
+  _ellipseScale(nd) {
+    if (this._config.view?.ellipseScale != null) return this._config.view.ellipseScale;
+    if (this._escale) return this._escale;
+    const W = this._world;
+    const maj = Math.max(0, ...Object.values(nd).flatMap((r) => r.probes.map((p) => Math.abs(p.ellipse?.major ?? 0))));
+    if (!(maj > 0)) return 0;
+    this._escale = (0.07 * (W.x1 - W.x0)) / maj;
+    return this._escale;
+  }
+
+  _renderReadout(nd) {
+    const cfg = this._config;
+    if (!cfg.controls.has('readout')) return this._readout.replaceChildren();
+    const sys = cfg.sys;
+    const t = document.createElement('table');
+    const hasProbe = cfg.mech.probes.length > 0;
+    t.innerHTML = `<thead><tr><th>model</th><th>tip x [${sys.length.unit}]</th><th>tip y [${sys.length.unit}]</th><th>angle [°]</th>${hasProbe ? `<th>max compliance [${sys.compliance.unit}]</th>` : ''}</tr></thead>`;
+    const tb = document.createElement('tbody');
+    for (const m of cfg.models) {
+      const r = nd[m.key];
+      const tr = document.createElement('tr');
+      tr.dataset.model = m.key;
+      const cells = r
+        ? [m.label, show(sys, 'length', r.tip.x), show(sys, 'length', r.tip.y), ((r.tip.angle * 180) / Math.PI).toFixed(2),
+            ...(hasProbe ? [show(sys, 'compliance', r.probes[0]?.ellipse?.major ?? NaN)] : [])]
+        : [m.label, '…', '…', '…', ...(hasProbe ? ['…'] : [])];
+      for (const c of cells) {
+        const td = document.createElement('td');
+        td.textContent = c;
+        tr.append(td);
+      }
+      if (this._stale[m.key]) tr.className = 'note';
+      tb.append(tr);
+    }
+    t.append(tb);
+    this._readout.replaceChildren(t);
+  }
+
+  // ---------------------------------------------------------------- interaction
+  _toWorld(ev) {
+    const ctm = this._svg.getScreenCTM();
+    if (!ctm) return null;
+    const p = new DOMPoint(ev.clientX, ev.clientY).matrixTransform(ctm.inverse());
+    return [p.x, -p.y];
+  }
+
+  _setForce(i, f) {
+    const l = this._config.mech.loads[i];
+    if (!Number.isFinite(f[0]) || !Number.isFinite(f[1])) return;
+    l.force = [Math.round(f[0] * 1e6) / 1e6, Math.round(f[1] * 1e6) / 1e6];
+    this._request();
+    this._draw();
+  }
+
+  _dragStart(ev, i, hg) {
+    if (ev.button !== 0 && ev.pointerType === 'mouse') return;
+    ev.preventDefault();
+    const nd = this._nd();
+    const h = this._loadHeads(nd)[i];
+    if (!h) return;
+    const start = this._toWorld(ev);
+    this._drag = { index: i, anchor: h.anchor, offset: [h.head[0] - start[0], h.head[1] - start[1]] };
+    hg.classList.add('dragging');
+    hg.focus({ preventScroll: true });
+    const svg = this._svg;
+    svg.setPointerCapture?.(ev.pointerId);
+    const move = (e) => {
+      const p = this._toWorld(e);
+      if (!p || !this._drag) return;
+      const W = this._world, s = this._forceScale();
+      const hx = Math.min(W.x1, Math.max(W.x0, p[0] + this._drag.offset[0]));
+      const hy = Math.min(W.y1, Math.max(W.y0, p[1] + this._drag.offset[1]));
+      // the anchor moves with the solution: measure the force from the current anchor
+      const a = this._loadHeads(this._nd())[i]?.anchor ?? this._drag.anchor;
+      this._setForce(i, [(hx - a[0]) / s, (hy - a[1]) / s]);
+    };
+    const up = () => {
+      this._drag = null;
+      svg.removeEventListener('pointermove', move);
+      svg.removeEventListener('pointerup', up);
+      svg.removeEventListener('pointercancel', up);
+      this._draw();
+    };
+    svg.addEventListener('pointermove', move);
+    svg.addEventListener('pointerup', up);
+    svg.addEventListener('pointercancel', up);
+  }
+
+  _key(ev, i) {
+    const d = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[ev.key];
+    if (!d) return;
+    ev.preventDefault();
+    const l = this._config.mech.loads[i];
+    const W = this._world;
+    const step = ((ev.shiftKey ? 0.05 : 0.01) * (W.x1 - W.x0)) / this._forceScale();
+    this._setForce(i, [l.force[0] + d[0] * step, l.force[1] + d[1] * step]);
+  }
+}
+
+function niceGrid(v) {
+  const e = 10 ** Math.floor(Math.log10(v));
+  const f = v / e;
+  return (f >= 5 ? 5 : f >= 2 ? 2 : 1) * e;
+}
+
+if (!customElements.get('flexlab-view')) customElements.define('flexlab-view', FlexlabView);
