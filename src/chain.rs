@@ -145,11 +145,11 @@ fn value(p: &PoseJet) -> Pose {
 
 /// Jets of an independent pose (x, y, angle) = coordinates o, o+1, o+2.
 pub(crate) fn identity_jet(g: [f64; 3], o: usize, n: usize) -> PoseJet {
-    let mut p = PoseJet::constant(g[0], g[1], g[2], n);
-    p.x.g[o] = 1.0;
-    p.y.g[o + 1] = 1.0;
-    p.angle.g[o + 2] = 1.0;
-    p
+    PoseJet {
+        x: Jet::variable(g[0], o, n),
+        y: Jet::variable(g[1], o + 1, n),
+        angle: Jet::variable(g[2], o + 2, n),
+    }
 }
 
 /// The linearisation of one exact flexure at its shooting parameters (user units): tip pose g,
@@ -202,21 +202,18 @@ impl Chain {
     /// World end-frame jets of every segment, given the flexures' local tip-pose jets.
     pub(crate) fn frames(&self, locals: &[PoseJet], n: usize) -> Vec<PoseJet> {
         let mut out: Vec<PoseJet> = Vec::with_capacity(self.links.len());
-        let mut cur = PoseJet::constant(self.base.x, self.base.y, self.base.angle, n);
+        let base = PoseJet::constant(self.base.x, self.base.y, self.base.angle, n);
         let mut e = 0;
         for l in &self.links {
-            cur = match l {
+            let cur = out.last().unwrap_or(&base);
+            let next = match l {
                 Link::Flexure(_) => {
-                    let next = cur.compose(&locals[e]);
                     e += 1;
-                    next
+                    cur.compose(&locals[e - 1])
                 }
-                Link::Rigid { length, angle } => {
-                    let r = rigid_pose(*length, *angle);
-                    cur.compose(&PoseJet::constant(r.x, r.y, r.angle, n))
-                }
+                Link::Rigid { length, angle } => cur.compose_fixed(rigid_pose(*length, *angle)),
             };
-            out.push(cur.clone());
+            out.push(next);
         }
         out
     }
@@ -307,14 +304,14 @@ impl Chain {
         &self,
         frames: &[PoseJet],
         n: usize,
-        compliance: &dyn Fn(&[&DVector<f64>]) -> DMatrix<f64>,
+        compliance: &dyn Fn(&[&[f64]]) -> DMatrix<f64>,
     ) -> (Vec<ProbeCompliance>, DMatrix<f64>) {
         let probes = self
             .probes
             .iter()
             .map(|p| {
                 let (px, py) = self.point(frames, p, n);
-                let c = compliance(&[&px.g, &py.g]);
+                let c = compliance(&[px.grad(), py.grad()]);
                 (
                     [px.v, py.v],
                     Matrix2::new(c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]),
@@ -322,7 +319,10 @@ impl Chain {
             })
             .collect();
         let tip = frames.last().expect("a chain has segments");
-        (probes, compliance(&[&tip.x.g, &tip.y.g, &tip.angle.g]))
+        (
+            probes,
+            compliance(&[tip.x.grad(), tip.y.grad(), tip.angle.grad()]),
+        )
     }
 
     /// Solve the chain with `model`, warm-starting from a previous `state` when given.
@@ -383,13 +383,13 @@ impl Chain {
             .collect();
         let frames = self.frames(&locals, ng);
         let phi = self.load_potential(&frames, lambda, ng);
-        let mut grad = jq.transpose() * &phi.g;
-        let mut hess = jq.transpose() * &phi.h * &jq;
+        let mut grad = jq.transpose() * &phi.g();
+        let mut hess = jq.transpose() * &phi.h() * &jq;
         let mut value = phi.v;
         for (e, (_, f)) in fl.iter().enumerate() {
             let ms = f.moment_scale();
             let o = e * nd;
-            let curv = &kins[e].hess_x * phi.g[3 * e] + &kins[e].hess_y * phi.g[3 * e + 1];
+            let curv = &kins[e].hess_x * phi.g()[3 * e] + &kins[e].hess_y * phi.g()[3 * e + 1];
             let mut block = hess.view_mut((o, o), (nd, nd));
             block += curv;
             for i in 0..nd {
@@ -421,14 +421,14 @@ impl Chain {
             let mut score = 0.0;
             for l in &self.loads {
                 let (px, py) = self.point(&frames, &l.point, ng);
-                score += l.force[0] * px.g.dot(&dg) + l.force[1] * py.g.dot(&dg);
+                score += l.force[0] * px.g().dot(&dg) + l.force[1] * py.g().dot(&dg);
             }
             if score != 0.0 {
                 return score;
             }
             match frames.last() {
-                Some(t) if t.y.g.dot(&dg) != 0.0 => t.y.g.dot(&dg),
-                Some(t) => t.x.g.dot(&dg),
+                Some(t) if t.y.g().dot(&dg) != 0.0 => t.y.g().dot(&dg),
+                Some(t) => t.x.g().dot(&dg),
                 None => 1.0,
             }
         };
@@ -436,7 +436,7 @@ impl Chain {
         let q = out.q.as_slice();
         let (ev, frames, jq) = self.discretised_potential(d, 1.0, q);
         let lu = ev.hess.clone().lu();
-        let compliance = |rows: &[&DVector<f64>]| -> DMatrix<f64> {
+        let compliance = |rows: &[&[f64]]| -> DMatrix<f64> {
             let jg = DMatrix::from_fn(rows.len(), ng, |r, c| rows[r][c]);
             let j = jg * &jq;
             match lu.solve(&j.transpose()) {
@@ -518,7 +518,8 @@ impl Chain {
         let mut w = DVector::zeros(n);
         for (e, (_, f)) in fl.iter().enumerate() {
             let (k0, a, b) = (p[3 * e], p[3 * e + 1], p[3 * e + 2]);
-            let shot = shoot(k0, a, b, false).ok()?;
+            // Record the shape: the last evaluation's shots draw the solution.
+            let shot = shoot(k0, a, b, true).ok()?;
             let lin = linearise(f, &shot, a, b);
             let g = lin.g;
             jp.push(lin.jp);
@@ -531,7 +532,7 @@ impl Chain {
         }
         let frames = self.frames(&locals, n);
         let phi = self.load_potential(&frames, lambda, n);
-        let r = &w + &phi.g;
+        let r = &w + &phi.g();
         let mut blk_dw = DMatrix::zeros(n, n);
         let mut blk_jp = DMatrix::zeros(n, n);
         for e in 0..fl.len() {
@@ -542,7 +543,7 @@ impl Chain {
                 .fixed_view_mut::<3, 3>(3 * e, 3 * e)
                 .copy_from(&jp[e]);
         }
-        let drdp = blk_dw + &phi.h * blk_jp;
+        let drdp = blk_dw + &phi.h() * blk_jp;
         let mut r_nd = r.clone();
         for (e, (_, f)) in fl.iter().enumerate() {
             r_nd[3 * e] /= f.force_scale();
@@ -626,8 +627,8 @@ impl Chain {
         let mut p = vec![0.0; n];
         for (e, (_, f)) in fl.iter().enumerate() {
             p[3 * e] = d.base_moment(&q[e * nd..(e + 1) * nd]);
-            p[3 * e + 1] = -phi.g[3 * e] / f.force_scale();
-            p[3 * e + 2] = -phi.g[3 * e + 1] / f.force_scale();
+            p[3 * e + 1] = -phi.g()[3 * e] / f.force_scale();
+            p[3 * e + 2] = -phi.g()[3 * e + 1] / f.force_scale();
         }
         p
     }
@@ -654,7 +655,7 @@ impl Chain {
                 eig.eigenvectors * Matrix3::from_diagonal(&root) * eig.eigenvectors.transpose();
             s.fixed_view_mut::<3, 3>(3 * e, 3 * e).copy_from(&sq);
         }
-        let m = DMatrix::identity(3 * nf, 3 * nf) + &s * &ev.phi.h * &s;
+        let m = DMatrix::identity(3 * nf, 3 * nf) + &s * &ev.phi.h() * &s;
         let m = (&m + m.transpose()) * 0.5;
         Some(m.symmetric_eigen().eigenvalues.min() > 1e-10)
     }
@@ -765,7 +766,7 @@ impl Chain {
                 .copy_from(&ev.jp[e]);
         }
         let lu = ev.drdp.clone().lu();
-        let compliance = |rows: &[&DVector<f64>]| -> DMatrix<f64> {
+        let compliance = |rows: &[&[f64]]| -> DMatrix<f64> {
             let j = DMatrix::from_fn(rows.len(), n, |r, c| rows[r][c]);
             match lu.solve(&j.transpose()) {
                 Some(x) => &j * &blk_jp * x,
@@ -782,17 +783,13 @@ impl Chain {
             let end = value(&frames[i]);
             let shape = match l {
                 Link::Flexure(f) => {
-                    let (k0, a, b) = (p[3 * e], p[3 * e + 1], p[3 * e + 2]);
+                    let shot = &ev.shots[e];
                     e += 1;
-                    let shot = shoot(k0, a, b, true).ok();
-                    energy += shot.as_ref().map_or(f64::NAN, |s| s.y[4]) * f.moment_scale();
-                    shot.map(|s| {
-                        s.shape
-                            .iter()
-                            .map(|q| start.transform([q[0] * f.length(), q[1] * f.length()]))
-                            .collect()
-                    })
-                    .unwrap_or_default()
+                    energy += shot.y[4] * f.moment_scale();
+                    shot.shape
+                        .iter()
+                        .map(|q| start.transform([q[0] * f.length(), q[1] * f.length()]))
+                        .collect()
                 }
                 Link::Rigid { .. } => vec![[start.x, start.y], [end.x, end.y]],
             };

@@ -2,88 +2,174 @@
 //! respect to n variables. Chain kinematics, loads and the tendon are written once in this
 //! arithmetic, which gives the exact Jacobians and Hessians of paper 001 eqs 13–22 for whole
 //! chains.
+//!
+//! Jets are the inner loop of every discretised chain solve, so their storage avoids the
+//! heap for the sizes that matter (n ≤ 6: up to two flexures, e.g. the two-link finger):
+//! gradient and Hessian live in one inline buffer; larger n falls back to a
+//! heap buffer with the same layout.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrixView, DVectorView};
+
+/// Largest n held inline: n + n² ≤ INLINE.
+const INLINE_N: usize = 6;
+const INLINE: usize = INLINE_N + INLINE_N * INLINE_N;
+
+/// Gradient (n entries) then Hessian (n² entries, column-major) in one buffer.
+#[derive(Debug, Clone)]
+enum Store {
+    Inline([f64; INLINE]),
+    Heap(Vec<f64>),
+}
 
 /// A scalar with gradient and Hessian in n variables.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Jet {
     /// Value.
     pub v: f64,
-    /// Gradient.
-    pub g: DVector<f64>,
-    /// Hessian (symmetric).
-    pub h: DMatrix<f64>,
+    n: usize,
+    d: Store,
+}
+
+impl PartialEq for Jet {
+    fn eq(&self, o: &Jet) -> bool {
+        self.v == o.v && self.n == o.n && self.data() == o.data()
+    }
 }
 
 impl Jet {
     /// A constant in n variables.
     pub fn constant(v: f64, n: usize) -> Self {
-        Self {
-            v,
-            g: DVector::zeros(n),
-            h: DMatrix::zeros(n, n),
-        }
+        let m = n + n * n;
+        let d = if m <= INLINE {
+            Store::Inline([0.0; INLINE])
+        } else {
+            Store::Heap(vec![0.0; m])
+        };
+        Self { v, n, d }
+    }
+
+    /// The variable number `i` of n, at value v (gradient eᵢ, Hessian 0).
+    pub fn variable(v: f64, i: usize, n: usize) -> Self {
+        let mut j = Self::constant(v, n);
+        j.data_mut()[i] = 1.0;
+        j
     }
 
     /// Number of variables.
     pub fn dim(&self) -> usize {
-        self.g.len()
+        self.n
+    }
+
+    fn data(&self) -> &[f64] {
+        let m = self.n + self.n * self.n;
+        match &self.d {
+            Store::Inline(a) => &a[..m],
+            Store::Heap(v) => &v[..m],
+        }
+    }
+
+    fn data_mut(&mut self) -> &mut [f64] {
+        let m = self.n + self.n * self.n;
+        match &mut self.d {
+            Store::Inline(a) => &mut a[..m],
+            Store::Heap(v) => &mut v[..m],
+        }
+    }
+
+    /// Gradient, as a slice of n entries.
+    pub fn grad(&self) -> &[f64] {
+        &self.data()[..self.n]
+    }
+
+    /// Gradient.
+    pub fn g(&self) -> DVectorView<'_, f64> {
+        DVectorView::from_slice(self.grad(), self.n)
+    }
+
+    /// Hessian (symmetric).
+    pub fn h(&self) -> DMatrixView<'_, f64> {
+        DMatrixView::from_slice(&self.data()[self.n..], self.n, self.n)
+    }
+
+    /// A jet in the same variables from value v and a rule for each buffer entry.
+    fn build(&self, v: f64, f: impl Fn(&[f64], &mut [f64])) -> Jet {
+        let mut out = Jet::constant(v, self.n);
+        f(self.data(), out.data_mut());
+        out
+    }
+
+    /// Entry-wise combination of two jets in the same variables.
+    fn zip(&self, o: &Jet, v: f64, f: impl Fn(f64, f64) -> f64) -> Jet {
+        debug_assert_eq!(self.n, o.n, "jets in different variables");
+        let b = o.data();
+        self.build(v, |a, out| {
+            for ((r, x), y) in out.iter_mut().zip(a).zip(b) {
+                *r = f(*x, *y);
+            }
+        })
     }
 
     /// self + other.
     pub fn add(&self, o: &Jet) -> Jet {
-        Jet {
-            v: self.v + o.v,
-            g: &self.g + &o.g,
-            h: &self.h + &o.h,
-        }
+        self.zip(o, self.v + o.v, |x, y| x + y)
     }
 
     /// self − other.
     pub fn sub(&self, o: &Jet) -> Jet {
-        Jet {
-            v: self.v - o.v,
-            g: &self.g - &o.g,
-            h: &self.h - &o.h,
-        }
+        self.zip(o, self.v - o.v, |x, y| x - y)
     }
 
     /// self · s for a constant s.
     pub fn scale(&self, s: f64) -> Jet {
-        Jet {
-            v: self.v * s,
-            g: &self.g * s,
-            h: &self.h * s,
-        }
+        self.build(self.v * s, |a, out| {
+            for (r, x) in out.iter_mut().zip(a) {
+                *r = x * s;
+            }
+        })
     }
 
     /// self + c for a constant c.
     pub fn offset(&self, c: f64) -> Jet {
-        Jet {
-            v: self.v + c,
-            g: self.g.clone(),
-            h: self.h.clone(),
-        }
+        let mut out = self.clone();
+        out.v += c;
+        out
     }
 
-    /// self · other.
+    /// self · other: ∇(ab) = a∇b + b∇a, ∇²(ab) = a∇²b + b∇²a + ∇a∇bᵀ + ∇b∇aᵀ.
     pub fn mul(&self, o: &Jet) -> Jet {
-        let gg = &self.g * o.g.transpose();
-        Jet {
-            v: self.v * o.v,
-            g: &o.g * self.v + &self.g * o.v,
-            h: &o.h * self.v + &self.h * o.v + &gg + gg.transpose(),
-        }
+        debug_assert_eq!(self.n, o.n, "jets in different variables");
+        let n = self.n;
+        let (av, bv) = (self.v, o.v);
+        let b = o.data();
+        self.build(av * bv, |a, out| {
+            let (ga, gb) = (&a[..n], &b[..n]);
+            for i in 0..n {
+                out[i] = av * gb[i] + bv * ga[i];
+            }
+            for j in 0..n {
+                for i in 0..n {
+                    let k = n + i + n * j;
+                    out[k] = av * b[k] + bv * a[k] + ga[i] * gb[j] + gb[i] * ga[j];
+                }
+            }
+        })
     }
 
     /// f(self) given f, f′, f″ at the value.
     pub fn map(&self, f: f64, df: f64, d2f: f64) -> Jet {
-        Jet {
-            v: f,
-            g: &self.g * df,
-            h: &self.h * df + (&self.g * self.g.transpose()) * d2f,
-        }
+        let n = self.n;
+        self.build(f, |a, out| {
+            let g = &a[..n];
+            for i in 0..n {
+                out[i] = df * g[i];
+            }
+            for j in 0..n {
+                for i in 0..n {
+                    let k = n + i + n * j;
+                    out[k] = df * a[k] + d2f * g[i] * g[j];
+                }
+            }
+        })
     }
 
     /// (sin self, cos self).
@@ -130,6 +216,16 @@ impl PoseJet {
         }
     }
 
+    /// The fixed pose `local` (constants) in the parent frame: self ∘ local.
+    pub fn compose_fixed(&self, local: crate::pose::Pose) -> PoseJet {
+        let (x, y) = self.point([local.x, local.y]);
+        PoseJet {
+            x,
+            y,
+            angle: self.angle.offset(local.angle),
+        }
+    }
+
     /// The point (u, v) fixed in this frame, in the parent frame.
     pub fn point(&self, p: [f64; 2]) -> (Jet, Jet) {
         let (s, c) = self.angle.sin_cos();
@@ -145,9 +241,7 @@ mod tests {
     use super::*;
 
     fn var(v: f64, i: usize, n: usize) -> Jet {
-        let mut j = Jet::constant(v, n);
-        j.g[i] = 1.0;
-        j
+        Jet::variable(v, i, n)
     }
 
     #[test]
@@ -158,11 +252,31 @@ mod tests {
         let (a, b) = (0.7f64, 1.3f64);
         let c = (a * b).cos();
         let s = (a * b).sin();
-        assert!((f.g[0] - (b * c + 0.5 / a.sqrt())).abs() < 1e-14);
-        assert!((f.g[1] - a * c).abs() < 1e-14);
-        assert!((f.h[(0, 0)] - (-b * b * s - 0.25 * a.powf(-1.5))).abs() < 1e-13);
-        assert!((f.h[(0, 1)] - (c - a * b * s)).abs() < 1e-14);
-        assert!((f.h[(1, 0)] - f.h[(0, 1)]).abs() < 1e-15);
-        assert!((f.h[(1, 1)] - (-a * a * s)).abs() < 1e-14);
+        assert!((f.g()[0] - (b * c + 0.5 / a.sqrt())).abs() < 1e-14);
+        assert!((f.g()[1] - a * c).abs() < 1e-14);
+        assert!((f.h()[(0, 0)] - (-b * b * s - 0.25 * a.powf(-1.5))).abs() < 1e-13);
+        assert!((f.h()[(0, 1)] - (c - a * b * s)).abs() < 1e-14);
+        assert!((f.h()[(1, 0)] - f.h()[(0, 1)]).abs() < 1e-15);
+        assert!((f.h()[(1, 1)] - (-a * a * s)).abs() < 1e-14);
+    }
+
+    #[test]
+    fn heap_jets_match_inline_jets() {
+        // The same expression in 2 variables and embedded in 12 (heap storage).
+        let f = |n: usize| {
+            let (x, y) = (var(0.7, 0, n), var(1.3, 1, n));
+            let (s, c) = x.mul(&y).sin_cos();
+            s.mul(&c).add(&x.sqrt().scale(2.0)).sub(&y.offset(0.5))
+        };
+        let (small, big) = (f(2), f(12));
+        assert_eq!(small.v, big.v);
+        for i in 0..2 {
+            assert_eq!(small.g()[i], big.g()[i]);
+            for j in 0..2 {
+                assert_eq!(small.h()[(i, j)], big.h()[(i, j)]);
+            }
+        }
+        assert!(big.g().rows(2, 10).iter().all(|&x| x == 0.0));
+        assert!(big.h().columns(2, 10).iter().all(|&x| x == 0.0));
     }
 }

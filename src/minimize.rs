@@ -5,7 +5,7 @@
 //! reaches a stationary point whose Hessian is not positive definite, it steps off along the
 //! most unstable mode, on the side a caller-supplied rule prefers, and continues.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
 /// Value, gradient and Hessian of a potential at a point.
 #[derive(Debug, Clone)]
@@ -78,50 +78,69 @@ pub fn minimize(
                 step_offs,
             };
         }
-        let eig = e.hess.clone().symmetric_eigen();
-        let (imin, lmin) = eig
-            .eigenvalues
-            .iter()
-            .copied()
-            .enumerate()
-            .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
-        let lmax = eig.eigenvalues.amax().max(1.0);
-        if e.grad.amax() <= opts.gtol {
-            if lmin > opts.pd_rel * lmax {
+        let converged = e.grad.amax() <= opts.gtol;
+        // Fast path: when H − ε·G·I is positive definite (G ≥ λmax, Gershgorin), every
+        // eigenvalue exceeds the thresholds below, so the eigendecomposition's verdicts and
+        // the saddle-free step reduce to "stable" and the plain Newton step.
+        let d = match clearly_positive_definite(&e.hess, opts.pd_rel) {
+            Some(_) if converged => {
                 return Outcome {
                     q,
                     converged: true,
                     stable: true,
                     iterations: it,
                     step_offs,
-                };
+                }
             }
-            if step_offs >= opts.max_step_offs || lmin > -opts.pd_rel * lmax {
-                return Outcome {
-                    q,
-                    converged: true,
-                    stable: false,
-                    iterations: it,
-                    step_offs,
-                };
+            Some(chol) => -chol.solve(&e.grad),
+            None => {
+                let eig = e.hess.clone().symmetric_eigen();
+                let (imin, lmin) = eig
+                    .eigenvalues
+                    .iter()
+                    .copied()
+                    .enumerate()
+                    .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+                let lmax = eig.eigenvalues.amax().max(1.0);
+                if converged {
+                    if lmin > opts.pd_rel * lmax {
+                        return Outcome {
+                            q,
+                            converged: true,
+                            stable: true,
+                            iterations: it,
+                            step_offs,
+                        };
+                    }
+                    if step_offs >= opts.max_step_offs || lmin > -opts.pd_rel * lmax {
+                        return Outcome {
+                            q,
+                            converged: true,
+                            stable: false,
+                            iterations: it,
+                            step_offs,
+                        };
+                    }
+                    let mut v = eig.eigenvectors.column(imin).into_owned();
+                    if side(&q, &v) < 0.0 {
+                        v = -v;
+                    }
+                    step_offs += 1;
+                    let (qn, en) = step_off(f, &q, &v, e.value);
+                    q = qn;
+                    e = en;
+                    continue;
+                }
+                // Saddle-free Newton direction.
+                let floor = 1e-10 * lmax;
+                let mut d = DVector::zeros(q.len());
+                for (i, lam) in eig.eigenvalues.iter().enumerate() {
+                    let v = eig.eigenvectors.column(i);
+                    d -= v * (v.dot(&e.grad) / lam.abs().max(floor));
+                }
+                d
             }
-            let mut v = eig.eigenvectors.column(imin).into_owned();
-            if side(&q, &v) < 0.0 {
-                v = -v;
-            }
-            step_offs += 1;
-            let (qn, en) = step_off(f, &q, &v, e.value);
-            q = qn;
-            e = en;
-            continue;
-        }
-        // Saddle-free Newton direction.
-        let floor = 1e-10 * lmax;
-        let mut d = DVector::zeros(q.len());
-        for (i, lam) in eig.eigenvalues.iter().enumerate() {
-            let v = eig.eigenvectors.column(i);
-            d -= v * (v.dot(&e.grad) / lam.abs().max(floor));
-        }
+        };
         let slope = e.grad.dot(&d);
         let mut alpha = 1.0;
         let mut accepted = None;
@@ -161,6 +180,24 @@ pub fn minimize(
         iterations: opts.max_iter,
         step_offs,
     }
+}
+
+/// The Cholesky factor of H when H − rel·max(G, 1)·I is positive definite, G being the
+/// Gershgorin bound on the largest eigenvalue: then λmin(H) > rel·max(λmax, 1), the
+/// threshold both for stability and for the saddle-free step's eigenvalue floor (rel ≥ 1e-10).
+fn clearly_positive_definite(h: &DMatrix<f64>, rel: f64) -> Option<Cholesky<f64, Dyn>> {
+    let n = h.nrows();
+    let gershgorin = (0..n)
+        .map(|i| h.row(i).iter().map(|x| x.abs()).sum::<f64>())
+        .fold(1.0, f64::max);
+    let shift = rel.max(1e-10) * gershgorin;
+    let mut shifted = h.clone();
+    for i in 0..n {
+        shifted[(i, i)] -= shift;
+    }
+    // Factor the shifted matrix to decide; the step uses H's own factor.
+    Cholesky::new(shifted)?;
+    Cholesky::new(h.clone())
 }
 
 /// Move from the stationary point `q` along `v` by the step (doubling from 1e-3) that lowers

@@ -107,10 +107,12 @@ impl SmoothCurvature {
         }
     }
 
-    /// Centre line at `samples` + 1 equally spaced arc lengths (non-dimensional).
+    /// Centre line at `samples` + 1 equally spaced arc lengths (non-dimensional): the
+    /// integrals of (cos φ, sin φ) by 4-point Gauss–Legendre on each interval (error
+    /// O(h⁸ |φ′|⁸), far below drawing accuracy; the tip pose comes from `kinematics`).
     pub fn shape(&self, q: &[f64], samples: usize) -> Vec<[f64; 2]> {
         let n = self.modes;
-        let (gx, gw) = crate::quadrature::cached(6);
+        let (gx, gw) = crate::quadrature::cached(4);
         let mut phi_basis = [0.0; MAX_MODES];
         let mut out = Vec::with_capacity(samples + 1);
         let (mut x, mut y) = (0.0, 0.0);

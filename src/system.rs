@@ -102,11 +102,7 @@ fn evaluate(pb: &dyn Problem, y: &[f64]) -> Option<Eval> {
         locals.push(identity_jet(g, 3 * e, n));
     }
     let xi: Vec<Jet> = (0..nxi)
-        .map(|j| {
-            let mut v = Jet::constant(y[3 * nf + j], n);
-            v.g[3 * nf + j] = 1.0;
-            v
-        })
+        .map(|j| Jet::variable(y[3 * nf + j], 3 * nf + j, n))
         .collect();
     let frames = chain.frames(&locals, n);
     let mut t = pb.terms(&frames, &xi, n);
@@ -130,11 +126,11 @@ fn evaluate(pb: &dyn Problem, y: &[f64]) -> Option<Eval> {
     for e in 0..nf {
         blk.fixed_view_mut::<3, 3>(3 * e, 3 * e).copy_from(&jp[e]);
     }
-    let hgg = lag.h.view((0, 0), (3 * nf, 3 * nf)).into_owned();
-    let hgx = lag.h.view((0, 3 * nf), (3 * nf, nxi)).into_owned();
+    let hgg = lag.h().view((0, 0), (3 * nf, 3 * nf)).into_owned();
+    let hgx = lag.h().view((0, 3 * nf), (3 * nf, nxi)).into_owned();
     // F1.
     for i in 0..3 * nf {
-        f[i] = w[i] + lag.g[i];
+        f[i] = w[i] + lag.g()[i];
     }
     let d1 = &hgg * &blk;
     for e in 0..nf {
@@ -148,16 +144,16 @@ fn evaluate(pb: &dyn Problem, y: &[f64]) -> Option<Eval> {
     jac.view_mut((0, 3 * nf), (3 * nf, nxi)).copy_from(&hgx);
     for (i, c) in t.constraints.iter().enumerate() {
         for r in 0..3 * nf {
-            jac[(r, 3 * nf + nxi + i)] = c.g[r];
+            jac[(r, 3 * nf + nxi + i)] = c.g()[r];
         }
     }
     // F2: constraints; F3: equations.
     for (row, c) in (3 * nf..).zip(t.constraints.iter().chain(t.equations.iter())) {
         f[row] = c.v;
-        let cg = c.g.rows(0, 3 * nf).transpose() * &blk;
+        let cg = c.g().rows(0, 3 * nf).transpose() * &blk;
         jac.view_mut((row, 0), (1, 3 * nf)).copy_from(&cg);
         for j in 0..nxi {
-            jac[(row, 3 * nf + j)] = c.g[3 * nf + j];
+            jac[(row, 3 * nf + j)] = c.g()[3 * nf + j];
         }
     }
     // Scaled residual.
