@@ -383,8 +383,8 @@ impl Chain {
             .collect();
         let frames = self.frames(&locals, ng);
         let phi = self.load_potential(&frames, lambda, ng);
-        let mut grad = jq.transpose() * &phi.g();
-        let mut hess = jq.transpose() * &phi.h() * &jq;
+        let mut grad = jq.transpose() * phi.g();
+        let mut hess = jq.transpose() * phi.h() * &jq;
         let mut value = phi.v;
         for (e, (_, f)) in fl.iter().enumerate() {
             let ms = f.moment_scale();
@@ -532,7 +532,7 @@ impl Chain {
         }
         let frames = self.frames(&locals, n);
         let phi = self.load_potential(&frames, lambda, n);
-        let r = &w + &phi.g();
+        let r = &w + phi.g();
         let mut blk_dw = DMatrix::zeros(n, n);
         let mut blk_jp = DMatrix::zeros(n, n);
         for e in 0..fl.len() {
@@ -543,7 +543,7 @@ impl Chain {
                 .fixed_view_mut::<3, 3>(3 * e, 3 * e)
                 .copy_from(&jp[e]);
         }
-        let drdp = blk_dw + &phi.h() * blk_jp;
+        let drdp = blk_dw + phi.h() * blk_jp;
         let mut r_nd = r.clone();
         for (e, (_, f)) in fl.iter().enumerate() {
             r_nd[3 * e] /= f.force_scale();
@@ -655,7 +655,7 @@ impl Chain {
                 eig.eigenvectors * Matrix3::from_diagonal(&root) * eig.eigenvectors.transpose();
             s.fixed_view_mut::<3, 3>(3 * e, 3 * e).copy_from(&sq);
         }
-        let m = DMatrix::identity(3 * nf, 3 * nf) + &s * &ev.phi.h() * &s;
+        let m = DMatrix::identity(3 * nf, 3 * nf) + &s * ev.phi.h() * &s;
         let m = (&m + m.transpose()) * 0.5;
         Some(m.symmetric_eigen().eigenvalues.min() > 1e-10)
     }

@@ -15,6 +15,8 @@ const INLINE_N: usize = 6;
 const INLINE: usize = INLINE_N + INLINE_N * INLINE_N;
 
 /// Gradient (n entries) then Hessian (n² entries, column-major) in one buffer.
+// Inline on purpose: the point is to keep small jets off the heap.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 enum Store {
     Inline([f64; INLINE]),
