@@ -60,8 +60,7 @@ fn layout(decl: &str) -> String {
         }
         let mut nest = 0usize; // [ ] < > ( ) inside a type
         let mut in_str = false;
-        let mut chars = line.chars().peekable();
-        while let Some(c) = chars.next() {
+        for c in line.chars() {
             if cur.is_empty() {
                 if c == ' ' {
                     continue;
