@@ -61,8 +61,8 @@ fn main() {
     let target = spec["target_error"].as_f64().unwrap_or(1e-10);
     let unit = Flexure::new(1.0, 1.0).expect("unit flexure");
     println!(
-        "{:<20} {:>9} {:>9} | {:>6} {:>5} {:>9} {:>8} {:>9} {:>8} | {}",
-        "case", "shoot µs", "warm µs", "tol", "nodes", "bvp µs", "err", "warm µs", "err", "guess"
+        "{:<20} {:>9} {:>9} | {:>6} {:>5} {:>9} {:>8} {:>9} {:>8} | guess",
+        "case", "shoot µs", "warm µs", "tol", "nodes", "bvp µs", "err", "warm µs", "err"
     );
     let mut json = Vec::new();
     for c in spec["cases"].as_array().expect("cases") {
