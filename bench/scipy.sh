@@ -6,7 +6,7 @@
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.." || exit 1
 out=${1:-target/bench/scipy.json}
-venv=target/bench/venv
+venv=${BENCH_VENV:-target/bench/venv}
 mkdir -p "$(dirname "$out")"
 unavailable() {
   echo "scipy: not available ($1)" >&2
