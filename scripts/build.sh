@@ -12,6 +12,21 @@ echo "build: wasm-pack (toolchain: $WASM_MODE, $(rustc --version))"
 wasm-pack build "${WASM_PACK_MODE[@]}" --release --target web \
   --out-dir www/pkg --out-name flexlab . "${WASM_CARGO_ARGS[@]}"
 
+# wasm-opt -O3 (binaryen from npm, tools/): ~20 % smaller and a few % faster. wasm-pack's own
+# wasm-opt is off (it cannot download binaryen here; Debian's is too old for the externref
+# table wasm-bindgen emits).
+WASM_OPT="$FLEXLAB_ROOT/tools/node_modules/binaryen/bin/wasm-opt"
+if [ -x "$WASM_OPT" ] || [ -f "$WASM_OPT" ]; then
+  before=$(wc -c <www/pkg/flexlab_bg.wasm)
+  node "$WASM_OPT" -O3 --enable-reference-types --enable-bulk-memory --enable-mutable-globals \
+    --enable-sign-ext --enable-nontrapping-float-to-int --enable-multivalue \
+    www/pkg/flexlab_bg.wasm -o www/pkg/flexlab_bg.opt.wasm
+  mv www/pkg/flexlab_bg.opt.wasm www/pkg/flexlab_bg.wasm
+  echo "build: wasm-opt -O3: $before -> $(wc -c <www/pkg/flexlab_bg.wasm) bytes"
+else
+  echo "build: tools/node_modules/binaryen missing (run scripts/setup.sh): wasm-opt skipped" >&2
+fi
+
 for f in www/pkg/flexlab.js www/pkg/flexlab_bg.wasm; do
   [ -s "$f" ] || die "build did not produce $f"
 done

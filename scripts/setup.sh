@@ -158,41 +158,25 @@ else
   command -v wasm-pack >/dev/null 2>&1 || die "wasm-pack not on PATH after cargo install"
 fi
 
-# ---------------------------------------------------------------- tests/node npm packages (tsc)
-ndir="$FLEXLAB_ROOT/tests/node"
-if [ -f "$ndir/package.json" ]; then
-  nstamp="$ndir/node_modules/.flexlab-setup-stamp"
-  nfingerprint() { cat "$ndir/package.json" "$ndir/package-lock.json" 2>/dev/null | sha256sum | cut -d' ' -f1; }
-  if [ -f "$nstamp" ] && [ "$(cat "$nstamp")" = "$(nfingerprint)" ]; then
-    ok "tests/node npm packages (up to date)"
-  else
-    doing "tests/node: npm ci (typescript, for the type check of the npm package)"
-    (cd "$ndir" && if [ -f package-lock.json ]; then npm ci --no-audit --no-fund; else npm install --no-audit --no-fund; fi)
-    nfingerprint >"$nstamp"
+# ---------------------------------------------------------------- npm packages
+# npm_dir DIR WHAT: npm ci (or install, without a lock file) in DIR when its package.json or
+# lock file changed since the last run (a stamp in node_modules).
+npm_dir() {
+  local dir="$FLEXLAB_ROOT/$1" what="$2"
+  [ -f "$dir/package.json" ] || { ok "$1: no package.json, nothing to install"; return 0; }
+  local stamp="$dir/node_modules/.flexlab-setup-stamp" fp
+  fp=$(cat "$dir/package.json" "$dir/package-lock.json" 2>/dev/null | sha256sum | cut -d' ' -f1)
+  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$fp" ]; then
+    ok "$1 npm packages (up to date)"
+    return 0
   fi
-fi
+  doing "$1: npm install ($what)"
+  (cd "$dir" && if [ -f package-lock.json ]; then npm ci --no-audit --no-fund; else npm install --no-audit --no-fund; fi)
+  echo "$fp" >"$stamp"
+}
 
-# ---------------------------------------------------------------- tests/browser npm packages
-if [ "$want_browser" -eq 1 ]; then
-  bdir="$FLEXLAB_ROOT/tests/browser"
-  if [ ! -f "$bdir/package.json" ]; then
-    ok "tests/browser: no package.json yet, nothing to install"
-  else
-    stamp="$bdir/node_modules/.flexlab-setup-stamp"
-    fingerprint() { cat "$bdir/package.json" "$bdir/package-lock.json" 2>/dev/null | sha256sum | cut -d' ' -f1; }
-    if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$(fingerprint)" ]; then
-      ok "tests/browser npm packages (up to date)"
-    else
-      if [ -f "$bdir/package-lock.json" ]; then
-        doing "tests/browser: npm ci"
-        (cd "$bdir" && npm ci --no-audit --no-fund)
-      else
-        doing "tests/browser: npm install"
-        (cd "$bdir" && npm install --no-audit --no-fund)
-      fi
-      fingerprint >"$stamp"
-    fi
-  fi
-fi
+npm_dir tools "binaryen's wasm-opt, for the wasm build"
+npm_dir tests/node "typescript, for the type check of the npm package"
+[ "$want_browser" -eq 1 ] && npm_dir tests/browser "playwright-core, drives Debian chromium"
 
 echo "setup: done"
