@@ -938,7 +938,10 @@ function wireHandles() {
     const f = ui().forceStep * mult;
     const pad = M.padList(state.shownMech)[i];
     const shown = pad?.load != null ? state.shownMech.loads[pad.load] : { force: [0, 0], moment: 0 };
-    const base = { fx: shown.force[0], fy: shown.force[1], m: shown.moment };
+    // quick presses add up (from the load requested); after a failed request, from the picture
+    const req = selectedLoadValues();
+    const fromReq = !state.error?.whole && samePads() && [req.fx, req.fy, req.m].every(Number.isFinite);
+    const base = fromReq ? req : { fx: shown.force[0], fy: shown.force[1], m: shown.moment };
     let next = null;
     switch (ev.key) {
       case 'ArrowLeft': next = { fx: base.fx - f }; break;
