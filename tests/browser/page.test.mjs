@@ -2,54 +2,22 @@
 // Debian chromium through playwright-core; no browser download. Run: npm test (here).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { startServer } from './server.mjs';
+import { openBrowser, ready, settled as settledOn, numbersIn, artifacts, MODELS } from './harness.mjs';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const repo = path.resolve(here, '..', '..');
-const www = path.join(repo, 'www');
-const artifacts = path.join(repo, 'artifacts', 'browser');
-const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
-const LAUNCH_ARGS = [
-  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
-];
-const MODELS = ['exact', 'scm', 'cc', 'prb', 'fem'];
-
-let server;
-let browser;
+let h;
 let page;
-const problems = []; // console errors and page errors
+let problems; // console errors and page errors
 
 before(async () => {
-  assert.ok(
-    fs.existsSync(path.join(www, 'pkg', 'flexlab.js')) && fs.existsSync(path.join(www, 'pkg', 'flexlab_bg.wasm')),
-    'www/pkg/flexlab.js and flexlab_bg.wasm must exist: run `make build` first',
-  );
-  assert.ok(fs.existsSync(CHROMIUM), `chromium not found at ${CHROMIUM} (apt-get install -y chromium)`);
-  fs.mkdirSync(artifacts, { recursive: true });
-  server = await startServer(www);
-  browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
-  page = await context.newPage();
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console.error: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
-  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
-  page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
-  await page.goto(server.url);
-  await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
+  h = await openBrowser();
+  ({ page, problems } = await h.newPage({ viewport: { width: 1280, height: 900 } }));
+  await page.goto(h.url);
+  await ready(page);
 });
 
 after(async () => {
-  await browser?.close();
-  await server?.close();
+  await h?.close();
 });
 
 // ---------------------------------------------------------------- helpers
@@ -63,28 +31,13 @@ const tablePoses = () =>
     rows.map((r) => [...r.querySelectorAll('td:not([data-col="state"])')].map((td) => td.textContent).join(' ')));
 const shapeD = (m) => attr(`#shape-${m}`, 'd');
 
-/** Wait until the page has no pending solve and no drag tracking. */
-async function settled() {
-  await page.waitForFunction(
-    () => {
-      const s = window.flexlabDebug.state;
-      return !s.dirty && !s.track && !s.drag && !s.inFlight;
-    },
-    null,
-    { timeout: 10000 },
-  );
-  // one more frame so that the last solve is drawn
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-}
+/** Wait until the page has no pending solve and no drag tracking (then one more frame). */
+const settled = () => settledOn(page, 10000);
 
 async function handleCenter() {
   const box = await page.locator('#tip-handle').boundingBox();
   assert.ok(box, 'tip handle has a bounding box');
   return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
-}
-
-function numbersIn(s) {
-  return (s.replace(/−/g, '-').match(/-?\d+(\.\d+)?(e-?\d+)?/g) ?? []).map(Number);
 }
 
 async function exactTipX() {
