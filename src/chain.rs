@@ -26,7 +26,9 @@ use nalgebra::{DMatrix, DVector, Matrix2, Matrix3};
 
 use crate::elastica::{shoot, Shot};
 use crate::flexure::Flexure;
-use crate::generalised::{continuation, energy, Discretisation, Kinematics};
+use crate::generalised::{
+    continuation, energy, with_validity, Discretisation, Kinematics, SNAP_THROUGH,
+};
 use crate::jet::{Jet, PoseJet};
 use crate::minimize::Evaluation;
 use crate::pose::Pose;
@@ -328,7 +330,13 @@ impl Chain {
     /// Solve the chain with `model`, warm-starting from a previous `state` when given.
     pub fn solve(&self, model: ChainModel, warm: Option<&[f64]>) -> ChainSolution {
         match model {
-            ChainModel::Discretised(d) => self.solve_discretised(d, warm),
+            ChainModel::Discretised(d) => {
+                let mut sol = self.solve_discretised(d, warm);
+                let q = std::mem::take(&mut sol.state);
+                sol.message = with_validity(d, sol.message.take(), q.chunks(d.dofs()));
+                sol.state = q;
+                sol
+            }
             ChainModel::Exact => self.solve_exact(warm),
         }
     }
@@ -726,6 +734,17 @@ impl Chain {
         };
         if !stable && message.is_none() {
             message = Some("the equilibrium found is unstable".into());
+        }
+        if let Some(w) = warm.filter(|w| w.len() == n && seed_stable.is_some()) {
+            // Solved afresh although a previous equilibrium was given: if it is far from the
+            // one found, the chain snapped through.
+            let far = p
+                .iter()
+                .zip(w)
+                .any(|(a, b)| (a - b).abs() > 0.05 * (1.0 + b.abs()));
+            if far && stable && message.is_none() {
+                message = Some(SNAP_THROUGH.to_string());
+            }
         }
         self.exact_solution(&p, Some(ev), true, stable, message, iterations)
     }

@@ -366,10 +366,10 @@ fn solve_nd(loads: &[TipLoad], warm: Option<&[f64]>) -> Solved {
     let mut iters = 0;
     let mut message = None;
     let mut found: Option<Root> = None;
-    if let Some(k) = warm
+    let warm_k0 = warm
         .and_then(|w| w.first().copied())
-        .filter(|k| k.is_finite())
-    {
+        .filter(|k| k.is_finite());
+    if let Some(k) = warm_k0 {
         if let Some(root) = newton(k, loads, &mut iters) {
             if root.stable() {
                 return Solved {
@@ -443,6 +443,13 @@ fn solve_nd(loads: &[TipLoad], warm: Option<&[f64]>) -> Solved {
             }
         }
     };
+    // A previous equilibrium was given but could not be followed, and the one found lies
+    // elsewhere: the beam snapped through.
+    if let Some(w) = warm_k0 {
+        if message.is_none() && root.stable() && (root.kappa0 - w).abs() > 0.05 * (1.0 + w.abs()) {
+            message = Some(crate::generalised::SNAP_THROUGH.to_string());
+        }
+    }
     Solved {
         root: Some(root),
         iterations: iters,

@@ -98,6 +98,19 @@ impl Discretisation for ManyElement {
         }
     }
 
+    /// Under-resolved where a hinge turns by more than 0.35 rad (20°): the midpoint rule's
+    /// error grows as the square of the hinge rotation κL/N.
+    fn validity(&self, q: &[f64]) -> Option<String> {
+        let max = q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        (max > 0.35).then(|| {
+            format!(
+                "FEM-{} is coarse here: a hinge turns by {:.0}° (more elements would change the shape noticeably)",
+                self.elements,
+                max.to_degrees()
+            )
+        })
+    }
+
     fn shape(&self, q: &[f64]) -> Vec<[f64; 2]> {
         let h = 1.0 / self.elements as f64;
         let mut out = vec![[0.0, 0.0], [0.5 * h, 0.0]];

@@ -39,6 +39,28 @@ pub trait Discretisation {
     fn shape(&self, q: &[f64]) -> Vec<[f64; 2]>;
     /// Bending moment at the base, EI κ(0) (non-dimensional).
     fn base_moment(&self, q: &[f64]) -> f64;
+    /// A warning when the equilibrium q lies where this model stops representing the flexure
+    /// well (too few modes or elements, past the model's range), judged from q alone.
+    fn validity(&self, _q: &[f64]) -> Option<String> {
+        None
+    }
+}
+
+/// `message` with the validity warnings of flexures using `d` at coordinates `qs` added.
+pub fn with_validity<'a, D: Discretisation + ?Sized>(
+    d: &D,
+    message: Option<String>,
+    qs: impl IntoIterator<Item = &'a [f64]>,
+) -> Option<String> {
+    let mut notes: Vec<String> = message.into_iter().collect();
+    for q in qs {
+        if let Some(w) = d.validity(q) {
+            if !notes.contains(&w) {
+                notes.push(w);
+            }
+        }
+    }
+    (!notes.is_empty()).then(|| notes.join("; "))
 }
 
 /// Elastic energy ½ Σ kᵢ qᵢ².
@@ -106,12 +128,18 @@ pub fn continuation(
         minimize::minimize(&f, q0, &s, &opts)
     };
     let mut total = 0;
+    let mut restarted = None;
     if let Some(w) = warm.filter(|w| w.len() == n && w.iter().all(|v| v.is_finite())) {
         let out = at(1.0, DVector::from_column_slice(w));
         total += out.iterations;
+        let w = DVector::from_column_slice(w);
         if out.converged && out.stable {
-            return (out, total, None);
+            // Stepping off means the followed equilibrium had turned unstable; descending
+            // far from it means it no longer existed (a fold).
+            let msg = (out.step_offs > 0 || far(&out.q, &w)).then(|| SNAP_THROUGH.to_string());
+            return (out, total, msg);
         }
+        restarted = Some(w);
     }
     let mut q = DVector::zeros(n);
     let mut lambda = 0.0;
@@ -166,11 +194,23 @@ pub fn continuation(
     };
     let msg = if !out.stable {
         Some("no stable equilibrium found: the equilibrium returned is unstable".to_string())
+    } else if restarted.is_some_and(|w| far(&out.q, &w)) {
+        Some(SNAP_THROUGH.to_string())
     } else {
         (out.step_offs > 0)
             .then(|| "stepped off an unstable equilibrium to a stable one".to_string())
     };
     (out, total, msg)
+}
+
+/// The message when the equilibrium followed from the previous result ended (a fold, or it
+/// turned unstable) and the one returned lies elsewhere.
+pub const SNAP_THROUGH: &str = "snap-through: this stable equilibrium is far from the previous result's, which ended at a fold or turned unstable (or the load changed a lot)";
+
+/// Whether an equilibrium q lies far from the previous one w (5 % of 1 + max |w|): more
+/// than one frame of a drag moves it.
+fn far(q: &DVector<f64>, w: &DVector<f64>) -> bool {
+    (q - w).amax() > 0.05 * (1.0 + w.amax())
 }
 
 /// Non-dimensional equilibrium of one discretised flexure under tip-frame loads.
@@ -216,7 +256,7 @@ pub fn equilibrium<D: Discretisation + ?Sized>(
             Status::NotConverged
         },
         stable: out.converged && out.stable,
-        message,
+        message: with_validity(d, message, [q]),
         tip: Pose::new(k.tip[0], k.tip[1], k.tip[2]).scaled(l),
         tip_compliance: flexure.scale_compliance(&c_nd),
         energy: energy(d, q) * flexure.moment_scale(),

@@ -13,6 +13,9 @@ use crate::model::{Equilibrium, FlexureModel};
 
 /// Howell's characteristic radius factor γ.
 pub const GAMMA: f64 = 0.85;
+/// Largest pseudo-rigid-body angle |Θ| (degrees) for which γ and K_Θ are fitted (Howell).
+pub const THETA_MAX_DEG: f64 = 64.3;
+
 /// Howell's stiffness coefficient K_Θ.
 pub const K_THETA: f64 = 2.65;
 
@@ -51,6 +54,17 @@ impl Discretisation for PseudoRigidBody {
             [1.0 - GAMMA, 0.0],
             [1.0 - GAMMA + GAMMA * c, GAMMA * s],
         ]
+    }
+
+    /// Howell's γ = 0.85 and K_Θ = 2.65 hold for pseudo-rigid-body angles up to about
+    /// Θ = 64° (his parametric angle limit for tip forces); beyond, the tip path drifts.
+    fn validity(&self, q: &[f64]) -> Option<String> {
+        let theta = q[0].abs().to_degrees();
+        (theta > THETA_MAX_DEG).then(|| {
+            format!(
+                "PRB is past its range here: Θ = {theta:.0}° > {THETA_MAX_DEG:.0}° (Howell's limit for γ = 0.85)"
+            )
+        })
     }
 
     /// The spring moment K Θ.

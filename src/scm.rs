@@ -150,6 +150,25 @@ impl Discretisation for SmoothCurvature {
         SmoothCurvature::shape(self, q, 64)
     }
 
+    /// SCM-N is truncated where its highest mode carries more than 5 % of the strain energy
+    /// (for the vertical tip load that is α ≈ 7 at N = 3, where the tip error reaches about
+    /// 0.1 % of L and grows quickly).
+    fn validity(&self, q: &[f64]) -> Option<String> {
+        let n = self.modes;
+        if n < 2 {
+            return None;
+        }
+        let e: Vec<f64> = (0..n).map(|i| q[i] * q[i] * self.stiffness(i)).collect();
+        let total: f64 = e.iter().sum();
+        let share = e[n - 1] / total;
+        (total > 0.0 && share > 0.05).then(|| {
+            format!(
+                "SCM-{n} is past its range here: its highest mode holds {:.0}% of the strain energy (more modes would change the shape noticeably)",
+                100.0 * share
+            )
+        })
+    }
+
     fn base_moment(&self, q: &[f64]) -> f64 {
         let mut p = [0.0; MAX_MODES];
         legendre::shifted(0.0, self.modes, &mut p);
