@@ -1432,6 +1432,14 @@ function wireShare() {
   $('export-csv').addEventListener('click', guard(exportCsv, 'CSV'));
   $('export-json').addEventListener('click', guard(exportJson, 'JSON'));
   $('link-message').querySelector('button').addEventListener('click', () => linkMessage(null));
+  $('sweep-max').addEventListener('change', (ev) => {
+    const v = Number(ev.target.value);
+    if (!(v >= 1 && v <= 4)) return;
+    ui().plots.lambdaMax = v;
+    requestSweep();
+    renderPlots();
+    scheduleHash();
+  });
   window.addEventListener('hashchange', () => {
     if (location.hash.slice(1) === lastHash) return;
     restoreFromHash();
@@ -1478,7 +1486,10 @@ function requestSweep() {
   clearTimeout(sweep.deferTimer);
   const wait = sweep.lastStart + SWEEP_DRAG_INTERVAL_MS - performance.now();
   if ((state.drag || state.track) && (wait > 0 || sweeper.busy)) {
-    sweep.deferTimer = setTimeout(requestSweep, Math.max(wait, 40));
+    sweep.deferTimer = setTimeout(() => {
+      sweep.deferTimer = 0;
+      requestSweep();
+    }, Math.max(wait, 40));
     return;
   }
   if (!hasLoad(mm)) {
@@ -1612,7 +1623,9 @@ function renderPlots() {
       emptyText,
     });
     const lm = ui().plots.lambdaMax;
-    $('sweep-desc').textContent = `(the loads on screen${mm?.tendon ? ' and the tendon tension' : ''} × λ, λ = 0 … ${lm}; ◆● = now)`;
+    $('sweep-desc').textContent = `(the loads on screen${mm?.tendon ? ' and the tendon tension' : ''} × λ, λ from 0 to ${lm}; ◆● = now)`;
+    const sel = $('sweep-max');
+    if (sel.value !== String(lm)) sel.value = String(lm);
   });
 }
 
@@ -1678,7 +1691,7 @@ async function main() {
     setUiState,
     getPath,
     sweep,
-    sweepIdle: () => !sweeper || (!sweeper.busy && !plotsRaf),
+    sweepIdle: () => !sweeper || (!sweeper.busy && !plotsRaf && !sweep.deferTimer),
     plotCurves,
     linkHash: () => (writeHash(true), lastHash),
     copyLink,

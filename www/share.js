@@ -121,7 +121,7 @@ export function sanitiseUi(obj, defaults, known) {
     if ('open' in obj.plots) ui.plots.open = obj.plots.open === true;
     if ('lambdaMax' in obj.plots) {
       const v = obj.plots.lambdaMax;
-      if (!finite(v) || v < 0.1 || v > 10) throw new Error('plots.lambdaMax: must be a number in [0.1, 10]');
+      if (!finite(v) || v < 1 || v > 4) throw new Error('plots.lambdaMax: must be a number in [1, 4]');
       ui.plots.lambdaMax = v;
     }
   }

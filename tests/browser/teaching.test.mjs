@@ -57,7 +57,15 @@ test('three plots: deflection, error against exact, compliance; one curve per sh
   const i1 = c.x.findIndex((v) => Math.abs(v - 2) < 1e-12);
   assert.ok(Math.abs(c.models.exact.defl[i1] - ex.y) < 1e-9, 'exact curve passes through the state on screen');
   assert.equal(c.labels.x, 'α = |F|L²/EI');
-  assert.match(await page.locator('#plots-title').innerText(), /λ = 0 … 1\.5/);
+  assert.match(await page.locator('#plots-title').innerText(), /λ from 0 to 1\.5/);
+  // a longer sweep: λ up to 3 (α up to 6), kept in the link
+  await page.selectOption('#sweep-max', '3');
+  await sweepSettled(page);
+  const c3 = await curves();
+  assert.ok(Math.abs(c3.x[c3.x.length - 1] - 6) < 1e-12, `sweep to α = 6: ${c3.x[c3.x.length - 1]}`);
+  assert.equal((await page.evaluate(() => window.flexlabDebug.getUiState())).plots.lambdaMax, 3);
+  await page.selectOption('#sweep-max', '1.5');
+  await sweepSettled(page);
   assert.deepEqual(problems, []);
 });
 
