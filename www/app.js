@@ -1484,6 +1484,7 @@ function requestSweep() {
   const mm = state.shownMech;
   if (!sweeper || !mm || !ui().plots.open) return;
   clearTimeout(sweep.deferTimer);
+  sweep.deferTimer = 0;
   const wait = sweep.lastStart + SWEEP_DRAG_INTERVAL_MS - performance.now();
   if ((state.drag || state.track) && (wait > 0 || sweeper.busy)) {
     sweep.deferTimer = setTimeout(() => {
