@@ -306,6 +306,11 @@ pub struct Validated {
     chain: Chain,
 }
 
+/// Most segments, loads, probes or tendon route points in a scenario.
+pub const MAX_ITEMS: usize = 64;
+/// Most generalised coordinates of a whole chain (flexures × modes or elements).
+pub const MAX_DOFS: usize = 512;
+
 fn check_index(field: &str, segment: i64, n: usize) -> Result<(), FlexlabError> {
     if segment < -1 || segment >= n as i64 {
         return Err(FlexlabError::invalid(
@@ -416,6 +421,43 @@ impl Scenario {
             return Err(FlexlabError::invalid("segments", "must contain a flexure"));
         };
         let n = self.segments.len();
+        // Bounds on the problem size, so that no input makes the solver allocate or iterate
+        // without bound (the Hessian of a discretised chain is (flexures × N)²).
+        for (field, len) in [
+            ("segments", n),
+            ("loads", self.loads.len()),
+            ("probes", self.probes.len()),
+            (
+                "tendon.route",
+                self.tendon.as_ref().map_or(0, |t| t.route.len()),
+            ),
+        ] {
+            if len > MAX_ITEMS {
+                return Err(FlexlabError::invalid(
+                    field,
+                    format!("at most {MAX_ITEMS} entries, got {len}"),
+                ));
+            }
+        }
+        let flexures = links
+            .iter()
+            .filter(|l| matches!(l, Link::Flexure(_)))
+            .count();
+        let dofs = flexures
+            * match &model {
+                ModelKind::Exact => 3,
+                ModelKind::Scm(m) => m.modes(),
+                ModelKind::Cc | ModelKind::Prb => 1,
+                ModelKind::Fem(m) => m.elements(),
+            };
+        if dofs > MAX_DOFS {
+            return Err(FlexlabError::invalid(
+                "options",
+                format!(
+                    "{flexures} flexures of this model have {dofs} coordinates; at most {MAX_DOFS} (use fewer elements or modes)"
+                ),
+            ));
+        }
         for (i, l) in self.loads.iter().enumerate() {
             check_index(&format!("loads[{i}].segment"), l.segment, n)?;
             check_point(&format!("loads[{i}].at"), l.at)?;
