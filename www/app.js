@@ -15,6 +15,17 @@ import { createSweeper } from './sweep.js';
 import { createSweepPlots, curvesOf } from './sweep-plots.js';
 
 const $ = (id) => document.getElementById(id);
+// DOM writes only when the value changes: an unchanged write is still a mutation (style,
+// layout, paint, and for form controls Chromium's autofill re-scans every field of the page)
+const setText = (e, t) => {
+  if (e.textContent !== t) e.textContent = t;
+};
+const setAttr = (e, k, v) => {
+  if (e.getAttribute(k) !== v) e.setAttribute(k, v);
+};
+const setProp = (e, k, v) => {
+  if (e[k] !== v) e[k] = v;
+};
 const LOAD_KEYS = ['fx', 'fy', 'm'];
 const INPUT_QUANTITY = { fx: 'force', fy: 'force', m: 'moment' };
 const SOLVE_TIMEOUT_MS = 5000;
@@ -69,9 +80,26 @@ const state = {
   fromLink: false, // the state on screen came from the URL
 };
 
-// counters for the browser test: solve rounds must never exceed animation frames
-const stats = { frames: 0, solveRounds: 0, solves: 0, lastSolveMs: 0, maxSolveMs: 0, lastRoundModels: 0, roundMs: [] };
+// counters for the browser test: solve rounds must never exceed animation frames.
+// `log`: the last LOG_CAP solve rounds, one record each: { seq, t (posted, ms since navigation),
+// models: {id: worker solve ms}, solveMs (their sum), roundTripMs (posted -> handled),
+// handleMs (result handling on the main thread: outcomes, panel, plots request), panel (the
+// panel was updated: 'full' | 'partial' | null), drawMs (JS of the frame that drew it), ok }.
+// `panelRenders` / `plotRenders` count the DOM updates of the panel (tables, editor) and plots.
+const LOG_CAP = 1024;
+const stats = {
+  frames: 0, solveRounds: 0, solves: 0, lastSolveMs: 0, maxSolveMs: 0, lastRoundModels: 0, roundMs: [],
+  log: [], panelRenders: 0, plotRenders: 0, firstShapeMs: null,
+};
 window.flexlabDebug = { state, stats };
+const logRound = (rec) => {
+  if (stats.log.length >= LOG_CAP) stats.log.shift();
+  stats.log.push(rec);
+};
+let undrawn = null; // the log record of the last result handled and not drawn yet
+
+// `?plots=0` turns the load-sweep plots off (no sweep worker): for measuring the core path
+const PLOTS_ON = new URLSearchParams(location.search).get('plots') !== '0';
 
 let view;
 let editor;
@@ -81,6 +109,67 @@ let solver = null;
 
 const ui = () => state.ui;
 const mech = () => state.ui.mech;
+
+// ---------------------------------------------------------------- what a drag frame updates
+//
+// While the user drags (a pointer on a handle, or the handle still catching up with it), the
+// drawing follows at frame rate; the panel (tables, load fields, editor) at most every
+// PANEL_DRAG_INTERVAL_MS and the load-sweep plots at most every PLOTS_DRAG_INTERVAL_MS, and a
+// part that is off screen not at all until the drag ends. When it ends everything is updated.
+const PANEL_DRAG_INTERVAL_MS = 100;
+const PLOTS_DRAG_INTERVAL_MS = 250;
+const interacting = () => !!(state.drag || state.track);
+const panel = { timer: 0, last: -1e9, pending: false, partial: false };
+const onScreen = new Map(); // element id -> intersects the viewport (IntersectionObserver)
+const visibleNow = (id) => onScreen.get(id) !== false;
+
+function observeVisibility(ids) {
+  if (typeof IntersectionObserver !== 'function') return;
+  const io = new IntersectionObserver((entries) => {
+    for (const e of entries) {
+      const was = visibleNow(e.target.id);
+      onScreen.set(e.target.id, e.isIntersecting);
+      // scrolled into view mid-drag: bring it up to date
+      if (e.isIntersecting && !was && interacting()) {
+        if (e.target.id === 'plots') {
+          if (sweep.deferred) requestSweep();
+          renderPlots();
+        } else panelUpdate();
+      }
+    }
+  });
+  for (const id of ids) if ($(id)) io.observe($(id));
+}
+
+/** After a solve result: the panel now, or (dragging) throttled. Returns what was rendered. */
+function panelUpdate() {
+  if (!interacting()) {
+    renderPanel();
+    return 'full';
+  }
+  panel.pending = true;
+  if (panel.timer) return null;
+  const wait = panel.last + PANEL_DRAG_INTERVAL_MS - performance.now();
+  if (wait > 0) {
+    panel.timer = setTimeout(() => {
+      panel.timer = 0;
+      if (panel.pending) panelUpdate();
+    }, wait);
+    return null;
+  }
+  renderPanel({ lazy: true });
+  return 'partial';
+}
+
+/** The drag is over: whatever waited is brought up to date (called from the frame loop). */
+function flushDeferred() {
+  if (panel.pending || panel.partial || state.inputsStale) {
+    if (state.inputsStale) syncLoadInputs();
+    renderPanel();
+  }
+  if (plotsDeferred) renderPlots();
+  if (sweep.deferred) requestSweep();
+}
 
 // ---------------------------------------------------------------- pads (load handles)
 
@@ -142,7 +231,11 @@ function startSolve() {
   // a state restored from a link starts from the equilibria it was saved with (same branch)
   const seed = cold && state.seed?.key === key ? state.seed.q : null;
   state.seed = null;
-  const jobs = MODELS.filter((m) => m.id === 'exact' || ui().visible[m.id]).map((m) => {
+  // the page's first round solves the exact model alone (the cheap critical one: the first
+  // picture), the next frame the other models (the exact one warm, at once)
+  const quick = !state.firstPicture && !seed && !state.quickDone;
+  state.quickDone = true;
+  const jobs = MODELS.filter((m) => m.id === 'exact' || (!quick && ui().visible[m.id])).map((m) => {
     const e = state.models[m.id];
     const warm = !cold && e?.raw && e.key === key && !e.outdated;
     return {
@@ -155,6 +248,8 @@ function startSolve() {
   stats.solves += jobs.length;
   stats.lastRoundModels = jobs.length;
   const t0 = performance.now();
+  const rec = { seq: stats.solveRounds, t: t0, models: {}, solveMs: 0, roundTripMs: null, handleMs: null, panel: null, drawMs: null, ok: false };
+  let h0 = 0;
   state.inFlight = true;
   const busyTimer = setTimeout(() => {
     state.busy = true;
@@ -164,8 +259,16 @@ function startSolve() {
   solver
     .run(jobs)
     .then(
-      (outcomes) => applyOutcomes(outcomes, mm, sys, key),
+      (outcomes) => {
+        h0 = performance.now();
+        for (const o of outcomes) {
+          rec.models[o.id] = o.ms;
+          rec.solveMs += o.ms || 0;
+        }
+        return applyOutcomes(outcomes, mm, sys, key, quick);
+      },
       (e) => {
+        h0 = performance.now();
         // timeout (the worker has been restarted) or a broken worker: keep the picture
         const text = e?.message ?? String(e);
         for (const m of MODELS) {
@@ -188,15 +291,23 @@ function startSolve() {
       state.busy = false;
       $('view').removeAttribute('aria-busy');
       if (state.track) state.track.fails = ok ? 0 : state.track.fails + 1;
-      renderPanel();
-      renderPlots();
+      // the first round was the exact model alone (the first picture): now the others
+      if (quick && ok) state.dirty = true;
+      rec.panel = panelUpdate();
+      if (interacting()) movePlotMarks();
+      else renderPlots();
       schedule();
+      rec.ok = !!ok;
+      rec.roundTripMs = performance.now() - t0;
+      rec.handleMs = performance.now() - h0;
+      logRound(rec);
+      undrawn = rec;
     });
 }
 
 const pathOf = (text) => /^([A-Za-z_][\w.[\]]*): /.exec(text)?.[1] ?? null;
 
-function applyOutcomes(outcomes, mm, sys, key) {
+function applyOutcomes(outcomes, mm, sys, key, quick = false) {
   if (sys !== state.sys) return true; // units switched meanwhile: a new cold solve is queued
   const failures = [];
   const notes = [];
@@ -255,11 +366,10 @@ function applyOutcomes(outcomes, mm, sys, key) {
       state.expandPending = false;
     }
   }
-  if (!state.firstPicture && exactOk) {
-    state.firstPicture = true;
-    document.body.dataset.ready = 'true';
-  }
-  if (exactOk) requestSweep();
+  if (!state.firstPicture && exactOk) state.firstPicture = true;
+  // ready (for the tests): the first picture with every shown model
+  if (exactOk && !quick && document.body.dataset.ready !== 'true') document.body.dataset.ready = 'true';
+  if (exactOk && !quick) requestSweep();
   else if (!state.firstPicture && state.fromLink) linkFailed(`the link's scenario could not be solved (${failures[0]?.text ?? 'no result'})`);
   return exactOk;
 }
@@ -357,7 +467,16 @@ function frame() {
       startSolve();
     }
   }
+  const t0 = performance.now();
   render();
+  const rec = undrawn;
+  undrawn = null;
+  if (rec) rec.drawMs = performance.now() - t0;
+  if (stats.firstShapeMs == null && state.models.exact?.nd && state.shownMech) {
+    stats.firstShapeMs = performance.now();
+    performance.mark?.('flexlab:first-shape');
+  }
+  if (!interacting()) flushDeferred();
   if (!state.inFlight && (state.dirty || state.track)) schedule();
 }
 
@@ -414,7 +533,7 @@ function trackStep() {
   const l = padLoad(mech(), tr.pad, true);
   l.force = [F[0] + dx * damp * lim, F[1] + dy * damp * lim];
   state.dirty = true;
-  syncLoadInputs();
+  state.inputsStale = true; // the load fields follow with the panel (throttled while dragging)
   if (!state.drag) tr.framesLeft--;
   if (tr.framesLeft <= 0) state.track = null;
 }
@@ -506,14 +625,27 @@ function probeLabels(mm) {
   });
 }
 
-function renderPanel() {
+/**
+ * The panel: load readouts, messages, tables, pad select, tendon, editor. `lazy` (during a
+ * drag): the tables and the editor only if they are on screen (the rest waits for the end).
+ */
+function renderPanel({ lazy = false } = {}) {
+  clearTimeout(panel.timer);
+  panel.timer = 0;
+  panel.pending = false;
+  panel.last = performance.now();
+  stats.panelRenders++;
+  const skipTables = lazy && !visibleNow('results');
+  const skipEditor = lazy && !visibleNow('editor');
+  panel.partial = lazy; // e.g. the preset buttons wait for the end of the drag
+  if (lazy && state.inputsStale) syncLoadInputs();
   const sys = state.sys;
   const L = selectedLoadValues();
-  $('alpha').textContent = fmt(Math.hypot(L.fx, L.fy), 3);
-  $('beta').textContent = fmt(L.m, 3);
+  setText($('alpha'), fmt(Math.hypot(L.fx, L.fy), 3));
+  setText($('beta'), fmt(L.m, 3));
   const msg = $('message');
   if (state.error) {
-    msg.hidden = false;
+    setProp(msg, 'hidden', false);
     const lead = !state.error.whole
       ? 'Some models failed (their last good shapes are shown faded). '
       : state.error.reason === 'not converged'
@@ -523,10 +655,10 @@ function renderPanel() {
           : state.error.reason === 'parse'
             ? ''
             : 'Solver rejected the input — showing the last good picture. ';
-    msg.textContent = lead + state.error.text;
+    setText(msg, lead + state.error.text);
   } else {
-    msg.hidden = true;
-    msg.textContent = '';
+    setProp(msg, 'hidden', true);
+    setText(msg, '');
   }
   editor.jsonSolverError(state.error?.whole && state.error.reason === 'input rejected' ? state.error.text : null);
   // the load panel inputs point at the selected pad's load
@@ -536,22 +668,24 @@ function renderPanel() {
   const errPath = state.error?.path ?? null;
   for (const k of LOAD_KEYS) {
     const inp = $(`in-${k}`);
-    inp.dataset.path = paths[k];
+    setAttr(inp, 'data-path', paths[k]);
     const invalid = inp.dataset.parseError === '1' || (errPath && paths[k] && errPath === paths[k]);
-    inp.setAttribute('aria-invalid', invalid ? 'true' : 'false');
+    setAttr(inp, 'aria-invalid', invalid ? 'true' : 'false');
   }
   const tIn = $('in-tension');
-  tIn.setAttribute('aria-invalid', tIn.dataset.parseError === '1' || errPath === 'tendon.tension' ? 'true' : 'false');
-  $('note').textContent = [state.editNote, ...(state.notes ?? [])].filter(Boolean).join(' · ');
-  renderTipTable($('table-body'), { sys, models: state.models, visible: ui().visible });
-  const mm = state.shownMech ?? mech();
-  renderComplianceTable($('compliance-body'), { sys, models: state.models, visible: ui().visible, probeLabels: probeLabels(mm) });
+  setAttr(tIn, 'aria-invalid', tIn.dataset.parseError === '1' || errPath === 'tendon.tension' ? 'true' : 'false');
+  setText($('note'), [state.editNote, ...(state.notes ?? [])].filter(Boolean).join(' · '));
+  if (!skipTables) {
+    renderTipTable($('table-body'), { sys, models: state.models, visible: ui().visible });
+    const mm = state.shownMech ?? mech();
+    renderComplianceTable($('compliance-body'), { sys, models: state.models, visible: ui().visible, probeLabels: probeLabels(mm) });
+  }
   renderBadges();
-  renderPresetsPressed();
+  if (!lazy) renderPresetsPressed(); // a drag changes no preset button
   renderKeyStep();
   renderPadSelect();
   renderTendon();
-  editor.render(mech(), sys, errPath);
+  if (!skipEditor) editor.render(mech(), sys, errPath);
 }
 
 function renderKeyStep() {
@@ -582,13 +716,14 @@ function renderPadSelect() {
     sel.innerHTML = html;
     sel.dataset.html = html;
   }
-  sel.value = String(ui().selected);
+  // (setting a select's value, even unchanged, makes Chromium's autofill re-scan the page)
+  setProp(sel, 'value', String(ui().selected));
   const name = pads[ui().selected] ? padName(mm, pads[ui().selected], ui().selected) : null;
-  $('load-title').textContent = !name ? 'Loads' : name === 'Tip' ? 'Tip load' : `Load at ${name.toLowerCase()}`;
-  $('pad-select-field').hidden = pads.length <= 1;
+  setText($('load-title'), !name ? 'Loads' : name === 'Tip' ? 'Tip load' : `Load at ${name.toLowerCase()}`);
+  setProp($('pad-select-field'), 'hidden', pads.length <= 1);
   const none = pads.length === 0;
-  for (const k of LOAD_KEYS) $(`in-${k}`).disabled = none;
-  $('m-slider').disabled = none;
+  for (const k of LOAD_KEYS) setProp($(`in-${k}`), 'disabled', none);
+  setProp($('m-slider'), 'disabled', none);
 }
 
 function renderTendon() {
@@ -596,13 +731,13 @@ function renderTendon() {
   const sys = state.sys;
   const sl = $('tension-slider');
   const inp = $('in-tension');
-  $('no-tendon').hidden = !!t;
-  $('tension-help').hidden = !t;
-  $('tension-fields').hidden = !t;
+  setProp($('no-tendon'), 'hidden', !!t);
+  setProp($('tension-help'), 'hidden', !t);
+  setProp($('tension-fields'), 'hidden', !t);
   const max = Math.max(ui().tensionMax, t?.tension ?? 0);
   if (sl.max !== String(max)) sl.max = String(max);
-  if (t && Number.isFinite(t.tension) && document.activeElement !== sl) sl.value = String(t.tension);
-  sl.setAttribute('aria-valuetext', t ? `${show(sys, 'force', t.tension)} ${sys.force.unit}` : 'no tendon');
+  if (t && Number.isFinite(t.tension) && document.activeElement !== sl) setProp(sl, 'value', String(t.tension));
+  setAttr(sl, 'aria-valuetext', t ? `${show(sys, 'force', t.tension)} ${sys.force.unit}` : 'no tendon');
   if (!(document.activeElement === inp && inp.dataset.editing === '1')) {
     const v = t ? String(Number(toDisplay(sys, 'force', t.tension).toPrecision(7))) : '';
     if (inp.value !== v) inp.value = v;
@@ -620,11 +755,12 @@ function inputText(k) {
 
 /** Write the selected load into the inputs, except one the user is typing in. */
 function syncLoadInputs() {
+  state.inputsStale = false;
   const L = selectedLoadValues();
   for (const k of LOAD_KEYS) {
     const inp = $(`in-${k}`);
     if (document.activeElement === inp && inp.dataset.editing === '1') continue;
-    inp.value = inputText(k);
+    setProp(inp, 'value', inputText(k));
     delete inp.dataset.parseError;
   }
   const sl = $('m-slider');
@@ -634,8 +770,8 @@ function syncLoadInputs() {
     sl.max = String(range);
     sl.step = String(range / 1250);
   }
-  if (Number.isFinite(L.m)) sl.value = String(L.m);
-  sl.setAttribute('aria-valuetext', `${show(state.sys, 'moment', L.m)} ${state.sys.moment.unit}`);
+  if (Number.isFinite(L.m)) setProp(sl, 'value', String(L.m));
+  setAttr(sl, 'aria-valuetext', `${show(state.sys, 'moment', L.m)} ${state.sys.moment.unit}`);
 }
 
 /**
@@ -1450,7 +1586,7 @@ function wireShare() {
 
 let sweeper = null;
 let plots = null;
-const sweep = { data: null, busy: false, error: null, busyTimer: 0, lastMs: null, count: 0, lastStart: -1e9, deferTimer: 0 };
+const sweep = { data: null, busy: false, error: null, busyTimer: 0, lastMs: null, count: 0, lastStart: -1e9, deferTimer: 0, deferred: false };
 const SWEEP_PER_UNIT = 16; // λ grid points per unit of λ
 // while dragging, a sweep at most this often: the sweep worker shares the cores with the drag's solves
 const SWEEP_DRAG_INTERVAL_MS = 250;
@@ -1485,6 +1621,12 @@ function requestSweep() {
   if (!sweeper || !mm || !ui().plots.open) return;
   clearTimeout(sweep.deferTimer);
   sweep.deferTimer = 0;
+  sweep.deferred = false;
+  // plots off screen during a drag: no sweep (it would take a core from the drag) until it ends
+  if (interacting() && !visibleNow('plots')) {
+    sweep.deferred = true;
+    return;
+  }
   const wait = sweep.lastStart + SWEEP_DRAG_INTERVAL_MS - performance.now();
   if ((state.drag || state.track) && (wait > 0 || sweeper.busy)) {
     sweep.deferTimer = setTimeout(() => {
@@ -1567,7 +1709,7 @@ function padPoint(nd, pads, i) {
 }
 
 /** Everything the plots show: curves (display units), the current state, labels. */
-function plotCurves() {
+function plotCurves({ withCurves = true } = {}) {
   const mm = state.shownMech;
   if (!mm) return null;
   const sys = state.sys;
@@ -1603,16 +1745,46 @@ function plotCurves() {
       minor: el ? (rank1 ? 0 : el.minor * C) : NaN,
     };
   }
-  const curves = data ? curvesOf(data) : null;
+  const curves = data && withCurves ? curvesOf(data) : null;
   return { data, curves, current: cur, labels, lambdas: data?.lambdas ?? [] };
 }
 
+/** After a solve during a drag: the plots' markers follow in place, else a (throttled) redraw. */
+function movePlotMarks() {
+  if (!plots) return;
+  const cv = plotCurves({ withCurves: false });
+  if (!plots.moveMarks({ data: cv?.data ?? null, current: cv?.current ?? null, visible: ui().visible })) renderPlots();
+}
+
 let plotsRaf = 0;
-/** Redraw the plots (at most once per frame). */
+let plotsTimer = 0;
+let plotsLast = -1e9;
+let plotsDeferred = false; // off screen during a drag: redrawn when it ends
+/** Redraw the plots (at most once per frame; while dragging, a few times per second). */
 function renderPlots() {
   if (!plots || plotsRaf) return;
+  if (interacting()) {
+    if (!visibleNow('plots')) {
+      plotsDeferred = true;
+      return;
+    }
+    if (plotsTimer) return;
+    const wait = plotsLast + PLOTS_DRAG_INTERVAL_MS - performance.now();
+    if (wait > 0) {
+      plotsTimer = setTimeout(() => {
+        plotsTimer = 0;
+        renderPlots();
+      }, wait);
+      return;
+    }
+  }
+  clearTimeout(plotsTimer);
+  plotsTimer = 0;
+  plotsDeferred = false;
   plotsRaf = requestAnimationFrame(() => {
     plotsRaf = 0;
+    plotsLast = performance.now();
+    stats.plotRenders++;
     const mm = state.shownMech;
     const cv = plotCurves();
     const emptyText = !mm ? 'no picture yet' : !hasLoad(mm) ? 'no load: nothing to sweep' : sweep.error ? 'sweep failed' : 'computing…';
@@ -1662,11 +1834,16 @@ async function main() {
     scheduleHash();
     announce(`${t === 'auto' ? `system theme (${effectiveTheme(t)})` : `${t} theme`}`);
   });
-  plots = createSweepPlots($('plots'));
-  try {
-    sweeper = createSweeper({ onResult: onSweep, onState: onSweepState });
-  } catch {
-    sweeper = null; // no workers: the plots stay empty, the page works
+  observeVisibility(['results', 'editor', 'plots']);
+  if (PLOTS_ON) {
+    plots = createSweepPlots($('plots'));
+    try {
+      sweeper = createSweeper({ onResult: onSweep, onState: onSweepState });
+    } catch {
+      sweeper = null; // no workers: the plots stay empty, the page works
+    }
+  } else {
+    $('plots').hidden = true;
   }
   updateUnitLabels();
   syncEllipseSlider();
@@ -1692,7 +1869,7 @@ async function main() {
     setUiState,
     getPath,
     sweep,
-    sweepIdle: () => !sweeper || (!sweeper.busy && !plotsRaf && !sweep.deferTimer),
+    sweepIdle: () => !sweeper || (!sweeper.busy && !plotsRaf && !plotsTimer && !plotsDeferred && !sweep.deferTimer && !sweep.deferred),
     plotCurves,
     linkHash: () => (writeHash(true), lastHash),
     copyLink,

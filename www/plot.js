@@ -3,6 +3,8 @@
 //   import { linePlot } from './plot.js';
 //   const p = linePlot(containerElement, spec);   // draws, and redraws on resize
 //   p.update(newSpec);                            // replace the spec and redraw
+//   p.updatePoints(points);                       // move the annotated points only (no redraw);
+//                                                 // false: they do not fit, call update instead
 //   p.destroy();
 //
 // spec = {
@@ -320,12 +322,15 @@ function render(container, spec, width) {
 
   // Annotated points (outside the clip so labels near the edge stay visible).
   const pg = el('g', { class: 'fl-points' }, svg);
+  const pointEls = []; // per spec point: { m (marker), t (label) } or null (not drawn)
   for (const p of points) {
+    pointEls.push(null);
     if (!Number.isFinite(p.x) || !Number.isFinite(p.y) || (log && p.y <= 0)) continue;
     const X = sx(p.x);
     const Y = sy(p.y);
     if (X < left - 1 || X > left + pw + 1 || Y < top - 1 || Y > top + ph + 1) continue;
     const m = el('path', { class: `fl-point ${p.className ?? ''}`.trim(), d: markerPath(p.shape ?? 'circle', X, Y, p.size ?? 4.5) }, pg);
+    const pe = (pointEls[pointEls.length - 1] = { m, t: null });
     m.style.fill = p.fill ?? p.color ?? 'currentColor';
     m.style.stroke = p.stroke ?? 'var(--plot-bg, #fff)';
     m.style.strokeWidth = '1.5px';
@@ -340,6 +345,7 @@ function render(container, spec, width) {
         'text-anchor': right ? 'end' : 'start',
       }, pg);
       t.textContent = p.label;
+      pe.t = t;
     }
   }
 
@@ -374,7 +380,44 @@ function render(container, spec, width) {
       legend.appendChild(li);
     }
   }
-  return { svg, legend, scale: { sx, sy, xd, yd, left, top, pw, ph } };
+  return { svg, legend, scale: { sx, sy, xd, yd, left, top, pw, ph, log }, pointEls };
+}
+
+/**
+ * Move the annotated points of a drawn plot in place (no redraw): only if every point keeps
+ * its look and stays inside the axes drawn. Returns false when a full redraw is needed.
+ */
+function movePoints(drawn, prev, points) {
+  const { scale, pointEls } = drawn;
+  if (!scale || !prev || prev.length !== points.length) return false;
+  const { sx, sy, left, top, pw, ph, log } = scale;
+  const moves = [];
+  for (let i = 0; i < points.length; i++) {
+    const p = points[i], q = prev[i], pe = pointEls[i];
+    const ok = Number.isFinite(p.x) && Number.isFinite(p.y) && !(log && p.y <= 0);
+    if (!ok) {
+      if (pe) return false;
+      continue;
+    }
+    if (!pe || p.shape !== q.shape || p.size !== q.size || p.color !== q.color || p.className !== q.className || !!p.label !== !!q.label) return false;
+    const X = sx(p.x), Y = sy(p.y);
+    if (X < left - 1 || X > left + pw + 1 || Y < top - 1 || Y > top + ph + 1) return false;
+    moves.push([pe, p, X, Y]);
+  }
+  for (const [pe, p, X, Y] of moves) {
+    pe.m.setAttribute('d', markerPath(p.shape ?? 'circle', X, Y, p.size ?? 4.5));
+    for (const [k, v] of Object.entries(p.data ?? {})) pe.m.setAttribute(`data-${k}`, String(v));
+    const title = pe.m.querySelector('title');
+    if (title && title.textContent !== (p.title ?? '')) title.textContent = p.title ?? '';
+    if (pe.t) {
+      const right = X > left + pw * 0.7;
+      pe.t.setAttribute('x', X + (right ? -7 : 7));
+      pe.t.setAttribute('y', Y - 7);
+      pe.t.setAttribute('text-anchor', right ? 'end' : 'start');
+      if (pe.t.textContent !== p.label) pe.t.textContent = p.label;
+    }
+  }
+  return true;
 }
 
 /**
@@ -388,12 +431,15 @@ export function linePlot(container, spec) {
   container.replaceChildren(root);
   let current = spec;
   let lastWidth = 0;
+  let knownWidth = 0; // from the ResizeObserver: a redraw need not read (and force) the layout
+  let drawn = null;
   const handle = { element: root, scale: null };
 
   function draw() {
-    const w = Math.round(root.clientWidth || container.clientWidth || 480);
+    const w = knownWidth || Math.round(root.clientWidth || container.clientWidth || 480);
     lastWidth = w;
-    const { svg, legend, scale } = render(root, current, Math.max(200, w));
+    drawn = render(root, current, Math.max(200, w));
+    const { svg, legend, scale } = drawn;
     handle.scale = scale;
     root.replaceChildren(svg, ...(legend ? [legend] : []));
     if (current.testId) root.dataset.testid = current.testId;
@@ -404,6 +450,7 @@ export function linePlot(container, spec) {
   const ro = typeof ResizeObserver !== 'undefined'
     ? new ResizeObserver(() => {
       const w = Math.round(root.clientWidth);
+      knownWidth = w;
       if (w && Math.abs(w - lastWidth) > 1) {
         cancelAnimationFrame(raf);
         raf = requestAnimationFrame(draw);
@@ -413,6 +460,12 @@ export function linePlot(container, spec) {
   ro?.observe(root);
 
   handle.update = (next) => { current = next; draw(); };
+  /** Only the annotated points changed: move them in place if they fit the axes drawn. */
+  handle.updatePoints = (points) => {
+    if (!movePoints(drawn, (current.points ?? []).filter(Boolean), (points ?? []).filter(Boolean))) return false;
+    current = { ...current, points };
+    return true;
+  };
   handle.destroy = () => { ro?.disconnect(); cancelAnimationFrame(raf); root.remove(); };
   return handle;
 }

@@ -65,6 +65,7 @@ export function createSweepPlots(root) {
   const plots = {};
   const notes = root.querySelector('#sweep-notes');
   let last = null;
+  let drawnWith = null; // what the plots were last drawn from (for moveMarks)
 
   /**
    * data: see curvesOf (or null: nothing to sweep, with data.empty text);
@@ -75,6 +76,7 @@ export function createSweepPlots(root) {
     const curves = data ? curvesOf(data) : null;
     last = { curves, current };
     const shown = MODELS.filter((m) => visible[m.id] && (curves?.models[m.id] || current?.models?.[m.id]));
+    drawnWith = { data, curves, visible: { ...visible } };
     const series = (key, opts = {}) =>
       shown
         .filter((m) => curves?.models[m.id] && !(opts.skipExact && m.id === 'exact'))
@@ -89,19 +91,7 @@ export function createSweepPlots(root) {
           opacity: OPACITY[m.id],
           legend: false,
         }));
-    const marks = (key, opts = {}) =>
-      shown
-        .filter((m) => current?.models?.[m.id] && Number.isFinite(current.models[m.id][key]) && !(opts.skipExact && m.id === 'exact'))
-        .map((m) => ({
-          x: current.x,
-          y: current.models[m.id][key],
-          color: `var(--c-${m.id})`,
-          shape: m.id === 'exact' ? 'circle' : 'diamond',
-          size: m.id === 'exact' ? 5 : 4,
-          className: 'now',
-          title: `${m.short}, now: ${fmt(current.models[m.id][key], 4)}`,
-          data: { model: m.id, key, x: current.x, y: current.models[m.id][key] },
-        }));
+    const marks = (key, opts = {}) => marksOf(shown, current, key, opts);
     const xs = [...(curves?.x ?? []), current?.x].filter(Number.isFinite);
     const xDomain = xs.length ? [0, Math.max(...xs) * 1.02 || 1] : [0, 1];
     const common = { xLabel: labels.x, xDomain, legend: false, aspect: 0.72, minHeight: 190, maxHeight: 300, emptyText };
@@ -156,5 +146,39 @@ export function createSweepPlots(root) {
     if (notes.textContent !== text) notes.textContent = text;
   }
 
-  return { update, get last() { return last; } };
+  /**
+   * The state on screen moved, the curves did not: move the markers in place (cheap, no
+   * redraw). Returns false if they must be redrawn (another model set, or off the axes).
+   */
+  function moveMarks({ data, current, visible }) {
+    const d0 = drawnWith?.data;
+    const same = d0 === data || (d0 && data && d0.models === data.models && d0.pad === data.pad && d0.xBase === data.xBase && d0.sys === data.sys);
+    if (!drawnWith || !same || !plots.defl) return false;
+    const { curves } = drawnWith;
+    for (const m of MODELS) if (!!visible[m.id] !== !!drawnWith.visible[m.id]) return false;
+    const shown = MODELS.filter((m) => visible[m.id] && (curves?.models[m.id] || current?.models?.[m.id]));
+    const ok = plots.defl.updatePoints(marksOf(shown, current, 'defl'))
+      && plots.err.updatePoints(marksOf(shown, current, 'err', { skipExact: true }))
+      && plots.comp.updatePoints([...marksOf(shown, current, 'major'), ...marksOf(shown, current, 'minor')]);
+    if (ok) last = { curves, current };
+    return ok;
+  }
+
+  return { update, moveMarks, get last() { return last; } };
+}
+
+/** The markers of the state on screen, one per shown model, for one quantity. */
+function marksOf(shown, current, key, opts = {}) {
+  return shown
+    .filter((m) => current?.models?.[m.id] && Number.isFinite(current.models[m.id][key]) && !(opts.skipExact && m.id === 'exact'))
+    .map((m) => ({
+      x: current.x,
+      y: current.models[m.id][key],
+      color: `var(--c-${m.id})`,
+      shape: m.id === 'exact' ? 'circle' : 'diamond',
+      size: m.id === 'exact' ? 5 : 4,
+      className: 'now',
+      title: `${m.short}, now: ${fmt(current.models[m.id][key], 4)}`,
+      data: { model: m.id, key, x: current.x, y: current.models[m.id][key] },
+    }));
 }

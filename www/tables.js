@@ -47,8 +47,13 @@ export function stateCell(entry, visible) {
   return { icon: '✓', text: `stable · ${entry.nd.iterations ?? '?'} it${ms}`, cls: 'good' };
 }
 
+// writes only when the value changes (an unchanged write still invalidates style and layout)
 function setText(e, t) {
   if (e.textContent !== t) e.textContent = t;
+}
+
+function setProp(e, k, v) {
+  if (e[k] !== v) e[k] = v;
 }
 
 export function renderTipTable(body, { sys, models, visible }) {
@@ -77,18 +82,19 @@ export function renderTipTable(body, { sys, models, visible }) {
     } else if (nd?.tip && ex?.tip) {
       const dr = Math.hypot(nd.tip.x - ex.tip.x, nd.tip.y - ex.tip.y);
       setText(cells.dr, compact(toDisplay(sys, 'length', dr), sys.length.digits));
-      cells.dr.title = `${fmt(dr * 100, 3)} % of L`;
+      setProp(cells.dr, 'title', `${fmt(dr * 100, 3)} % of L`);
       setText(cells.dtheta, compact(deg(nd.tip.angle - ex.tip.angle), 2));
     } else {
       setText(cells.dr, '—');
       setText(cells.dtheta, '—');
     }
     const st = stateCell(e, visible[m.id]);
-    const stHtml = `<span class="st-icon" aria-hidden="true">${st.icon}</span> <span class="st-text">${st.text}</span>`;
-    if (cells.state.innerHTML !== stHtml) cells.state.innerHTML = stHtml;
-    cells.state.className = st.cls;
-    cells.state.title = st.text;
-    cells.state.setAttribute('aria-label', st.text);
+    if (!cells.state.firstChild) cells.state.innerHTML = '<span class="st-icon" aria-hidden="true"></span> <span class="st-text"></span>';
+    setText(cells.state.firstChild, st.icon);
+    setText(cells.state.lastChild, st.text);
+    setProp(cells.state, 'className', st.cls);
+    setProp(cells.state, 'title', st.text);
+    if (cells.state.getAttribute('aria-label') !== st.text) cells.state.setAttribute('aria-label', st.text);
     row.classList.toggle('hidden-model', !visible[m.id]);
     row.classList.toggle('flagged', st.cls === 'bad');
   }
@@ -134,7 +140,7 @@ export function renderComplianceTable(body, { sys, models, visible, probeLabels 
       setText(cMin.firstChild, ok ? (rank1 && !zero ? '0' : sig(cu(minor))) : '—');
       setText(cAng.firstChild, ok && !zero ? fmt(deg(e.angle), 1) : '—');
       cMin.classList.toggle('rank1', !!(rank1 && !zero));
-      cMin.title = rank1 && !zero ? 'rank 1: this model moves the point along one direction only' : '';
+      setProp(cMin, 'title', rank1 && !zero ? 'rank 1: this model moves the point along one direction only' : '');
       if (m.id === 'exact') {
         setText(cMax.lastChild, ok ? 'ref.' : '');
         setText(cMin.lastChild, ok ? (rank1 && !zero ? 'rank 1' : 'ref.') : '');
