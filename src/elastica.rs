@@ -101,9 +101,25 @@ pub(crate) fn variational_rhs<const D: usize>(y: &[f64; D], a: f64, b: f64) -> [
     d
 }
 
-/// Integrate the elastica with base curvature `kappa0` under total force (a, b)
-/// (non-dimensional), with variational equations.
+/// Use the closed form ([`crate::elastica_closed`]) in [`shoot`] and [`quick_residual`]
+/// wherever it applies (the ODE elsewhere).
+pub const CLOSED_FORM: bool = true;
+
+/// The elastica with base curvature `kappa0` under total force (a, b) (non-dimensional),
+/// with variational equations: in closed form where it applies, else integrated
+/// ([`shoot_ode`]).
 pub fn shoot(kappa0: f64, a: f64, b: f64, record: bool) -> Result<Shot, ode::OdeError> {
+    if CLOSED_FORM {
+        if let Some(shot) = crate::elastica_closed::shoot_closed(kappa0, a, b, record) {
+            return Ok(shot);
+        }
+    }
+    shoot_ode(kappa0, a, b, record)
+}
+
+/// Integrate the elastica with base curvature `kappa0` under total force (a, b)
+/// (non-dimensional), with variational equations (DOPRI5 at 1e-12).
+pub fn shoot_ode(kappa0: f64, a: f64, b: f64, record: bool) -> Result<Shot, ode::OdeError> {
     let mut y0 = [0.0; D];
     y0[1] = kappa0;
     y0[5 + 1] = 1.0; // ∂κ(0)/∂κ₀
@@ -133,6 +149,11 @@ pub fn shoot(kappa0: f64, a: f64, b: f64, record: bool) -> Result<Shot, ode::Ode
 pub(crate) fn quick_residual(kappa0: f64, loads: &[TipLoad]) -> Option<(f64, f64)> {
     let f = total_force(loads);
     let (a, b) = (f[0], f[1]);
+    if CLOSED_FORM {
+        if let Some((theta, kappa, max_angle)) = crate::elastica_closed::tip_closed(kappa0, a, b) {
+            return Some((kappa - resultant(loads, theta).moment, max_angle));
+        }
+    }
     let rhs = |_t: f64, y: &[f64; 2]| {
         let (s, c) = y[0].sin_cos();
         [y[1], a * s - b * c]

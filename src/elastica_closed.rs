@@ -66,18 +66,20 @@
 //! one iff h(1) ≤ 0. The zeros of κ are at u = (2j + 1)K, counted from u₀ = F(atan2(p, q) | m).
 //! The same points are θ's turning points, which gives max |θ| exactly.
 //!
-//! **Where it is not used.** Near the separatrix (m_c or m̃_c below [`SEPARATRIX`], where
-//! K → ∞ and the phase becomes ill-conditioned) and at vanishing force (F < [`F_MIN`],
-//! where ∂/∂(a, b) of the force direction blows up), [`shoot_closed`] returns `None` and the
-//! caller integrates the ODE.
+//! **Where it is not used.** Near the separatrix, where K → ∞ and the phase becomes
+//! ill-conditioned, and at small force, where ∂/∂(a, b) of the force direction grows like 1/F
+//! and cancels: the rounding error of the derivatives grows like 1e-16/(m_c min(F, 1)) (m̃_c
+//! when rotating), so [`shoot_closed`] returns `None` when m_c min(F, 1) < [`SEPARATRIX`] or
+//! F < [`F_MIN`], and the caller integrates the ODE. Measured against a tight reference, the
+//! derivatives are then within 2e-11 of the exact ones (tests/closed_form_elastica.rs).
 
 use crate::elastica::Shot;
-use crate::elliptic::{ellip_f, ellip_k, incomplete, jacobi, rf, Dual, Real};
+use crate::elliptic::{ellip_f, ellip_k, incomplete_d, incomplete_db, jacobi, rf, Dual, Real};
 
-/// Smallest complementary parameter (m_c, or m̃_c when rotating) handled in closed form.
-pub const SEPARATRIX: f64 = 1e-6;
+/// Smallest m_c min(F, 1) (m̃_c min(F, 1) when rotating) handled in closed form.
+pub const SEPARATRIX: f64 = 1e-5;
 /// Smallest total force |(a, b)| handled in closed form.
-pub const F_MIN: f64 = 1e-6;
+pub const F_MIN: f64 = 1e-2;
 
 /// The tip state of the closed form, with what the stability test and the shape need.
 #[derive(Debug, Clone, Copy)]
@@ -111,7 +113,6 @@ enum Phase {
         sn0: f64,
         cn0: f64,
         dn0: f64,
-        half0: f64,
     },
 }
 
@@ -126,7 +127,7 @@ struct Frame {
 
 fn evaluate<T: Real>(k0: T, a: T, b: T) -> Option<(Tip<T>, Frame)> {
     let f = (a * a + b * b).sqrt();
-    if !(f.val() >= F_MIN) || !k0.val().is_finite() {
+    if f.val().is_nan() || f.val() < F_MIN || !k0.val().is_finite() {
         return None;
     }
     // Half angle of φ₀ = atan2(b, −a) ∈ (−π, π]: c₀ = cos ≥ 0, p = sin.
@@ -151,7 +152,7 @@ fn evaluate<T: Real>(k0: T, a: T, b: T) -> Option<(Tip<T>, Frame)> {
     let one = T::cst(1.0);
     let (theta, kappa, xx, yy, energy, phase);
     if mc.val() > 0.0 {
-        if mc.val() < SEPARATRIX {
+        if mc.val() * f.val().min(1.0) < SEPARATRIX {
             return None;
         }
         let (sw, cw, dw, amw) = jacobi(omega, m, mc);
@@ -164,7 +165,7 @@ fn evaluate<T: Real>(k0: T, a: T, b: T) -> Option<(Tip<T>, Frame)> {
         let cd = d1 * c0 + p1 * p;
         theta = sd.atan2(cd) * 2.0;
         kappa = omega * q1 * 2.0;
-        let (_, s_w, c_w) = incomplete(amw, m, mc);
+        let (s_w, c_w) = incomplete_db(amw, mc);
         let ps = p * sw * p1;
         xx = one - (m * s_w + ps) * 2.0 / omega;
         yy = (k0 - kappa) / f;
@@ -180,7 +181,7 @@ fn evaluate<T: Real>(k0: T, a: T, b: T) -> Option<(Tip<T>, Frame)> {
     } else {
         let mr = one / m;
         let mcr = -mc / m;
-        if !(mcr.val() >= SEPARATRIX) {
+        if mcr.val().is_nan() || mcr.val() * f.val().min(1.0) < SEPARATRIX {
             return None;
         }
         let sigma = if k0.val() < 0.0 { -1.0 } else { 1.0 };
@@ -193,8 +194,8 @@ fn evaluate<T: Real>(k0: T, a: T, b: T) -> Option<(Tip<T>, Frame)> {
         let half0 = p.atan2(c0);
         theta = am1 * (2.0 * sigma) - half0 * 2.0;
         kappa = w * dn1 * (2.0 * sigma);
-        let (_, d1, _) = incomplete(am1, mr, mcr);
-        let (_, d0, _) = incomplete(half0 * sigma, mr, mcr);
+        let d1 = incomplete_d(am1, mcr);
+        let d0 = incomplete_d(half0 * sigma, mcr);
         let ds = d1 - d0;
         xx = one - ds * 2.0 / w;
         yy = (sn1 * sn1 - sn0 * sn0) * (2.0 * sigma) / (w * (dn0 + dn1));
@@ -207,7 +208,6 @@ fn evaluate<T: Real>(k0: T, a: T, b: T) -> Option<(Tip<T>, Frame)> {
             sn0: sn0.val(),
             cn0: c0.val(),
             dn0: dn0.val(),
-            half0: half0.val(),
         };
     }
     let x = xx * cphi + yy * sphi;
@@ -291,7 +291,7 @@ fn shape(tip: &Tip<f64>, fr: &Frame) -> Vec<[f64; 2]> {
         } => {
             let du = omega / n as f64;
             let (sd, cd, dd, amd) = jacobi(du, m, mc);
-            let ms_d = m * incomplete(amd, m, mc).1;
+            let ms_d = m * incomplete_d(amd, mc);
             let (mut pp, mut qq, mut dn) = (p, q, c0);
             let mut ms = 0.0;
             for i in 1..n {
@@ -321,7 +321,7 @@ fn shape(tip: &Tip<f64>, fr: &Frame) -> Vec<[f64; 2]> {
         } => {
             let dv = w / n as f64;
             let (sd, cd, dd, amd) = jacobi(dv, mr, mcr);
-            let s_d = incomplete(amd, mr, mcr).1;
+            let s_d = incomplete_d(amd, mcr);
             let (mut sn, mut cn, mut dn) = (sn0, cn0, dn0);
             let mut ss = 0.0;
             for i in 1..n {
@@ -365,7 +365,7 @@ pub fn shoot_closed(kappa0: f64, a: f64, b: f64, record: bool) -> Option<Shot> {
     let h1 = y[5];
     let (n, top) = turning(&t.phase);
     let conjugate_free = match t.phase {
-        Phase::Libration { m, omega, .. } if m == 0.0 => omega < std::f64::consts::PI,
+        Phase::Libration { m: 0.0, omega, .. } => omega < std::f64::consts::PI,
         _ => n <= 1 && h1 > 0.0,
     };
     let max_angle = t.theta.v.abs().max(top);
@@ -395,5 +395,9 @@ pub fn shoot_closed(kappa0: f64, a: f64, b: f64, record: bool) -> Option<Shot> {
 pub fn tip_closed(kappa0: f64, a: f64, b: f64) -> Option<(f64, f64, f64)> {
     let (t, _) = evaluate(kappa0, a, b)?;
     let (_, top) = turning(&t.phase);
-    (t.theta.is_finite() && t.kappa.is_finite()).then_some((t.theta, t.kappa, t.theta.abs().max(top)))
+    (t.theta.is_finite() && t.kappa.is_finite()).then_some((
+        t.theta,
+        t.kappa,
+        t.theta.abs().max(top),
+    ))
 }

@@ -302,7 +302,8 @@ pub fn rd<T: Real>(x: T, y: T, z: T, sx: T, sy: T, sz: T) -> T {
     let e3 = (xy * 3.0 - z2 * 8.0) * zz;
     let e4 = (xy - z2) * z2 * 3.0;
     let e5 = xy * z2 * zz;
-    let poly = e2 * (-3.0 / 14.0) + e3 * (1.0 / 6.0) + e2 * e2 * (9.0 / 88.0) - e4 * (3.0 / 22.0)
+    let poly = e2 * (-3.0 / 14.0) + e3 * (1.0 / 6.0) + e2 * e2 * (9.0 / 88.0)
+        - e4 * (3.0 / 22.0)
         - e2 * e3 * (9.0 / 52.0)
         + e5 * (3.0 / 26.0)
         + 1.0;
@@ -322,46 +323,94 @@ pub fn ellip_e<T: Real>(m: T, mc: T) -> T {
     rf(z, mc, one, z, smc, one) - m * rd(z, mc, one, z, smc, one) / 3.0
 }
 
-/// The three incomplete integrals (F, D, B) of the module docs at |φ| ≤ π/2.
-fn fdb_reduced<T: Real>(phi: T, m: T, mc: T) -> (T, T, T) {
+/// Which of (F, D, B) to compute.
+type Want = [bool; 3];
+
+/// The incomplete integrals (F, D, B) of the module docs at |φ| ≤ π/2 (zero where not
+/// wanted).
+fn fdb_reduced<T: Real>(phi: T, mc: T, want: Want) -> (T, T, T) {
     let (s, c) = phi.sin_cos();
     let c = c.abs();
     let (s2, c2) = (s * s, c * c);
     let d2 = c2 + mc * s2;
     let dl = d2.sqrt();
-    let one = T::cst(1.0);
-    let f = s * rf(c2, d2, one, c, dl, one);
+    let (one, zero) = (T::cst(1.0), T::cst(0.0));
     let s3 = s2 * s;
-    let dd = s3 * rd(c2, d2, one, c, dl, one) / 3.0;
-    let _ = m;
-    let bb = mc * s3 * rd(c2, one, d2, c, one, dl) / 3.0 + s * c / dl;
+    let f = if want[0] {
+        s * rf(c2, d2, one, c, dl, one)
+    } else {
+        zero
+    };
+    let dd = if want[1] {
+        s3 * rd(c2, d2, one, c, dl, one) / 3.0
+    } else {
+        zero
+    };
+    let bb = if want[2] {
+        mc * s3 * rd(c2, one, d2, c, one, dl) / 3.0 + s * c / dl
+    } else {
+        zero
+    };
     (f, dd, bb)
 }
 
-/// Incomplete integrals for any real φ: F(φ|m), D(φ|m) = ∫₀^φ sin²/Δ and
-/// B(φ|m) = ∫₀^φ cos²/Δ (see the module docs).
-pub fn incomplete<T: Real>(phi: T, m: T, mc: T) -> (T, T, T) {
+fn integrals<T: Real>(phi: T, mc: T, want: Want) -> (T, T, T) {
     let j = (phi.val() / PI).round();
     if j == 0.0 {
-        return fdb_reduced(phi, m, mc);
+        return fdb_reduced(phi, mc, want);
     }
-    let (f, d, b) = fdb_reduced(phi - j * PI, m, mc);
-    let (kf, kd, kb) = complete(m, mc);
+    let (f, d, b) = fdb_reduced(phi - j * PI, mc, want);
+    let (kf, kd, kb) = complete_wanted(mc, want);
     (f + kf * (2.0 * j), d + kd * (2.0 * j), b + kb * (2.0 * j))
+}
+
+/// Incomplete integrals for any real φ: F(φ|m), D(φ|m) = ∫₀^φ sin²/Δ and
+/// B(φ|m) = ∫₀^φ cos²/Δ (see the module docs). `m` is implied by `mc`.
+pub fn incomplete<T: Real>(phi: T, m: T, mc: T) -> (T, T, T) {
+    let _ = m;
+    integrals(phi, mc, [true; 3])
+}
+
+/// D(φ|m) alone (any real φ).
+pub fn incomplete_d<T: Real>(phi: T, mc: T) -> T {
+    integrals(phi, mc, [false, true, false]).1
+}
+
+/// (D, B)(φ|m) alone (any real φ).
+pub fn incomplete_db<T: Real>(phi: T, mc: T) -> (T, T) {
+    let (_, d, b) = integrals(phi, mc, [false, true, true]);
+    (d, b)
 }
 
 /// Complete values (K, D(π/2), B(π/2)).
 pub fn complete<T: Real>(m: T, mc: T) -> (T, T, T) {
-    let (z, one, smc) = (T::cst(0.0), T::cst(1.0), mc.sqrt());
     let _ = m;
-    let k = rf(z, mc, one, z, smc, one);
-    let d = rd(z, mc, one, z, smc, one) / 3.0;
-    let b = mc * rd(z, one, mc, z, one, smc) / 3.0;
+    complete_wanted(mc, [true; 3])
+}
+
+fn complete_wanted<T: Real>(mc: T, want: Want) -> (T, T, T) {
+    let (z, one, smc) = (T::cst(0.0), T::cst(1.0), mc.sqrt());
+    let k = if want[0] {
+        rf(z, mc, one, z, smc, one)
+    } else {
+        z
+    };
+    let d = if want[1] {
+        rd(z, mc, one, z, smc, one) / 3.0
+    } else {
+        z
+    };
+    let b = if want[2] {
+        mc * rd(z, one, mc, z, one, smc) / 3.0
+    } else {
+        z
+    };
     (k, d, b)
 }
 
 /// Incomplete integral of the first kind F(φ|m), any real φ.
 pub fn ellip_f<T: Real>(phi: T, m: T, mc: T) -> T {
+    let _ = m;
     let j = (phi.val() / PI).round();
     let (s, c) = (phi - j * PI).sin_cos();
     let c = c.abs();
@@ -502,6 +551,8 @@ mod tests {
             let mc = 1.0 - m;
             for &phi in &[0.3, 1.0, 1.5, FRAC_PI_2_, 2.5, -4.0, 7.0] {
                 let (f, d, b) = incomplete(phi, m, mc);
+                assert_eq!(incomplete_d(phi, mc), d);
+                assert_eq!(incomplete_db(phi, mc), (d, b));
                 let del = |t: f64| (1.0 - m * t.sin().powi(2)).sqrt();
                 let fq = quad(|t| 1.0 / del(t), 0.0, phi);
                 let dq = quad(|t| t.sin().powi(2) / del(t), 0.0, phi);
@@ -563,17 +614,21 @@ mod tests {
             let dmc = Dual::cst(1.0) - dm;
             let k = ellip_k(dmc);
             let fd = (ellip_k(1.0 - m - h) - ellip_k(1.0 - m + h)) / (2.0 * h);
-            assert!((k.d[0] - fd).abs() < 1e-8 * (1.0 + fd.abs()), "{} {fd}", k.d[0]);
+            assert!(
+                (k.d[0] - fd).abs() < 1e-8 * (1.0 + fd.abs()),
+                "{} {fd}",
+                k.d[0]
+            );
             let (f, d, b) = incomplete(Dual::cst(2.0), dm, dmc);
             let p = incomplete(2.0, m + h, 1.0 - m - h);
             let q = incomplete(2.0, m - h, 1.0 - m + h);
             for (x, (pp, qq)) in [(f, (p.0, q.0)), (d, (p.1, q.1)), (b, (p.2, q.2))] {
                 let fd = (pp - qq) / (2.0 * h);
-                    assert!((x.d[0] - fd).abs() < 1e-8 * (1.0 + fd.abs()));
+                assert!((x.d[0] - fd).abs() < 1e-8 * (1.0 + fd.abs()));
             }
             let (sn, _, _, _) = jacobi(Dual::cst(2.3), dm, dmc);
-            let fd = (jacobi(2.3, m + h, 1.0 - m - h).0 - jacobi(2.3, m - h, 1.0 - m + h).0)
-                / (2.0 * h);
+            let fd =
+                (jacobi(2.3, m + h, 1.0 - m - h).0 - jacobi(2.3, m - h, 1.0 - m + h).0) / (2.0 * h);
             assert!((sn.d[0] - fd).abs() < 1e-8 * (1.0 + fd.abs()));
         }
     }
