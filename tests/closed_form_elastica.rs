@@ -310,13 +310,18 @@ mod random {
             (4.0, -20.0, 10.0, false),
             (0.7, 0.0, 1.0, true),
         ] {
+            // Best of 5 runs of 1000 calls (the machine is shared).
             let time = |f: &dyn Fn() -> Shot| {
-                let n = 2000;
-                let t = Instant::now();
-                for _ in 0..n {
-                    std::hint::black_box(f());
-                }
-                t.elapsed().as_secs_f64() * 1e6 / n as f64
+                let n = 1000;
+                (0..5)
+                    .map(|_| {
+                        let t = Instant::now();
+                        for _ in 0..n {
+                            std::hint::black_box(f());
+                        }
+                        t.elapsed().as_secs_f64() * 1e6 / n as f64
+                    })
+                    .fold(f64::INFINITY, f64::min)
             };
             let ode = time(&|| shoot_ode(k0, a, b, rec).unwrap());
             let closed = time(&|| shoot_closed(k0, a, b, rec).unwrap());
