@@ -10,9 +10,11 @@ import { renderTipTable, renderComplianceTable } from './tables.js';
 import * as M from './mechanism.js';
 import { encodeState, decodeHash } from './share.js';
 import { applyTheme, storedTheme, wireThemeSelect, effectiveTheme } from './theme.js';
-import { standaloneSvg, svgToPng, toCSV, download } from './export.js';
-import { createSweeper } from './sweep.js';
-import { createSweepPlots, curvesOf } from './sweep-plots.js';
+// not needed for the first picture, loaded after it (dynamic import): the exports
+// (export.js), the load-sweep plots and their worker (sweep-plots.js, plot.js, sweep.js)
+let exportMod = null;
+const loadExport = async () => (exportMod ??= await import('./export.js'));
+let curvesOf = null; // from sweep-plots.js, once loaded
 
 const $ = (id) => document.getElementById(id);
 // DOM writes only when the value changes: an unchanged write is still a mutation (style,
@@ -293,7 +295,8 @@ function startSolve() {
       if (state.track) state.track.fails = ok ? 0 : state.track.fails + 1;
       // the first round was the exact model alone (the first picture): now the others
       if (quick && ok) state.dirty = true;
-      rec.panel = panelUpdate();
+      // (the first picture's panel waits for the other models, right after: a cheaper first frame)
+      rec.panel = quick && ok ? null : panelUpdate();
       if (interacting()) movePlotMarks();
       else renderPlots();
       schedule();
@@ -629,14 +632,14 @@ function probeLabels(mm) {
  * The panel: load readouts, messages, tables, pad select, tendon, editor. `lazy` (during a
  * drag): the tables and the editor only if they are on screen (the rest waits for the end).
  */
-function renderPanel({ lazy = false } = {}) {
+function renderPanel({ lazy = false, light = false } = {}) {
   clearTimeout(panel.timer);
   panel.timer = 0;
   panel.pending = false;
   panel.last = performance.now();
   stats.panelRenders++;
-  const skipTables = lazy && !visibleNow('results');
-  const skipEditor = lazy && !visibleNow('editor');
+  const skipTables = light || (lazy && !visibleNow('results'));
+  const skipEditor = light || (lazy && !visibleNow('editor'));
   panel.partial = lazy; // e.g. the preset buttons wait for the end of the drag
   if (lazy && state.inputsStale) syncLoadInputs();
   const sys = state.sys;
@@ -1161,7 +1164,8 @@ function buildPresets() {
   }
 }
 
-function applyPreset(p) {
+/** now: solve at once (the page's start: the first picture), not at the next frame. */
+function applyPreset(p, { now = false } = {}) {
   const prev = presetById(ui().preset);
   const u = ui();
   const sameFamily = prev && prev.family === p.family && p.family === 'single';
@@ -1186,8 +1190,16 @@ function applyPreset(p) {
   state.track = null;
   state.drag = null; // a preset chosen mid-drag ends the drag
   syncLoadInputs();
-  renderPanel();
-  requestSolve();
+  if (now && !state.inFlight) {
+    // the page's start: post the first solve at once; the tables and the editor are built
+    // with the results of the next round, after the first picture (a cheaper first frame)
+    state.dirty = false;
+    startSolve();
+    renderPanel({ light: true });
+  } else {
+    renderPanel();
+    requestSolve();
+  }
   announce(`${p.label}`);
 }
 
@@ -1423,7 +1435,8 @@ function exportMeta() {
 }
 
 /** The drawing as standalone SVG text (theme colours resolved, a legend, the state in metadata). */
-function drawingSvg() {
+async function drawingSvg() {
+  const { standaloneSvg } = await loadExport();
   const svg = $('view');
   return standaloneSvg(svg, {
     metadata: exportMeta(),
@@ -1460,7 +1473,8 @@ function drawingSvg() {
 }
 
 async function exportPng() {
-  const text = drawingSvg();
+  const text = await drawingSvg();
+  const { svgToPng, download } = await loadExport();
   const bg = getComputedStyle($('view').querySelector('.bg')).fill;
   const blob = await svgToPng(text, { width: VB_W, height: VB_H, scale: 2, bg, text: jsonText(exportMeta()) });
   download(blob, `${exportBase()}.png`);
@@ -1515,7 +1529,8 @@ function exportTables() {
   return sections;
 }
 
-function exportCsv() {
+async function exportCsv() {
+  const { toCSV, download } = await loadExport();
   const meta = exportMeta();
   const text = toCSV(
     [`Flexlab ${meta.flexlab} export, ${meta.exported}`, `units: ${state.sys.name} (${state.sys.description})`, `link: ${meta.link ?? ''}`],
@@ -1546,7 +1561,8 @@ function exportJsonData() {
   };
 }
 
-function exportJson() {
+async function exportJson() {
+  const { download } = await loadExport();
   const text = jsonText(exportJsonData(), 1);
   download(new Blob([text], { type: 'application/json' }), `${exportBase()}.json`);
   return text;
@@ -1563,7 +1579,10 @@ function wireShare() {
       $('share-status').textContent = `${what} export failed: ${e?.message ?? e}`;
     }
   };
-  $('export-svg').addEventListener('click', guard(() => download(new Blob([drawingSvg()], { type: 'image/svg+xml' }), `${exportBase()}.svg`), 'SVG'));
+  $('export-svg').addEventListener('click', guard(async () => {
+    const text = await drawingSvg();
+    (await loadExport()).download(new Blob([text], { type: 'image/svg+xml' }), `${exportBase()}.svg`);
+  }, 'SVG'));
   $('export-png').addEventListener('click', guard(exportPng, 'PNG'));
   $('export-csv').addEventListener('click', guard(exportCsv, 'CSV'));
   $('export-json').addEventListener('click', guard(exportJson, 'JSON'));
@@ -1586,6 +1605,29 @@ function wireShare() {
 
 let sweeper = null;
 let plots = null;
+const plotsLoad = { started: false, failed: false };
+
+/** The plots and their sweep worker, after the first picture (then a sweep of the picture). */
+function loadPlots() {
+  if (!PLOTS_ON || plotsLoad.started) return;
+  plotsLoad.started = true;
+  Promise.all([import('./sweep-plots.js'), import('./sweep.js')]).then(
+    ([sp, sw]) => {
+      curvesOf = sp.curvesOf;
+      plots = sp.createSweepPlots($('plots'));
+      try {
+        sweeper = sw.createSweeper({ onResult: onSweep, onState: onSweepState });
+      } catch {
+        plotsLoad.failed = true; // no workers: the plots stay empty, the page works
+      }
+      if (sweeper) requestSweep();
+      renderPlots();
+    },
+    () => {
+      plotsLoad.failed = true;
+    },
+  );
+}
 const sweep = { data: null, busy: false, error: null, busyTimer: 0, lastMs: null, count: 0, lastStart: -1e9, deferTimer: 0, deferred: false };
 const SWEEP_PER_UNIT = 16; // λ grid points per unit of λ
 // while dragging, a sweep at most this often: the sweep worker shares the cores with the drag's solves
@@ -1618,7 +1660,11 @@ function lambdaGrid() {
 /** After a good solve round: sweep the loads of the picture (latest request wins). */
 function requestSweep() {
   const mm = state.shownMech;
-  if (!sweeper || !mm || !ui().plots.open) return;
+  if (!sweeper) {
+    loadPlots();
+    return;
+  }
+  if (!mm || !ui().plots.open) return;
   clearTimeout(sweep.deferTimer);
   sweep.deferTimer = 0;
   sweep.deferred = false;
@@ -1745,7 +1791,7 @@ function plotCurves({ withCurves = true } = {}) {
       minor: el ? (rank1 ? 0 : el.minor * C) : NaN,
     };
   }
-  const curves = data && withCurves ? curvesOf(data) : null;
+  const curves = data && withCurves && curvesOf ? curvesOf(data) : null;
   return { data, curves, current: cur, labels, lambdas: data?.lambdas ?? [] };
 }
 
@@ -1805,6 +1851,9 @@ function renderPlots() {
 // ---------------------------------------------------------------- start
 
 async function main() {
+  // the solver first (index.html has started its worker): it gets ready while the page is built
+  const solverP = createSolver({ timeoutMs: SOLVE_TIMEOUT_MS });
+  solverP.catch(() => {});
   view = createView($('view'));
   view.setWorld(ui().world);
   editor = createEditor($('editor'), {
@@ -1835,20 +1884,11 @@ async function main() {
     announce(`${t === 'auto' ? `system theme (${effectiveTheme(t)})` : `${t} theme`}`);
   });
   observeVisibility(['results', 'editor', 'plots']);
-  if (PLOTS_ON) {
-    plots = createSweepPlots($('plots'));
-    try {
-      sweeper = createSweeper({ onResult: onSweep, onState: onSweepState });
-    } catch {
-      sweeper = null; // no workers: the plots stay empty, the page works
-    }
-  } else {
-    $('plots').hidden = true;
-  }
+  if (!PLOTS_ON) $('plots').hidden = true;
   updateUnitLabels();
   syncEllipseSlider();
   try {
-    solver = await createSolver({ timeoutMs: SOLVE_TIMEOUT_MS });
+    solver = await solverP;
   } catch (e) {
     const msg = $('message');
     msg.hidden = false;
@@ -1869,16 +1909,16 @@ async function main() {
     setUiState,
     getPath,
     sweep,
-    sweepIdle: () => !sweeper || (!sweeper.busy && !plotsRaf && !plotsTimer && !plotsDeferred && !sweep.deferTimer && !sweep.deferred),
+    sweepIdle: () => !PLOTS_ON || plotsLoad.failed || (!!sweeper && !sweeper.busy && !plotsRaf && !plotsTimer && !plotsDeferred && !sweep.deferTimer && !sweep.deferred),
     plotCurves,
     linkHash: () => (writeHash(true), lastHash),
     copyLink,
-    exportSvgText: drawingSvg,
-    exportCsvText: () => toCSV([], exportTables()),
+    exportSvgText: drawingSvg, // (async: export.js loads on first use)
+    exportCsvText: async () => (await loadExport()).toCSV([], exportTables()),
     exportJsonData,
   });
   state.ready = true;
-  if (!restoreFromHash()) applyPreset(presetById(DEFAULT_PRESET));
+  if (!restoreFromHash()) applyPreset(presetById(DEFAULT_PRESET), { now: true });
 }
 
 main();

@@ -161,9 +161,10 @@ export function createView(svg) {
     }
   }
 
-  function measure() {
-    const w = svg.clientWidth || svg.getBoundingClientRect().width;
-    const h = svg.clientHeight || svg.getBoundingClientRect().height;
+  // rect: the ResizeObserver's content box (no layout read); else measured (forces a layout)
+  function measure(rect = null) {
+    const w = rect?.width || svg.clientWidth || svg.getBoundingClientRect().width;
+    const h = rect?.height || svg.clientHeight || svg.getBoundingClientRect().height;
     if (!w || !h) return;
     // with "meet" the scale is the smaller ratio
     k = Math.max(VB_W / w, VB_H / h);
@@ -436,9 +437,14 @@ export function createView(svg) {
     return { x: (pt.x - ox) / S + world.x0, y: world.y1 - (pt.y - oy) / S };
   }
 
-  const ro = new ResizeObserver(measure);
+  // sized by the ResizeObserver, which reports after the first layout: building the page
+  // forces no layout (the first frame draws with k = 1 and is redrawn before it is painted)
+  const ro = new ResizeObserver((entries) => {
+    const e = entries[entries.length - 1];
+    const box = e?.contentBoxSize?.[0];
+    measure(box ? { width: box.inlineSize, height: box.blockSize } : e?.contentRect);
+  });
   ro.observe(svg);
-  measure();
 
   return {
     render,

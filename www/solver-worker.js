@@ -1,14 +1,27 @@
 // Module worker: runs the wasm solver off the main thread so that a slow solve never
 // freezes the page (the page terminates and restarts this worker on a timeout).
+// The page's first message is { type: 'init', module }: the compiled WebAssembly.Module of the
+// package (compiled once by the page, see wasm.js) or null (then the package is fetched here).
+// Jobs posted before the package is ready wait for it.
 import init, { solve, version } from './pkg/flexlab.js';
 import { runJobs } from './solve-jobs.js';
 
-const ready = init().then(
-  () => self.postMessage({ type: 'ready', version: version() }),
-  (e) => self.postMessage({ type: 'error', message: e?.message ?? String(e) }),
-);
+let ready = null;
+
+function start(module) {
+  const go = module ? init({ module_or_path: module }).catch(() => init()) : init();
+  return go.then(
+    () => self.postMessage({ type: 'ready', version: version() }),
+    (e) => self.postMessage({ type: 'error', message: e?.message ?? String(e) }),
+  );
+}
 
 self.onmessage = async (ev) => {
+  if (ev.data?.type === 'init') {
+    ready ??= start(ev.data.module);
+    return;
+  }
+  ready ??= start(null); // a client that sends no init
   const { seq, jobs } = ev.data;
   await ready;
   const outcomes = runJobs(solve, jobs);

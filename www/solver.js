@@ -4,17 +4,40 @@
 //   solver.version            -> string
 //   await solver.run(jobs)    -> outcomes (see solve-jobs.js); rejects with a TimeoutError
 //                                after timeoutMs (the worker is then restarted)
+//
+// The worker gets the package's wasm compiled (wasm.js: fetched and compiled once per page).
+// index.html may have started the worker already (window.flexlabBoot.worker, before any
+// module loaded): the first createSolver adopts it.
 import { runJobs } from './solve-jobs.js';
+import { wasmModule, initWorker } from './wasm.js';
 
 export class TimeoutError extends Error {}
+
+/** The worker index.html started (once): { worker, status (its ready/error message, if any) }. */
+function bootWorker() {
+  const boot = typeof window !== 'undefined' ? window.flexlabBoot : null;
+  if (!boot?.worker || boot.adopted) return null;
+  boot.adopted = true;
+  if (boot.failed || boot.status?.type === 'error') {
+    boot.worker.terminate();
+    return null;
+  }
+  return boot;
+}
 
 function startWorker() {
   return new Promise((resolve, reject) => {
     let w;
+    let boot = null;
     try {
-      w = new Worker(new URL('./solver-worker.js', import.meta.url), { type: 'module' });
+      boot = bootWorker();
+      w = boot?.worker ?? new Worker(new URL('./solver-worker.js', import.meta.url), { type: 'module' });
     } catch (e) {
       reject(e);
+      return;
+    }
+    if (boot?.status?.type === 'ready') {
+      resolve({ worker: w, version: boot.status.version });
       return;
     }
     const onMsg = (ev) => {
@@ -32,12 +55,14 @@ function startWorker() {
       w.terminate();
       reject(new Error(ev.message || 'the solver worker failed to start'));
     }, { once: true });
+    if (!boot) wasmModule().then((m) => initWorker(w, m)); // (the boot script has posted it)
   });
 }
 
 async function inPage() {
   const pkg = await import('./pkg/flexlab.js');
-  await pkg.default();
+  const m = await wasmModule();
+  await (m ? pkg.default({ module_or_path: m }).catch(() => pkg.default()) : pkg.default());
   return {
     version: pkg.version(),
     inWorker: false,

@@ -3,13 +3,19 @@
 // current equilibrium (λ = 1), so that each curve passes through the state on screen. It runs
 // beside the drag solver's worker, never in its way; a newer request supersedes an older one
 // at the next model boundary. No mechanics here beyond scaling the loads: the wasm `solve`.
+// The first message is { type: 'init', module }: the page's compiled WebAssembly.Module (the
+// wasm is fetched and compiled once per page, see wasm.js) or null (then fetched here).
 import init, { solve } from './pkg/flexlab.js';
 
 let latest = 0;
-const ready = init().then(
-  () => self.postMessage({ type: 'ready' }),
-  (e) => self.postMessage({ type: 'error', message: e?.message ?? String(e) }),
-);
+let ready = null;
+function start(module) {
+  const go = module ? init({ module_or_path: module }).catch(() => init()) : init();
+  return go.then(
+    () => self.postMessage({ type: 'ready' }),
+    (e) => self.postMessage({ type: 'error', message: e?.message ?? String(e) }),
+  );
+}
 
 const yieldNow = () => new Promise((r) => setTimeout(r, 0));
 
@@ -79,6 +85,11 @@ function sweepModel(job, lambdas, i0) {
 }
 
 self.onmessage = async (ev) => {
+  if (ev.data?.type === 'init') {
+    ready ??= start(ev.data.module);
+    return;
+  }
+  ready ??= start(null);
   const { seq, jobs, lambdas, i0 } = ev.data;
   latest = seq;
   await ready;

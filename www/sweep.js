@@ -4,6 +4,9 @@
 //   const sw = createSweeper({ timeoutMs, onResult(data | null, request) });
 //   sw.request({ key, jobs, lambdas, i0, meta });   // supersedes any request not yet answered
 //   sw.busy  -> a request is in flight;  sw.idle() -> nothing pending
+// The worker gets the page's compiled wasm (wasm.js): it is not fetched again.
+import { wasmModule, initWorker } from './wasm.js';
+
 export function createSweeper({ timeoutMs = 15000, onResult = () => {}, onState = () => {} } = {}) {
   let worker = null;
   let readyP = null;
@@ -30,6 +33,8 @@ export function createSweeper({ timeoutMs = 15000, onResult = () => {}, onState 
         ev.preventDefault?.();
         reject(new Error(ev.message || 'the sweep worker failed'));
       });
+      const w = worker;
+      wasmModule().then((m) => initWorker(w, m));
     });
     readyP.catch((e) => {
       broken = e?.message ?? String(e);
