@@ -20,9 +20,16 @@
 //           and the interval between animation frames (dropped = longer than 1.5 × 16.7 ms).
 //           Served cross-origin isolated (COOP/COEP), so the worker's timers tick at 5 µs.
 //
+// The page marks the frame that draws its first exact shape (performance.mark
+// 'flexlab:first-shape'); the startup part uses it. The drag part also keeps the page's own
+// per-round log (flexlabDebug.stats.log: per-model solve ms, handling ms, draw JS ms) as
+// `pageLog` in the JSON.
+//
 // Usage: node bench/browser-bench.mjs [--json FILE]. Environment: BENCH_SECONDS (solve
 // budget per case, default 0.5), CHROMIUM (default /usr/bin/chromium), DRAG_FRAMES (300),
-// STARTUP_RUNS (5), BROWSER_PARTS (e.g. "drag,startup"; default all).
+// STARTUP_RUNS (5), BROWSER_PARTS (e.g. "drag,startup"; default all), PAGE_QUERY (appended to
+// www/index.html, e.g. "?plots=0": the sweep plots off), DRAG_HEIGHT (viewport height of the
+// drag, default 900; e.g. 2600 puts the plots and tables on screen too).
 import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
@@ -78,7 +85,8 @@ function instrument() {
         const rec = { ts, start, end: performance.now(), name: cb.name || "anonymous" };
         let track = B.recording;
         if (B.recording) B.rafs.push(rec);
-        if (!B.firstShape && window.flexlabDebug?.state?.firstPicture && document.querySelector('#shape-exact')?.getAttribute('d')) {
+        const marked = performance.getEntriesByName?.('flexlab:first-shape').length > 0;
+        if (!B.firstShape && (marked || (window.flexlabDebug?.state?.firstPicture && document.querySelector('#shape-exact')?.getAttribute('d')))) {
           B.firstShape = rec;
           track = true;
         }
@@ -153,8 +161,9 @@ const quantile = (xs, p) => {
 const stats = (xs) => ({ n: xs.length, median: quantile(xs, 0.5), p99: quantile(xs, 0.99), max: xs.length ? Math.max(...xs) : null });
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
-async function newPage(browser) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
+const PAGE_QUERY = process.env.PAGE_QUERY ?? '';
+async function newPage(browser, height = 900) {
+  const context = await browser.newContext({ viewport: { width: 1280, height }, deviceScaleFactor: 1 });
   const page = await context.newPage();
   const problems = [];
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
@@ -183,7 +192,7 @@ async function startupPart(browser, server) {
     try {
       await page.addInitScript(instrument);
       server.log.length = 0;
-      await page.goto(`${server.url}www/index.html`);
+      await page.goto(`${server.url}www/index.html${PAGE_QUERY}`);
       await page.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
       await page.waitForFunction(() => window.__bench.firstShape?.paint, null, { timeout: 30000 });
       await sleep(300); // anything still loading after the first picture counts too
@@ -225,11 +234,11 @@ async function startupPart(browser, server) {
 }
 
 async function dragPart(browser, server) {
-  const { context, page, problems } = await newPage(browser);
+  const { context, page, problems } = await newPage(browser, Number(process.env.DRAG_HEIGHT ?? 900));
   server.isolated = true; // cross-origin isolated: the worker's per-job times tick at 5 µs, not 100 µs
   try {
     await page.addInitScript(instrument);
-    await page.goto(`${server.url}www/index.html`);
+    await page.goto(`${server.url}www/index.html${PAGE_QUERY}`);
     await page.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
     const inWorker = await page.evaluate(wrapSolver);
     await page.click('#preset-finger-closing');
@@ -251,10 +260,11 @@ async function dragPart(browser, server) {
     const box = await page.locator('#pad-handle-1').boundingBox();
     const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
     await page.mouse.move(c.x, c.y);
-    await page.evaluate(() => {
+    const seq0 = await page.evaluate(() => {
       const B = window.__bench;
       B.rafs.length = B.handled.length = B.rounds.length = 0;
       B.recording = true;
+      return window.flexlabDebug.stats.solveRounds ?? 0;
     });
     await page.mouse.down();
     const t0 = Date.now();
@@ -273,7 +283,18 @@ async function dragPart(browser, server) {
     await page.mouse.up();
     const seconds = (Date.now() - t0) / 1000;
     await settled().catch(() => {});
-    const after = await page.evaluate(() => ({ error: window.flexlabDebug.state.error?.text ?? null, stats: { ...window.flexlabDebug.stats, roundMs: undefined } }));
+    const after = await page.evaluate(() => ({ error: window.flexlabDebug.state.error?.text ?? null, stats: { ...window.flexlabDebug.stats, roundMs: undefined, log: undefined } }));
+    // the page's own per-round log (if it keeps one): the rounds of the drag
+    const log = await page.evaluate((s0) => (window.flexlabDebug.stats.log ?? []).filter((r) => r.seq > s0), seq0);
+    const pageLog = log.length
+      ? {
+          rounds: log.length,
+          solve: stats(log.map((r) => r.solveMs)),
+          handle: stats(log.map((r) => r.handleMs).filter(Number.isFinite)),
+          drawJs: stats(log.map((r) => r.drawMs).filter(Number.isFinite)),
+          panelUpdates: log.filter((r) => r.panel).length,
+        }
+      : null;
 
     // Animation frames: the rAF callbacks sharing one frame timestamp (the page's `frame` and
     // any other, e.g. plots), from the first callback's start to the paint marker.
@@ -340,6 +361,7 @@ async function dragPart(browser, server) {
       dropped: intervals.filter((x) => x > 1.5 * FRAME_MS).length,
       intervals: intervals.length,
       after,
+      pageLog,
       problems,
       isolated: await page.evaluate(() => self.crossOriginIsolated).catch(() => null),
       raw: process.env.BENCH_RAW ? B : undefined,
