@@ -1022,7 +1022,8 @@ function wireHandles() {
   svg.addEventListener('pointermove', (ev) => {
     const d = state.drag;
     if (!d || ev.pointerId !== d.pointerId) return;
-    const p = view.clientToWorld(ev.clientX, ev.clientY);
+    // (the drawing does not move during a drag: no layout forced per pointer move)
+    const p = view.clientToWorld(ev.clientX, ev.clientY, { cached: true });
     if (!p) return;
     const target = clampToWorld(ui().world, { x: p.x + d.offset.x, y: p.y + d.offset.y });
     if (d.kind === 'pad') {
@@ -1628,7 +1629,7 @@ function loadPlots() {
     },
   );
 }
-const sweep = { data: null, busy: false, error: null, busyTimer: 0, lastMs: null, count: 0, lastStart: -1e9, deferTimer: 0, deferred: false };
+const sweep = { data: null, busy: false, error: null, busyTimer: 0, lastMs: null, count: 0, lastStart: -1e9, deferTimer: 0, deferred: false, lastEnd: -1e9 };
 const SWEEP_PER_UNIT = 16; // λ grid points per unit of λ
 // while dragging, a sweep at most this often: the sweep worker shares the cores with the drag's solves
 const SWEEP_DRAG_INTERVAL_MS = 250;
@@ -1673,7 +1674,8 @@ function requestSweep() {
     sweep.deferred = true;
     return;
   }
-  const wait = sweep.lastStart + SWEEP_DRAG_INTERVAL_MS - performance.now();
+  // (and at most half the time of one core: after a sweep, a pause as long as it took)
+  const wait = Math.max(sweep.lastStart + SWEEP_DRAG_INTERVAL_MS, sweep.lastEnd + (sweep.lastMs ?? 0)) - performance.now();
   if ((state.drag || state.track) && (wait > 0 || sweeper.busy)) {
     sweep.deferTimer = setTimeout(() => {
       sweep.deferTimer = 0;
@@ -1711,6 +1713,7 @@ function onSweep(d, req) {
   sweep.error = null;
   sweep.count++;
   sweep.lastMs = d.totalMs;
+  sweep.lastEnd = performance.now();
   const sys = req.meta.sys;
   const Ls = sys.solverLength;
   const cu = sys.solverLength ** 3 / sys.solverEI;

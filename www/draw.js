@@ -166,6 +166,7 @@ export function createView(svg) {
     const w = rect?.width || svg.clientWidth || svg.getBoundingClientRect().width;
     const h = rect?.height || svg.clientHeight || svg.getBoundingClientRect().height;
     if (!w || !h) return;
+    inv = null;
     // with "meet" the scale is the smaller ratio
     k = Math.max(VB_W / w, VB_H / h);
     svg.style.setProperty('--k', k);
@@ -406,7 +407,10 @@ export function createView(svg) {
         h.id = pad.id;
         h.dataset.testid = pad.id;
       }
-      set(h, { transform: `translate(${n2(hx)} ${n2(hy)})`, 'aria-label': pad.label });
+      set(h, { transform: `translate(${n2(hx)} ${n2(hy)})` });
+      // the label (with the load's numbers) not at frame rate during a drag: it is for
+      // assistive technology, updated when the drag ends (the live region announces)
+      if (!frame.drag) set(h, { 'aria-label': pad.label });
       h.classList.toggle('dragging', frame.drag?.kind === 'pad' && frame.drag.index === i);
       h.classList.toggle('selected', !!pad.selected);
       show(h, !frame.editPoints);
@@ -429,11 +433,24 @@ export function createView(svg) {
     pts(frame.probes, probeHandles, 'probe');
   }
 
-  /** Client (CSS px) coordinates -> world (L). */
-  function clientToWorld(clientX, clientY) {
-    const ctm = svg.getScreenCTM();
-    if (!ctm) return null;
-    const pt = new DOMPoint(clientX, clientY).matrixTransform(ctm.inverse());
+  // getScreenCTM forces a layout after any DOM change: during a drag (pointer moves) the
+  // page asks with `cached`, and the matrix is measured once per drag (again after a
+  // scroll or a resize)
+  let inv = null;
+  const forget = () => {
+    inv = null;
+  };
+  window.addEventListener('scroll', forget, { capture: true, passive: true });
+  window.addEventListener('resize', forget, { passive: true });
+
+  /** Client (CSS px) coordinates -> world (L); `cached`: reuse the last measured matrix. */
+  function clientToWorld(clientX, clientY, { cached = false } = {}) {
+    if (!cached || !inv) {
+      const ctm = svg.getScreenCTM();
+      if (!ctm) return null;
+      inv = ctm.inverse();
+    }
+    const pt = new DOMPoint(clientX, clientY).matrixTransform(inv);
     return { x: (pt.x - ox) / S + world.x0, y: world.y1 - (pt.y - oy) / S };
   }
 
