@@ -109,6 +109,7 @@ let themeSelect = null;
 let rafId = 0;
 let solver = null;
 
+
 const ui = () => state.ui;
 const mech = () => state.ui.mech;
 
@@ -293,8 +294,9 @@ function startSolve() {
       state.busy = false;
       $('view').removeAttribute('aria-busy');
       if (state.track) state.track.fails = ok ? 0 : state.track.fails + 1;
-      // the first round was the exact model alone (the first picture): now the others
-      if (quick && ok) state.dirty = true;
+      // the first round was the exact model alone (the first picture): the others right
+      // after it is drawn (the frame loop starts them in the next frame)
+      if (quick && ok) state.followUp = true;
       // (the first picture's panel waits for the other models, right after: a cheaper first frame)
       rec.panel = quick && ok ? null : panelUpdate();
       if (interacting()) movePlotMarks();
@@ -463,7 +465,7 @@ function frame() {
   rafId = 0;
   stats.frames++;
   if (!state.ready) return;
-  if (!state.inFlight) {
+  if (!state.inFlight && solver) {
     if (state.track) trackStep();
     if (state.dirty) {
       state.dirty = false;
@@ -478,6 +480,10 @@ function frame() {
   if (stats.firstShapeMs == null && state.models.exact?.nd && state.shownMech) {
     stats.firstShapeMs = performance.now();
     performance.mark?.('flexlab:first-shape');
+  }
+  if (state.followUp && !state.inFlight) {
+    state.followUp = false;
+    state.dirty = true;
   }
   if (!interacting()) flushDeferred();
   if (!state.inFlight && (state.dirty || state.track)) schedule();
@@ -1197,6 +1203,7 @@ function applyPreset(p, { now = false } = {}) {
     state.dirty = false;
     startSolve();
     renderPanel({ light: true });
+    schedule(); // the grid, the clamp and the undeformed chain drawn while the worker solves
   } else {
     renderPanel();
     requestSolve();
