@@ -292,7 +292,7 @@ async function dragPart(browser, server) {
           solve: stats(log.map((r) => r.solveMs)),
           handle: stats(log.map((r) => r.handleMs).filter(Number.isFinite)),
           drawJs: stats(log.map((r) => r.drawMs).filter(Number.isFinite)),
-          panelUpdates: log.filter((r) => r.panel).length,
+          panelAtOnce: log.filter((r) => r.panel).length, // rounds whose handling updated the panel (else throttled)
         }
       : null;
 

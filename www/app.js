@@ -121,7 +121,20 @@ const mech = () => state.ui.mech;
 // part that is off screen not at all until the drag ends. When it ends everything is updated.
 const PANEL_DRAG_INTERVAL_MS = 100;
 const PLOTS_DRAG_INTERVAL_MS = 250;
-const interacting = () => !!(state.drag || state.track);
+const interacting = () => !!(state.drag || state.track || state.sliding);
+
+/** A slider dragged with a pointer is an interaction too (until the pointer lets go). */
+function wireSliding(sl) {
+  sl.addEventListener('pointerdown', () => {
+    state.sliding = true;
+  });
+  const end = () => {
+    if (!state.sliding) return;
+    state.sliding = false;
+    schedule(); // the frame loop brings the deferred parts up to date
+  };
+  for (const t of ['pointerup', 'pointercancel', 'change', 'blur']) sl.addEventListener(t, end);
+}
 const panel = { timer: 0, last: -1e9, pending: false, partial: false };
 const onScreen = new Map(); // element id -> intersects the viewport (IntersectionObserver)
 const visibleNow = (id) => onScreen.get(id) !== false;
@@ -889,11 +902,12 @@ function wireLoadInputs() {
     });
   }
   const sl = $('m-slider');
+  wireSliding(sl);
   sl.addEventListener('input', () => {
     setSelectedLoad({ m: Number(sl.value) });
     state.track = null;
     syncLoadInputs();
-    renderPanel();
+    panelUpdate();
     requestSolve();
   });
   sl.addEventListener('change', interactionEnded);
@@ -914,6 +928,7 @@ function selectPad(i) {
 
 function wireTendon() {
   const sl = $('tension-slider');
+  wireSliding(sl);
   sl.addEventListener('input', () => {
     if (!mech().tendon) return;
     mech().tendon.tension = Number(sl.value);
