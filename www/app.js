@@ -1762,12 +1762,15 @@ function onSweepState(busy) {
   const sec = $('plots');
   if (busy) {
     sweep.busyTimer = setTimeout(() => {
+      // not during a drag: sweeps follow one another there, and the fading would repaint the plots
+      if (interacting()) return;
       sec.setAttribute('aria-busy', 'true');
       $('sweep-status').textContent = 'updating…';
     }, 200);
   } else {
-    sec.setAttribute('aria-busy', 'false');
-    $('sweep-status').textContent = sweep.error ? `Load sweep failed: ${sweep.error}` : '';
+    if (sec.getAttribute('aria-busy') !== 'false') sec.setAttribute('aria-busy', 'false');
+    const t = sweep.error ? `Load sweep failed: ${sweep.error}` : '';
+    if ($('sweep-status').textContent !== t) $('sweep-status').textContent = t;
   }
 }
 
@@ -1820,9 +1823,23 @@ function plotCurves({ withCurves = true } = {}) {
   return { data, curves, current: cur, labels, lambdas: data?.lambdas ?? [] };
 }
 
-/** After a solve during a drag: the plots' markers follow in place, else a (throttled) redraw. */
+/**
+ * After a solve during a drag: the plots' markers follow in place (at most every
+ * PANEL_DRAG_INTERVAL_MS, like the tables: three small SVGs repainted every frame would cost
+ * the drawing its frames), else a (throttled) redraw.
+ */
+const marks = { timer: 0, last: -1e9 };
 function movePlotMarks() {
-  if (!plots) return;
+  if (!plots || marks.timer) return;
+  const wait = marks.last + PANEL_DRAG_INTERVAL_MS - performance.now();
+  if (wait > 0) {
+    marks.timer = setTimeout(() => {
+      marks.timer = 0;
+      if (interacting()) movePlotMarks();
+    }, wait);
+    return;
+  }
+  marks.last = performance.now();
   const cv = plotCurves({ withCurves: false });
   if (!plots.moveMarks({ data: cv?.data ?? null, current: cv?.current ?? null, visible: ui().visible })) renderPlots();
 }

@@ -404,16 +404,21 @@ function movePoints(drawn, prev, points) {
     if (X < left - 1 || X > left + pw + 1 || Y < top - 1 || Y > top + ph + 1) return false;
     moves.push([pe, p, X, Y]);
   }
+  // (only what changed is written: an unchanged write still invalidates style)
+  const put = (e, k, v) => {
+    const s = String(v);
+    if (e.getAttribute(k) !== s) e.setAttribute(k, s);
+  };
   for (const [pe, p, X, Y] of moves) {
-    pe.m.setAttribute('d', markerPath(p.shape ?? 'circle', X, Y, p.size ?? 4.5));
-    for (const [k, v] of Object.entries(p.data ?? {})) pe.m.setAttribute(`data-${k}`, String(v));
-    const title = pe.m.querySelector('title');
+    put(pe.m, 'd', markerPath(p.shape ?? 'circle', X, Y, p.size ?? 4.5));
+    for (const [k, v] of Object.entries(p.data ?? {})) put(pe.m, `data-${k}`, v);
+    const title = pe.m.firstElementChild;
     if (title && title.textContent !== (p.title ?? '')) title.textContent = p.title ?? '';
     if (pe.t) {
       const right = X > left + pw * 0.7;
-      pe.t.setAttribute('x', X + (right ? -7 : 7));
-      pe.t.setAttribute('y', Y - 7);
-      pe.t.setAttribute('text-anchor', right ? 'end' : 'start');
+      put(pe.t, 'x', X + (right ? -7 : 7));
+      put(pe.t, 'y', Y - 7);
+      put(pe.t, 'text-anchor', right ? 'end' : 'start');
       if (pe.t.textContent !== p.label) pe.t.textContent = p.label;
     }
   }
