@@ -18,6 +18,8 @@ out=target/npm/flexlab
 rm -rf "$out"
 mkdir -p "$out"
 cp www/pkg/flexlab.js www/pkg/flexlab_bg.wasm www/pkg/flexlab.d.ts npm/node.js npm/README.md "$out/"
+# wasm-bindgen's inline JS snippets (imported by flexlab.js)
+[ -d www/pkg/snippets ] && cp -r www/pkg/snippets "$out/"
 [ -f LICENSE ] && cp LICENSE "$out/"
 # package.json: the version and description from Cargo.toml
 node - "$version" "$out/package.json" <<'JS'
@@ -41,7 +43,7 @@ const pkg = {
     './flexlab_bg.wasm': './flexlab_bg.wasm',
     './package.json': './package.json',
   },
-  files: ['flexlab.js', 'flexlab.d.ts', 'flexlab_bg.wasm', 'node.js', 'README.md'],
+  files: ['flexlab.js', 'flexlab.d.ts', 'flexlab_bg.wasm', 'node.js', 'README.md', 'snippets'],
   sideEffects: ['./node.js'],
   engines: { node: '>=18' },
   keywords: ['flexure', 'elastica', 'compliant mechanism', 'wasm'],

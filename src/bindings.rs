@@ -26,12 +26,53 @@ struct Previous {
     state: Option<State>,
 }
 
+// A bounded walk over a JS value before it is deserialized: at most `maxValues` values and
+// `maxDepth` levels, no cycles. It bounds the work of the deserializer (and of the value's
+// description in an error message) whatever the input: deeply nested, shared or enormous.
+#[wasm_bindgen(inline_js = r#"
+export function flexlab_check(value, maxValues, maxDepth) {
+  let seen = 0;
+  const open = new Set();
+  const walk = (v, depth) => {
+    if (++seen > maxValues) throw new RangeError(`too large: more than ${maxValues} values`);
+    if (depth > maxDepth) throw new RangeError(`nested deeper than ${maxDepth} levels`);
+    if (v === null || (typeof v !== 'object' && typeof v !== 'function')) return;
+    if (open.has(v)) throw new TypeError('contains a cycle (an object that contains itself)');
+    open.add(v);
+    for (const k of Object.keys(v)) walk(v[k], depth + 1);
+    open.delete(v);
+  };
+  walk(value, 0);
+}
+"#)]
+extern "C" {
+    #[wasm_bindgen(catch)]
+    fn flexlab_check(value: &JsValue, max_values: u32, max_depth: u32) -> Result<(), JsValue>;
+}
+
+/// Most values (numbers, strings, array entries, object fields) read from one argument.
+const MAX_VALUES: u32 = 50_000;
+/// Deepest nesting read from one argument (the formats nest six levels at most).
+const MAX_DEPTH: u32 = 32;
+
+/// Deserialize an argument (serde-wasm-bindgen), after the bounded walk `flexlab_check`,
+/// with the path of the first bad field in the error.
 fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T, JsError> {
+    let name = if root.is_empty() { "scenario" } else { root };
+    if let Err(e) = flexlab_check(&value, MAX_VALUES, MAX_DEPTH) {
+        let why = js_sys::Reflect::get(&e, &"message".into())
+            .ok()
+            .and_then(|m| m.as_string())
+            .unwrap_or_else(|| "could not be read".into());
+        return Err(JsError::new(&format!("{name}: {why}")));
+    }
     let de = serde_wasm_bindgen::Deserializer::from(value);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
         let field = if path == "." {
-            root.to_string()
+            name.to_string()
+        } else if path.starts_with('[') {
+            format!("{name}{path}")
         } else if root.is_empty() {
             path
         } else {
@@ -41,24 +82,59 @@ fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T
     })
 }
 
+/// A small object with only `keys` of `value` (e.g. the warm-start part of a previous
+/// result), so that the rest is never read or converted.
+fn slim(value: &JsValue, keys: &[&str], root: &str) -> Result<JsValue, JsError> {
+    if !value.is_object() {
+        return Err(JsError::new(&format!("{root}: expected an object")));
+    }
+    let out = js_sys::Object::new();
+    for k in keys {
+        let k = JsValue::from_str(k);
+        let v = js_sys::Reflect::get(value, &k)
+            .map_err(|_| JsError::new(&format!("{root}: could not be read")))?;
+        if !v.is_undefined() {
+            let _ = js_sys::Reflect::set(&out, &k, &v);
+        }
+    }
+    Ok(out.into())
+}
+
 /// Deserializer messages in plain words: "invalid type: unit value, expected f64" becomes
 /// "must be a number, got null".
 fn plain(msg: &str) -> String {
     let msg = msg.trim_start_matches("Error: ");
     if let Some(rest) = msg.strip_prefix("invalid type: ") {
         if let Some((got, expected)) = rest.split_once(", expected ") {
-            let got = got
-                .replace("unit value", "null")
-                .replace("floating point", "number");
+            // serde-wasm-bindgen prints other JS values in full ("JsValue(Object({...}))"):
+            // name their kind instead.
+            let got = if got.starts_with("JsValue(Object(") {
+                "an object".to_string()
+            } else if got.starts_with("JsValue([") {
+                "an array".to_string()
+            } else if got.starts_with("JsValue(") {
+                "a value of another type".to_string()
+            } else {
+                got.replace("unit value", "null")
+                    .replace("floating point", "number")
+            };
             let expected = match expected {
                 "f64" | "i64" | "u64" | "f32" => "a number",
                 e if e.starts_with("a sequence") || e.starts_with("an array") => "an array",
                 e => e,
             };
-            return format!("must be {expected}, got {got}");
+            return format!("must be {expected}, got {}", clip(&got));
         }
     }
-    msg.to_string()
+    clip(msg)
+}
+
+/// At most 200 characters of a message part (a long string given where a number belongs).
+fn clip(s: &str) -> String {
+    match s.char_indices().nth(200) {
+        Some((i, _)) => format!("{}…", &s[..i]),
+        None => s.to_string(),
+    }
 }
 
 /// Solve a scenario (see the README for the format). `previous`, optional, is an earlier
@@ -71,7 +147,7 @@ pub fn solve(
     )]
     previous: JsValue,
 ) -> Result<JsValue, JsError> {
-    if !scenario.is_object() {
+    if !scenario.is_object() || js_sys::Array::is_array(&scenario) {
         return Err(JsError::new("scenario: expected an object"));
     }
     let scenario: Scenario = from_js(scenario, "")?;
@@ -81,7 +157,10 @@ pub fn solve(
     let warm = if previous.is_undefined() || previous.is_null() {
         None
     } else {
-        let p: Previous = from_js(previous, "previous")?;
+        let p: Previous = from_js(
+            slim(&previous, &["model", "state"], "previous")?,
+            "previous",
+        )?;
         p.state
             .filter(|_| {
                 p.model
@@ -94,7 +173,7 @@ pub fn solve(
 }
 
 fn validate(scenario: JsValue) -> Result<crate::scenario::Validated, JsError> {
-    if !scenario.is_object() {
+    if !scenario.is_object() || js_sys::Array::is_array(&scenario) {
         return Err(JsError::new("scenario: expected an object"));
     }
     let scenario: Scenario = from_js(scenario, "")?;
@@ -211,7 +290,7 @@ pub fn rig_statics(
     let warm = if previous.is_undefined() || previous.is_null() {
         None
     } else {
-        Some(from_js::<Prev>(previous, "previous")?.unknowns)
+        Some(from_js::<Prev>(slim(&previous, &["unknowns"], "previous")?, "previous")?.unknowns)
     };
     let state = rig
         .statics(rods, warm.as_deref())

@@ -695,7 +695,10 @@ impl Chain {
                 // Exact load continuation from the unloaded chain.
                 let (mut lambda, mut p) = (0.0f64, vec![0.0; n]);
                 let mut dl = (2.0 / (1.0 + self.load_size())).min(1.0);
-                while lambda < 1.0 && dl > 1e-5 {
+                while lambda < 1.0
+                    && dl > 1e-5
+                    && iterations <= crate::generalised::ITERATION_BUDGET
+                {
                     let lt = (lambda + dl).min(1.0);
                     match self.exact_newton(&p, lt, &mut iterations) {
                         Some((pn, ev)) => {

@@ -1,0 +1,180 @@
+// Hostile input through the JS boundary (wasm under Node): random and hostile values for
+// every export — NaN, ±Infinity, huge and tiny numbers, wrong types, empty and enormous
+// arrays, deep nesting, cycles, getters that throw, proxies — must either return a result
+// or throw an Error whose message names the field; never a wasm trap (RuntimeError), never a
+// hang. After FLEXLAB_FUZZ_CALLS (default 10 000) such calls, the same module instance still
+// gives the right answer on the reference cases.
+//
+// Run: node --test tests/node/  (make test-node). A longer run: FLEXLAB_FUZZ_CALLS=200000.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+const pkgDir = path.join(root, 'www', 'pkg');
+const flexlab = await import(pathToFileURL(path.join(pkgDir, 'flexlab.js')).href);
+const wasm = flexlab.initSync({ module: fs.readFileSync(path.join(pkgDir, 'flexlab_bg.wasm')) });
+const { solve, equilibria, loadPath } = flexlab;
+
+const CALLS = Number(process.env.FLEXLAB_FUZZ_CALLS ?? 10000);
+const SEED = Number(process.env.FLEXLAB_FUZZ_SEED ?? 20261212);
+
+/** Small deterministic PRNG (mulberry32), so a failure is reproducible from the seed. */
+function rng(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+function deep(depth) {
+  let v = {};
+  for (let i = 0; i < depth; i++) v = { flexure: v, a: [v] };
+  return v;
+}
+
+function makeGen(random) {
+  const pick = (xs) => xs[Math.floor(random() * xs.length)];
+  const numbers = [0, -0, 1, -1, 0.5, 3, -7, 1e-300, -1e-300, 5e-324, 1e300, -1e300, 1e6, 1e4,
+    NaN, Infinity, -Infinity, Number.MAX_VALUE, Number.EPSILON, 2 ** 53, 64, 65, 256, 257, 1e9];
+  const junk = () => pick([() => null, () => undefined, () => true, () => false, () => '', () => '1',
+    () => 'exact', () => 'NaN', () => [], () => ({}), () => [1, 2], () => [[]], () => ({ x: 1 }), () => () => 1,
+    () => Symbol('s'), () => 10n, () => new Date(0), () => new Float64Array(2), () => deep(50), () => deep(2000),
+    () => new Array(100000).fill(0), () => Object.create(null)])();
+  // Some of the scenarios are well formed with finite, possibly extreme, numbers: those
+  // must solve (converged or not), not just be rejected.
+  let clean = false;
+  const finite = () => (random() < 0.95 ? (random() - 0.5) * pick([1, 10, 40]) : pick([0, 1e-300, -1e-300]));
+  const num = () => (clean ? finite() : random() < 0.7 ? (random() - 0.5) * pick([1, 10, 1000]) : random() < 0.7 ? pick(numbers) : junk());
+  const maybe = (f, p = 0.85) => (clean || random() < p ? f() : junk());
+  const arr2 = () => maybe(() => (random() < 0.9 ? [num(), num()] : pick([[], [num()], [num(), num(), num()]])));
+  const seg = () => maybe(() => (random() < 0.6
+    ? { flexure: { length: maybe(() => (random() < 0.8 ? 0.2 + 2 * random() : num())), ei: maybe(() => (random() < 0.8 ? 0.1 + 3 * random() : num())) } }
+    : random() < 0.8 ? { rigid: { length: maybe(() => 3 * random()), angle: maybe(num) } }
+      : pick([{ flexure: {} }, { rigid: {} }, { beam: { length: 1 } }, { flexure: { length: 1, ei: 1 }, rigid: { length: 1 } }])));
+  // Short lists of generated entries, or (rarely) enormous lists of one plain entry.
+  const list = (f, max) => maybe(() => {
+    if (random() < 0.97) return Array.from({ length: Math.floor(random() * max) }, f);
+    const one = { segment: 0, at: [0, 0], force: [0, 1], flexure: { length: 1, ei: 1 } };
+    return new Array(pick([0, 65, 1000, 100000])).fill(one);
+  });
+  const point = (n) => maybe(() => ({ segment: maybe(() => Math.floor(random() * (n + 3)) - 2), at: random() < 0.3 ? undefined : arr2() }));
+  const scenario = () => {
+    clean = random() < 0.15;
+    const nseg = 1 + Math.floor(random() * 4);
+    const s = {
+      model: maybe(() => pick(clean ? ['exact', 'scm', 'cc', 'prb', 'fem'] : ['exact', 'scm', 'cc', 'prb', 'fem', 'Exact', 'shell', ''])),
+      options: maybe(() => ({ modes: maybe(() => pick([1, 3, 8, 12, 13, 0, 2.5, -1, 1e9])), elements: maybe(() => pick([1, 16, 64, 256, 257, 0, 0.5, 1e12])) }), 0.5),
+      segments: random() < 0.9 ? Array.from({ length: nseg }, seg) : list(seg, 5),
+      loads: list(() => maybe(() => ({ segment: maybe(() => Math.floor(random() * (nseg + 2)) - 1), at: arr2(), force: arr2(), moment: maybe(num) })), 3),
+      probes: list(() => point(nseg), 3),
+    };
+    if (random() < 0.3) s.tendon = maybe(() => ({ tension: maybe(num), route: list(() => point(nseg), 5) }));
+    if (random() < 0.1) s.base = maybe(() => ({ x: num(), y: num(), angle: num() }));
+    if (clean) return s;
+    if (random() < 0.05) s.extra = deep(5000);
+    if (random() < 0.05) delete s[pick(['segments', 'loads', 'model'])];
+    return random() < 0.03 ? junk() : s;
+  };
+  const previous = () => pick([undefined, null, {}, { state: { q: [NaN] } }, { state: { q: new Array(5000).fill(1) } },
+    { model: 'scm', state: { q: [1e300, -1e300, 3] } }, { state: 5 }, 'x', { state: { q: [1, 'a'] } }]);
+  return { scenario, previous, junk, random, pick };
+}
+
+/** JSON for the trace, tolerant of cycles, BigInt and huge arrays. */
+function safe(v) {
+  try {
+    const t = JSON.stringify(v, (k, x) => (typeof x === 'bigint' ? `${x}n` : Array.isArray(x) && x.length > 8 ? `[array ${x.length}]` : x));
+    return t && t.length > 2000 ? `${t.slice(0, 2000)}…` : t;
+  } catch (e) {
+    return `(${e.message})`;
+  }
+}
+
+const FIELDS = /^(scenario|previous|options|model|base|segments|loads|probes|tendon)\b/;
+
+/** Calls f; a result must be an object with a known status, an error must name a field. */
+function check(what, f) {
+  let r;
+  try {
+    r = f();
+  } catch (e) {
+    assert.ok(e instanceof Error, `${what}: threw a non-Error ${String(e)}`);
+    assert.ok(!(e instanceof WebAssembly.RuntimeError), `${what}: wasm trap ${e.message}`);
+    assert.match(e.message, FIELDS, `${what}: error does not name a field: ${e.message}`);
+    return 'error';
+  }
+  assert.equal(typeof r, 'object', `${what}: result is an object`);
+  return 'result';
+}
+
+function reference() {
+  const s = { model: 'exact', segments: [{ flexure: { length: 1, ei: 1 } }], loads: [{ segment: 0, force: [0, 0.001] }], probes: [{ segment: 0 }] };
+  const r = solve(s);
+  // Small-deflection closed form: tip deflection F L³ / 3EI, compliance L³/3EI.
+  assert.equal(r.status, 'converged');
+  assert.ok(Math.abs(r.tip.y - 0.001 / 3) < 1e-9, `tip y ${r.tip.y}`);
+  assert.ok(Math.abs(r.probes[0].compliance[1][1] - 1 / 3) < 1e-6);
+  return r;
+}
+
+/** The rectangular elastica of paper 001 (tip angle 45° ... exactly the README's case). */
+function elastica() {
+  const s = { model: 'exact', segments: [{ flexure: { length: 1, ei: 1 } }], loads: [{ segment: 0, force: [0, 2] }] };
+  return solve(s).tip;
+}
+
+test(`${CALLS} hostile calls never trap and errors name the field; the module stays right`, { timeout: 600_000 }, () => {
+  const before = reference();
+  const tip0 = elastica();
+  const g = makeGen(rng(SEED));
+  const counts = { result: 0, error: 0 };
+  let slowest = { ms: 0, what: '' };
+  let memMid = 0;
+  for (let i = 0; i < CALLS; i++) {
+    if (i === Math.floor(CALLS / 4)) memMid = wasm.memory.buffer.byteLength;
+    const which = g.random();
+    const t = performance.now();
+    let what;
+    if (which < 0.9) {
+      const s = g.scenario();
+      const p = g.random() < 0.2 ? g.previous() : undefined;
+      what = `call ${i} solve`;
+      if (Number(process.env.FLEXLAB_FUZZ_DUMP) === i) console.log(`# ${what} input ${safe(s)} previous ${safe(p)}`);
+      counts[check(what, () => solve(s, p))]++;
+    } else if (which < 0.95) {
+      const s = g.scenario();
+      what = `call ${i} equilibria`;
+      counts[check(what, () => equilibria(s, g.random() < 0.5 ? { max_angle: g.pick([1, 6.3, NaN, -1, 1e9, 'x']) } : undefined))]++;
+    } else {
+      const s = g.scenario();
+      what = `call ${i} loadPath`;
+      counts[check(what, () => loadPath(s, g.random() < 0.5 ? { max: g.pick([1, 2, NaN, 0, 1e9]), steps: g.pick([2, 60, 2000, 2001, 0.5, NaN]) } : undefined))]++;
+    }
+    const ms = performance.now() - t;
+    if (process.env.FLEXLAB_FUZZ_TRACE) console.log(`# ${what}: ${ms.toFixed(1)} ms, heap ${(process.memoryUsage().heapUsed / 2 ** 20).toFixed(0)} MB`);
+    if (ms > slowest.ms) slowest = { ms, what };
+  }
+  // Cycles and throwing getters: rejected with an error, the module survives.
+  const cyc = { segments: [] };
+  cyc.segments.push(cyc);
+  check('cycle', () => solve(cyc));
+  const trap = { get segments() { throw new Error('getter'); } };
+  try { solve(trap); } catch (e) { assert.ok(!(e instanceof WebAssembly.RuntimeError), 'getter: wasm trap'); }
+  check('proxy', () => solve(new Proxy({}, { get: () => 1 })));
+
+  // Memory: the wasm instance's linear memory must stop growing (no leak per call).
+  const memEnd = wasm.memory.buffer.byteLength;
+  assert.ok(memEnd <= Math.max(2 * memMid, memMid + 32 * 2 ** 20), `wasm memory grew from ${memMid} to ${memEnd} bytes`);
+  const after = reference();
+  assert.deepEqual(after.tip, before.tip, 'reference case bit-identical after the hostile calls');
+  assert.deepEqual(elastica(), tip0, 'rectangular elastica bit-identical after the hostile calls');
+  console.log(`# ${CALLS} calls: ${counts.result} results, ${counts.error} errors; slowest ${slowest.ms.toFixed(1)} ms (${slowest.what}); wasm memory ${memMid} -> ${memEnd} bytes, JS heap ${(process.memoryUsage().heapUsed / 2 ** 20).toFixed(0)} MB`);
+  assert.ok(counts.result > CALLS / 100, `the generator also produces solvable scenarios (${counts.result})`);
+});
