@@ -332,9 +332,7 @@ impl Chain {
         match model {
             ChainModel::Discretised(d) => {
                 let mut sol = self.solve_discretised(d, warm);
-                let q = std::mem::take(&mut sol.state);
-                sol.message = with_validity(d, sol.message.take(), q.chunks(d.dofs()));
-                sol.state = q;
+                sol.message = with_validity(d, sol.message.take(), sol.state.chunks(d.dofs()));
                 sol
             }
             ChainModel::Exact => self.solve_exact(warm),
