@@ -34,6 +34,23 @@ const D: usize = 17;
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct ExactElastica;
 
+impl ExactElastica {
+    /// The equilibrium by multiple shooting alone, whatever the load (the path
+    /// [`FlexureModel::equilibrium`] takes past [`CLOSED_SINGLE_MAX_FORCE`]); for comparing
+    /// the two shooting methods. At least two segments.
+    pub fn multiple_shooting(
+        &self,
+        flexure: &Flexure,
+        loads: &[TipLoad],
+        warm: Option<&[f64]>,
+    ) -> Equilibrium {
+        let (l, fs) = (flexure.length(), flexure.force_scale());
+        let nd: Vec<TipLoad> = loads.iter().map(|t| t.nondimensional(l, fs)).collect();
+        let m = multishoot::segment_count(&nd).max(2);
+        multi_equilibrium(flexure, &nd, warm, m)
+    }
+}
+
 /// One integration of the elastica from the base (non-dimensional).
 #[derive(Debug, Clone)]
 pub struct Shot {
@@ -203,13 +220,23 @@ fn scale(loads: &[TipLoad]) -> f64 {
 
 /// Newton's method on r(κ₀) from `k0`, at non-dimensional loads.
 fn newton(k0: f64, loads: &[TipLoad], iters: &mut usize) -> Option<Root> {
+    newton_by(k0, loads, iters, |k, a, b| shoot(k, a, b, false).ok())
+}
+
+/// [`newton`] with shots from `shoot` (`None` ends the iteration).
+fn newton_by(
+    k0: f64,
+    loads: &[TipLoad],
+    iters: &mut usize,
+    shoot: impl Fn(f64, f64, f64) -> Option<Shot>,
+) -> Option<Root> {
     let f = total_force(loads);
     let bound = kappa_bound(loads);
     let tol = 1e-11 * scale(loads);
     let mut k = k0;
     for _ in 0..40 {
         *iters += 1;
-        let shot = shoot(k, f[0], f[1], false).ok()?;
+        let shot = shoot(k, f[0], f[1])?;
         let (r, dr, _) = residual(&shot, loads);
         if !r.is_finite() {
             return None;
@@ -231,7 +258,7 @@ fn newton(k0: f64, loads: &[TipLoad], iters: &mut usize) -> Option<Root> {
         }
         k += step;
         if step.abs() <= 1e-14 * (1.0 + k.abs()) {
-            let shot = shoot(k, f[0], f[1], false).ok()?;
+            let shot = shoot(k, f[0], f[1])?;
             let (r, dr, _) = residual(&shot, loads);
             return (r.abs() <= 1e3 * tol).then_some(Root {
                 kappa0: k,
@@ -508,6 +535,9 @@ impl FlexureModel for ExactElastica {
         let nd: Vec<TipLoad> = loads.iter().map(|t| t.nondimensional(l, fs)).collect();
         let m = multishoot::segment_count(&nd);
         if m > 1 {
+            if let Some(eq) = closed_single(flexure, &nd, warm) {
+                return eq;
+            }
             return multi_equilibrium(flexure, &nd, warm, m);
         }
         let solved = solve_nd(&nd, warm);
@@ -527,6 +557,56 @@ impl FlexureModel for ExactElastica {
         };
         from_root(flexure, &nd, &root, solved.iterations, solved.message)
     }
+}
+
+/// Largest non-dimensional force |F|L²/EI (ω = √|F| = 10) at which simple shooting is
+/// tried before multiple shooting, when the closed form applies: the closed form does not
+/// amplify errors by e^ω as an integration from the base does.
+pub const CLOSED_SINGLE_MAX_FORCE: f64 = 100.0;
+
+/// Simple shooting in closed form for a load past the simple-shooting range of the ODE
+/// (|F| ≤ [`CLOSED_SINGLE_MAX_FORCE`]): Newton from the warm start (κ₀, the first entry of
+/// either state layout), else load continuation from the straight beam that stays on the
+/// stable branch (a step landing on an unstable root is halved, down to 1/1000 of the
+/// load), every shot in closed form. `None` — multiple shooting decides — when that does
+/// not reach the full load on a stable root, or the closed form does not apply on the way.
+fn closed_single(flexure: &Flexure, nd: &[TipLoad], warm: Option<&[f64]>) -> Option<Equilibrium> {
+    let f = total_force(nd);
+    if !CLOSED_FORM || f[0].hypot(f[1]) > CLOSED_SINGLE_MAX_FORCE {
+        return None;
+    }
+    let mut iters = 0;
+    let closed = |k, a, b| crate::elastica_closed::shoot_closed(k, a, b, false);
+    let warm_k0 = warm
+        .and_then(|w| w.first().copied())
+        .filter(|k| k.is_finite());
+    if let Some(root) = warm_k0.and_then(|k| newton_by(k, nd, &mut iters, closed)) {
+        if root.stable() {
+            return Some(from_root(flexure, nd, &root, iters, None));
+        }
+    }
+    let (mut lambda, mut k, mut slope) = (0.0f64, 0.0f64, 0.0f64);
+    let mut dl = (2.0 / scale(nd)).min(1.0);
+    let root = loop {
+        let lt = (lambda + dl).min(1.0);
+        let here = scaled(nd, lt);
+        match newton_by(k + slope * (lt - lambda), &here, &mut iters, closed).filter(Root::stable) {
+            Some(root) if lt >= 1.0 => break root,
+            Some(root) => {
+                lambda = lt;
+                k = root.kappa0;
+                slope = tangent(&root, nd, lambda);
+                dl = (dl * 2.0).min(1.0);
+            }
+            None => {
+                dl *= 0.5;
+                if dl < 1e-3 {
+                    return None;
+                }
+            }
+        }
+    };
+    Some(from_root(flexure, nd, &root, iters, None))
 }
 
 /// The equilibrium (user units) of a converged simple-shooting root under non-dimensional

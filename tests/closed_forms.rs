@@ -292,23 +292,70 @@ fn large_loads_satisfy_the_first_integral() {
     }
 }
 
-/// The multiple-shooting compliance agrees with finite differences of full solves.
+/// Past the ODE's simple-shooting range the compliance agrees with finite differences of
+/// full solves, both on the closed-form simple-shooting path (|F| ≤ 100, state = [κ₀]) and
+/// on the multiple-shooting path beyond it.
 #[test]
 fn large_load_compliance_matches_finite_differences() {
-    let base = [5.0, 40.0, 1.0];
-    let eq = exact_at(base);
-    assert!(eq.state.len() > 1, "expected the multiple-shooting path");
-    let fd = fd_tip_compliance(base, 1e-4);
-    for j in 0..3 {
-        for i in 0..3 {
-            assert!(
-                (eq.tip_compliance[(i, j)] - fd[i][j]).abs() < 1e-7 * (1.0 + fd[i][j].abs()),
-                "C[{i}{j}] {} vs {}",
-                eq.tip_compliance[(i, j)],
-                fd[i][j]
-            );
+    for (base, multiple) in [([5.0, 40.0, 1.0], false), ([20.0, 150.0, 2.0], true)] {
+        let eq = exact_at(base);
+        assert_eq!(eq.status, Status::Converged, "{base:?}");
+        assert_eq!(eq.state.len() > 1, multiple, "{base:?}: path taken");
+        let fd = fd_tip_compliance(base, 1e-4);
+        for j in 0..3 {
+            for i in 0..3 {
+                assert!(
+                    (eq.tip_compliance[(i, j)] - fd[i][j]).abs() < 1e-7 * (1.0 + fd[i][j].abs()),
+                    "{base:?}: C[{i}{j}] {} vs {}",
+                    eq.tip_compliance[(i, j)],
+                    fd[i][j]
+                );
+            }
         }
     }
+}
+
+/// Closed-form simple shooting and multiple shooting agree where both apply
+/// (9 < |F| ≤ 100): same branch, same tip to 1e-10, same compliance to 1e-8.
+#[test]
+fn closed_simple_shooting_agrees_with_multiple_shooting() {
+    for w in [
+        [0.0, 10.0, 0.0],
+        [0.0, 20.0, 0.0],
+        [-30.0, 5.0, 0.0],
+        [5.0, 40.0, 1.0],
+        [0.0, -95.0, 3.0],
+    ] {
+        let single = exact_at(w);
+        let many =
+            ExactElastica.multiple_shooting(&unit(), &[TipLoad::at_tip(w[0], w[1], w[2])], None);
+        assert_eq!(single.state.len(), 1, "{w:?}: expected simple shooting");
+        assert_eq!(many.status, Status::Converged, "{w:?}");
+        let d = (single.tip.x - many.tip.x)
+            .abs()
+            .max((single.tip.y - many.tip.y).abs())
+            .max((single.tip.angle - many.tip.angle).abs());
+        assert!(
+            d < 1e-10,
+            "{w:?}: tips differ by {d:e}: {:?} vs {:?}",
+            single.tip,
+            many.tip
+        );
+        let dc = (single.tip_compliance - many.tip_compliance).amax();
+        assert!(
+            dc < 1e-8 * (1.0 + many.tip_compliance.amax()),
+            "{w:?}: compliance differs by {dc:e}"
+        );
+    }
+    // Compression far past buckling with a small positive end moment: the load path from
+    // the straight beam buckles the way the moment bends it (θ > 0) and stays on that
+    // stable branch (folded back past θ = π).
+    let eq = exact_at([-60.0, 0.0, 0.5]);
+    assert!(
+        eq.stable && eq.tip.angle > 3.0 && eq.tip.y > 0.0,
+        "{:?}",
+        eq.tip
+    );
 }
 
 /// The exact equilibrium of the unit flexure under tip wrench w = (fx, fy, m).
