@@ -27,20 +27,28 @@ struct Previous {
 }
 
 // A bounded walk over a JS value before it is deserialized: at most `maxValues` values and
-// `maxDepth` levels, no cycles. It bounds the work of the deserializer (and of the value's
+// `maxDepth` levels (so no cycles: one is named when the depth runs out on it). It bounds the work of the deserializer (and of the value's
 // description in an error message) whatever the input: deeply nested, shared or enormous.
 #[wasm_bindgen(inline_js = r#"
 export function flexlab_check(value, maxValues, maxDepth) {
   let seen = 0;
-  const open = new Set();
+  const path = [];
   const walk = (v, depth) => {
     if (++seen > maxValues) throw new RangeError(`too large: more than ${maxValues} values`);
-    if (depth > maxDepth) throw new RangeError(`nested deeper than ${maxDepth} levels`);
     if (v === null || (typeof v !== 'object' && typeof v !== 'function')) return;
-    if (open.has(v)) throw new TypeError('contains a cycle (an object that contains itself)');
-    open.add(v);
-    for (const k of Object.keys(v)) walk(v[k], depth + 1);
-    open.delete(v);
+    if (depth >= maxDepth) {
+      // a cycle also ends here: say which it is
+      if (path.includes(v)) throw new TypeError('contains a cycle (an object that contains itself)');
+      throw new RangeError(`nested deeper than ${maxDepth} levels`);
+    }
+    path.push(v);
+    if (Array.isArray(v)) {
+      for (let i = 0, n = v.length; i < n; i++) walk(v[i], depth + 1);
+    } else {
+      const keys = Object.keys(v);
+      for (let i = 0; i < keys.length; i++) walk(v[keys[i]], depth + 1);
+    }
+    path.pop();
   };
   walk(value, 0);
 }

@@ -27,12 +27,13 @@ impl FlexlabError {
 }
 
 /// Check that `value` is finite; name `field` otherwise.
-pub fn finite(field: &str, value: f64) -> Result<f64, FlexlabError> {
+/// `field` is formatted only on error (pass `format_args!` for a composed name).
+pub fn finite(field: impl std::fmt::Display, value: f64) -> Result<f64, FlexlabError> {
     if value.is_finite() {
         Ok(value)
     } else {
         Err(FlexlabError::invalid(
-            field,
+            field.to_string(),
             format!("must be a finite number, got {value}"),
         ))
     }

@@ -5,6 +5,8 @@
 //! (see [`crate::chain`]). A single flexure without a tendon is solved by the
 //! single-flexure solvers, the chain solver otherwise.
 
+use std::fmt;
+
 use nalgebra::{Matrix2, Matrix3};
 use serde::{Deserialize, Serialize};
 
@@ -311,10 +313,10 @@ pub const MAX_ITEMS: usize = 64;
 /// Most generalised coordinates of a whole chain (flexures × modes or elements).
 pub const MAX_DOFS: usize = 512;
 
-fn check_index(field: &str, segment: i64, n: usize) -> Result<(), FlexlabError> {
+fn check_index(field: fmt::Arguments<'_>, segment: i64, n: usize) -> Result<(), FlexlabError> {
     if segment < -1 || segment >= n as i64 {
         return Err(FlexlabError::invalid(
-            field,
+            field.to_string(),
             format!(
                 "segment index {segment} is out of range (-1 for the base, 0..{} for segments)",
                 n.saturating_sub(1)
@@ -324,9 +326,9 @@ fn check_index(field: &str, segment: i64, n: usize) -> Result<(), FlexlabError> 
     Ok(())
 }
 
-fn check_point(field: &str, p: [f64; 2]) -> Result<(), FlexlabError> {
-    finite(&format!("{field}[0]"), p[0])?;
-    finite(&format!("{field}[1]"), p[1])?;
+fn check_point(field: fmt::Arguments<'_>, p: [f64; 2]) -> Result<(), FlexlabError> {
+    finite(format_args!("{field}[0]"), p[0])?;
+    finite(format_args!("{field}[1]"), p[1])?;
     Ok(())
 }
 
@@ -402,14 +404,14 @@ impl Scenario {
                     links.push(Link::Flexure(f));
                 }
                 Segment::Rigid { length, angle } => {
-                    let l = finite(&format!("segments[{i}].rigid.length"), *length)?;
+                    let l = finite(format_args!("segments[{i}].rigid.length"), *length)?;
                     if l < 0.0 {
                         return Err(FlexlabError::invalid(
                             format!("segments[{i}].rigid.length"),
                             format!("must be >= 0, got {l}"),
                         ));
                     }
-                    finite(&format!("segments[{i}].rigid.angle"), *angle)?;
+                    finite(format_args!("segments[{i}].rigid.angle"), *angle)?;
                     links.push(Link::Rigid {
                         length: l,
                         angle: *angle,
@@ -459,14 +461,14 @@ impl Scenario {
             ));
         }
         for (i, l) in self.loads.iter().enumerate() {
-            check_index(&format!("loads[{i}].segment"), l.segment, n)?;
-            check_point(&format!("loads[{i}].at"), l.at)?;
-            check_point(&format!("loads[{i}].force"), l.force)?;
-            finite(&format!("loads[{i}].moment"), l.moment)?;
+            check_index(format_args!("loads[{i}].segment"), l.segment, n)?;
+            check_point(format_args!("loads[{i}].at"), l.at)?;
+            check_point(format_args!("loads[{i}].force"), l.force)?;
+            finite(format_args!("loads[{i}].moment"), l.moment)?;
         }
         for (i, p) in self.probes.iter().enumerate() {
-            check_index(&format!("probes[{i}].segment"), p.segment, n)?;
-            check_point(&format!("probes[{i}].at"), p.at)?;
+            check_index(format_args!("probes[{i}].segment"), p.segment, n)?;
+            check_point(format_args!("probes[{i}].at"), p.at)?;
         }
         let tendon = match &self.tendon {
             None => None,
@@ -485,8 +487,8 @@ impl Scenario {
                     ));
                 }
                 for (i, p) in t.route.iter().enumerate() {
-                    check_index(&format!("tendon.route[{i}].segment"), p.segment, n)?;
-                    check_point(&format!("tendon.route[{i}].at"), p.at)?;
+                    check_index(format_args!("tendon.route[{i}].segment"), p.segment, n)?;
+                    check_point(format_args!("tendon.route[{i}].at"), p.at)?;
                 }
                 Some(Tendon {
                     tension: t.tension,
