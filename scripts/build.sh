@@ -8,6 +8,16 @@ cd "$FLEXLAB_ROOT" || exit 1
 flexlab_wasm_env
 command -v wasm-pack >/dev/null 2>&1 || die "wasm-pack not found; run scripts/setup.sh"
 
+# With std built from source (the Debian toolchain), panics abort at once: no panic
+# messages or formatting machinery in the module (≈ 6 % smaller gzipped, same speed). The
+# solver core reports bad input as errors and never panics on it; a panic (a bug) is a
+# `RuntimeError: unreachable` either way. Its own target dir: these flags would otherwise
+# rebuild std for the wasm32 tests (scripts/test-wasm.sh), which keep panic messages.
+if [ "$WASM_MODE" = debian ]; then
+  export CARGO_TARGET_DIR="$CARGO_TARGET_DIR-pkg"
+  export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort"
+fi
+
 echo "build: wasm-pack (toolchain: $WASM_MODE, $(rustc --version))"
 wasm-pack build "${WASM_PACK_MODE[@]}" --release --target web \
   --out-dir www/pkg --out-name flexlab . "${WASM_CARGO_ARGS[@]}"
