@@ -52,10 +52,27 @@ export function flexlab_check(value, maxValues, maxDepth) {
   };
   walk(value, 0);
 }
+
+// The shapes of a solve result, sent as one array: segment i's shape is counts[i] x values
+// then counts[i] y values, the tendon's path last.
+export function flexlab_put_shapes(r, xy, counts) {
+  let o = 0;
+  const put = (shape, n) => {
+    const x = new Array(n), y = new Array(n);
+    for (let i = 0; i < n; i++) { x[i] = xy[o + i]; y[i] = xy[o + n + i]; }
+    o += 2 * n;
+    shape.x = x;
+    shape.y = y;
+  };
+  const segs = r.segments;
+  for (let s = 0; s < segs.length; s++) put(segs[s].shape, counts[s]);
+  if (r.tendon) put(r.tendon.path, counts[segs.length]);
+}
 "#)]
 extern "C" {
     #[wasm_bindgen(catch)]
     fn flexlab_check(value: &JsValue, max_values: u32, max_depth: u32) -> Result<(), JsValue>;
+    fn flexlab_put_shapes(result: &JsValue, xy: &[f64], counts: &[u32]);
 }
 
 /// Most values (numbers, strings, array entries, object fields) read from one argument.
@@ -177,7 +194,29 @@ pub fn solve(
             })
             .map(|s| s.q)
     };
-    to_js(&validated.solve(warm.as_deref()))
+    result_to_js(validated.solve(warm.as_deref()))
+}
+
+/// [`to_js`] for a solve result, with the shapes — most of its numbers — moved in one call
+/// ([`flexlab_put_shapes`]) instead of a boundary crossing per number.
+fn result_to_js(mut r: crate::scenario::SolveResult) -> Result<JsValue, JsError> {
+    let shapes: Vec<crate::scenario::Shape> = r
+        .segments
+        .iter_mut()
+        .map(|s| std::mem::take(&mut s.shape))
+        .chain(r.tendon.as_mut().map(|t| std::mem::take(&mut t.path)))
+        .collect();
+    let js = to_js(&r)?;
+    let mut xy = Vec::with_capacity(shapes.iter().map(|s| 2 * s.x.len()).sum());
+    let mut counts = Vec::with_capacity(shapes.len());
+    for s in &shapes {
+        debug_assert_eq!(s.x.len(), s.y.len());
+        xy.extend_from_slice(&s.x);
+        xy.extend_from_slice(&s.y);
+        counts.push(s.x.len() as u32);
+    }
+    flexlab_put_shapes(&js, &xy, &counts);
+    Ok(js)
 }
 
 fn validate(scenario: JsValue) -> Result<crate::scenario::Validated, JsError> {
