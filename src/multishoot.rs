@@ -111,6 +111,13 @@ pub fn evaluate(z: &[f64], loads: &[TipLoad]) -> Option<System> {
     let m = z.len().div_ceil(2);
     let f = resultant(loads, 0.0).force;
     let len = 1.0 / m as f64;
+    // No equilibrium has |κ| above the first-integral bound anywhere: a trial point (a long
+    // Newton step) beyond twice that is rejected before integrating, where the integration
+    // of a wildly curled segment would take thousands of tiny steps.
+    let bound = 2.0 * crate::elastica::kappa_bound(loads);
+    if (0..m).any(|k| node(z, k).1.abs() > bound) {
+        return None;
+    }
     let mut segs = Vec::with_capacity(m);
     for k in 0..m {
         let (t, c) = node(z, k);
@@ -325,4 +332,26 @@ pub fn resample(z: &[f64], m: usize) -> Vec<f64> {
         out.push(c);
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A trial point curled far past the first-integral bound is rejected without
+    /// integrating; points inside it are evaluated.
+    #[test]
+    fn trial_points_beyond_the_curvature_bound_are_rejected() {
+        let loads = [TipLoad::at_tip(-120.0, 30.0, 0.0)];
+        let b = crate::elastica::kappa_bound(&loads);
+        let m = segment_count(&loads);
+        let mut z = vec![0.0; 2 * m - 1];
+        assert!(evaluate(&z, &loads).is_some());
+        z[2] = 2.5 * b; // κ at the second node
+        assert!(evaluate(&z, &loads).is_none());
+        z[2] = -2.5 * b;
+        assert!(evaluate(&z, &loads).is_none());
+        z[2] = 0.5 * b;
+        assert!(evaluate(&z, &loads).is_some());
+    }
 }
