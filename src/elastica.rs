@@ -601,12 +601,25 @@ fn closed_single(flexure: &Flexure, nd: &[TipLoad], warm: Option<&[f64]>) -> Opt
             None => {
                 dl *= 0.5;
                 if dl < 1e-3 {
-                    return None;
+                    return closed_single_jump(flexure, nd, iters);
                 }
             }
         }
     };
     Some(from_root(flexure, nd, &root, iters, None))
+}
+
+/// Where the stable branch from the straight beam does not reach the full load (a fold, a
+/// bifurcation): the simple-shooting rules of [`solve_nd`] — step off an unstable end, or
+/// jump from a fold to the nearest stable equilibrium, with its message — whose scans are
+/// cheap in closed form; accepted when its root is stable and in closed form.
+fn closed_single_jump(flexure: &Flexure, nd: &[TipLoad], mut iters: usize) -> Option<Equilibrium> {
+    let f = total_force(nd);
+    let solved = solve_nd(nd, None);
+    iters += solved.iterations;
+    let root = solved.root.filter(Root::stable)?;
+    crate::elastica_closed::tip_closed(root.kappa0, f[0], f[1])?;
+    Some(from_root(flexure, nd, &root, iters, solved.message))
 }
 
 /// The equilibrium (user units) of a converged simple-shooting root under non-dimensional

@@ -347,6 +347,28 @@ fn closed_simple_shooting_agrees_with_multiple_shooting() {
             "{w:?}: compliance differs by {dc:e}"
         );
     }
+    // A load whose branch from the straight beam folds (at 73.7 % of it): both methods
+    // jump to the same nearest stable equilibrium and say so.
+    let w = [-2.207, -17.067, 8.663];
+    let single = exact_at(w);
+    let many = ExactElastica.multiple_shooting(&unit(), &[TipLoad::at_tip(w[0], w[1], w[2])], None);
+    assert!(
+        single.stable && single.state.len() == 1,
+        "{:?}",
+        single.message
+    );
+    assert!(
+        single
+            .message
+            .as_deref()
+            .is_some_and(|m| m.contains("folds")),
+        "{:?}",
+        single.message
+    );
+    let d = (single.tip.x - many.tip.x)
+        .abs()
+        .max((single.tip.y - many.tip.y).abs());
+    assert!(d < 1e-10, "fold jump: tips differ by {d:e}");
     // Compression far past buckling with a small positive end moment: the load path from
     // the straight beam buckles the way the moment bends it (θ > 0) and stays on that
     // stable branch (folded back past θ = π).
