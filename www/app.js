@@ -5,6 +5,8 @@ import { PRESETS, DEFAULT_PRESET, presetById } from './presets.js';
 import { createView, clampToWorld, ASPECT, VB_W, VB_H } from './draw.js';
 import { MODELS } from './models.js';
 import { createSolver } from './solver.js';
+// the package, for the first picture's one solve in the page (the worker does every other)
+import * as pagePkg from './pkg/flexlab.js';
 import { createEditor, getPath } from './editor.js';
 import { renderTipTable, renderComplianceTable } from './tables.js';
 import * as M from './mechanism.js';
@@ -273,7 +275,7 @@ function startSolve() {
     renderBadges();
   }, 250);
   solver
-    .run(jobs)
+    .run(jobs, { inPage: quick && !state.fromLink })
     .then(
       (outcomes) => {
         h0 = performance.now();
@@ -1894,7 +1896,8 @@ function renderPlots() {
 
 async function main() {
   // the solver first (index.html has started its worker): it gets ready while the page is built
-  const solverP = createSolver({ timeoutMs: SOLVE_TIMEOUT_MS });
+  // (the first round in the page when it is the default picture, not a link's: see solver.js)
+  const solverP = createSolver({ timeoutMs: SOLVE_TIMEOUT_MS, pageFirst: location.hash ? null : pagePkg });
   solverP.catch(() => {});
   view = createView($('view'));
   view.setWorld(ui().world);

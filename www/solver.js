@@ -4,10 +4,12 @@
 //   solver.version            -> string
 //   await solver.run(jobs)    -> outcomes (see solve-jobs.js); rejects with a TimeoutError
 //                                after timeoutMs (the worker is then restarted)
+//   await solver.run(jobs, { inPage: true }) -> in the page if the worker is not ready yet
 //
 // The worker gets the package's wasm compiled (wasm.js: fetched and compiled once per page).
 // index.html may have started the worker already (window.flexlabBoot.worker, before any
-// module loaded): the first createSolver adopts it.
+// module loaded): the first createSolver adopts it. With pageFirst (the package's module
+// namespace) the page's first solve may run in the page instead, while the worker starts.
 import { runJobs } from './solve-jobs.js';
 import { wasmModule, initWorker } from './wasm.js';
 
@@ -59,8 +61,9 @@ function startWorker() {
   });
 }
 
-async function inPage() {
-  const pkg = await import('./pkg/flexlab.js');
+/** The package in the page, given (app.js imports it statically) or imported here; wasm.js's module. */
+async function inPage(given = null) {
+  const pkg = given ?? (await import('./pkg/flexlab.js'));
   const m = await wasmModule();
   await (m ? pkg.default({ module_or_path: m }).catch(() => pkg.default()) : pkg.default());
   return {
@@ -70,10 +73,24 @@ async function inPage() {
   };
 }
 
-export async function createSolver({ timeoutMs = 5000 } = {}) {
-  let current;
+/**
+ * pageFirst: resolve as soon as the worker or the package in the page is ready, whichever
+ * comes first; run(jobs, { inPage: true }) then solves in the page while the worker is still
+ * starting (the page's first picture: one cheap solve, no worker start-up and message hops on
+ * its path; the compiled code is shared with the worker). Every other run goes to the worker.
+ */
+export async function createSolver({ timeoutMs = 5000, pageFirst = null } = {}) {
+  let current = null;
+  let page = null;
+  const workerP = startWorker();
+  workerP.then((c) => (current = c), () => {});
+  if (pageFirst) {
+    const pageP = inPage(pageFirst);
+    pageP.catch(() => {});
+    page = await Promise.race([pageP, workerP.then(() => null)]).catch(() => null);
+  }
   try {
-    current = await startWorker();
+    if (!page) current = await workerP;
   } catch (e) {
     // a package that cannot be loaded fails the same way in the page: report that error
     if (!(typeof Worker === 'function')) return inPage();
@@ -85,12 +102,26 @@ export async function createSolver({ timeoutMs = 5000 } = {}) {
   }
   let seq = 0;
   let restarting = null;
+  // a worker that failed to start while the page solved the first round: the page from then on
+  let workerFailed = false;
+  const ensureWorker = async () => {
+    if (current) return;
+    try {
+      current = await workerP;
+    } catch {
+      workerFailed = true;
+      solver.inWorker = false;
+    }
+  };
 
   const solver = {
-    version: current.version,
+    version: (current ?? page).version,
     inWorker: true,
     restarts: 0,
-    async run(jobs) {
+    async run(jobs, { inPage: here = false } = {}) {
+      if (here && page && !current) return page.run(jobs);
+      await ensureWorker();
+      if (workerFailed) return (page ??= await inPage()).run(jobs);
       if (restarting) await restarting;
       const id = ++seq;
       const w = current.worker;
