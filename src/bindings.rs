@@ -32,6 +32,7 @@ struct Previous {
 #[wasm_bindgen(inline_js = r#"
 export function flexlab_check(value, maxValues, maxDepth) {
   let seen = 0;
+  let holes = false;
   const path = [];
   const walk = (v, depth) => {
     if (++seen > maxValues) throw new RangeError(`too large: more than ${maxValues} values`);
@@ -46,11 +47,31 @@ export function flexlab_check(value, maxValues, maxDepth) {
       for (let i = 0, n = v.length; i < n; i++) walk(v[i], depth + 1);
     } else {
       const keys = Object.keys(v);
-      for (let i = 0; i < keys.length; i++) walk(v[keys[i]], depth + 1);
+      for (let i = 0; i < keys.length; i++) {
+        const x = v[keys[i]];
+        if (x === undefined) holes = true;
+        walk(x, depth + 1);
+      }
     }
     path.pop();
   };
   walk(value, 0);
+  return holes ? strip(value) : value;
+}
+
+// A copy without the undefined-valued fields of plain objects: `{ at: undefined }` means the
+// same as a missing `at` in JS, and gets its default.
+function strip(v) {
+  if (v === null || typeof v !== 'object') return v;
+  if (Array.isArray(v)) return v.map(strip);
+  const proto = Object.getPrototypeOf(v);
+  if (proto !== Object.prototype && proto !== null) return v;
+  const out = {};
+  for (const k of Object.keys(v)) {
+    const x = v[k];
+    if (x !== undefined) out[k] = strip(x);
+  }
+  return out;
 }
 
 // The shapes of a solve result, sent as one array: segment i's shape is counts[i] x values
@@ -71,7 +92,7 @@ export function flexlab_put_shapes(r, xy, counts) {
 "#)]
 extern "C" {
     #[wasm_bindgen(catch)]
-    fn flexlab_check(value: &JsValue, max_values: u32, max_depth: u32) -> Result<(), JsValue>;
+    fn flexlab_check(value: &JsValue, max_values: u32, max_depth: u32) -> Result<JsValue, JsValue>;
     fn flexlab_put_shapes(result: &JsValue, xy: &[f64], counts: &[u32]);
 }
 
@@ -80,17 +101,21 @@ const MAX_VALUES: u32 = 50_000;
 /// Deepest nesting read from one argument (the formats nest six levels at most).
 const MAX_DEPTH: u32 = 32;
 
-/// Deserialize an argument (serde-wasm-bindgen), after the bounded walk `flexlab_check`,
-/// with the path of the first bad field in the error.
+/// Deserialize an argument (serde-wasm-bindgen), after the bounded walk `flexlab_check`
+/// (which also drops undefined-valued fields, as JS treats them as absent), with the path of
+/// the first bad field in the error.
 fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T, JsError> {
     let name = if root.is_empty() { "scenario" } else { root };
-    if let Err(e) = flexlab_check(&value, MAX_VALUES, MAX_DEPTH) {
-        let why = js_sys::Reflect::get(&e, &"message".into())
-            .ok()
-            .and_then(|m| m.as_string())
-            .unwrap_or_else(|| "could not be read".into());
-        return Err(JsError::new(&format!("{name}: {why}")));
-    }
+    let value = match flexlab_check(&value, MAX_VALUES, MAX_DEPTH) {
+        Ok(v) => v,
+        Err(e) => {
+            let why = js_sys::Reflect::get(&e, &"message".into())
+                .ok()
+                .and_then(|m| m.as_string())
+                .unwrap_or_else(|| "could not be read".into());
+            return Err(JsError::new(&format!("{name}: {why}")));
+        }
+    };
     let de = serde_wasm_bindgen::Deserializer::from(value);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
@@ -129,6 +154,10 @@ fn slim(value: &JsValue, keys: &[&str], root: &str) -> Result<JsValue, JsError> 
 /// "must be a number, got null".
 fn plain(msg: &str) -> String {
     let msg = msg.trim_start_matches("Error: ");
+    if msg.contains("called on non-object") {
+        // serde-wasm-bindgen reading a list or record from a primitive
+        return "must be an array or an object, got a value of another type".into();
+    }
     if let Some(rest) = msg.strip_prefix("invalid type: ") {
         if let Some((got, expected)) = rest.split_once(", expected ") {
             // serde-wasm-bindgen prints other JS values in full ("JsValue(Object({...}))"):

@@ -39,15 +39,26 @@ pub fn finite(field: impl std::fmt::Display, value: f64) -> Result<f64, FlexlabE
     }
 }
 
-/// Check that `value` is finite and strictly positive; name `field` otherwise.
+/// Largest magnitude (and, for [`positive`] values, the inverse of the smallest) accepted
+/// for a length or a stiffness: the non-dimensional groups F L²/EI, M L/EI of values beyond
+/// it overflow or underflow in f64. Any physical quantity in any sensible unit is far inside.
+pub const MAX_MAGNITUDE: f64 = 1e100;
+
+/// Check that `value` is finite and strictly positive, within 1/[`MAX_MAGNITUDE`] …
+/// [`MAX_MAGNITUDE`]; name `field` otherwise.
 pub fn positive(field: &str, value: f64) -> Result<f64, FlexlabError> {
     finite(field, value)?;
-    if value > 0.0 {
-        Ok(value)
-    } else {
-        Err(FlexlabError::invalid(
+    if !(value > 0.0) {
+        return Err(FlexlabError::invalid(
             field,
             format!("must be > 0, got {value}"),
-        ))
+        ));
     }
+    if !(1.0 / MAX_MAGNITUDE..=MAX_MAGNITUDE).contains(&value) {
+        return Err(FlexlabError::invalid(
+            field,
+            format!("must be between 1e-100 and 1e100 (choose units nearer 1), got {value:e}"),
+        ));
+    }
+    Ok(value)
 }

@@ -411,6 +411,12 @@ impl Scenario {
                             format!("must be >= 0, got {l}"),
                         ));
                     }
+                    if l > crate::error::MAX_MAGNITUDE {
+                        return Err(FlexlabError::invalid(
+                            format!("segments[{i}].rigid.length"),
+                            format!("must be at most 1e100 (choose units nearer 1), got {l:e}"),
+                        ));
+                    }
                     finite(format_args!("segments[{i}].rigid.angle"), *angle)?;
                     links.push(Link::Rigid {
                         length: l,
@@ -573,11 +579,27 @@ impl Validated {
     /// flexure without a tendon goes to the single-flexure solvers; anything else to the
     /// chain solver.
     pub fn solve(&self, warm: Option<&[f64]>) -> SolveResult {
-        if self.is_single() {
+        let mut r = if self.is_single() {
             self.solve_single(warm)
         } else {
             self.solve_chain(warm)
+        };
+        // Never "converged" with numbers that overflowed (extreme loads or dimensions).
+        let finite = [r.tip.x, r.tip.y, r.tip.angle, r.energy]
+            .iter()
+            .all(|v| v.is_finite())
+            && r.segments
+                .iter()
+                .all(|s| s.shape.x.iter().chain(&s.shape.y).all(|v| v.is_finite()));
+        if r.status == "converged" && !finite {
+            r.status = "not_converged";
+            r.stable = false;
+            r.message = Some(
+                "the solution overflowed (loads or dimensions too extreme for f64): choose units nearer 1"
+                    .into(),
+            );
         }
+        r
     }
 
     /// Solve through the chain solver, whatever the chain.

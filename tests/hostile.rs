@@ -16,6 +16,7 @@ fn number() -> impl Strategy<Value = f64> {
         1 => Just(-1e300),
         1 => Just(1e-300),
         1 => Just(1e6),
+        1 => Just(f64::MAX),
     ]
 }
 
@@ -80,6 +81,9 @@ proptest! {
             Ok(r) => {
                 prop_assert!(r.status == "converged" || r.status == "not_converged");
                 prop_assert_eq!(r.segments.len(), s.segments.len());
+                if r.status == "converged" {
+                    prop_assert!(r.tip.x.is_finite() && r.tip.y.is_finite() && r.tip.angle.is_finite(), "converged with {:?}", r.tip);
+                }
             }
             Err(e) => {
                 let msg = e.to_string();
@@ -90,6 +94,33 @@ proptest! {
                 );
             }
         }
+    }
+}
+
+/// Dimensions whose non-dimensional groups overflow are rejected by name (found by the Node
+/// fuzz: a flexure of length f64::MAX gave NaN tips marked "converged").
+#[test]
+fn overflowing_dimensions_are_rejected() {
+    for (seg, field) in [
+        (
+            r#"{ "flexure": { "length": 1.7976931348623157e308, "ei": 2.8 } }"#,
+            "segments[1].flexure.length",
+        ),
+        (
+            r#"{ "flexure": { "length": 1, "ei": 1e-200 } }"#,
+            "segments[1].flexure.ei",
+        ),
+        (
+            r#"{ "rigid": { "length": 1e300 } }"#,
+            "segments[1].rigid.length",
+        ),
+    ] {
+        let s: Scenario = serde_json::from_str(&format!(
+            r#"{{ "model": "scm", "options": {{ "modes": 1 }}, "segments": [ {{ "flexure": {{ "length": 1.46, "ei": 1.93 }} }}, {seg} ] }}"#
+        ))
+        .unwrap();
+        let e = solve(&s, None).expect_err(field).to_string();
+        assert!(e.starts_with(field) && e.contains("units"), "{e}");
     }
 }
 

@@ -53,29 +53,34 @@ function makeGen(random) {
   const finite = () => (random() < 0.95 ? (random() - 0.5) * pick([1, 10, 40]) : pick([0, 1e-300, -1e-300]));
   const num = () => (clean ? finite() : random() < 0.7 ? (random() - 0.5) * pick([1, 10, 1000]) : random() < 0.7 ? pick(numbers) : junk());
   const maybe = (f, p = 0.85) => (clean || random() < p ? f() : junk());
-  const arr2 = () => maybe(() => (random() < 0.9 ? [num(), num()] : pick([[], [num()], [num(), num(), num()]])));
-  const seg = () => maybe(() => (random() < 0.6
+  const arr2 = () => maybe(() => (clean || random() < 0.9 ? [num(), num()] : pick([[], [num()], [num(), num(), num()]])));
+  // (clean scenarios start with a flexure, so that they are valid)
+  const seg = (i) => maybe(() => (random() < 0.6 || (clean && i === 0)
     ? { flexure: { length: maybe(() => (random() < 0.8 ? 0.2 + 2 * random() : num())), ei: maybe(() => (random() < 0.8 ? 0.1 + 3 * random() : num())) } }
-    : random() < 0.8 ? { rigid: { length: maybe(() => 3 * random()), angle: maybe(num) } }
+    : clean || random() < 0.8 ? { rigid: { length: maybe(() => 3 * random()), angle: maybe(num) } }
       : pick([{ flexure: {} }, { rigid: {} }, { beam: { length: 1 } }, { flexure: { length: 1, ei: 1 }, rigid: { length: 1 } }])));
   // Short lists of generated entries, or (rarely) enormous lists of one plain entry.
-  const list = (f, max) => maybe(() => {
-    if (random() < 0.97) return Array.from({ length: Math.floor(random() * max) }, f);
+  const list = (f, max, min = 0) => maybe(() => {
+    if (clean || random() < 0.97) return Array.from({ length: min + Math.floor(random() * (max - min)) }, f);
     const one = { segment: 0, at: [0, 0], force: [0, 1], flexure: { length: 1, ei: 1 } };
     return new Array(pick([0, 65, 1000, 100000])).fill(one);
   });
-  const point = (n) => maybe(() => ({ segment: maybe(() => Math.floor(random() * (n + 3)) - 2), at: random() < 0.3 ? undefined : arr2() }));
+  // segment indices: clean ones in range (-1 = the base), others also out of it
+  const index = (n) => (clean ? Math.floor(random() * (n + 1)) - 1 : Math.floor(random() * (n + 3)) - 2);
+  const point = (n) => maybe(() => ({ segment: maybe(() => index(n)), at: random() < 0.3 ? undefined : arr2() }));
   const scenario = () => {
     clean = random() < 0.15;
     const nseg = 1 + Math.floor(random() * 4);
     const s = {
       model: maybe(() => pick(clean ? ['exact', 'scm', 'cc', 'prb', 'fem'] : ['exact', 'scm', 'cc', 'prb', 'fem', 'Exact', 'shell', ''])),
-      options: maybe(() => ({ modes: maybe(() => pick([1, 3, 8, 12, 13, 0, 2.5, -1, 1e9])), elements: maybe(() => pick([1, 16, 64, 256, 257, 0, 0.5, 1e12])) }), 0.5),
-      segments: random() < 0.9 ? Array.from({ length: nseg }, seg) : list(seg, 5),
-      loads: list(() => maybe(() => ({ segment: maybe(() => Math.floor(random() * (nseg + 2)) - 1), at: arr2(), force: arr2(), moment: maybe(num) })), 3),
+      options: maybe(() => (clean
+        ? { modes: pick([1, 3, 8, 12]), elements: pick([1, 4, 16, 64]) }
+        : { modes: maybe(() => pick([1, 3, 8, 12, 13, 0, 2.5, -1, 1e9])), elements: maybe(() => pick([1, 16, 64, 256, 257, 0, 0.5, 1e12])) }), 0.5),
+      segments: clean || random() < 0.9 ? Array.from({ length: nseg }, (_, i) => seg(i)) : list(seg, 5),
+      loads: list(() => maybe(() => ({ segment: maybe(() => index(nseg)), at: arr2(), force: arr2(), moment: maybe(num) })), 3),
       probes: list(() => point(nseg), 3),
     };
-    if (random() < 0.3) s.tendon = maybe(() => ({ tension: maybe(num), route: list(() => point(nseg), 5) }));
+    if (random() < 0.3) s.tendon = maybe(() => ({ tension: maybe(() => (clean ? Math.abs(num()) : num())), route: list(() => point(nseg), 5, clean ? 2 : 0) }));
     if (random() < 0.1) s.base = maybe(() => ({ x: num(), y: num(), angle: num() }));
     if (clean) return s;
     if (random() < 0.05) s.extra = deep(5000);
@@ -84,7 +89,7 @@ function makeGen(random) {
   };
   const previous = () => pick([undefined, null, {}, { state: { q: [NaN] } }, { state: { q: new Array(5000).fill(1) } },
     { model: 'scm', state: { q: [1e300, -1e300, 3] } }, { state: 5 }, 'x', { state: { q: [1, 'a'] } }]);
-  return { scenario, previous, junk, random, pick };
+  return { scenario, previous, junk, random, pick, clean: () => clean };
 }
 
 /** JSON for the trace, tolerant of cycles, BigInt and huge arrays. */
@@ -99,6 +104,10 @@ function safe(v) {
 
 const FIELDS = /^(scenario|previous|options|model|base|segments|loads|probes|tendon)\b/;
 
+// FLEXLAB_FUZZ_ERRORS=1: print the most frequent error messages (to tune the generator).
+const errorTally = new Map();
+let lastClean = false;
+
 /** Calls f; a result must be an object with a known status, an error must name a field. */
 function check(what, f) {
   let r;
@@ -108,9 +117,18 @@ function check(what, f) {
     assert.ok(e instanceof Error, `${what}: threw a non-Error ${String(e)}`);
     assert.ok(!(e instanceof WebAssembly.RuntimeError), `${what}: wasm trap ${e.message}`);
     assert.match(e.message, FIELDS, `${what}: error does not name a field: ${e.message}`);
+    if (process.env.FLEXLAB_FUZZ_ERRORS === 'clean' ? lastClean : process.env.FLEXLAB_FUZZ_ERRORS) errorTally.set(e.message.slice(0, 70), (errorTally.get(e.message.slice(0, 70)) ?? 0) + 1);
     return 'error';
   }
   assert.equal(typeof r, 'object', `${what}: result is an object`);
+  if ('status' in r && 'tip' in r) {
+    // a solve result: a known status; converged means a finite tip pose
+    assert.ok(['converged', 'not_converged'].includes(r.status), `${what}: status ${r.status}`);
+    if (r.status === 'converged') {
+      assert.ok([r.tip.x, r.tip.y, r.tip.angle].every(Number.isFinite), `${what}: converged with a tip ${JSON.stringify(r.tip)}`);
+    }
+    return r.status === 'converged' ? 'converged' : 'result';
+  }
   return 'result';
 }
 
@@ -134,7 +152,7 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
   const before = reference();
   const tip0 = elastica();
   const g = makeGen(rng(SEED));
-  const counts = { result: 0, error: 0 };
+  const counts = { converged: 0, result: 0, error: 0 };
   let slowest = { ms: 0, what: '' };
   let memMid = 0;
   for (let i = 0; i < CALLS; i++) {
@@ -144,6 +162,7 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
     let what;
     if (which < 0.9) {
       const s = g.scenario();
+      lastClean = g.clean();
       const p = g.random() < 0.2 ? g.previous() : undefined;
       what = `call ${i} solve`;
       if (Number(process.env.FLEXLAB_FUZZ_DUMP) === i) console.log(`# ${what} input ${safe(s)} previous ${safe(p)}`);
@@ -175,6 +194,8 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
   const after = reference();
   assert.deepEqual(after.tip, before.tip, 'reference case bit-identical after the hostile calls');
   assert.deepEqual(elastica(), tip0, 'rectangular elastica bit-identical after the hostile calls');
-  console.log(`# ${CALLS} calls: ${counts.result} results, ${counts.error} errors; slowest ${slowest.ms.toFixed(1)} ms (${slowest.what}); wasm memory ${memMid} -> ${memEnd} bytes, JS heap ${(process.memoryUsage().heapUsed / 2 ** 20).toFixed(0)} MB`);
-  assert.ok(counts.result > CALLS / 100, `the generator also produces solvable scenarios (${counts.result})`);
+  console.log(`# ${CALLS} calls: ${counts.converged} converged, ${counts.result} other results, ${counts.error} errors; slowest ${slowest.ms.toFixed(1)} ms (${slowest.what}); wasm memory ${memMid} -> ${memEnd} bytes, JS heap ${(process.memoryUsage().heapUsed / 2 ** 20).toFixed(0)} MB`);
+  if (process.env.FLEXLAB_FUZZ_ERRORS) for (const [m, n] of [...errorTally].sort((a, b) => b[1] - a[1]).slice(0, 25)) console.log(`# ${n} × ${m}`);
+  // about 15 % of the scenarios are clean (valid, finite): most of those must solve
+  assert.ok(counts.converged > CALLS / 20, `the generator also produces solvable scenarios (${counts.converged} converged)`);
 });

@@ -105,6 +105,14 @@ test('solve() rejects a negative flexure length with an Error naming the field, 
   assert.equal(typeof version(), 'string', 'the module still works after bad calls');
 });
 
+test('a field given as undefined means the same as a missing one (its default)', () => {
+  const base = { model: 'scm', segments: [{ flexure: { length: 1, ei: 1 } }], loads: [{ segment: 0, force: [0, 1] }], probes: [{ segment: 0 }] };
+  const holes = { ...base, options: undefined, tendon: undefined, loads: [{ segment: 0, at: undefined, force: [0, 1], moment: undefined }], probes: [{ segment: 0, at: undefined }] };
+  assert.deepEqual(solve(holes), solve(base));
+  // a primitive where a list belongs: a plain message naming the field
+  assert.throws(() => solve({ ...base, probes: [{ segment: 0, at: 3 }] }), /^Error: probes\[0\]\.at: must be/);
+});
+
 test('solve() on the README example converges', () => {
   const result = solve(validScenario());
   assert.equal(typeof result, 'object');
