@@ -34,6 +34,12 @@ const D: usize = 17;
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct ExactElastica;
 
+/// Tip loads in the flexure's non-dimensional units (L = EI = 1).
+fn nondimensional(flexure: &Flexure, loads: &[TipLoad]) -> Vec<TipLoad> {
+    let (l, fs) = (flexure.length(), flexure.force_scale());
+    loads.iter().map(|t| t.nondimensional(l, fs)).collect()
+}
+
 impl ExactElastica {
     /// The equilibrium by multiple shooting alone, whatever the load (the path
     /// [`FlexureModel::equilibrium`] takes past [`CLOSED_SINGLE_MAX_FORCE`]); for comparing
@@ -44,8 +50,7 @@ impl ExactElastica {
         loads: &[TipLoad],
         warm: Option<&[f64]>,
     ) -> Equilibrium {
-        let (l, fs) = (flexure.length(), flexure.force_scale());
-        let nd: Vec<TipLoad> = loads.iter().map(|t| t.nondimensional(l, fs)).collect();
+        let nd = nondimensional(flexure, loads);
         let m = multishoot::segment_count(&nd).max(2);
         multi_equilibrium(flexure, &nd, warm, m)
     }
@@ -531,8 +536,7 @@ impl FlexureModel for ExactElastica {
         loads: &[TipLoad],
         warm: Option<&[f64]>,
     ) -> Equilibrium {
-        let (l, fs) = (flexure.length(), flexure.force_scale());
-        let nd: Vec<TipLoad> = loads.iter().map(|t| t.nondimensional(l, fs)).collect();
+        let nd = nondimensional(flexure, loads);
         let m = multishoot::segment_count(&nd);
         if m > 1 {
             if let Some(eq) = closed_single(flexure, &nd, warm) {

@@ -48,7 +48,7 @@ pub const MAX_MAGNITUDE: f64 = 1e100;
 /// [`MAX_MAGNITUDE`]; name `field` otherwise.
 pub fn positive(field: &str, value: f64) -> Result<f64, FlexlabError> {
     finite(field, value)?;
-    if !(value > 0.0) {
+    if value <= 0.0 {
         return Err(FlexlabError::invalid(
             field,
             format!("must be > 0, got {value}"),
