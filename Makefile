@@ -6,6 +6,7 @@
 #                Node smoke test of www/pkg, browser tests (tests/browser)
 #   make build   wasm-pack --target web -> www/pkg/flexlab.js, www/pkg/flexlab_bg.wasm
 #   make bench   native/SciPy/Node/Chromium benchmarks: table with targets (target/bench/)
+#   make fuzz    the long form of the hostile-input tests (native proptest, Node fuzz)
 #   make package the npm package: target/npm/flexlab/ and target/npm/flexlab-<version>.tgz
 
 SHELL := bash
@@ -35,7 +36,7 @@ T0 := $(shell date +%s)
 # $(call header,title)
 header = @printf '\n==> %s   [t+%ss]\n' '$(1)' "$$(( $$(date +%s) - $(T0) ))"
 
-.PHONY: help setup build serve test lint test-native test-wasm test-node test-browser bench clean package
+.PHONY: help setup build serve test lint test-native test-wasm test-node test-browser bench fuzz clean package
 
 help:
 	@sed -n '1,10p' Makefile | sed 's/^# \{0,1\}//'
@@ -108,6 +109,15 @@ bench: build
 	@echo '--- node bench/node-bench.mjs (wasm in Node)'; node bench/node-bench.mjs --json target/bench/node.json || echo '--- Node bench FAILED'
 	@echo '--- node bench/browser-bench.mjs (headless Chromium: solves, start-up, drag)'; node bench/browser-bench.mjs --json target/bench/browser.json || echo '--- Chromium bench FAILED'
 	@echo '--- node bench/table.mjs'; node bench/table.mjs target/bench
+
+# The long (nightly-style) form of the hostile-input tests that `make test` runs short:
+# native proptest × FUZZ_SCALE cases, then FUZZ_CALLS hostile calls through the wasm in Node.
+FUZZ_SCALE ?= 100
+FUZZ_CALLS ?= 200000
+fuzz: build
+	$(call header,fuzz: native proptest x$(FUZZ_SCALE), Node $(FUZZ_CALLS) hostile calls)
+	FLEXLAB_FUZZ_SCALE=$(FUZZ_SCALE) cargo test --release --test hostile
+	FLEXLAB_FUZZ_CALLS=$(FUZZ_CALLS) node --test tests/node/hostile.test.mjs
 
 clean:
 	cargo clean

@@ -637,7 +637,18 @@ pub(crate) fn from_root(
 ) -> Equilibrium {
     let l = flexure.length();
     let f = total_force(nd);
-    let shot = shoot(root.kappa0, f[0], f[1], true).unwrap_or(root.shot.clone());
+    // The root's own shot, with its shape added (values only, in closed form), else a
+    // recorded re-shot.
+    let closed_shape = CLOSED_FORM
+        .then(|| crate::elastica_closed::shape_closed(root.kappa0, f[0], f[1]))
+        .flatten();
+    let shot = match closed_shape {
+        Some(shape) => Shot {
+            shape,
+            ..root.shot.clone()
+        },
+        None => shoot(root.kappa0, f[0], f[1], true).unwrap_or(root.shot.clone()),
+    };
     let (_, dr, res) = residual(&shot, nd);
     let c_nd = tip_compliance(&shot, dr, res.g);
     Equilibrium {

@@ -390,6 +390,15 @@ pub fn shoot_closed(kappa0: f64, a: f64, b: f64, record: bool) -> Option<Shot> {
     })
 }
 
+/// Shape samples alone (values, no derivatives) of the elastica with base curvature `kappa0`
+/// under force (a, b): the `shape` of [`shoot_closed`] with `record`, at a fraction of its
+/// cost; `None` where the closed form is not used.
+pub fn shape_closed(kappa0: f64, a: f64, b: f64) -> Option<Vec<[f64; 2]>> {
+    let (t, fr) = evaluate(kappa0, a, b)?;
+    let pts = shape(&t, &fr);
+    pts.iter().flatten().all(|v| v.is_finite()).then_some(pts)
+}
+
 /// Tip angle θ(1), tip curvature κ(1) and max |θ| alone (values, no derivatives), or `None`
 /// where the closed form is not used.
 pub fn tip_closed(kappa0: f64, a: f64, b: f64) -> Option<(f64, f64, f64)> {

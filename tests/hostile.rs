@@ -1,11 +1,21 @@
 //! Hostile input: arbitrary scenarios with extreme or non-finite numbers and odd structures
 //! either solve or are rejected with an error naming a field — never a panic — and a reference
-//! case still solves correctly afterwards (native; proptest).
+//! case still solves correctly afterwards (native; proptest). `make test` runs the short form;
+//! `make fuzz` the long one (FLEXLAB_FUZZ_SCALE=100: 30 000 + 6 000 cases).
 #![cfg(not(target_arch = "wasm32"))]
 
 use flexlab::scenario::{Load, ModelOptions, Point, Segment, TendonIn};
 use flexlab::{solve, Scenario};
 use proptest::prelude::*;
+
+/// Proptest cases: `default`, or `default × FLEXLAB_FUZZ_SCALE` for the long run (`make fuzz`).
+fn cases(default: u32) -> u32 {
+    let scale: u32 = std::env::var("FLEXLAB_FUZZ_SCALE")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1);
+    default.saturating_mul(scale.max(1))
+}
 
 fn number() -> impl Strategy<Value = f64> {
     prop_oneof![
@@ -73,7 +83,7 @@ fn scenario() -> impl Strategy<Value = Scenario> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
+    #![proptest_config(ProptestConfig::with_cases(cases(300)))]
 
     #[test]
     fn never_panics_and_errors_name_a_field(s in scenario()) {
@@ -135,7 +145,7 @@ fn still_right_after_hostile_calls() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(60))]
+    #![proptest_config(ProptestConfig::with_cases(cases(60)))]
 
     /// Valid but extreme single-flexure and finger loads always return a result (converged or
     /// not), in every model.
