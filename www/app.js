@@ -1833,6 +1833,11 @@ function plotCurves({ withCurves = true } = {}) {
 const marks = { timer: 0, last: -1e9 };
 function movePlotMarks() {
   if (!plots || marks.timer) return;
+  // off screen: nothing to move (redrawn when the drag ends, or when scrolled into view)
+  if (!visibleNow('plots')) {
+    plotsDeferred = true;
+    return;
+  }
   const wait = marks.last + PANEL_DRAG_INTERVAL_MS - performance.now();
   if (wait > 0) {
     marks.timer = setTimeout(() => {

@@ -200,17 +200,25 @@ export function createView(svg) {
     const minor = major / (mantissa === 2 ? 4 : 5);
     const eps = 1e-9 * major;
     const isMajor = (v) => Math.abs(v / major - Math.round(v / major)) < 1e-6;
-    for (let i = Math.ceil(world.x0 / minor); i * minor <= world.x1 + eps; i++) {
-      const x = i * minor;
-      el('line', { x1: n2(sx(x)), y1: 0, x2: n2(sx(x)), y2: VB_H, class: isMajor(x) ? 'major' : 'minor' }, gGrid);
-    }
-    for (let i = Math.ceil(world.y0 / minor); i * minor <= world.y1 + eps; i++) {
-      const y = i * minor;
-      el('line', { x1: 0, y1: n2(sy(y)), x2: VB_W, y2: n2(sy(y)), class: isMajor(y) ? 'major' : 'minor' }, gGrid);
-    }
+    // one path per kind of line, not one element per line: every repaint and layout of the
+    // drawing walks fewer objects. Same pixels: the vertical lines (which never cross each
+    // other) under the horizontal ones, as when they were drawn one by one.
+    const dir = (horizontal) => {
+      let dMinor = '', dMajor = '';
+      const lo = horizontal ? world.y0 : world.x0, hi = horizontal ? world.y1 : world.x1;
+      for (let i = Math.ceil(lo / minor); i * minor <= hi + eps; i++) {
+        const v = i * minor;
+        const seg = horizontal ? `M0 ${n2(sy(v))}H${VB_W}` : `M${n2(sx(v))} 0V${VB_H}`;
+        if (isMajor(v)) dMajor += seg;
+        else dMinor += seg;
+      }
+      if (dMinor) el('path', { d: dMinor, class: 'minor' }, gGrid);
+      if (dMajor) el('path', { d: dMajor, class: 'major' }, gGrid);
+    };
+    dir(false);
+    dir(true);
     // axes through the origin
-    el('line', { x1: 0, y1: n2(sy(0)), x2: VB_W, y2: n2(sy(0)), class: 'axis' }, gAxes);
-    el('line', { x1: n2(sx(0)), y1: 0, x2: n2(sx(0)), y2: VB_H, class: 'axis' }, gAxes);
+    el('path', { d: `M0 ${n2(sy(0))}H${VB_W}M${n2(sx(0))} 0V${VB_H}`, class: 'axis' }, gAxes);
     const pad = 4 * k;
     const label = (text, x, y, anchor, base) => {
       const t = el('text', { x: n2(x), y: n2(y), 'text-anchor': anchor, 'dominant-baseline': base }, gLabels);

@@ -70,6 +70,17 @@ test('three plots: deflection, error against exact, compliance; one curve per sh
 });
 
 test('the plots follow a drag live and settle on the new load', async () => {
+  // the plots on screen with the drawing (off screen their markers wait for the end of the drag)
+  const vp = page.viewportSize();
+  await page.setViewportSize({ width: vp.width, height: 1500 });
+  try {
+    await plotsFollowDrag();
+  } finally {
+    await page.setViewportSize(vp);
+  }
+});
+
+async function plotsFollowDrag() {
   await page.click('#preset-vertical-load');
   await sweepSettled(page);
   const n0 = await page.evaluate(() => window.flexlabDebug.sweep.count);
@@ -96,7 +107,7 @@ test('the plots follow a drag live and settle on the new load', async () => {
   const cv = await curves();
   assert.ok(Math.abs(cv.x[16] - ex.x) < 1e-9, 'the settled sweep is the one of the new load (λ = 1 at the marker)');
   assert.deepEqual(problems, []);
-});
+}
 
 test('a model that cannot follow the sweep leaves a gap and the page says where', async () => {
   await page.click('#preset-finger-closing');
