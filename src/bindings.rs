@@ -74,26 +74,58 @@ function strip(v) {
   return out;
 }
 
-// The shapes of a solve result, sent as one array: segment i's shape is counts[i] x values
-// then counts[i] y values, the tendon's path last.
-export function flexlab_put_shapes(r, xy, counts) {
+// A solve result rebuilt from one array of numbers (see `encode` in bindings.rs, which
+// writes them in this order): one boundary crossing instead of one per number and field.
+// Strings travel as indices into these tables.
+const STATUS = ['converged', 'not_converged'];
+const MODELS = ['exact', 'scm', 'cc', 'prb', 'fem'];
+const KINDS = ['flexure', 'rigid'];
+export function flexlab_result(v, message) {
   let o = 0;
-  const put = (shape, n) => {
+  const pose = () => ({ x: v[o++], y: v[o++], angle: v[o++] });
+  const shape = () => {
+    const n = v[o++];
     const x = new Array(n), y = new Array(n);
-    for (let i = 0; i < n; i++) { x[i] = xy[o + i]; y[i] = xy[o + n + i]; }
+    for (let i = 0; i < n; i++) { x[i] = v[o + i]; y[i] = v[o + n + i]; }
     o += 2 * n;
-    shape.x = x;
-    shape.y = y;
+    return { x, y };
   };
-  const segs = r.segments;
-  for (let s = 0; s < segs.length; s++) put(segs[s].shape, counts[s]);
-  if (r.tendon) put(r.tendon.path, counts[segs.length]);
+  const status = STATUS[v[o++]];
+  const model = MODELS[v[o++]];
+  const stable = v[o++] === 1;
+  const energy = v[o++];
+  const iterations = v[o++];
+  const segments = new Array(v[o++]);
+  for (let i = 0; i < segments.length; i++) {
+    const kind = KINDS[v[o++]];
+    const start = pose();
+    const end = pose();
+    segments[i] = { kind, start, end, shape: shape() };
+  }
+  const tip = pose();
+  const base_moment = v[o++];
+  const tip_compliance = [[v[o++], v[o++], v[o++]], [v[o++], v[o++], v[o++]], [v[o++], v[o++], v[o++]]];
+  const probes = new Array(v[o++]);
+  for (let i = 0; i < probes.length; i++) {
+    const position = [v[o++], v[o++]];
+    const compliance = [[v[o++], v[o++]], [v[o++], v[o++]]];
+    probes[i] = { position, compliance, ellipse: { major: v[o++], minor: v[o++], angle: v[o++] } };
+  }
+  let tendon = null;
+  if (v[o++] === 1) {
+    const tension = v[o++];
+    const length = v[o++];
+    tendon = { tension, length, path: shape() };
+  }
+  const q = new Array(v[o++]);
+  for (let i = 0; i < q.length; i++) q[i] = v[o++];
+  return { status, message: message ?? null, model, stable, energy, iterations, segments, tip, base_moment, tip_compliance, probes, tendon, state: { q } };
 }
 "#)]
 extern "C" {
     #[wasm_bindgen(catch)]
     fn flexlab_check(value: &JsValue, max_values: u32, max_depth: u32) -> Result<JsValue, JsValue>;
-    fn flexlab_put_shapes(result: &JsValue, xy: &[f64], counts: &[u32]);
+    fn flexlab_result(values: &[f64], message: Option<String>) -> JsValue;
 }
 
 /// Most values (numbers, strings, array entries, object fields) read from one argument.
@@ -226,26 +258,72 @@ pub fn solve(
     result_to_js(validated.solve(warm.as_deref()))
 }
 
-/// [`to_js`] for a solve result, with the shapes — most of its numbers — moved in one call
-/// ([`flexlab_put_shapes`]) instead of a boundary crossing per number.
-fn result_to_js(mut r: crate::scenario::SolveResult) -> Result<JsValue, JsError> {
-    let shapes: Vec<crate::scenario::Shape> = r
-        .segments
-        .iter_mut()
-        .map(|s| std::mem::take(&mut s.shape))
-        .chain(r.tendon.as_mut().map(|t| std::mem::take(&mut t.path)))
-        .collect();
-    let js = to_js(&r)?;
-    let mut xy = Vec::with_capacity(shapes.iter().map(|s| 2 * s.x.len()).sum());
-    let mut counts = Vec::with_capacity(shapes.len());
-    for s in &shapes {
-        debug_assert_eq!(s.x.len(), s.y.len());
-        xy.extend_from_slice(&s.x);
-        xy.extend_from_slice(&s.y);
-        counts.push(s.x.len() as u32);
+/// A solve result as a JS object, built by [`flexlab_result`] from [`encode`]'s numbers (one
+/// crossing instead of one per number and field).
+fn result_to_js(r: crate::scenario::SolveResult) -> Result<JsValue, JsError> {
+    let values = encode(&r).ok_or_else(|| {
+        JsError::new(&format!(
+            "result: status {:?}, model {:?} or a segment kind is not in the conversion tables",
+            r.status, r.model
+        ))
+    })?;
+    Ok(flexlab_result(&values, r.message))
+}
+
+/// The generic conversion of a solve result (serde-wasm-bindgen): what [`result_to_js`] must
+/// equal (tests/wasm_api.rs compares the two); not linked into the module otherwise.
+pub fn result_via_serde(r: &crate::scenario::SolveResult) -> Result<JsValue, JsError> {
+    to_js(r)
+}
+
+/// The numbers of a solve result in the order [`flexlab_result`] reads them; `None` if a
+/// string field is not in its tables.
+fn encode(r: &crate::scenario::SolveResult) -> Option<Vec<f64>> {
+    fn code(s: &str, table: &[&str]) -> Option<f64> {
+        table.iter().position(|t| *t == s).map(|i| i as f64)
     }
-    flexlab_put_shapes(&js, &xy, &counts);
-    Ok(js)
+    fn pose(v: &mut Vec<f64>, p: &crate::Pose) {
+        v.extend_from_slice(&[p.x, p.y, p.angle]);
+    }
+    fn shape(v: &mut Vec<f64>, s: &crate::scenario::Shape) {
+        debug_assert_eq!(s.x.len(), s.y.len());
+        v.push(s.x.len() as f64);
+        v.extend_from_slice(&s.x);
+        v.extend_from_slice(&s.y);
+    }
+    let points: usize = r.segments.iter().map(|s| 2 * s.shape.x.len()).sum();
+    let mut v = Vec::with_capacity(40 + 8 * r.segments.len() + points + 9 * r.probes.len());
+    v.push(code(r.status, &["converged", "not_converged"])?);
+    v.push(code(r.model, &["exact", "scm", "cc", "prb", "fem"])?);
+    v.push(if r.stable { 1.0 } else { 0.0 });
+    v.push(r.energy);
+    v.push(r.iterations as f64);
+    v.push(r.segments.len() as f64);
+    for s in &r.segments {
+        v.push(code(s.kind, &["flexure", "rigid"])?);
+        pose(&mut v, &s.start);
+        pose(&mut v, &s.end);
+        shape(&mut v, &s.shape);
+    }
+    pose(&mut v, &r.tip);
+    v.push(r.base_moment);
+    v.extend(r.tip_compliance.iter().flatten());
+    v.push(r.probes.len() as f64);
+    for p in &r.probes {
+        v.extend_from_slice(&p.position);
+        v.extend(p.compliance.iter().flatten());
+        v.extend_from_slice(&[p.ellipse.major, p.ellipse.minor, p.ellipse.angle]);
+    }
+    match &r.tendon {
+        Some(t) => {
+            v.extend_from_slice(&[1.0, t.tension, t.length]);
+            shape(&mut v, &t.path);
+        }
+        None => v.push(0.0),
+    }
+    v.push(r.state.q.len() as f64);
+    v.extend_from_slice(&r.state.q);
+    Some(v)
 }
 
 fn validate(scenario: JsValue) -> Result<crate::scenario::Validated, JsError> {

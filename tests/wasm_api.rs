@@ -314,3 +314,75 @@ fn error_message_of(r: Result<JsValue, wasm_bindgen::JsError>) -> String {
     let v: JsValue = r.expect_err("should be rejected").into();
     String::from(v.dyn_into::<js_sys::Error>().unwrap().message())
 }
+
+/// Deep equality of two JS values: same keys in the same order, numbers by `Object.is`
+/// (NaN equals NaN, 0 and −0 differ), same array lengths.
+fn same(a: &JsValue, b: &JsValue, path: &str) -> Result<(), String> {
+    if Array::is_array(a) || Array::is_array(b) {
+        let (a, b) = (Array::from(a), Array::from(b));
+        if a.length() != b.length() {
+            return Err(format!("{path}: lengths {} vs {}", a.length(), b.length()));
+        }
+        for i in 0..a.length() {
+            same(&a.get(i), &b.get(i), &format!("{path}[{i}]"))?;
+        }
+        return Ok(());
+    }
+    if a.is_object() && b.is_object() {
+        let (ka, kb) = (
+            js_sys::Object::keys(a.unchecked_ref::<js_sys::Object>()),
+            js_sys::Object::keys(b.unchecked_ref::<js_sys::Object>()),
+        );
+        let (ka, kb): (Vec<String>, Vec<String>) = (
+            ka.iter().filter_map(|k| k.as_string()).collect(),
+            kb.iter().filter_map(|k| k.as_string()).collect(),
+        );
+        if ka != kb {
+            return Err(format!("{path}: keys {ka:?} vs {kb:?}"));
+        }
+        for k in &ka {
+            let key = JsValue::from_str(k);
+            same(
+                &Reflect::get(a, &key).unwrap(),
+                &Reflect::get(b, &key).unwrap(),
+                &format!("{path}.{k}"),
+            )?;
+        }
+        return Ok(());
+    }
+    if js_sys::Object::is(a, b) {
+        Ok(())
+    } else {
+        Err(format!("{path}: {a:?} vs {b:?}"))
+    }
+}
+
+/// `solve` builds its result from one array of numbers (bindings::encode / flexlab_result):
+/// it must equal the generic serde-wasm-bindgen conversion exactly, for every model, chains
+/// with tendons, probes, and results that did not converge (NaN fields).
+#[wasm_bindgen_test]
+fn fast_result_conversion_equals_the_generic_one() {
+    let finger = |model: &str, t: f64| {
+        format!(
+            r#"{{"model":"{model}","options":{{"modes":3,"elements":16}},"segments":[{{"flexure":{{"length":1,"ei":1}}}},{{"rigid":{{"length":3}}}},{{"flexure":{{"length":1,"ei":1}}}},{{"rigid":{{"length":2.5,"angle":0.1}}}}],"loads":[{{"segment":3,"at":[-1.25,0.3],"force":[0,-0.05],"moment":0}}],"tendon":{{"tension":{t},"route":[{{"segment":-1,"at":[-0.2,0.3]}},{{"segment":1,"at":[-2.9,0.3]}},{{"segment":1,"at":[-0.1,0.3]}},{{"segment":3,"at":[-2.4,0.3]}}]}},"probes":[{{"segment":1,"at":[-1.5,0.3]}},{{"segment":3,"at":[-1.25,0.3]}}]}}"#
+        )
+    };
+    let mut cases: Vec<String> = Vec::new();
+    for model in ["exact", "scm", "cc", "prb", "fem"] {
+        cases.push(GOOD.replace("\"exact\"", &format!("\"{model}\"")));
+        cases.push(finger(model, 1.5));
+    }
+    // past the models' reach: not converged, NaN compliances, a message
+    cases.push(finger("exact", 15.0));
+    cases.push(r#"{"model":"scm","segments":[{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":0,"force":[-30,0.001],"moment":0}]}"#.into());
+    cases.push(r#"{"segments":[{"flexure":{"length":2,"ei":3}}],"base":{"x":1,"y":-1,"angle":0.5},"loads":[{"segment":-1,"force":[1,1]}],"probes":[]}"#.into());
+    for json in &cases {
+        let fast = solve(js(json), JsValue::UNDEFINED).unwrap();
+        let s: flexlab::Scenario = serde_json::from_str(json).unwrap();
+        let r = s.validate().unwrap().solve(None);
+        let generic = flexlab::bindings::result_via_serde(&r).unwrap();
+        if let Err(e) = same(&fast, &generic, "result") {
+            panic!("{e}\nscenario {json}");
+        }
+    }
+}
