@@ -174,6 +174,7 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
     } else {
       const s = g.scenario();
       what = `call ${i} loadPath`;
+      if (Number(process.env.FLEXLAB_FUZZ_DUMP) === i) console.log(`# ${what} input ${safe(s)}`);
       counts[check(what, () => loadPath(s, g.random() < 0.5 ? { max: g.pick([1, 2, NaN, 0, 1e9]), steps: g.pick([2, 60, 2000, 2001, 0.5, NaN]) } : undefined))]++;
     }
     const ms = performance.now() - t;
