@@ -1,6 +1,6 @@
 //! The TypeScript declarations of the JS API types, generated from the Rust types with ts-rs
 //! (`--features ts`), and checked against the committed `ts/flexlab-types.d.ts` so that it
-//! can never go stale. `src/bindings.rs` includes that file in the wasm package's `.d.ts`.
+//! can never go stale. `src/bindings/mod.rs` includes that file in the wasm package's `.d.ts`.
 //!
 //!   cargo test --features ts --test ts_types                         check
 //!   FLEXLAB_UPDATE_TYPES=1 cargo test --features ts --test ts_types  regenerate

@@ -386,3 +386,71 @@ fn fast_result_conversion_equals_the_generic_one() {
         }
     }
 }
+
+/// A well-formed scenario is read in one crossing (bindings::scenario_fast); it must give
+/// exactly the generic reading, and leave everything unusual to the generic path (None).
+#[wasm_bindgen_test]
+fn fast_scenario_reading_equals_the_generic_one() {
+    use flexlab::bindings::{scenario_fast, scenario_via_serde};
+    let route = r#"[{"segment":-1,"at":[-0.2,0.3]},{"segment":1},{"segment":3,"at":[-2.4,0.3]}]"#;
+    let fine = [
+        GOOD.to_string(),
+        r#"{"segments":[{"flexure":{"length":1,"ei":1}}]}"#.into(),
+        r#"{"model":null,"options":null,"base":null,"tendon":null,"segments":[{"flexure":{"length":1,"ei":2}}]}"#.into(),
+        r#"{"model":"fem","options":{"elements":8,"modes":null},"base":{"y":2},"segments":[{"rigid":{"length":0.5}},{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":-1},{"segment":1,"force":[1,-2],"moment":0.3}],"probes":[{"segment":0,"at":[0.1,-0.2]}],"extra":[1,2,3]}"#.into(),
+        format!(r#"{{"model":"scm","options":{{"modes":5}},"segments":[{{"flexure":{{"length":1,"ei":1}}}},{{"rigid":{{"length":3,"angle":-0.2}}}},{{"flexure":{{"length":1,"ei":1}}}},{{"rigid":{{"length":2.5}}}}],"tendon":{{"tension":1.5,"route":{route}}}}}"#),
+        // NaN/∞ are read as numbers (validation names them); -0 and big integers too
+        r#"{"segments":[{"flexure":{"length":1e308,"ei":-0}}],"loads":[{"segment":0,"force":[1e-300,-5e-324]}]}"#.into(),
+    ];
+    for json in &fine {
+        let fast = scenario_fast(&js(json)).unwrap_or_else(|| panic!("fast path declined {json}"));
+        let generic = scenario_via_serde(js(json)).unwrap();
+        assert_eq!(fast, generic, "{json}");
+    }
+    let with_nan = js(
+        r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":0,"force":[0,1]}]}"#,
+    );
+    let f = get(&with_nan, &["loads", "0", "force"]);
+    Reflect::set(&f, &JsValue::from(1), &JsValue::from_f64(f64::NAN)).unwrap();
+    let fast = scenario_fast(&with_nan).unwrap();
+    assert!(fast.loads[0].force[1].is_nan());
+    // unusual input: left to the generic path (which gives the error messages)
+    let unusual = [
+        r#"{"model":"nope","segments":[{"flexure":{"length":1,"ei":1}}]}"#,
+        r#"{"model":3,"segments":[{"flexure":{"length":1,"ei":1}}]}"#,
+        r#"{"segments":[{"flexure":{"length":1,"ei":1},"rigid":{"length":1}}]}"#,
+        r#"{"segments":[{"beam":{"length":1}}]}"#,
+        r#"{"segments":[{"flexure":{"length":"1","ei":1}}]}"#,
+        r#"{"segments":[{"flexure":{"length":1}}]}"#,
+        r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":0.5}]}"#,
+        r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":0,"at":null}]}"#,
+        r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":0,"at":[1,2,3]}]}"#,
+        r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"loads":null}"#,
+        r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"base":{"x":null}}"#,
+        r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"options":{"modes":"3"}}"#,
+        r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"tendon":{"tension":1}}"#,
+        r#"{"segments":{"0":{"flexure":{"length":1,"ei":1}}}}"#,
+        r#"{"loads":[]}"#,
+    ];
+    for json in unusual {
+        assert!(scenario_fast(&js(json)).is_none(), "fast path took {json}");
+    }
+    // more than 64 entries: the generic path (and validation) reports it
+    let many = format!(
+        r#"{{"segments":[{}]}}"#,
+        vec![r#"{"flexure":{"length":1,"ei":1}}"#; 65].join(",")
+    );
+    assert!(scenario_fast(&js(&many)).is_none());
+    // and through `solve`: the same results either way, warm starts included
+    let r1 = solve(js(GOOD), JsValue::UNDEFINED).unwrap();
+    let r2 = solve(js(GOOD), r1.clone()).unwrap();
+    let slim = js(&format!(
+        r#"{{"model":"exact","state":{{"q":{}}}}}"#,
+        JSON::stringify(&get(&r1, &["state", "q"]))
+            .unwrap()
+            .as_string()
+            .unwrap()
+    ));
+    let r3 = solve(js(GOOD), slim).unwrap();
+    same(&r2, &r3, "warm").unwrap();
+}

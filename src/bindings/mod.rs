@@ -6,10 +6,20 @@ use wasm_bindgen::prelude::*;
 
 use crate::scenario::{Scenario, State};
 
+mod codec;
+use codec::result_to_js;
+pub use codec::{result_via_serde, scenario_fast};
+
+/// The generic reading of a scenario argument (serde-wasm-bindgen, after the bounded walk):
+/// what [`scenario_fast`] must equal where it applies (tests/wasm_api.rs).
+pub fn scenario_via_serde(scenario: JsValue) -> Result<Scenario, JsError> {
+    from_js(scenario, "")
+}
+
 // TypeScript declarations of the scenario and result types, generated from the Rust types by
 // ts-rs (tests/ts_types.rs, `--features ts`), included in the package's `.d.ts`.
 #[wasm_bindgen(typescript_custom_section)]
-const TYPES: &str = include_str!("../ts/flexlab-types.d.ts");
+const TYPES: &str = include_str!("../../ts/flexlab-types.d.ts");
 
 /// The crate version.
 #[wasm_bindgen]
@@ -74,58 +84,10 @@ function strip(v) {
   return out;
 }
 
-// A solve result rebuilt from one array of numbers (see `encode` in bindings.rs, which
-// writes them in this order): one boundary crossing instead of one per number and field.
-// Strings travel as indices into these tables.
-const STATUS = ['converged', 'not_converged'];
-const MODELS = ['exact', 'scm', 'cc', 'prb', 'fem'];
-const KINDS = ['flexure', 'rigid'];
-export function flexlab_result(v, message) {
-  let o = 0;
-  const pose = () => ({ x: v[o++], y: v[o++], angle: v[o++] });
-  const shape = () => {
-    const n = v[o++];
-    const x = new Array(n), y = new Array(n);
-    for (let i = 0; i < n; i++) { x[i] = v[o + i]; y[i] = v[o + n + i]; }
-    o += 2 * n;
-    return { x, y };
-  };
-  const status = STATUS[v[o++]];
-  const model = MODELS[v[o++]];
-  const stable = v[o++] === 1;
-  const energy = v[o++];
-  const iterations = v[o++];
-  const segments = new Array(v[o++]);
-  for (let i = 0; i < segments.length; i++) {
-    const kind = KINDS[v[o++]];
-    const start = pose();
-    const end = pose();
-    segments[i] = { kind, start, end, shape: shape() };
-  }
-  const tip = pose();
-  const base_moment = v[o++];
-  const tip_compliance = [[v[o++], v[o++], v[o++]], [v[o++], v[o++], v[o++]], [v[o++], v[o++], v[o++]]];
-  const probes = new Array(v[o++]);
-  for (let i = 0; i < probes.length; i++) {
-    const position = [v[o++], v[o++]];
-    const compliance = [[v[o++], v[o++]], [v[o++], v[o++]]];
-    probes[i] = { position, compliance, ellipse: { major: v[o++], minor: v[o++], angle: v[o++] } };
-  }
-  let tendon = null;
-  if (v[o++] === 1) {
-    const tension = v[o++];
-    const length = v[o++];
-    tendon = { tension, length, path: shape() };
-  }
-  const q = new Array(v[o++]);
-  for (let i = 0; i < q.length; i++) q[i] = v[o++];
-  return { status, message: message ?? null, model, stable, energy, iterations, segments, tip, base_moment, tip_compliance, probes, tendon, state: { q } };
-}
 "#)]
 extern "C" {
     #[wasm_bindgen(catch)]
     fn flexlab_check(value: &JsValue, max_values: u32, max_depth: u32) -> Result<JsValue, JsValue>;
-    fn flexlab_result(values: &[f64], message: Option<String>) -> JsValue;
 }
 
 /// Most values (numbers, strings, array entries, object fields) read from one argument.
@@ -233,104 +195,39 @@ pub fn solve(
     )]
     previous: JsValue,
 ) -> Result<JsValue, JsError> {
-    if !scenario.is_object() || js_sys::Array::is_array(&scenario) {
-        return Err(JsError::new("scenario: expected an object"));
-    }
-    let scenario: Scenario = from_js(scenario, "")?;
-    let validated = scenario
-        .validate()
-        .map_err(|e| JsError::new(&e.to_string()))?;
+    let validated = validate(scenario)?;
     let warm = if previous.is_undefined() || previous.is_null() {
         None
     } else {
-        let p: Previous = from_js(
-            slim(&previous, &["model", "state"], "previous")?,
-            "previous",
-        )?;
-        p.state
-            .filter(|_| {
-                p.model
-                    .as_deref()
-                    .is_none_or(|m| m == validated.model().name())
-            })
-            .map(|s| s.q)
+        let (model, q) = match codec::previous_fast(&previous) {
+            Some((model, q)) => (model.map(str::to_string), q),
+            None => {
+                let p: Previous = from_js(
+                    slim(&previous, &["model", "state"], "previous")?,
+                    "previous",
+                )?;
+                (p.model, p.state.map(|s| s.q))
+            }
+        };
+        q.filter(|_| {
+            model
+                .as_deref()
+                .is_none_or(|m| m == validated.model().name())
+        })
     };
     result_to_js(validated.solve(warm.as_deref()))
 }
 
-/// A solve result as a JS object, built by [`flexlab_result`] from [`encode`]'s numbers (one
-/// crossing instead of one per number and field).
-fn result_to_js(r: crate::scenario::SolveResult) -> Result<JsValue, JsError> {
-    let values = encode(&r).ok_or_else(|| {
-        JsError::new(&format!(
-            "result: status {:?}, model {:?} or a segment kind is not in the conversion tables",
-            r.status, r.model
-        ))
-    })?;
-    Ok(flexlab_result(&values, r.message))
-}
-
-/// The generic conversion of a solve result (serde-wasm-bindgen): what [`result_to_js`] must
-/// equal (tests/wasm_api.rs compares the two); not linked into the module otherwise.
-pub fn result_via_serde(r: &crate::scenario::SolveResult) -> Result<JsValue, JsError> {
-    to_js(r)
-}
-
-/// The numbers of a solve result in the order [`flexlab_result`] reads them; `None` if a
-/// string field is not in its tables.
-fn encode(r: &crate::scenario::SolveResult) -> Option<Vec<f64>> {
-    fn code(s: &str, table: &[&str]) -> Option<f64> {
-        table.iter().position(|t| *t == s).map(|i| i as f64)
-    }
-    fn pose(v: &mut Vec<f64>, p: &crate::Pose) {
-        v.extend_from_slice(&[p.x, p.y, p.angle]);
-    }
-    fn shape(v: &mut Vec<f64>, s: &crate::scenario::Shape) {
-        debug_assert_eq!(s.x.len(), s.y.len());
-        v.push(s.x.len() as f64);
-        v.extend_from_slice(&s.x);
-        v.extend_from_slice(&s.y);
-    }
-    let points: usize = r.segments.iter().map(|s| 2 * s.shape.x.len()).sum();
-    let mut v = Vec::with_capacity(40 + 8 * r.segments.len() + points + 9 * r.probes.len());
-    v.push(code(r.status, &["converged", "not_converged"])?);
-    v.push(code(r.model, &["exact", "scm", "cc", "prb", "fem"])?);
-    v.push(if r.stable { 1.0 } else { 0.0 });
-    v.push(r.energy);
-    v.push(r.iterations as f64);
-    v.push(r.segments.len() as f64);
-    for s in &r.segments {
-        v.push(code(s.kind, &["flexure", "rigid"])?);
-        pose(&mut v, &s.start);
-        pose(&mut v, &s.end);
-        shape(&mut v, &s.shape);
-    }
-    pose(&mut v, &r.tip);
-    v.push(r.base_moment);
-    v.extend(r.tip_compliance.iter().flatten());
-    v.push(r.probes.len() as f64);
-    for p in &r.probes {
-        v.extend_from_slice(&p.position);
-        v.extend(p.compliance.iter().flatten());
-        v.extend_from_slice(&[p.ellipse.major, p.ellipse.minor, p.ellipse.angle]);
-    }
-    match &r.tendon {
-        Some(t) => {
-            v.extend_from_slice(&[1.0, t.tension, t.length]);
-            shape(&mut v, &t.path);
-        }
-        None => v.push(0.0),
-    }
-    v.push(r.state.q.len() as f64);
-    v.extend_from_slice(&r.state.q);
-    Some(v)
-}
-
+/// A scenario argument read (the fast path for a well-formed one, else the generic one with
+/// its error messages) and validated.
 fn validate(scenario: JsValue) -> Result<crate::scenario::Validated, JsError> {
     if !scenario.is_object() || js_sys::Array::is_array(&scenario) {
         return Err(JsError::new("scenario: expected an object"));
     }
-    let scenario: Scenario = from_js(scenario, "")?;
+    let scenario: Scenario = match codec::scenario_fast(&scenario) {
+        Some(s) => s,
+        None => from_js(scenario, "")?,
+    };
     scenario
         .validate()
         .map_err(|e| JsError::new(&e.to_string()))
