@@ -415,13 +415,49 @@ fn step_off(root: Root, loads: &[TipLoad], iters: &mut usize) -> (Root, bool) {
     (root, false)
 }
 
+/// Load continuation from the straight beam (λ: 0 → 1) with a tangent predictor: each step
+/// is solved by `solve` from the predicted κ₀ at λ·loads; a refused step is halved (down to
+/// `dl_min`), an accepted one doubles the next. The root at the full load, else
+/// `Err((λ reached, κ₀ there))`.
+fn continuation(
+    loads: &[TipLoad],
+    iters: &mut usize,
+    dl_min: f64,
+    solve: impl Fn(f64, &[TipLoad], &mut usize) -> Option<Root>,
+) -> Result<Root, (f64, f64)> {
+    let (mut lambda, mut k, mut slope) = (0.0f64, 0.0f64, 0.0f64);
+    let mut dl = (2.0 / scale(loads)).min(1.0);
+    loop {
+        let lt = (lambda + dl).min(1.0);
+        let here = scaled(loads, lt);
+        match solve(k + slope * (lt - lambda), &here, iters) {
+            Some(root) if lt >= 1.0 => return Ok(root),
+            Some(root) => {
+                lambda = lt;
+                k = root.kappa0;
+                slope = tangent(&root, loads, lambda);
+                dl = (dl * 2.0).min(1.0);
+            }
+            None => {
+                dl *= 0.5;
+                if dl < dl_min {
+                    return Err((lambda, k));
+                }
+            }
+        }
+    }
+}
+
+/// κ₀ of a warm-start state: its first entry in either layout (simple or multiple shooting).
+fn warm_kappa0(warm: Option<&[f64]>) -> Option<f64> {
+    warm.and_then(|w| w.first().copied())
+        .filter(|k| k.is_finite())
+}
+
 fn solve_nd(loads: &[TipLoad], warm: Option<&[f64]>) -> Solved {
     let mut iters = 0;
     let mut message = None;
-    let mut found: Option<Root> = None;
-    let warm_k0 = warm
-        .and_then(|w| w.first().copied())
-        .filter(|k| k.is_finite());
+    let warm_k0 = warm_kappa0(warm);
     if let Some(k) = warm_k0 {
         if let Some(root) = newton(k, loads, &mut iters) {
             if root.stable() {
@@ -433,41 +469,16 @@ fn solve_nd(loads: &[TipLoad], warm: Option<&[f64]>) -> Solved {
             }
         }
     }
-    // Load continuation from the unloaded beam, with a tangent predictor.
-    let (mut lambda, mut k) = (0.0f64, 0.0f64);
-    let mut dl = (2.0 / scale(loads)).min(1.0);
-    let mut slope = 0.0;
-    while found.is_none() {
-        let lt = (lambda + dl).min(1.0);
-        let here = scaled(loads, lt);
-        match newton(k + slope * (lt - lambda), &here, &mut iters) {
-            Some(root) => {
-                lambda = lt;
-                k = root.kappa0;
-                slope = tangent(&root, loads, lambda);
-                if lambda >= 1.0 {
-                    found = Some(root);
-                }
-                dl = (dl * 2.0).min(1.0);
-            }
-            None => {
-                dl *= 0.5;
-                if dl < 1e-6 {
-                    break;
-                }
-            }
-        }
-    }
-    let root = match found {
-        Some(root) if root.stable() => root,
-        Some(root) => {
+    let root = match continuation(loads, &mut iters, 1e-6, newton) {
+        Ok(root) if root.stable() => root,
+        Ok(root) => {
             let (r, moved) = step_off(root, loads, &mut iters);
             if moved {
                 message = Some("stepped off an unstable equilibrium to a stable one".into());
             }
             r
         }
-        None => {
+        Err((lambda, k)) => {
             // The followed branch ends in a fold before the full load: jump to the stable
             // equilibrium nearest the last one followed.
             let roots = scan_all(loads, 400, &mut iters);
@@ -581,36 +592,19 @@ fn closed_single(flexure: &Flexure, nd: &[TipLoad], warm: Option<&[f64]>) -> Opt
     }
     let mut iters = 0;
     let closed = |k, a, b| crate::elastica_closed::shoot_closed(k, a, b, false);
-    let warm_k0 = warm
-        .and_then(|w| w.first().copied())
-        .filter(|k| k.is_finite());
+    let warm_k0 = warm_kappa0(warm);
     if let Some(root) = warm_k0.and_then(|k| newton_by(k, nd, &mut iters, closed)) {
         if root.stable() {
             return Some(from_root(flexure, nd, &root, iters, None));
         }
     }
-    let (mut lambda, mut k, mut slope) = (0.0f64, 0.0f64, 0.0f64);
-    let mut dl = (2.0 / scale(nd)).min(1.0);
-    let root = loop {
-        let lt = (lambda + dl).min(1.0);
-        let here = scaled(nd, lt);
-        match newton_by(k + slope * (lt - lambda), &here, &mut iters, closed).filter(Root::stable) {
-            Some(root) if lt >= 1.0 => break root,
-            Some(root) => {
-                lambda = lt;
-                k = root.kappa0;
-                slope = tangent(&root, nd, lambda);
-                dl = (dl * 2.0).min(1.0);
-            }
-            None => {
-                dl *= 0.5;
-                if dl < 1e-3 {
-                    return closed_single_jump(flexure, nd, iters);
-                }
-            }
-        }
+    let stable = |k0, here: &[TipLoad], iters: &mut usize| {
+        newton_by(k0, here, iters, closed).filter(Root::stable)
     };
-    Some(from_root(flexure, nd, &root, iters, None))
+    match continuation(nd, &mut iters, 1e-3, stable) {
+        Ok(root) => Some(from_root(flexure, nd, &root, iters, None)),
+        Err(_) => closed_single_jump(flexure, nd, iters),
+    }
 }
 
 /// Where the stable branch from the straight beam does not reach the full load (a fold, a

@@ -6,10 +6,14 @@
 
 use wasm_bindgen::prelude::*;
 
-use crate::scenario::{Load, ModelOptions, Point, PoseIn, Scenario, Segment, TendonIn};
+use crate::scenario::{Load, ModelOptions, Point, PoseIn, Scenario, Segment, TendonIn, MAX_ITEMS};
 
-/// Model names by the codes of `flexlab_flatten` (−1: none given).
+/// The strings of a result and of a scenario's `model` by their codes in the numbers; the
+/// same tables as STATUS, MODELS and KINDS in the JS below (tests/wasm_api.rs checks the
+/// round trip). A model code of −1: none given.
+const STATUS: [&str; 2] = ["converged", "not_converged"];
 const MODELS: [&str; 5] = ["exact", "scm", "cc", "prb", "fem"];
+const KINDS: [&str; 2] = ["flexure", "rigid"];
 
 #[wasm_bindgen(inline_js = r#"
 // A solve result rebuilt from one array of numbers (see `encode` below, which
@@ -60,11 +64,15 @@ export function flexlab_result(v, message) {
   return { status, message: message ?? null, model, stable, energy, iterations, segments, tip, base_moment, tip_compliance, probes, tendon, state: { q } };
 }
 
-// A well-formed scenario as numbers (see `decode` in codec.rs for the layout), or null when
+// The code of a scenario's or previous result's `model` (−1: none), or undefined for
+// anything else.
+const MODEL_CODES = Object.fromEntries(MODELS.map((m, i) => [m, i]));
+const modelCode = (m) => (m === undefined || m === null ? -1 : typeof m === 'string' && Object.hasOwn(MODEL_CODES, m) ? MODEL_CODES[m] : undefined);
+
+// A well-formed scenario as numbers (see `decode` below for the layout), or null when
 // anything in it is unusual (then the generic path reads it, with its error messages). Read
-// by name like serde-wasm-bindgen; a segment by its one own key.
-const MODEL_CODES = { exact: 0, scm: 1, cc: 2, prb: 3, fem: 4 };
-export function flexlab_flatten(s) {
+// by name like serde-wasm-bindgen; a segment by its one own key; lists of at most maxItems.
+export function flexlab_flatten(s, maxItems) {
   try {
     const out = [];
     const isObj = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
@@ -79,15 +87,14 @@ export function flexlab_flatten(s) {
     const index = (v) => { if (!Number.isSafeInteger(v)) throw 0; out.push(v); };
     const list = (v, each) => {
       if (v === undefined) { out.push(0); return; }
-      if (!Array.isArray(v) || v.length > 64) throw 0;
+      if (!Array.isArray(v) || v.length > maxItems) throw 0;
       out.push(v.length);
       for (let i = 0; i < v.length; i++) { if (!isObj(v[i])) throw 0; each(v[i]); }
     };
     const point = (p) => { index(p.segment); pair(p.at); };
-    const m = s.model;
-    if (m === undefined || m === null) out.push(-1);
-    else if (typeof m === 'string' && Object.hasOwn(MODEL_CODES, m)) out.push(MODEL_CODES[m]);
-    else throw 0;
+    const code = modelCode(s.model);
+    if (code === undefined) throw 0;
+    out.push(code);
     const o = s.options;
     if (o === undefined || o === null) out.push(0);
     else {
@@ -130,11 +137,8 @@ export function flexlab_flatten(s) {
 export function flexlab_flatten_previous(p) {
   try {
     if (p === null || typeof p !== 'object' || Array.isArray(p)) return null;
-    const m = p.model;
-    let code;
-    if (m === undefined || m === null) code = -1;
-    else if (typeof m === 'string' && Object.hasOwn(MODEL_CODES, m)) code = MODEL_CODES[m];
-    else return null;
+    const code = modelCode(p.model);
+    if (code === undefined) return null;
     const st = p.state;
     if (st === undefined || st === null) return new Float64Array([code, -1]);
     if (typeof st !== 'object' || Array.isArray(st)) return null;
@@ -155,7 +159,7 @@ export function flexlab_flatten_previous(p) {
 "#)]
 extern "C" {
     fn flexlab_result(values: &[f64], message: Option<String>) -> JsValue;
-    fn flexlab_flatten(scenario: &JsValue) -> JsValue;
+    fn flexlab_flatten(scenario: &JsValue, max_items: u32) -> JsValue;
     fn flexlab_flatten_previous(previous: &JsValue) -> JsValue;
 }
 
@@ -194,14 +198,14 @@ fn encode(r: &crate::scenario::SolveResult) -> Option<Vec<f64>> {
     }
     let points: usize = r.segments.iter().map(|s| 2 * s.shape.x.len()).sum();
     let mut v = Vec::with_capacity(40 + 8 * r.segments.len() + points + 9 * r.probes.len());
-    v.push(code(r.status, &["converged", "not_converged"])?);
-    v.push(code(r.model, &["exact", "scm", "cc", "prb", "fem"])?);
+    v.push(code(r.status, &STATUS)?);
+    v.push(code(r.model, &MODELS)?);
     v.push(if r.stable { 1.0 } else { 0.0 });
     v.push(r.energy);
     v.push(r.iterations as f64);
     v.push(r.segments.len() as f64);
     for s in &r.segments {
-        v.push(code(s.kind, &["flexure", "rigid"])?);
+        v.push(code(s.kind, &KINDS)?);
         pose(&mut v, &s.start);
         pose(&mut v, &s.end);
         shape(&mut v, &s.shape);
@@ -230,7 +234,7 @@ fn encode(r: &crate::scenario::SolveResult) -> Option<Vec<f64>> {
 /// A well-formed scenario read in one crossing (`flexlab_flatten`), or `None`: then the
 /// caller takes the generic path ([`super::scenario_via_serde`]).
 pub fn scenario_fast(scenario: &JsValue) -> Option<Scenario> {
-    let v = flexlab_flatten(scenario);
+    let v = flexlab_flatten(scenario, MAX_ITEMS as u32);
     if v.is_null() {
         return None;
     }
@@ -277,10 +281,10 @@ impl Reader<'_> {
     fn pair(&mut self) -> Option<[f64; 2]> {
         Some([self.num()?, self.num()?])
     }
-    /// A list length (at most 64, as flattened).
+    /// A list length (at most [`MAX_ITEMS`], as flattened).
     fn count(&mut self) -> Option<usize> {
         let n = self.num()?;
-        ((0.0..=64.0).contains(&n) && n.fract() == 0.0).then_some(n as usize)
+        ((0.0..=MAX_ITEMS as f64).contains(&n) && n.fract() == 0.0).then_some(n as usize)
     }
     fn point(&mut self) -> Option<Point> {
         Some(Point {

@@ -1,5 +1,6 @@
 //! The WebAssembly boundary: every `#[wasm_bindgen]` export lives here. Thin: conversion
-//! through serde, errors as `JsError` naming the field, everything else in the core.
+//! through serde (with one-crossing fast paths for `solve`'s scenario and result in
+//! `codec.rs`), errors as `JsError` naming the field, everything else in the core.
 
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
@@ -37,8 +38,9 @@ struct Previous {
 }
 
 // A bounded walk over a JS value before it is deserialized: at most `maxValues` values and
-// `maxDepth` levels (so no cycles: one is named when the depth runs out on it). It bounds the work of the deserializer (and of the value's
-// description in an error message) whatever the input: deeply nested, shared or enormous.
+// `maxDepth` levels (so no cycles: one is named when the depth runs out on it). It bounds
+// the work of the deserializer (and of the value's description in an error message)
+// whatever the input: deeply nested, shared or enormous.
 #[wasm_bindgen(inline_js = r#"
 export function flexlab_check(value, maxValues, maxDepth) {
   let seen = 0;
