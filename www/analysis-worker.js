@@ -1,3 +1,4 @@
+// @ts-check
 // Module worker for the analysis page: `equilibria` and `loadPath` off the main thread.
 // Requests on the same `channel` supersede each other: only the newest waiting one is run.
 //

@@ -1,25 +1,24 @@
+// @ts-check
 // Analysis page: "same load, different shapes" (every equilibrium of one flexure under a dead
 // tip load, paper 002 Fig. 4) and load paths (tip pose against load for each model). The
 // solver runs in analysis-worker.js; plots via plot.js. Non-dimensional: EI = L = 1.
 
 import { linePlot } from './plot.js';
 import { initPageTheme } from './theme.js';
+import { MODELS as BASE_MODELS } from './models.js';
+import { $ } from './dom.js';
 
 initPageTheme();
 
-const $ = (id) => document.getElementById(id);
 const DEG = 180 / Math.PI;
 // Paper 002's flexure, for the load in SI units.
 const PAPER = { L: 0.03, EI: 193e9 * 1.6e-13 };
 
-const MODELS = {
-  exact: { label: 'exact', color: 'var(--c-exact)', width: 3.2 },
-  scm: { label: 'SCM', color: 'var(--c-scm)', width: 2, dash: '8 5' },
-  cc: { label: 'CC', color: 'var(--c-cc)', width: 2, dash: '2 4' },
-  prb: { label: 'PRB', color: 'var(--c-prb)', width: 2, dash: '10 3 2 3' },
-  fem: { label: 'FEM', color: 'var(--c-fem)', width: 1.6, dash: '3 6' },
-};
-const MODEL_ORDER = ['exact', 'scm', 'cc', 'prb', 'fem'];
+// The models' label, colour, width and dash: models.js (the plots' short form).
+const MODELS = Object.fromEntries(BASE_MODELS.map((m) => [m.id, {
+  label: m.family, color: m.color, width: m.line.width, dash: m.line.dash || undefined, opacity: m.line.opacity,
+}]));
+const MODEL_ORDER = BASE_MODELS.map((m) => m.id);
 const SHAPE_COLORS = [1, 2, 3, 4, 5, 6, 7, 8].map((i) => `var(--s${i})`);
 
 const PRESETS = [
@@ -84,7 +83,7 @@ function requestEquilibria() {
 function sendEquilibria() {
   const l = readLoad();
   for (const b of document.querySelectorAll('#presets button')) {
-    const p = PRESETS.find((q) => q.id === b.dataset.preset);
+    const p = PRESETS.find((q) => q.id === /** @type {HTMLElement} */ (b).dataset.preset);
     b.setAttribute('aria-pressed', l && p.load.every((v, i) => Math.abs(v - l[i]) < 1e-9) ? 'true' : 'false');
   }
   if (!l) {
@@ -169,7 +168,7 @@ function modelOptions(key) {
 }
 
 function selectedModels() {
-  return MODEL_ORDER.filter((k) => document.querySelector(`input[name="model"][value="${k}"]`).checked);
+  return MODEL_ORDER.filter((k) => /** @type {HTMLInputElement} */ (document.querySelector(`input[name="model"][value="${k}"]`)).checked);
 }
 
 let pathTimer = 0;
@@ -199,6 +198,7 @@ function sendPaths() {
   }
   const models = selectedModels();
   const n = Math.round(steps);
+  /** @type {object[]} */
   const jobs = [{ key: 'vgrid:exact', grid: { scenario: scenario(0, 1, 0), lambdas: Array.from({ length: n }, (_, i) => ((i + 1) * vmax) / n) } }];
   for (const k of models) {
     const opt = modelOptions(k);
@@ -267,10 +267,10 @@ function showPaths(msg) {
   const models = meta.models.filter((k) => R[`v:${k}`]?.ok);
 
   // (1) vertical load.
-  const legendSeries = models.map((k) => ({ id: `legend-${k}`, label: MODELS[k].label, x: [], y: [], color: MODELS[k].color, width: MODELS[k].width, dash: MODELS[k].dash }));
+  const legendSeries = models.map((k) => ({ id: `legend-${k}`, label: MODELS[k].label, x: [], y: [], color: MODELS[k].color, width: MODELS[k].width, dash: MODELS[k].dash, opacity: MODELS[k].opacity }));
   const vSeries = (f) => [
     ...legendSeries,
-    ...models.flatMap((k) => R[`v:${k}`].path.branches.flatMap((b, j) => branchSeries(b.points, f, { id: `v-${k}-${j}`, color: MODELS[k].color, width: MODELS[k].width, dash: MODELS[k].dash }))),
+    ...models.flatMap((k) => R[`v:${k}`].path.branches.flatMap((b, j) => branchSeries(b.points, f, { id: `v-${k}-${j}`, color: MODELS[k].color, width: MODELS[k].width, dash: MODELS[k].dash, opacity: MODELS[k].opacity }))),
   ];
   const common = { xLabel: 'α = f_y L²/EI', xDomain: [0, meta.vmax], minHeight: 220, aspect: 0.6 };
   put('plot-vy', { ...common, title: 'Tip deflection y/L', yLabel: 'y / L', series: vSeries((p) => p.y) });
@@ -296,7 +296,7 @@ function showPaths(msg) {
         x: pts.map((p) => p.lambda),
         y: pts.map((p) => { const e = near(p.lambda); return Math.hypot(p.x - e[0], p.y - e[1]); }),
         color: MODELS[k].color,
-        width: 2,
+        width: MODELS[k].width,
         dash: MODELS[k].dash,
       };
     });
@@ -308,12 +308,12 @@ function showPaths(msg) {
   const aSeries = (f) => {
     const s = [...legendSeries];
     if (ax) {
-      ax.branches.forEach((b, j) => s.push(...branchSeries(b.points, f, { id: `a-exact-${b.kind}-${j}`, color: MODELS.exact.color, width: b.kind === 'primary' ? 3.2 : 2.6 })));
+      ax.branches.forEach((b, j) => s.push(...branchSeries(b.points, f, { id: `a-exact-${b.kind}-${j}`, color: MODELS.exact.color, width: MODELS.exact.width * (b.kind === 'primary' ? 1 : 0.8), opacity: MODELS.exact.opacity })));
     }
     for (const k of models.filter((q) => q !== 'exact')) {
       const p = R[`a:${k}`];
       if (!p?.ok) continue;
-      p.path.branches.forEach((b, j) => s.push(...branchSeries(b.points, f, { id: `a-${k}-${j}`, color: MODELS[k].color, width: MODELS[k].width, dash: MODELS[k].dash })));
+      p.path.branches.forEach((b, j) => s.push(...branchSeries(b.points, f, { id: `a-${k}-${j}`, color: MODELS[k].color, width: MODELS[k].width, dash: MODELS[k].dash, opacity: MODELS[k].opacity })));
     }
     return s;
   };

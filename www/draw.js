@@ -1,3 +1,4 @@
+// @ts-check
 // SVG drawing of the mechanism view. Pure presentation: it draws what it is given.
 // World coordinates are non-dimensional (lengths in L), y up. The world window is set by the
 // page (setWorld) and stays fixed while the user drags, so that shapes do not jump.

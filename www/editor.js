@@ -1,3 +1,4 @@
+// @ts-check
 // The mechanism editor: segments, tendon routing, probes, loads and the scenario JSON.
 // It shows a mechanism (non-dimensional) in the current units and reports edits as
 // mutations; the page owns the state. No mechanics here.

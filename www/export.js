@@ -1,3 +1,4 @@
+// @ts-check
 // Exports: a standalone SVG of a drawing (computed styles inlined, state in <metadata>), a PNG
 // of it (the state in a tEXt chunk), CSV with headed sections, and downloads via a[download].
 // Presentation only: the numbers come from the page.
@@ -14,8 +15,12 @@ const OWN = { opacity: '1', 'vector-effect': 'none', filter: 'none' };
  * hidden parts and those matching `drop` (a selector) left out, `decorate(clone)` may add
  * elements, `metadata` (an object) as JSON in <metadata id="flexlab-state">.
  */
+/**
+ * @param {SVGSVGElement} svg
+ * @param {{ metadata?: object | null, width?: number, height?: number, drop?: string, decorate?: ((clone: SVGSVGElement) => void) | null }} [options]
+ */
 export function standaloneSvg(svg, { metadata = null, width, height, drop = '', decorate = null } = {}) {
-  const clone = svg.cloneNode(true);
+  const clone = /** @type {SVGSVGElement} */ (svg.cloneNode(true));
   const walk = (src, dst, parentStyle) => {
     const cs = getComputedStyle(src);
     if (cs.display === 'none' || (drop && src.matches(drop))) {
@@ -94,6 +99,10 @@ export function pngWithText(png, keyword, text) {
 }
 
 /** Standalone SVG text -> PNG Blob at `scale` × its size, background `bg`, state in tEXt. */
+/**
+ * @param {string} svgText
+ * @param {{ width?: number, height?: number, scale?: number, bg?: string, text?: string | null }} [options]
+ */
 export async function svgToPng(svgText, { width, height, scale = 2, bg = '#ffffff', text = null } = {}) {
   const url = URL.createObjectURL(new Blob([svgText], { type: 'image/svg+xml' }));
   try {

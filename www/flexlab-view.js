@@ -1,3 +1,4 @@
+// @ts-check
 // <flexlab-view>: a Flexlab flexure view for any page, from one module script and no build
 // step. Every element on a page shares one solver (a module worker with a watchdog, loaded
 // once); each element has its own scenario, models, drag state and results.
@@ -25,14 +26,12 @@
 // el.settled() (a promise resolved when no solve is pending), events "solve" (detail:
 // {results}) and "flexlab-error" (detail: {message}).
 import { createSolver } from './solver.js';
-import { modelById } from './models.js';
+import { modelById, strokeAttrs } from './models.js';
 import { presetById, PRESETS, DEFAULT_PRESET } from './presets.js';
 import { SYSTEMS, mechToSolver, resultToNondim, show } from './units.js';
 import { normaliseMech, undeformedPoses, pointWorld, bbox, fitWindow, clone, structureKey } from './mechanism.js';
 
 const NS = 'http://www.w3.org/2000/svg';
-const COLORS = { exact: '#1f5fbf', scm: '#e07b00', cc: '#0f9d6e', prb: '#8e44ad', fem: '#d62728' };
-const DASH = { exact: '', scm: '9 6', cc: '2 5', prb: '11 4 2 4', fem: '3 7' };
 const CONTROLS = ['drag', 'tension', 'models', 'readout', 'none'];
 
 // ---------------------------------------------------------------- one solver per page
@@ -62,10 +61,10 @@ function parseModels(text) {
       if (id !== 'scm' && id !== 'fem') throw new AttrError(`models: "${tok}": only scm-N and fem-N take a number`);
       const n = Number(m[2]);
       options = id === 'scm' ? { modes: n } : { elements: n };
-      label = `${id.toUpperCase()}-${n}`;
+      label = `${base.family}-${n}`;
     }
     const key = m[2] ? `${id}-${m[2]}` : id;
-    if (!out.some((x) => x.key === key)) out.push({ key, id, label, options, title: base.title });
+    if (!out.some((x) => x.key === key)) out.push({ key, id, label, options, title: base.title, model: base });
   }
   if (!out.length) throw new AttrError('models: give at least one model');
   return out;
@@ -100,13 +99,13 @@ const cssSize = (v, dflt) => {
 
 const STYLE = `
 :host { display: block; width: 100%; height: 360px; box-sizing: border-box; font: 13px/1.35 system-ui, sans-serif;
-  color: var(--flexlab-fg, #1d2733); background: var(--flexlab-bg, #fff); border: 1px solid var(--flexlab-border, #d5dbe1);
+  color: var(--flexlab-fg, var(--fg, #1d2733)); background: var(--flexlab-bg, var(--panel, #fff)); border: 1px solid var(--flexlab-border, var(--border, #d5dbe1));
   border-radius: 6px; overflow: hidden; contain: content; }
 :host([hidden]) { display: none; }
 .wrap { display: flex; flex-direction: column; height: 100%; }
 .stage { position: relative; flex: 1 1 auto; min-height: 80px; }
 svg { position: absolute; inset: 0; width: 100%; height: 100%; display: block; touch-action: none; user-select: none; }
-.bar { display: flex; flex-wrap: wrap; gap: 4px 12px; align-items: center; padding: 4px 8px; border-top: 1px solid var(--flexlab-border, #e3e7eb); }
+.bar { display: flex; flex-wrap: wrap; gap: 4px 12px; align-items: center; padding: 4px 8px; border-top: 1px solid var(--flexlab-border, var(--border, #e3e7eb)); }
 .bar:empty { display: none; }
 .bar label { display: inline-flex; align-items: center; gap: 4px; white-space: nowrap; cursor: pointer; }
 .sw { display: inline-block; width: 18px; height: 0; border-top: 3px solid; vertical-align: middle; }
@@ -114,23 +113,23 @@ input[type=range] { width: 110px; }
 table { border-collapse: collapse; font-variant-numeric: tabular-nums; font-size: 12px; margin: 0 8px 4px; }
 th, td { padding: 1px 8px 1px 0; text-align: right; white-space: nowrap; }
 th:first-child, td:first-child { text-align: left; }
-th { font-weight: 600; color: var(--flexlab-muted, #5a6672); }
-.msg { margin: 4px 8px; padding: 4px 8px; border-radius: 4px; background: #fdecea; color: #8a1c12; white-space: pre-wrap; }
+th { font-weight: 600; color: var(--flexlab-muted, var(--muted, #5a6672)); }
+.msg { margin: 4px 8px; padding: 4px 8px; border-radius: 4px; background: var(--bad-bg, #fdecea); color: var(--bad, #8a1c12); white-space: pre-wrap; }
 .msg[hidden] { display: none; }
-.note { color: var(--flexlab-muted, #5a6672); }
-.grid { stroke: var(--flexlab-grid, #eef1f4); stroke-width: 1; vector-effect: non-scaling-stroke; }
-.axis { stroke: var(--flexlab-axis, #c5ccd3); stroke-width: 1; vector-effect: non-scaling-stroke; }
-.undeformed { fill: none; stroke: #9aa5b1; stroke-width: 1; stroke-dasharray: 4 4; vector-effect: non-scaling-stroke; }
+.note { color: var(--flexlab-muted, var(--muted, #5a6672)); }
+.grid { stroke: var(--flexlab-grid, var(--grid-minor, #eef1f4)); stroke-width: 1; vector-effect: non-scaling-stroke; }
+.axis { stroke: var(--flexlab-axis, var(--grid-major, #c5ccd3)); stroke-width: 1; vector-effect: non-scaling-stroke; }
+.undeformed { fill: none; stroke: var(--axis, #9aa5b1); stroke-width: 1; stroke-dasharray: 4 4; vector-effect: non-scaling-stroke; }
 .shape { fill: none; stroke-linecap: round; stroke-linejoin: round; vector-effect: non-scaling-stroke; }
 .shape.stale { opacity: 0.35; }
-.bone { fill: none; stroke: #1f5fbf; stroke-opacity: 0.12; stroke-linecap: round; }
+.bone { fill: none; stroke: var(--c-exact, #1f5fbf); stroke-opacity: 0.12; stroke-linecap: round; }
 .ellipse { fill-opacity: 0.06; stroke-width: 1.2; vector-effect: non-scaling-stroke; }
 .tendon { fill: none; stroke: var(--c-tendon, #6d4c41); stroke-width: 1.4; vector-effect: non-scaling-stroke; }
 .clamp { fill: #c9d0d7; stroke: #6b7782; stroke-width: 1; vector-effect: non-scaling-stroke; }
 .force { stroke: var(--c-force, #2f3b45); stroke-width: 2; vector-effect: non-scaling-stroke; fill: none; }
 .head { fill: var(--c-force, #2f3b45); }
 .handle { cursor: grab; outline: none; }
-.handle circle.knob { fill: #fff; stroke: var(--c-force, #2f3b45); stroke-width: 2; vector-effect: non-scaling-stroke; }
+.handle circle.knob { fill: var(--panel, #fff); stroke: var(--c-force, #2f3b45); stroke-width: 2; vector-effect: non-scaling-stroke; }
 .handle circle.hit { fill: transparent; }
 .handle:focus-visible circle.knob, .handle.dragging circle.knob { stroke: #1f5fbf; stroke-width: 3; fill: #dbe8ff; }
 .handle.dragging { cursor: grabbing; }
@@ -164,6 +163,7 @@ export class FlexlabView extends HTMLElement {
     this._svg = this._root.querySelector('svg');
     this._bar = this._root.querySelector('.bar');
     this._readout = this._root.querySelector('.readout');
+    /** @type {HTMLElement} */
     this._msg = this._root.querySelector('.msg');
     this._results = {}; // key -> raw result of the last successful solve
     this._stale = {}; // key -> the last solve of this model failed
@@ -305,8 +305,8 @@ export class FlexlabView extends HTMLElement {
         });
         const sw = document.createElement('span');
         sw.className = 'sw';
-        sw.style.borderTopColor = `var(--c-${m.id}, ${COLORS[m.id]})`;
-        if (DASH[m.id]) sw.style.borderTopStyle = 'dashed';
+        sw.style.borderTopColor = m.model.color;
+        if (m.model.line.dash) sw.style.borderTopStyle = 'dashed';
         lab.append(cb, sw, m.label);
         this._bar.append(lab);
       }
@@ -317,7 +317,7 @@ export class FlexlabView extends HTMLElement {
         s.className = 'note';
         const sw = document.createElement('span');
         sw.className = 'sw';
-        sw.style.borderTopColor = `var(--c-${m.id}, ${COLORS[m.id]})`;
+        sw.style.borderTopColor = m.model.color;
         s.append(sw, ` ${m.label}`);
         this._bar.append(s);
       }
@@ -467,7 +467,7 @@ export class FlexlabView extends HTMLElement {
     const k = (W.x1 - W.x0) / pw; // world units per CSS px
     svg.setAttribute('viewBox', `${n4(W.x0)} ${n4(-W.y1)} ${n4(W.x1 - W.x0)} ${n4(W.y1 - W.y0)}`);
     svg.setAttribute('preserveAspectRatio', 'xMidYMid meet');
-    const focused = this._root.activeElement?.dataset?.load;
+    const focused = /** @type {HTMLElement | null} */ (this._root.activeElement)?.dataset?.load;
     svg.replaceChildren();
     // grid
     const step = niceGrid((W.x1 - W.x0) / 6);
@@ -492,7 +492,7 @@ export class FlexlabView extends HTMLElement {
     const es = this._ellipseScale(nd);
     for (const m of shown.slice().reverse()) {
       const r = nd[m.key];
-      const color = `var(--c-${m.id}, ${COLORS[m.id]})`;
+      const color = m.model.color;
       for (const p of r.probes) {
         if (!p.ellipse || !p.position) continue;
         const a = Math.abs(p.ellipse.major) * es, c = Math.max(Math.abs(p.ellipse.minor) * es, 0.6 * k);
@@ -503,8 +503,7 @@ export class FlexlabView extends HTMLElement {
       const r = nd[m.key];
       const d = r.segments.map((s) => poly(s.shape.x, s.shape.y)).join('');
       svgEl('path', {
-        class: `shape${this._stale[m.key] ? ' stale' : ''}`, d, stroke: `var(--c-${m.id}, ${COLORS[m.id]})`,
-        'stroke-width': m.id === 'exact' ? 4.5 : 2.2, 'stroke-opacity': m.id === 'exact' ? 0.8 : 1, 'stroke-dasharray': DASH[m.id], 'data-model': m.key,
+        class: `shape${this._stale[m.key] ? ' stale' : ''}`, d, ...strokeAttrs(m.model, 'drawing'), 'data-model': m.key,
       }, svg);
     }
     // loads and their handles

@@ -1,3 +1,4 @@
+// @ts-check
 // The mechanism: a planar serial chain from a clamped base — the scenario of the wasm
 // `solve()` without `model` and `options` — kept non-dimensionally (lengths in L, forces in
 // EI/L², moments in EI/L, stiffness in EI of the reference flexure). Pure functions, no DOM,

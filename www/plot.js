@@ -1,3 +1,4 @@
+// @ts-check
 // A small hand-written SVG line-plot helper (no dependencies).
 //
 //   import { linePlot } from './plot.js';
@@ -125,6 +126,7 @@ function extent(series, key, log) {
   return [lo, hi];
 }
 
+/** @param {number[]} domain @param {number} [frac] @returns {number[]} */
 function padDomain([lo, hi], frac = 0.05) {
   if (!Number.isFinite(lo) || !Number.isFinite(hi)) return [0, 1];
   if (hi - lo < 1e-300 || hi - lo < Math.abs(hi) * 1e-12) {

@@ -1,3 +1,4 @@
+// @ts-check
 // Presets, non-dimensional (lengths in L, forces in EI/L², moments in EI/L, EI of the
 // reference flexure). Two families:
 //  - single flexure: load cases of the unit flexure (tip load, tip probe), fixed 1.2 L window;

@@ -1,3 +1,4 @@
+// @ts-check
 // Module worker for the rig page: runs RigTracker trajectory runs off the main thread in
 // chunks, posting progress, and stops between chunks when asked to cancel.
 //

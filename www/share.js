@@ -1,3 +1,4 @@
+// @ts-check
 // The page state in the URL hash: encode / decode / validate. No DOM, no mechanics.
 //
 // Hash: "#s1=" + base64url(UTF-8 JSON of { ui, seed }), where `ui` is the page's whole UI state

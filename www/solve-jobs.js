@@ -1,3 +1,4 @@
+// @ts-check
 // One solve round: a list of jobs run in order with the wasm `solve`. Shared by the solver
 // worker and the in-page fallback. No mechanics here: it only calls the package.
 
@@ -16,6 +17,7 @@ export function runJobs(solve, jobs) {
       continue;
     }
     const t0 = performance.now();
+    /** @type {{ id: string, ok: boolean, result?: any, reason?: string, error?: string, ms?: number }} */
     let o;
     try {
       const r = job.previous ? solve(job.scenario, job.previous) : solve(job.scenario);

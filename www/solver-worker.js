@@ -1,3 +1,4 @@
+// @ts-check
 // Module worker: runs the wasm solver off the main thread so that a slow solve never
 // freezes the page (the page terminates and restarts this worker on a timeout).
 // The page's first message is { type: 'init', module }: the compiled WebAssembly.Module of the

@@ -1,3 +1,4 @@
+// @ts-check
 // Solver client: a module worker with a watchdog, or the package in the page as a fallback
 // (e.g. if module workers are unavailable). Same interface either way:
 //   const solver = await createSolver({ timeoutMs });

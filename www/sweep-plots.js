@@ -1,3 +1,4 @@
+// @ts-check
 // The three load-sweep plots of the main page (presentation only): tip (pad) deflection against
 // the load, each model's error against the exact elastica, and the compliance (major / minor)
 // at that point, with the state on screen marked. Drawn with the page's own SVG linePlot.
@@ -5,9 +6,6 @@ import { linePlot } from './plot.js';
 import { MODELS } from './models.js';
 import { fmt } from './units.js';
 
-const DASH = { exact: null, scm: '7 4', cc: '2 3', prb: '8 3 2 3', fem: '4 2.5' };
-const WIDTH = { exact: 5, scm: 2, cc: 2.2, prb: 2, fem: 1.6 };
-const OPACITY = { exact: 0.5 }; // the reference as a wide pale band under the others, as in the drawing
 
 /** Log-axis window: the data's decades, at most 7 of them below the largest value. */
 function logDomain(series, points) {
@@ -85,10 +83,10 @@ export function createSweepPlots(root) {
           label: m.short,
           x: curves.x,
           y: curves.models[m.id][key],
-          color: `var(--c-${m.id})`,
-          dash: opts.dash ?? DASH[m.id],
-          width: opts.width ?? WIDTH[m.id],
-          opacity: OPACITY[m.id],
+          color: m.color,
+          dash: opts.dash ?? (m.line.dash || null),
+          width: opts.width ?? m.line.width,
+          opacity: m.line.opacity,
           legend: false,
         }));
     const marks = (key, opts = {}) => marksOf(shown, current, key, opts);
@@ -174,7 +172,7 @@ function marksOf(shown, current, key, opts = {}) {
     .map((m) => ({
       x: current.x,
       y: current.models[m.id][key],
-      color: `var(--c-${m.id})`,
+      color: m.color,
       shape: m.id === 'exact' ? 'circle' : 'diamond',
       size: m.id === 'exact' ? 5 : 4,
       className: 'now',

@@ -1,3 +1,4 @@
+// @ts-check
 // Module worker for the load sweeps behind the page's plots: the current loads (and tendon
 // tension) times λ on a grid, every model, warm-started along the sweep outward from the
 // current equilibrium (λ = 1), so that each curve passes through the state on screen. It runs

@@ -1,3 +1,4 @@
+// @ts-check
 // Client of the sweep worker: latest request wins, a watchdog restarts a worker that does
 // not answer, and nothing ever throws into the page (a failed sweep resolves to null).
 //
@@ -7,6 +8,9 @@
 // The worker gets the page's compiled wasm (wasm.js): it is not fetched again.
 import { wasmModule, initWorker } from './wasm.js';
 
+/**
+ * @param {{ timeoutMs?: number, onResult?: (data: any, request: any) => void, onState?: (busy: boolean) => void }} [options]
+ */
 export function createSweeper({ timeoutMs = 15000, onResult = () => {}, onState = () => {} } = {}) {
   let worker = null;
   let readyP = null;

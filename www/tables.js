@@ -1,3 +1,4 @@
+// @ts-check
 // The two result tables: tip pose per model, and the compliance at every probe per model
 // (paper 001, Table 1: max/min compliance and major-axis angle, with the difference from the
 // exact elastica). Presentation only.

@@ -1,3 +1,4 @@
+// @ts-check
 // Light / dark theme shared by the pages. "auto" follows prefers-color-scheme; "light" and
 // "dark" set data-theme on <html> (the CSS palettes switch on it). The last choice is
 // remembered in localStorage so that every page opens in it; on the main page the theme is
@@ -40,6 +41,7 @@ export function effectiveTheme(theme) {
  * Wire a <select> (options auto / light / dark) to the theme. `onChange(theme)` is called after
  * the user picks one. Returns { set(theme) } to reflect a theme set elsewhere.
  */
+/** @param {HTMLSelectElement} select @param {(theme: string) => void} [onChange] */
 export function wireThemeSelect(select, onChange = () => {}) {
   select.value = document.documentElement.dataset.theme ?? 'auto';
   select.addEventListener('change', () => {
@@ -57,5 +59,5 @@ export function wireThemeSelect(select, onChange = () => {}) {
 export function initPageTheme(selectId = 'theme') {
   applyTheme(storedTheme(), { remember: false });
   const sel = document.getElementById(selectId);
-  if (sel) wireThemeSelect(sel);
+  if (sel) wireThemeSelect(/** @type {HTMLSelectElement} */ (sel));
 }

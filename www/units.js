@@ -1,3 +1,4 @@
+// @ts-check
 // Unit systems and conversions. Only unit bookkeeping lives here, no mechanics.
 //
 // The page keeps its state non-dimensionally (lengths in L, forces in EI/L^2,

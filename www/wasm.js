@@ -1,3 +1,4 @@
+// @ts-check
 // The solver's WebAssembly module, fetched and compiled once per page and handed, compiled, to
 // every worker that needs it (a WebAssembly.Module can be posted to a worker): the solver
 // worker, its restarts after a timeout, the sweep worker. index.html starts the fetch and the

@@ -1,0 +1,161 @@
+// @ts-check
+// The legend (model toggles), the presets, the units and the view options.
+import { $ } from '../dom.js';
+import { MODELS } from '../models.js';
+import { PRESETS, presetById } from '../presets.js';
+import { SYSTEMS, show } from '../units.js';
+import { schedule } from './frame.js';
+import { announce, requestSolve, syncLoadInputs } from './inputs.js';
+import { renderPanel } from './panel.js';
+import { render } from './picture.js';
+import { renderPlots } from './plots.js';
+import { startSolve } from './solve.js';
+import { LOAD_KEYS, keyStepFor, rt, state, ui } from './state.js';
+import { fitView } from './world.js';
+import * as M from '../mechanism.js';
+
+// ---------------------------------------------------------------- legend, presets, view
+
+export function buildLegend() {
+  const box = $('legend');
+  for (const m of MODELS) {
+    const label = document.createElement('label');
+    label.className = `legend-item m-${m.id}`;
+    label.title = m.title;
+    label.innerHTML =
+      `<input type="checkbox" id="toggle-${m.id}" data-testid="toggle-${m.id}" checked>` +
+      `<svg class="legend-swatch" viewBox="0 0 32 12" aria-hidden="true"><line x1="1" y1="6" x2="31" y2="6" class="shape m-${m.id}"/></svg>` +
+      `<span>${m.label}</span>`;
+    box.appendChild(label);
+    const cb = label.querySelector('input');
+    if (m.id === 'exact') cb.title = 'The exact model is always solved (it is the reference); this only hides it';
+    cb.addEventListener('change', () => {
+      ui().visible[m.id] = cb.checked;
+      if (cb.checked) requestSolve();
+      renderPanel();
+      render();
+      renderPlots();
+    });
+  }
+}
+
+export function buildPresets() {
+  const box = $('presets');
+  const groups = [['single', 'Single flexure'], ['finger', 'Finger mechanisms']];
+  for (const [family, title] of groups) {
+    const g = document.createElement('div');
+    g.className = 'preset-group';
+    g.setAttribute('role', 'group');
+    g.setAttribute('aria-label', title);
+    g.innerHTML = `<h3>${title}</h3>`;
+    for (const p of PRESETS.filter((x) => x.family === family)) {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.id = `preset-${p.id}`;
+      b.dataset.testid = `preset-${p.id}`;
+      b.textContent = p.label;
+      b.title = p.title;
+      b.addEventListener('click', () => applyPreset(p));
+      g.appendChild(b);
+    }
+    box.appendChild(g);
+  }
+}
+
+/** now: solve at once (the page's start: the first picture), not at the next frame. */
+export function applyPreset(p, { now = false } = {}) {
+  const prev = presetById(ui().preset);
+  const u = ui();
+  const sameFamily = prev && prev.family === p.family && p.family === 'single';
+  u.preset = p.id;
+  u.mech = p.mech();
+  if (!sameFamily) {
+    // a new family: its own window and scales; within the single-flexure family keep the view
+    u.world = { ...p.view.world };
+    u.forceScale = p.view.forceScale;
+    u.ellipseScale = p.view.ellipseScale;
+    u.forceStep = keyStepFor(p.view);
+    u.tensionMax = p.view.tensionMax;
+    u.selected = p.family === 'single' ? 0 : M.padList(u.mech).length - 1;
+    rt.view.setWorld(u.world);
+    syncEllipseSlider();
+  }
+  state.fitPending = null;
+  state.expandPending = false;
+  state.editNote = null;
+  for (const k of LOAD_KEYS) delete $(`in-${k}`).dataset.editing;
+  state.cold = true;
+  state.track = null;
+  state.drag = null; // a preset chosen mid-drag ends the drag
+  syncLoadInputs();
+  if (now && !state.inFlight) {
+    // the page's start: post the first solve at once; the tables and the editor are built
+    // with the results of the next round, after the first picture (a cheaper first frame)
+    state.dirty = false;
+    startSolve();
+    renderPanel({ light: true });
+    schedule(); // the grid, the clamp and the undeformed chain drawn while the worker solves
+  } else {
+    renderPanel();
+    requestSolve();
+  }
+  announce(`${p.label}`);
+}
+
+export function updateUnitLabels() {
+  const sys = state.sys;
+  document.querySelectorAll('[data-unit]').forEach((/** @type {HTMLElement} */ e) => {
+    e.textContent = e.classList.contains('u') ? `[${sys[e.dataset.unit].unit}]` : sys[e.dataset.unit].unit;
+  });
+  $('system-desc').textContent = `${sys.name}: ${sys.description}.`;
+  $('editor-units').textContent =
+    `Lengths and (u, v) in ${sys.length.unit}, EI in ${sys.ei.unit}, bend angles in degrees, forces in ${sys.force.unit}. ` +
+    'Arrow keys in a field nudge it (Shift ×10).';
+  updateEllipseOut();
+}
+
+export function updateEllipseOut() {
+  const sys = state.sys;
+  const v = ui().ellipseScale;
+  $('ellipse-scale-out').textContent = `|F| = ${show(sys, 'force', v, v < 0.01 ? 4 : v < 0.1 ? 3 : 2)} ${sys.force.unit}`;
+  $('ellipse-scale').setAttribute('aria-valuetext', $('ellipse-scale-out').textContent);
+}
+
+export function syncEllipseSlider() {
+  $('ellipse-scale').value = String(Math.log10(ui().ellipseScale));
+  updateEllipseOut();
+}
+
+export function wireView() {
+  document.querySelectorAll('input[name="units"]').forEach((/** @type {HTMLInputElement} */ r) => {
+    r.addEventListener('change', () => {
+      if (!r.checked) return;
+      ui().units = r.value;
+      state.sys = SYSTEMS[r.value];
+      for (const k of LOAD_KEYS) delete $(`in-${k}`).dataset.editing;
+      updateUnitLabels();
+      state.cold = true;
+      syncLoadInputs();
+      renderPanel();
+      requestSolve();
+    });
+  });
+  const es = $('ellipse-scale');
+  es.addEventListener('input', () => {
+    ui().ellipseScale = Number((10 ** Number(es.value)).toPrecision(4));
+    updateEllipseOut();
+    render();
+  });
+  $('fit-view').addEventListener('click', () => {
+    fitView();
+    render();
+  });
+  const ep = $('edit-points');
+  ep.addEventListener('change', () => {
+    ui().editPoints = ep.checked;
+    $('point-help').hidden = !ep.checked;
+    $('handle-help').hidden = ep.checked;
+    render();
+  });
+}
+

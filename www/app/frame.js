@@ -1,0 +1,102 @@
+// @ts-check
+// The frame loop: at most one solve round per animation frame, the drag tracking step, the
+// drawing.
+import { padLoad } from './pads.js';
+import { flushDeferred } from './panel.js';
+import { render } from './picture.js';
+import { startSolve } from './solve.js';
+import { interacting, mech, rt, state, stats, ui } from './state.js';
+import * as M from '../mechanism.js';
+
+// ---------------------------------------------------------------- frame loop
+
+export function schedule() {
+  if (!rt.rafId) rt.rafId = requestAnimationFrame(frame);
+}
+
+export function frame() {
+  rt.rafId = 0;
+  stats.frames++;
+  if (!state.ready) return;
+  if (!state.inFlight && rt.solver) {
+    if (state.track) trackStep();
+    if (state.dirty) {
+      state.dirty = false;
+      startSolve();
+    }
+  }
+  const t0 = performance.now();
+  render();
+  const rec = rt.undrawn;
+  rt.undrawn = null;
+  if (rec) rec.drawMs = performance.now() - t0;
+  if (stats.firstShapeMs == null && state.models.exact?.nd && state.shownMech) {
+    stats.firstShapeMs = performance.now();
+    performance.mark?.('flexlab:first-shape');
+  }
+  if (state.followUp && !state.inFlight) {
+    state.followUp = false;
+    state.dirty = true;
+  }
+  if (!interacting()) flushDeferred();
+  if (!state.inFlight && (state.dirty || state.track)) schedule();
+}
+
+/** World position of a point in the picture (exact model), or of the undeformed chain. */
+export function pictureSegments(mm) {
+  return state.models.exact?.nd?.segments ?? M.undeformedPoses(mm);
+}
+
+/**
+ * While dragging a pad handle: move its load so that the arrow head (exact point + s·F)
+ * follows the pointer. One Newton step per frame on head(F) = target with the Jacobian C + s·I,
+ * C the exact model's compliance at that point (a damped fixed-point step as a fallback).
+ */
+export function trackStep() {
+  const tr = state.track;
+  const ex = state.models.exact?.nd;
+  const mm = state.shownMech;
+  const pads = mm ? M.padList(mm) : [];
+  const pad = pads[tr.pad];
+  if (!ex || !pad || tr.fails > 8) {
+    state.track = null;
+    return;
+  }
+  const s = ui().forceScale;
+  const W = ui().world.x1 - ui().world.x0;
+  const F = pad.load != null ? mm.loads[pad.load].force : [0, 0];
+  const a = M.pointWorld(mm, ex.segments, pad.point);
+  const rx = tr.target.x - (a[0] + s * F[0]);
+  const ry = tr.target.y - (a[1] + s * F[1]);
+  if (Math.hypot(rx, ry) < 8e-5 * W) {
+    if (!state.drag && --tr.framesLeft <= 0) state.track = null;
+    return;
+  }
+  const probe = pad.probe != null ? ex.probes[pad.probe] : ex.extraProbes?.[pads.slice(0, tr.pad).filter((p) => p.probe == null).length];
+  const C = probe?.compliance;
+  let dx;
+  let dy;
+  if (C && ex.stable !== false && C.flat().every(Number.isFinite)) {
+    const A = C[0][0] + s, b = 0.5 * (C[0][1] + C[1][0]), d = C[1][1] + s;
+    const det = A * d - b * b;
+    if (det > 1e-12 * (A * d) && A > 0) {
+      dx = (d * rx - b * ry) / det;
+      dy = (A * ry - b * rx) / det;
+    }
+  }
+  if (dx === undefined) {
+    dx = (0.5 * rx) / s;
+    dy = (0.5 * ry) / s;
+  }
+  const damp = 0.5 ** tr.fails;
+  const n = Math.hypot(dx, dy) * damp;
+  const maxStep = (0.16 * W) / s;
+  const lim = n > maxStep ? maxStep / n : 1;
+  const l = padLoad(mech(), tr.pad, true);
+  l.force = [F[0] + dx * damp * lim, F[1] + dy * damp * lim];
+  state.dirty = true;
+  state.inputsStale = true; // the load fields follow with the panel (throttled while dragging)
+  if (!state.drag) tr.framesLeft--;
+  if (tr.framesLeft <= 0) state.track = null;
+}
+

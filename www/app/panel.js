@@ -1,0 +1,199 @@
+// @ts-check
+// The panel (load readouts, messages, tables, pad select, tendon, editor) and what a drag
+// frame updates: the panel throttled, parts off screen deferred until the drag ends.
+import { $, setAttr, setProp, setText } from '../dom.js';
+import { PRESETS } from '../presets.js';
+import { renderComplianceTable, renderTipTable } from '../tables.js';
+import { fmt, show, toDisplay } from '../units.js';
+import { schedule } from './frame.js';
+import { syncLoadInputs } from './inputs.js';
+import { padName, selectedLoadValues } from './pads.js';
+import { probeLabels, renderBadges } from './picture.js';
+import { renderPlots, requestSweep, sweep } from './plots.js';
+import { LOAD_KEYS, PANEL_DRAG_INTERVAL_MS, interacting, mech, rt, state, stats, ui } from './state.js';
+import * as M from '../mechanism.js';
+
+/** A slider dragged with a pointer is an interaction too (until the pointer lets go). */
+export function wireSliding(sl) {
+  sl.addEventListener('pointerdown', () => {
+    state.sliding = true;
+  });
+  const end = () => {
+    if (!state.sliding) return;
+    state.sliding = false;
+    schedule(); // the frame loop brings the deferred parts up to date
+  };
+  for (const t of ['pointerup', 'pointercancel', 'change', 'blur']) sl.addEventListener(t, end);
+}
+export const panel = { timer: 0, last: -1e9, pending: false, partial: false };
+export const onScreen = new Map(); // element id -> intersects the viewport (IntersectionObserver)
+export const visibleNow = (id) => onScreen.get(id) !== false;
+
+export function observeVisibility(ids) {
+  if (typeof IntersectionObserver !== 'function') return;
+  const io = new IntersectionObserver((entries) => {
+    for (const e of entries) {
+      const was = visibleNow(e.target.id);
+      onScreen.set(e.target.id, e.isIntersecting);
+      // scrolled into view mid-drag: bring it up to date
+      if (e.isIntersecting && !was && interacting()) {
+        if (e.target.id === 'plots') {
+          if (sweep.deferred) requestSweep();
+          renderPlots();
+        } else panelUpdate();
+      }
+    }
+  });
+  for (const id of ids) if ($(id)) io.observe($(id));
+}
+
+/** After a solve result: the panel now, or (dragging) throttled. Returns what was rendered. */
+export function panelUpdate() {
+  if (!interacting()) {
+    renderPanel();
+    return 'full';
+  }
+  panel.pending = true;
+  if (panel.timer) return null;
+  const wait = panel.last + PANEL_DRAG_INTERVAL_MS - performance.now();
+  if (wait > 0) {
+    panel.timer = setTimeout(() => {
+      panel.timer = 0;
+      if (panel.pending) panelUpdate();
+    }, wait);
+    return null;
+  }
+  renderPanel({ lazy: true });
+  return 'partial';
+}
+
+/** The drag is over: whatever waited is brought up to date (called from the frame loop). */
+export function flushDeferred() {
+  if (panel.pending || panel.partial || state.inputsStale) {
+    if (state.inputsStale) syncLoadInputs();
+    renderPanel();
+  }
+  if (rt.plotsDeferred) renderPlots();
+  if (sweep.deferred) requestSweep();
+}
+
+/**
+ * The panel: load readouts, messages, tables, pad select, tendon, editor. `lazy` (during a
+ * drag): the tables and the editor only if they are on screen (the rest waits for the end).
+ */
+export function renderPanel({ lazy = false, light = false } = {}) {
+  clearTimeout(panel.timer);
+  panel.timer = 0;
+  panel.pending = false;
+  panel.last = performance.now();
+  stats.panelRenders++;
+  const skipTables = light || (lazy && !visibleNow('results'));
+  const skipEditor = light || (lazy && !visibleNow('editor'));
+  panel.partial = lazy; // e.g. the preset buttons wait for the end of the drag
+  if (lazy && state.inputsStale) syncLoadInputs();
+  const sys = state.sys;
+  const L = selectedLoadValues();
+  setText($('alpha'), fmt(Math.hypot(L.fx, L.fy), 3));
+  setText($('beta'), fmt(L.m, 3));
+  const msg = $('message');
+  if (state.error) {
+    setProp(msg, 'hidden', false);
+    const lead = !state.error.whole
+      ? 'Some models failed (their last good shapes are shown faded). '
+      : state.error.reason === 'not converged'
+        ? 'No equilibrium found — showing the last good picture. '
+        : state.error.reason === 'timed out'
+          ? 'The solver took too long — showing the last good picture. '
+          : state.error.reason === 'parse'
+            ? ''
+            : 'Solver rejected the input — showing the last good picture. ';
+    setText(msg, lead + state.error.text);
+  } else {
+    setProp(msg, 'hidden', true);
+    setText(msg, '');
+  }
+  rt.editor.jsonSolverError(state.error?.whole && state.error.reason === 'input rejected' ? state.error.text : null);
+  // the load panel inputs point at the selected pad's load
+  const selLoad = M.padList(mech())[ui().selected];
+  const li = selLoad?.load;
+  const paths = { fx: li != null ? `loads[${li}].force[0]` : '', fy: li != null ? `loads[${li}].force[1]` : '', m: li != null ? `loads[${li}].moment` : '' };
+  const errPath = state.error?.path ?? null;
+  for (const k of LOAD_KEYS) {
+    const inp = $(`in-${k}`);
+    setAttr(inp, 'data-path', paths[k]);
+    const invalid = inp.dataset.parseError === '1' || (errPath && paths[k] && errPath === paths[k]);
+    setAttr(inp, 'aria-invalid', invalid ? 'true' : 'false');
+  }
+  const tIn = $('in-tension');
+  setAttr(tIn, 'aria-invalid', tIn.dataset.parseError === '1' || errPath === 'tendon.tension' ? 'true' : 'false');
+  setText($('note'), [state.editNote, ...(state.notes ?? [])].filter(Boolean).join(' · '));
+  if (!skipTables) {
+    renderTipTable($('table-body'), { sys, models: state.models, visible: ui().visible });
+    const mm = state.shownMech ?? mech();
+    renderComplianceTable($('compliance-body'), { sys, models: state.models, visible: ui().visible, probeLabels: probeLabels(mm) });
+  }
+  renderBadges();
+  if (!lazy) renderPresetsPressed(); // a drag changes no preset button
+  renderKeyStep();
+  renderPadSelect();
+  renderTendon();
+  if (!skipEditor) rt.editor.render(mech(), sys, errPath);
+}
+
+export function renderKeyStep() {
+  const sys = state.sys;
+  const v = show(sys, 'force', ui().forceStep, 4);
+  const t = `, ±${v.includes('.') && !v.includes('e') ? v.replace(/0+$/, '').replace(/\.$/, '') : v} ${sys.force.unit} per press`;
+  if ($('key-step').textContent !== t) $('key-step').textContent = t;
+}
+
+export function renderPresetsPressed() {
+  const cur = JSON.stringify(mech());
+  for (const p of PRESETS) {
+    const on = JSON.stringify(p.mech()) === cur;
+    const b = $(`preset-${p.id}`);
+    if (b.getAttribute('aria-pressed') !== String(on)) b.setAttribute('aria-pressed', on ? 'true' : 'false');
+  }
+}
+
+export function renderPadSelect() {
+  const mm = mech();
+  const pads = M.padList(mm);
+  if (ui().selected >= pads.length) ui().selected = Math.max(0, pads.length - 1);
+  const sel = $('load-target');
+  const html = pads
+    .map((p, i) => `<option value="${i}">${padName(mm, p, i)} (${p.point.segment < 0 ? 'base' : `segment ${p.point.segment}`})</option>`)
+    .join('');
+  if (sel.dataset.html !== html) {
+    sel.innerHTML = html;
+    sel.dataset.html = html;
+  }
+  // (setting a select's value, even unchanged, makes Chromium's autofill re-scan the page)
+  setProp(sel, 'value', String(ui().selected));
+  const name = pads[ui().selected] ? padName(mm, pads[ui().selected], ui().selected) : null;
+  setText($('load-title'), !name ? 'Loads' : name === 'Tip' ? 'Tip load' : `Load at ${name.toLowerCase()}`);
+  setProp($('pad-select-field'), 'hidden', pads.length <= 1);
+  const none = pads.length === 0;
+  for (const k of LOAD_KEYS) setProp($(`in-${k}`), 'disabled', none);
+  setProp($('m-slider'), 'disabled', none);
+}
+
+export function renderTendon() {
+  const t = mech().tendon;
+  const sys = state.sys;
+  const sl = $('tension-slider');
+  const inp = $('in-tension');
+  setProp($('no-tendon'), 'hidden', !!t);
+  setProp($('tension-help'), 'hidden', !t);
+  setProp($('tension-fields'), 'hidden', !t);
+  const max = Math.max(ui().tensionMax, t?.tension ?? 0);
+  if (sl.max !== String(max)) sl.max = String(max);
+  if (t && Number.isFinite(t.tension) && document.activeElement !== sl) setProp(sl, 'value', String(t.tension));
+  setAttr(sl, 'aria-valuetext', t ? `${show(sys, 'force', t.tension)} ${sys.force.unit}` : 'no tendon');
+  if (!(document.activeElement === inp && inp.dataset.editing === '1')) {
+    const v = t ? String(Number(toDisplay(sys, 'force', t.tension).toPrecision(7))) : '';
+    if (inp.value !== v) inp.value = v;
+    delete inp.dataset.parseError;
+  }
+}
+

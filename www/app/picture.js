@@ -1,0 +1,98 @@
+// @ts-check
+// The drawing's inputs from the state (pads, handle labels, routing points) and the badges.
+import { $ } from '../dom.js';
+import { MODELS } from '../models.js';
+import { fmt, show } from '../units.js';
+import { pictureSegments } from './frame.js';
+import { scheduleHash } from './link.js';
+import { isTip, padName, pointText } from './pads.js';
+import { mech, rt, state, ui } from './state.js';
+import * as M from '../mechanism.js';
+
+// ---------------------------------------------------------------- rendering
+
+export function padsForView(mm, segs) {
+  const sys = state.sys;
+  const pads = M.padList(mm);
+  const single = pads.length === 1;
+  return pads.map((pad, i) => {
+    const f = M.frameOf(mm, segs, pad.point.segment);
+    const anchor = f ? M.framePoint(f, pad.point.at) : [0, 0];
+    const load = pad.load != null ? mm.loads[pad.load] : null;
+    const F = load ? Math.hypot(load.force[0], load.force[1]) : 0;
+    const name = padName(mm, pad, i);
+    const tip = isTip(mm, pad.point);
+    const fx = load ? load.force[0] : 0, fy = load ? load.force[1] : 0;
+    return {
+      anchor,
+      angle: f?.angle ?? 0,
+      load,
+      selected: i === ui().selected && !single,
+      id: tip && name === 'Tip' ? 'tip-handle' : `pad-handle-${i}`,
+      forceLabel: single ? `α = ${fmt(F, 2)}` : `${name}: ${show(sys, 'force', F, sys.id === 'nondim' ? 3 : 2)}`,
+      momentLabel: `m = ${show(sys, 'moment', load?.moment ?? 0, sys.id === 'nondim' ? 3 : 1)} ${sys.moment.unit}`,
+      label:
+        `${name === 'Tip' ? 'Tip' : name} force handle` +
+        `${pad.probe != null && name !== 'Tip' ? ` (${pointText(mm, pad.point)})` : ''}: ` +
+        `fx ${show(sys, 'force', fx)}, fy ${show(sys, 'force', fy)} ${sys.force.unit}`,
+    };
+  });
+}
+
+export function render() {
+  const mm = state.shownMech ?? mech();
+  const segs = pictureSegments(mm);
+  const ex = state.models.exact?.nd;
+  const route = (mm.tendon?.route ?? []).map((p) => M.pointWorld(mm, segs, p));
+  const probes = mm.probes.map((p) => M.pointWorld(mm, segs, p));
+  rt.view.render({
+    sys: state.sys,
+    mech: mm,
+    undeformed: M.undeformedPoses(mm),
+    visible: ui().visible,
+    ellipseScale: ui().ellipseScale,
+    forceScale: ui().forceScale,
+    momentRange: 20 * Math.PI * ui().forceStep,
+    models: state.models,
+    pads: padsForView(mm, segs),
+    editPoints: ui().editPoints && !!ex,
+    route,
+    probes,
+    pointLabels: {
+      route: (mm.tendon?.route ?? []).map((p, i) => `Tendon routing point ${i + 1} (${pointText(mm, p)})`),
+      probe: mm.probes.map((p, i) => `Probe ${i + 1} (${pointText(mm, p)})`),
+    },
+    drag: state.drag,
+  });
+  scheduleHash();
+}
+
+export function renderBadges() {
+  const out = [];
+  if (state.busy) out.push('<span class="badge busy" data-testid="busy">solving…</span>');
+  if (state.error?.whole) {
+    const why = { 'not converged': 'no equilibrium found', 'timed out': 'solver timed out' }[state.error.reason] ?? 'input rejected';
+    out.push(`<span class="badge bad">⚠ ${why}: last good picture shown</span>`);
+  }
+  for (const m of MODELS) {
+    if (state.error?.whole) break;
+    const e = state.models[m.id];
+    if (!e?.nd || !ui().visible[m.id]) continue;
+    if (e.stale) out.push(`<span class="badge bad">⚠ ${m.short}: ${e.staleReason ?? 'failed'}, last good shape</span>`);
+    else if (e.nd.stable === false) out.push(`<span class="badge bad">⚠ ${m.short}: unstable equilibrium</span>`);
+  }
+  const ex = state.models.exact;
+  if (ex?.nd && !ex.stale && ex.nd.stable !== false) out.unshift('<span class="badge good">exact: stable</span>');
+  const html = out.join('');
+  const box = $('badges');
+  if (box.innerHTML !== html) box.innerHTML = html;
+}
+
+export function probeLabels(mm) {
+  const pads = M.padList(mm);
+  return mm.probes.map((p, j) => {
+    const hasLoad = pads[j]?.load != null;
+    return `Probe ${j + 1} · ${pointText(mm, p)}${hasLoad ? ' · loaded pad' : ''}`;
+  });
+}
+

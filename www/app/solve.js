@@ -1,0 +1,180 @@
+// @ts-check
+// One solve round: every shown model once (the exact one first, always), each warm-started
+// from its last good result unless the round is cold; then the outcomes are adopted.
+import { $ } from '../dom.js';
+import { MODELS } from '../models.js';
+import { mechToSolver, resultToNondim } from '../units.js';
+import { schedule } from './frame.js';
+import { linkFailed } from './link.js';
+import { panelUpdate } from './panel.js';
+import { renderBadges } from './picture.js';
+import { movePlotMarks, renderPlots, requestSweep } from './plots.js';
+import { interacting, logRound, mech, rt, state, stats, ui } from './state.js';
+import { expandView, fitView } from './world.js';
+import * as M from '../mechanism.js';
+
+// ---------------------------------------------------------------- solve
+
+export const modelKey = () => `${state.sys.id}|${M.structureKey(mech())}`;
+
+/**
+ * Start one solve round (every shown model once, the exact always, first) for the requested
+ * mechanism, warm-started from the last good result of each model. If the exact model fails
+ * the whole picture is kept. At most one round is in flight; the frame loop starts the next.
+ */
+export function startSolve() {
+  stats.solveRounds++;
+  const mm = M.clone(mech());
+  const sys = state.sys;
+  const key = modelKey();
+  const cold = state.cold;
+  state.cold = false;
+  const extra = M.padList(mm).filter((p) => p.probe == null).map((p) => ({ segment: p.point.segment, at: [...p.point.at] }));
+  // a state restored from a link starts from the equilibria it was saved with (same branch)
+  const seed = cold && state.seed?.key === key ? state.seed.q : null;
+  state.seed = null;
+  // the page's first round solves the exact model alone (the cheap critical one: the first
+  // picture), the next frame the other models (the exact one warm, at once)
+  const quick = !state.firstPicture && !seed && !state.quickDone;
+  state.quickDone = true;
+  const jobs = MODELS.filter((m) => m.id === 'exact' || (!quick && ui().visible[m.id])).map((m) => {
+    const e = state.models[m.id];
+    const warm = !cold && e?.raw && e.key === key && !e.outdated;
+    return {
+      id: m.id,
+      scenario: mechToSolver(sys, mm, m.id, m.options, extra),
+      previous: warm ? { model: e.raw.model, state: e.raw.state } : seed?.[m.id] ? { model: m.id, state: { q: seed[m.id] } } : undefined,
+      critical: m.id === 'exact',
+    };
+  });
+  stats.solves += jobs.length;
+  stats.lastRoundModels = jobs.length;
+  const t0 = performance.now();
+  const rec = { seq: stats.solveRounds, t: t0, models: {}, solveMs: 0, roundTripMs: null, handleMs: null, panel: null, drawMs: null, ok: false };
+  let h0 = 0;
+  state.inFlight = true;
+  const busyTimer = setTimeout(() => {
+    state.busy = true;
+    $('view').setAttribute('aria-busy', 'true');
+    renderBadges();
+  }, 250);
+  rt.solver
+    .run(jobs, { inPage: quick && !state.fromLink })
+    .then(
+      (outcomes) => {
+        h0 = performance.now();
+        for (const o of outcomes) {
+          rec.models[o.id] = o.ms;
+          rec.solveMs += o.ms || 0;
+        }
+        return applyOutcomes(outcomes, mm, sys, key, quick);
+      },
+      (e) => {
+        h0 = performance.now();
+        // timeout (the worker has been restarted) or a broken worker: keep the picture
+        const text = e?.message ?? String(e);
+        for (const m of MODELS) {
+          const en = state.models[m.id];
+          if (en) Object.assign(en, { stale: true, staleReason: 'timed out' });
+        }
+        state.error = { text: `Exact: ${text}`, path: null, whole: true, reason: 'timed out' };
+        state.cold = true;
+        if (!state.firstPicture && state.fromLink) linkFailed(`the link's scenario could not be solved (${text})`);
+        return false;
+      },
+    )
+    .then((ok) => {
+      stats.lastSolveMs = performance.now() - t0;
+      stats.maxSolveMs = Math.max(stats.maxSolveMs, stats.lastSolveMs);
+      stats.roundMs.push(Math.round(stats.lastSolveMs * 100) / 100);
+      if (stats.roundMs.length > 240) stats.roundMs.shift();
+      state.inFlight = false;
+      clearTimeout(busyTimer);
+      state.busy = false;
+      $('view').removeAttribute('aria-busy');
+      if (state.track) state.track.fails = ok ? 0 : state.track.fails + 1;
+      // the first round was the exact model alone (the first picture): the others right
+      // after it is drawn (the frame loop starts them in the next frame)
+      if (quick && ok) state.followUp = true;
+      // (the first picture's panel waits for the other models, right after: a cheaper first frame)
+      rec.panel = quick && ok ? null : panelUpdate();
+      if (interacting()) movePlotMarks();
+      else renderPlots();
+      schedule();
+      rec.ok = !!ok;
+      rec.roundTripMs = performance.now() - t0;
+      rec.handleMs = performance.now() - h0;
+      logRound(rec);
+      rt.undrawn = rec;
+    });
+}
+
+export const pathOf = (text) => /^([A-Za-z_][\w.[\]]*): /.exec(text)?.[1] ?? null;
+
+export function applyOutcomes(outcomes, mm, sys, key, quick = false) {
+  if (sys !== state.sys) return true; // units switched meanwhile: a new cold solve is queued
+  const failures = [];
+  const notes = [];
+  const markStale = (id, reason) => {
+    const e = state.models[id];
+    if (e) Object.assign(e, { stale: true, staleReason: reason });
+  };
+  for (const o of outcomes) {
+    const m = MODELS.find((x) => x.id === o.id);
+    let failure = o.ok ? null : o.error;
+    let reason = o.reason;
+    let nd = null;
+    if (o.ok) {
+      nd = resultToNondim(sys, o.result);
+      const t = nd.tip;
+      if (!t || ![t.x, t.y, t.angle].every(Number.isFinite)) {
+        failure = 'the solver returned a non-finite tip pose';
+        reason = 'not converged';
+      }
+    }
+    if (failure) {
+      if (reason === 'skipped') continue;
+      failures.push({ model: m, text: failure, reason });
+      markStale(m.id, reason);
+      if (m.id === 'exact') for (const x of MODELS) markStale(x.id, reason);
+      continue;
+    }
+    // the probes the page added at load points that are not probes (drag tracking, plots)
+    nd.extraProbes = nd.probes.slice(mm.probes.length);
+    nd.probes = nd.probes.slice(0, mm.probes.length);
+    state.models[m.id] = { raw: o.result, nd, key, stale: false, outdated: false, ms: o.ms };
+    if (o.result.message) notes.push({ model: m.short, text: o.result.message });
+  }
+  const exactOk = !failures.some((f) => f.model.id === 'exact');
+  if (exactOk) {
+    state.shownMech = mm;
+    for (const m of MODELS) {
+      if (!ui().visible[m.id] && state.models[m.id]) state.models[m.id].outdated = true;
+    }
+  }
+  if (failures.length) {
+    const text = failures.map((f) => `${f.model.short}: ${f.text}`).join(' · ');
+    state.error = { text, path: pathOf(failures[0].text), whole: !exactOk, reason: failures[0].reason };
+  } else {
+    state.error = null;
+  }
+  const grouped = new Map();
+  for (const n of notes) grouped.set(n.text, [...(grouped.get(n.text) ?? []), n.model]);
+  if (exactOk) state.notes = [...grouped].map(([text, who]) => `${who.join(', ')}: ${text}`);
+  if (exactOk && !state.drag) {
+    if (state.fitPending) {
+      fitView({ scales: state.fitPending === 'fit+scales' });
+      state.fitPending = null;
+    } else if (state.expandPending) {
+      expandView();
+      state.expandPending = false;
+    }
+  }
+  if (!state.firstPicture && exactOk) state.firstPicture = true;
+  // ready (for the tests): the first picture with every shown model
+  if (exactOk && !quick && document.body.dataset.ready !== 'true') document.body.dataset.ready = 'true';
+  if (exactOk && !quick) requestSweep();
+  else if (!state.firstPicture && state.fromLink) linkFailed(`the link's scenario could not be solved (${failures[0]?.text ?? 'no result'})`);
+  return exactOk;
+}
+

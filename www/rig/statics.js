@@ -1,0 +1,104 @@
+// @ts-check
+// Statics, live: the rods' lengths in, the equilibrium (rigStatics, warm-started) out.
+import { $ } from '../dom.js';
+import { rigStatics } from '../pkg/flexlab.js';
+import { draw } from './render.js';
+import { stopPlay } from './runs.js';
+import { DEG, MM, fmt, rt, state } from './state.js';
+
+// ------------------------------------------------------------------ statics
+
+export function setBadges() {
+  const b = $('badges');
+  const r = state.last;
+  if (!r) { b.innerHTML = ''; return; }
+  if (state.stale) b.innerHTML = '<span class="badge bad">no equilibrium: last good pose shown</span>';
+  else if (!r.stable) b.innerHTML = '<span class="badge bad">unstable equilibrium</span>';
+  else b.innerHTML = '';
+}
+
+export function readouts(r, ms) {
+  $('out-x').textContent = fmt(r.end[0] * MM, 2);
+  $('out-y').textContent = fmt(r.end[1] * MM, 2);
+  $('out-t1').textContent = fmt(r.frames[0][2] * DEG, 3);
+  $('out-t2').textContent = fmt(r.frames[2][2] * DEG, 3);
+  $('out-bend2').textContent = fmt(r.flexure_tips[1][2] * DEG, 3);
+  $('out-f1').textContent = fmt(r.forces[0], 2);
+  $('out-f2').textContent = fmt(r.forces[1], 2);
+  const st = $('out-stable');
+  st.textContent = r.stable ? 'stable' : 'unstable';
+  st.className = r.stable ? 'good' : 'bad';
+  $('out-energy').textContent = fmt(r.energy * 1e3, 3);
+  if (ms != null) $('out-ms').textContent = ms.toFixed(ms < 10 ? 2 : 1);
+}
+
+export function solveNow() {
+  const rods = /** @type {[number, number]} */ (state.rods.slice());
+  const t0 = performance.now();
+  let r = null;
+  let err = null;
+  try {
+    r = rigStatics(rt.P, rods, state.last);
+  } catch (e) {
+    err = e;
+    try {
+      r = rigStatics(rt.P, rods, null); // cold start
+      err = null;
+    } catch (e2) {
+      err = e2;
+    }
+  }
+  const ms = performance.now() - t0;
+  const box = $('rig-error');
+  if (r) {
+    state.last = r;
+    state.stale = false;
+    box.hidden = true;
+    readouts(r, ms);
+  } else {
+    state.stale = true;
+    box.hidden = false;
+    box.textContent = `No equilibrium for l01 = ${fmt(rods[0] * MM, 1)} mm, l02 = ${fmt(rods[1] * MM, 1)} mm: ${err?.message ?? err}. The last good pose is shown.`;
+  }
+  setBadges();
+  draw();
+}
+
+export function requestSolve() {
+  if (!rt.solveRaf) rt.solveRaf = requestAnimationFrame(() => { rt.solveRaf = 0; solveNow(); });
+}
+
+export function setRods(rods, { fromUser = false, source = null } = {}) {
+  state.rods = rods;
+  for (const k of [0, 1]) {
+    const mm = +(rods[k] * MM).toFixed(3);
+    const range = $(`l0${k + 1}-range`);
+    const num = $(`l0${k + 1}-num`);
+    if (source !== range) range.value = String(mm);
+    if (source !== num) { num.value = String(+mm.toFixed(1)); num.removeAttribute('aria-invalid'); }
+  }
+  if (fromUser) stopPlay({ clearCursor: true });
+  requestSolve();
+}
+
+export function bindRod(k) {
+  const range = $(`l0${k + 1}-range`);
+  const num = $(`l0${k + 1}-num`);
+  range.addEventListener('input', () => {
+    const rods = state.rods.slice();
+    rods[k] = Number(range.value) / MM;
+    setRods(rods, { fromUser: true, source: range });
+  });
+  const fromNum = () => {
+    const v = Number(num.value);
+    const ok = num.value.trim() !== '' && Number.isFinite(v) && v >= Number(num.min) && v <= Number(num.max);
+    num.setAttribute('aria-invalid', ok ? 'false' : 'true');
+    if (!ok) return;
+    const rods = state.rods.slice();
+    rods[k] = v / MM;
+    setRods(rods, { fromUser: true, source: num });
+  };
+  num.addEventListener('input', fromNum);
+  num.addEventListener('change', fromNum);
+}
+
