@@ -34,7 +34,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-import { startServer } from './static-server.mjs';
+import { startServer } from '../tests/browser/server.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, '..');
@@ -381,7 +381,8 @@ try {
   if (!fs.existsSync(CHROMIUM)) throw new Error(`chromium not found at ${CHROMIUM} (apt-get install -y chromium, or CHROMIUM=...)`);
   if (!fs.existsSync(path.join(root, 'www', 'pkg', 'flexlab_bg.wasm'))) throw new Error('www/pkg not built: run make build');
   const chromium = await playwright();
-  server = await startServer(root);
+  // COOP/COEP under /bench/: the solve bench page is cross-origin isolated
+  server = await startServer(root, { isolate: (rel) => rel.startsWith('/bench/') });
   browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
   out.browser = browser.version();
   const only = process.env.BROWSER_PARTS ? process.env.BROWSER_PARTS.split(',') : null;

@@ -3,48 +3,18 @@
 // exact model's bifurcation at π²/4. Debian chromium through playwright-core.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { startServer } from './server.mjs';
+import { openBrowser, artifacts } from './harness.mjs';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const repo = path.resolve(here, '..', '..');
-const www = path.join(repo, 'www');
-const artifacts = path.join(repo, 'artifacts', 'browser');
-const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
-const LAUNCH_ARGS = [
-  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
-];
-
-let server;
-let browser;
+let h; // harness.mjs: the static server and chromium
 let page;
 const problems = [];
 
 before(async () => {
-  assert.ok(
-    fs.existsSync(path.join(www, 'pkg', 'flexlab.js')) && fs.existsSync(path.join(www, 'pkg', 'flexlab_bg.wasm')),
-    'www/pkg/flexlab.js and flexlab_bg.wasm must exist: run `make build` first',
-  );
-  assert.ok(fs.existsSync(CHROMIUM), `chromium not found at ${CHROMIUM}`);
-  fs.mkdirSync(artifacts, { recursive: true });
-  server = await startServer(www);
-  browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
-  page = await context.newPage();
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console.error: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
-  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
-  page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
+  h = await openBrowser();
+  ({ page } = await h.newPage({ viewport: { width: 1280, height: 900 } }, problems));
   const t0 = Date.now();
-  await page.goto(`${server.url}analysis.html`);
+  await page.goto(`${h.url}analysis.html`);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
   console.log(`# analysis page ready (equilibria + all load paths) in ${Date.now() - t0} ms`);
   console.log(`# ${await page.locator('#eq-summary').innerText()}`);
@@ -52,8 +22,7 @@ before(async () => {
 });
 
 after(async () => {
-  await browser?.close();
-  await server?.close();
+  await h?.close();
 });
 
 const shapes = () => page.locator('#eq-plot path.fl-series');
@@ -146,12 +115,12 @@ test('no console errors or uncaught exceptions', () => {
 });
 
 test('360 px wide: no horizontal scroll; links to the other pages', async () => {
-  const ctx = await browser.newContext({ viewport: { width: 360, height: 780 }, colorScheme: 'dark' });
+  const ctx = await h.browser.newContext({ viewport: { width: 360, height: 780 }, colorScheme: 'dark' });
   const p = await ctx.newPage();
   const local = [];
   p.on('pageerror', (e) => local.push(e.message));
   p.on('console', (m) => { if (m.type() === 'error') local.push(m.text()); });
-  await p.goto(`${server.url}analysis.html`);
+  await p.goto(`${h.url}analysis.html`);
   await p.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
   const [sw, cw] = await p.evaluate(() => [document.documentElement.scrollWidth, document.documentElement.clientWidth]);
   assert.ok(sw <= cw, `no horizontal scroll at 360 px: ${sw} > ${cw}`);

@@ -4,47 +4,27 @@
 // element, and there are no console errors. Screenshot: artifacts/browser/embed.png.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { startServer } from './server.mjs';
+import { openBrowser, artifacts } from './harness.mjs';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const repo = path.resolve(here, '..', '..');
-const www = path.join(repo, 'www');
-const artifacts = path.join(repo, 'artifacts', 'browser');
-const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
-const LAUNCH_ARGS = [
-  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
-];
-
-let server, browser, page;
+let h; // harness.mjs: the static server and chromium
+let page;
 const problems = [];
 const wasmFetches = [];
 const VIEWS = ['view-1', 'view-2', 'view-3'];
 
 before(async () => {
-  assert.ok(fs.existsSync(path.join(www, 'pkg', 'flexlab_bg.wasm')), 'www/pkg not built: run `make build` first');
-  fs.mkdirSync(artifacts, { recursive: true });
-  server = await startServer(www);
-  browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
-  const context = await browser.newContext({ viewport: { width: 1100, height: 900 }, deviceScaleFactor: 1 });
-  page = await context.newPage();
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
-  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  h = await openBrowser();
+  let context;
+  ({ context, page } = await h.newPage({ viewport: { width: 1100, height: 900 } }, problems));
   context.on('request', (r) => { if (r.url().endsWith('.wasm')) wasmFetches.push(r.url()); });
-  await page.goto(`${server.url}embed.html`);
+  await page.goto(`${h.url}embed.html`);
   await page.waitForSelector('body[data-ready="true"]');
   await settledAll();
 });
 
 after(async () => {
-  await browser?.close();
-  await server?.close();
+  await h?.close();
 });
 
 /** Wait until every view has a result for each of its models and no solve is pending. */

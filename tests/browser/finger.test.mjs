@@ -3,56 +3,24 @@
 // Screenshots go to artifacts/browser/finger*.png. Run: npm test (here).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { startServer } from './server.mjs';
+import { openBrowser, watch, artifacts } from './harness.mjs';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const repo = path.resolve(here, '..', '..');
-const www = path.join(repo, 'www');
-const artifacts = path.join(repo, 'artifacts', 'browser');
-const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
-const LAUNCH_ARGS = [
-  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
-];
+let h; // harness.mjs: the static server and chromium
 const MODELS = ['exact', 'scm', 'cc', 'prb', 'fem'];
-
-let server;
-let browser;
 let context;
 let page;
 const problems = [];
 
-function watch(p) {
-  p.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console.error: ${msg.text()}`);
-  });
-  p.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
-  p.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
-  p.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
-}
-
 before(async () => {
-  assert.ok(fs.existsSync(path.join(www, 'pkg', 'flexlab_bg.wasm')), 'www/pkg must exist: run `make build` first');
-  assert.ok(fs.existsSync(CHROMIUM), `chromium not found at ${CHROMIUM}`);
-  fs.mkdirSync(artifacts, { recursive: true });
-  server = await startServer(www);
-  browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
-  context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
-  page = await context.newPage();
-  watch(page);
-  await page.goto(server.url);
+  h = await openBrowser();
+  ({ context, page } = await h.newPage({ viewport: { width: 1280, height: 900 } }, problems));
+  await page.goto(h.url);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
 });
 
 after(async () => {
-  await browser?.close();
-  await server?.close();
+  await h?.close();
 });
 
 // ---------------------------------------------------------------- helpers
@@ -526,10 +494,10 @@ test('steel units on the finger; dark theme and 360 px screenshots; no horizonta
   assert.ok(sw <= cw, `no horizontal scroll at 360 px (scrollWidth ${sw} > ${cw})`);
   await shot('finger-360.png');
   await page.setViewportSize({ width: 1280, height: 900 });
-  const dark = await browser.newContext({ viewport: { width: 1280, height: 900 }, colorScheme: 'dark' });
+  const dark = await h.browser.newContext({ viewport: { width: 1280, height: 900 }, colorScheme: 'dark' });
   const p2 = await dark.newPage();
-  watch(p2);
-  await p2.goto(server.url);
+  watch(p2, problems);
+  await p2.goto(h.url);
   await p2.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
   await p2.click('#preset-finger-closing');
   await p2.waitForFunction(() => !window.flexlabDebug.state.inFlight && !window.flexlabDebug.state.dirty);

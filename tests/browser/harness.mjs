@@ -54,11 +54,14 @@ export async function openBrowser() {
   return {
     url: server.url,
     browser,
-    /** A new context + page with problem capture. options: Playwright context options. */
-    async newPage(options = {}) {
+    /**
+     * A new context + page with problem capture. options: Playwright context options;
+     * problems: the array to record into (default a new one).
+     */
+    async newPage(options = {}, problems = []) {
       const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1, ...options });
       const page = await context.newPage();
-      const problems = watch(page);
+      watch(page, problems);
       return { context, page, problems };
     },
     async close() {

@@ -4,60 +4,25 @@
 // Debian chromium through playwright-core; no browser download.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { startServer } from './server.mjs';
+import { openBrowser, artifacts } from './harness.mjs';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const repo = path.resolve(here, '..', '..');
-const www = path.join(repo, 'www');
-const artifacts = path.join(repo, 'artifacts', 'browser');
-const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
-const LAUNCH_ARGS = [
-  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
-];
-
-let server;
-let browser;
+let h; // harness.mjs: the static server and chromium
 let context;
 let page;
 const problems = [];
 
-function watch(p) {
-  p.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console.error: ${msg.text()}`);
-  });
-  p.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
-  p.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
-  p.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
-}
-
 before(async () => {
-  assert.ok(
-    fs.existsSync(path.join(www, 'pkg', 'flexlab.js')) && fs.existsSync(path.join(www, 'pkg', 'flexlab_bg.wasm')),
-    'www/pkg/flexlab.js and flexlab_bg.wasm must exist: run `make build` first',
-  );
-  assert.ok(fs.existsSync(CHROMIUM), `chromium not found at ${CHROMIUM}`);
-  fs.mkdirSync(artifacts, { recursive: true });
-  server = await startServer(www);
-  browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
-  context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
-  page = await context.newPage();
-  watch(page);
+  h = await openBrowser();
+  ({ context, page } = await h.newPage({ viewport: { width: 1280, height: 900 } }, problems));
   const t0 = Date.now();
-  await page.goto(`${server.url}rig.html`);
+  await page.goto(`${h.url}rig.html`);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
   console.log(`# rig page ready in ${Date.now() - t0} ms`);
 });
 
 after(async () => {
-  await browser?.close();
-  await server?.close();
+  await h?.close();
 });
 
 const num = async (sel) => Number((await page.locator(sel).innerText()).replace('−', '-'));
@@ -198,12 +163,12 @@ test('no console errors or uncaught exceptions', () => {
 });
 
 test('360 px wide: no horizontal scroll, dark scheme renders', async () => {
-  const ctx = await browser.newContext({ viewport: { width: 360, height: 780 }, colorScheme: 'dark' });
+  const ctx = await h.browser.newContext({ viewport: { width: 360, height: 780 }, colorScheme: 'dark' });
   const p = await ctx.newPage();
   const local = [];
   p.on('pageerror', (e) => local.push(e.message));
   p.on('console', (m) => { if (m.type() === 'error') local.push(m.text()); });
-  await p.goto(`${server.url}rig.html`);
+  await p.goto(`${h.url}rig.html`);
   await p.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
   const [sw, cw] = await p.evaluate(() => [document.documentElement.scrollWidth, document.documentElement.clientWidth]);
   assert.ok(sw <= cw, `no horizontal scroll at 360 px: ${sw} > ${cw}`);

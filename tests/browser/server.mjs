@@ -1,4 +1,8 @@
-// Minimal static file server for www/ (used by the browser test; no dependencies).
+// Minimal static file server (no dependencies): www/ for the browser tests, the repository root
+// for the browser benchmarks (bench/browser-bench.mjs). No compression, no caching: what a plain
+// localhost server sends. Every response's body size is logged (page transfer); COOP/COEP are
+// sent where `isolate(path)` says so, or everywhere while `isolated` is set (cross-origin
+// isolation: performance.now() at 5 µs, not 100 µs).
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -24,10 +28,14 @@ function mimeOf(file) {
 }
 
 /**
- * Serve `root` on 127.0.0.1 at a free port. Resolves to { server, port, url, close() }.
+ * Serve `root` on 127.0.0.1 at a free port. Resolves to
+ * { server, port, url, log: [{path, bytes}], isolated, close() }; set `isolated` to send
+ * COOP/COEP on every response, or pass options.isolate(path) -> bool for some paths.
  */
-export function startServer(root) {
+export function startServer(root, { isolate = () => false } = {}) {
   const absRoot = path.resolve(root);
+  const log = [];
+  const api = { server: null, port: 0, url: '', log, isolated: false, close: null };
   const server = http.createServer((req, res) => {
     try {
       const url = new URL(req.url, 'http://127.0.0.1');
@@ -43,15 +51,21 @@ export function startServer(root) {
           res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8' }).end('not found');
           return;
         }
-        res.writeHead(200, {
+        const headers = {
           'Content-Type': mimeOf(file),
           'Content-Length': st.size,
           'Cache-Control': 'no-store',
-        });
+        };
+        if (api.isolated || isolate(rel)) {
+          headers['Cross-Origin-Opener-Policy'] = 'same-origin';
+          headers['Cross-Origin-Embedder-Policy'] = 'require-corp';
+        }
+        res.writeHead(200, headers);
         if (req.method === 'HEAD') {
           res.end();
           return;
         }
+        log.push({ path: rel, bytes: st.size });
         fs.createReadStream(file).pipe(res);
       });
     } catch (e) {
@@ -62,12 +76,13 @@ export function startServer(root) {
     server.once('error', reject);
     server.listen(0, '127.0.0.1', () => {
       const { port } = server.address();
-      resolve({
+      Object.assign(api, {
         server,
         port,
         url: `http://127.0.0.1:${port}/`,
-        close: () => new Promise((r) => server.close(() => r())),
+        close: () => new Promise((r) => { server.closeAllConnections?.(); server.close(() => r()); }),
       });
+      resolve(api);
     });
   });
 }
