@@ -59,7 +59,7 @@ serve: $(PKG)
 	@exec python3 scripts/serve.py
 
 test: SETUP_FLAGS += --browser
-test: setup lint test-native test-wasm build test-node test-browser
+test: setup lint test-native test-wasm build test-ts test-node test-browser
 
 lint:
 	$(call header,cargo fmt --check)
@@ -83,6 +83,13 @@ package: $(PKG)
 test-wasm:
 	$(call header,wasm32 tests under Node (wasm-bindgen-test-runner))
 	@bash scripts/test-wasm.sh
+
+# The page modules' JSDoc types (checkJs) against the generated declarations in www/pkg.
+test-ts: setup
+	$(call header,type check of www/ (tsc --noEmit -p www/tsconfig.json and www/tsconfig.worker.json))
+	@test -f www/pkg/flexlab.d.ts || { echo "www/pkg not built: run make build" >&2; exit 1; }
+	tests/browser/node_modules/.bin/tsc --noEmit -p www/tsconfig.json
+	tests/browser/node_modules/.bin/tsc --noEmit -p www/tsconfig.worker.json
 
 test-node:
 	$(call header,Node smoke test of www/pkg (node --test tests/node))

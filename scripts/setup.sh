@@ -177,6 +177,8 @@ npm_dir() {
 
 npm_dir tools "binaryen's wasm-opt, for the wasm build"
 npm_dir tests/node "typescript, for the type check of the npm package"
-[ "$want_browser" -eq 1 ] && npm_dir tests/browser "playwright-core, drives Debian chromium"
+# (also without --browser: its typescript is the type check of www/, make test-ts; playwright-core
+# downloads no browser)
+npm_dir tests/browser "playwright-core (drives Debian chromium) and typescript (make test-ts)"
 
 echo "setup: done"
