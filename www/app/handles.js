@@ -151,6 +151,8 @@ export function wireHandles() {
     }
     ev.preventDefault();
     setSelectedLoad({ ...base, ...next });
+    // Home (back to rest) is solved cold; an arrow-key nudge follows from the picture (warm)
+    if (ev.key === 'Home') state.cold = true;
     state.track = null;
     state.expandPending = true;
     syncLoadInputs();

@@ -94,6 +94,9 @@ export function wireLoadInputs() {
         delete inp.dataset.parseError;
         setSelectedLoad({ [k]: fromDisplay(state.sys, INPUT_QUANTITY[k], p.value) });
         state.track = null;
+        // a typed load is solved cold: the equilibrium reached by loading from rest, the same
+        // as a drag to it or its link when that path has no fold (not the branch on screen)
+        state.cold = true;
         requestSolve();
       } else {
         inp.dataset.parseError = '1';
@@ -118,6 +121,7 @@ export function wireLoadInputs() {
         const v = p.ok ? fromDisplay(state.sys, INPUT_QUANTITY[k], p.value) : NaN;
         if (p.ok && !Object.is(v, selectedLoadValues()[k])) {
           setSelectedLoad({ [k]: v });
+          state.cold = true; // typed: from rest (see the input handler)
           requestSolve();
         }
         interactionEnded();
@@ -193,6 +197,7 @@ export function wireTendon() {
     }
     delete inp.dataset.parseError;
     mech().tendon.tension = fromDisplay(state.sys, 'force', p.value);
+    state.cold = true; // a typed tension: from rest, like a typed load
     requestSolve();
     renderPanel();
   });
