@@ -26,7 +26,7 @@
 // el.settled() (a promise resolved when no solve is pending), events "solve" (detail:
 // {results}) and "flexlab-error" (detail: {message}).
 import { createSolver } from './solver.js';
-import { modelById, strokeAttrs } from './models.js';
+import { MODELS, modelById, strokeAttrs } from './models.js';
 import { presetById, PRESETS, DEFAULT_PRESET } from './presets.js';
 import { SYSTEMS, mechToSolver, resultToNondim, show } from './units.js';
 import { normaliseMech, undeformedPoses, pointWorld, bbox, fitWindow, clone, structureKey } from './mechanism.js';
@@ -47,20 +47,25 @@ export function sharedSolver() {
 
 class AttrError extends Error {}
 
+// the models.js models; those with a size option (SCM modes, FEM elements) also as id-N
+const MODEL_IDS = MODELS.map((m) => m.id);
+const SIZED = MODELS.filter((m) => m.options).map((m) => `${m.id}-N`);
+const MODEL_TOKEN = new RegExp(`^(${MODEL_IDS.join('|')})(?:-(\\d+))?$`, 'i');
+
 /** "exact scm-8 fem" -> [{key, id, label, options}] */
 function parseModels(text) {
   const out = [];
   for (const tok of String(text).trim().split(/[\s,]+/).filter(Boolean)) {
-    const m = /^(exact|scm|cc|prb|fem)(?:-(\d+))?$/i.exec(tok);
-    if (!m) throw new AttrError(`models: unknown model "${tok}" (use exact, scm, cc, prb, fem, scm-N, fem-N)`);
+    const m = MODEL_TOKEN.exec(tok);
+    if (!m) throw new AttrError(`models: unknown model "${tok}" (use ${[...MODEL_IDS, ...SIZED].join(', ')})`);
     const id = m[1].toLowerCase();
     const base = modelById(id);
     let options = base.options ? { ...base.options } : undefined;
     let label = base.short;
     if (m[2]) {
-      if (id !== 'scm' && id !== 'fem') throw new AttrError(`models: "${tok}": only scm-N and fem-N take a number`);
+      if (!base.options) throw new AttrError(`models: "${tok}": only ${SIZED.join(' and ')} take a number`);
       const n = Number(m[2]);
-      options = id === 'scm' ? { modes: n } : { elements: n };
+      options = { [Object.keys(base.options)[0]]: n };
       label = `${base.family}-${n}`;
     }
     const key = m[2] ? `${id}-${m[2]}` : id;
