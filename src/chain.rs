@@ -26,6 +26,7 @@ use nalgebra::{DMatrix, DVector, Matrix2, Matrix3};
 
 use crate::elastica::{shoot, Shot};
 use crate::flexure::Flexure;
+use crate::follow;
 use crate::generalised::{
     continuation, energy, with_validity, Discretisation, Kinematics, SNAP_THROUGH,
 };
@@ -438,7 +439,13 @@ impl Chain {
                 None => 1.0,
             }
         };
-        let (out, iterations, message) = continuation(n, &eval, &side, self.load_size(), warm);
+        let gauge = |q: &DVector<f64>| {
+            (0..fl.len())
+                .flat_map(|e| d.kinematics(&q.as_slice()[e * nd..(e + 1) * nd]).tip)
+                .collect::<Vec<f64>>()
+        };
+        let (out, iterations, message) =
+            continuation(n, &eval, &side, &gauge, self.load_size(), warm);
         let q = out.q.as_slice();
         let (ev, frames, jq) = self.discretised_potential(d, 1.0, q);
         let lu = ev.hess.clone().lu();
@@ -497,6 +504,7 @@ impl Chain {
 }
 
 /// The linearised exact chain at shooting parameters p.
+#[derive(Clone)]
 struct ExactEval {
     shots: Vec<Shot>,
     /// ∂g_e/∂p_e (user units per non-dimensional p).
@@ -680,41 +688,56 @@ impl Chain {
             }
         }
         if found.is_none() {
-            // Seed from the smooth curvature model with 8 modes: it supplies load
-            // continuation and the choice of a stable branch; Newton then makes it exact.
+            // Fast path: the smooth curvature model with 8 modes follows the load from rest
+            // (the cold-solve rule) and Newton makes its equilibrium exact; accepted when the
+            // exact one is next to it (same branch) and stable.
             let scm = SmoothCurvature::new(8).unwrap_or(SmoothCurvature::constant_curvature());
             let seed = self.solve_discretised(&scm, None);
             iterations += seed.iterations;
-            let p0 = self.exact_seed(&scm, &seed.state);
-            if let Some((p, ev)) = self.exact_newton(&p0, 1.0, &mut iterations) {
-                found = Some((p, ev, Some(seed.stable)));
-                message = seed.message.clone();
-            } else {
-                // Exact load continuation from the unloaded chain.
-                let (mut lambda, mut p) = (0.0f64, vec![0.0; n]);
-                let mut dl = (2.0 / (1.0 + self.load_size())).min(1.0);
-                while lambda < 1.0
-                    && dl > 1e-5
-                    && iterations <= crate::generalised::ITERATION_BUDGET
-                {
-                    let lt = (lambda + dl).min(1.0);
-                    match self.exact_newton(&p, lt, &mut iterations) {
-                        Some((pn, ev)) => {
-                            lambda = lt;
-                            p = pn;
-                            dl = (dl * 2.0).min(1.0);
-                            if lambda >= 1.0 {
-                                found = Some((p.clone(), ev, Some(seed.stable)));
-                            }
-                        }
-                        None => dl *= 0.5,
-                    }
+            if seed.converged && seed.stable {
+                if let Some(hit) = self.exact_from_seed(&scm, &seed, 1.0, &mut iterations) {
+                    let stable = self.exact_stable(&hit.1);
+                    found = Some((hit.0, hit.1, Some(stable.unwrap_or(seed.stable))));
+                    message = seed.message.clone();
                 }
-                if found.is_none() {
-                    message = Some(format!(
-                        "no exact equilibrium found: load continuation stalled at {:.1}% of the load",
-                        100.0 * lambda
-                    ));
+            }
+        }
+        if found.is_none() {
+            // The exact chain follows the load from rest itself.
+            let mut path = ExactChain {
+                chain: self,
+                iters: 0,
+            };
+            let zero = vec![0.0; n];
+            if let Some(rest) = self.exact_eval(&zero, 0.0) {
+                let followed = follow::follow(
+                    &mut path,
+                    (zero, rest),
+                    follow::Steps {
+                        first: (2.0 / (1.0 + self.load_size())).min(1.0),
+                        min: 1e-6,
+                        max: 1.0,
+                    },
+                );
+                iterations += path.iters;
+                match followed.stalled {
+                    None => {
+                        message = follow::fold_message(&followed.folds);
+                        let (p, ev) = followed.state;
+                        found = Some((p, ev, None));
+                    }
+                    Some(follow::Stall::Budget) => {
+                        message = Some(format!(
+                            "no exact equilibrium found: load continuation stalled at {:.1}% of the load",
+                            100.0 * followed.lambda
+                        ))
+                    }
+                    Some(follow::Stall::NoStableBeyondFold) => {
+                        message = Some(format!(
+                            "no exact equilibrium found: no stable equilibrium past the end of the branch loaded from rest at λ = {:.4}",
+                            followed.lambda
+                        ))
+                    }
                 }
             }
         }
@@ -835,3 +858,119 @@ impl Chain {
         }
     }
 }
+
+/// Largest distance (in [`follow::gauge_distance`]) between a discretised seed's flexure
+/// tips and the exact equilibrium Newton reaches from it, for the two to count as one branch.
+const SEED_GAUGE: f64 = 0.05;
+
+impl Chain {
+    /// This chain with every load and the tendon tension scaled by `s`.
+    pub fn scaled(&self, s: f64) -> Chain {
+        let mut c = self.clone();
+        for l in &mut c.loads {
+            l.force = [l.force[0] * s, l.force[1] * s];
+            l.moment *= s;
+        }
+        if let Some(t) = &mut c.tendon {
+            t.tension *= s;
+        }
+        c
+    }
+
+    /// Every flexure's tip in its own base frame, (x/L, y/L, θ), of an exact evaluation.
+    fn exact_gauge(ev: &ExactEval) -> Vec<f64> {
+        ev.shots
+            .iter()
+            .flat_map(|s| [s.y[2], s.y[3], s.y[0]])
+            .collect()
+    }
+
+    /// The same for discretised coordinates q.
+    fn discretised_gauge(&self, d: &dyn Discretisation, q: &[f64]) -> Vec<f64> {
+        let nd = d.dofs();
+        (0..self.flexures().len())
+            .flat_map(|e| d.kinematics(&q[e * nd..(e + 1) * nd]).tip)
+            .collect()
+    }
+
+    /// Newton from a discretised equilibrium `seed` (of this chain at load factor `lambda`)
+    /// to the exact one, when it lands next to the seed ([`SEED_GAUGE`]).
+    fn exact_from_seed(
+        &self,
+        d: &dyn Discretisation,
+        seed: &ChainSolution,
+        lambda: f64,
+        iters: &mut usize,
+    ) -> Option<(Vec<f64>, ExactEval)> {
+        let scaled = self.scaled(lambda);
+        let p0 = scaled.exact_seed(d, &seed.state);
+        let (p, ev) = self.exact_newton(&p0, lambda, iters)?;
+        let near = follow::gauge_distance(
+            &Self::exact_gauge(&ev),
+            &self.discretised_gauge(d, &seed.state),
+        ) <= SEED_GAUGE;
+        near.then_some((p, ev))
+    }
+}
+
+/// The exact chain's side of [`follow::follow`]: Newton on the wrench balance from a secant
+/// predictor; past the end of the stable branch, the discretised models' descent (SCM-12,
+/// else FEM-32, solved cold at that load) made exact by Newton, when it lands next to it.
+struct ExactChain<'a> {
+    chain: &'a Chain,
+    iters: usize,
+}
+
+impl follow::Path for ExactChain<'_> {
+    type State = (Vec<f64>, ExactEval);
+    fn correct(&mut self, lambda: f64, guess: &Self::State) -> Option<Self::State> {
+        self.chain.exact_newton(&guess.0, lambda, &mut self.iters)
+    }
+    fn stable(&self, s: &Self::State) -> bool {
+        // Undecided (a flexure past its cantilever limit) counts as stable while followed
+        // continuously from a stable state.
+        self.chain.exact_stable(&s.1) != Some(false)
+    }
+    fn gauge(&self, s: &Self::State) -> Vec<f64> {
+        Chain::exact_gauge(&s.1)
+    }
+    fn predict(
+        &self,
+        from: &Self::State,
+        l0: f64,
+        l1: f64,
+        before: Option<(&Self::State, f64)>,
+    ) -> Self::State {
+        match before {
+            Some((b, lb)) if l0 > lb => {
+                let w = (l1 - l0) / (l0 - lb);
+                let p = from.0.iter().zip(&b.0).map(|(a, b)| a + w * (a - b));
+                (p.collect(), from.1.clone())
+            }
+            _ => from.clone(),
+        }
+    }
+    fn pass(&mut self, _lambda: f64, past: f64, _s: &Self::State) -> Option<Self::State> {
+        let here = self.chain.scaled(past);
+        let scm = SmoothCurvature::new(12).ok()?;
+        let fem = crate::fem::ManyElement::new(32).ok()?;
+        for d in [&scm as &dyn Discretisation, &fem] {
+            let seed = here.solve_discretised(d, None);
+            self.iters += seed.iterations;
+            if !(seed.converged && seed.stable) {
+                continue;
+            }
+            if let Some(hit) = self.chain.exact_from_seed(d, &seed, past, &mut self.iters) {
+                return Some(hit);
+            }
+        }
+        None
+    }
+    fn exhausted(&self) -> bool {
+        self.iters > EXACT_CHAIN_BUDGET
+    }
+}
+
+/// Most Newton iterations the exact chain may spend following the load from rest (a chain
+/// wound several turns takes a few hundred steps of at most [`follow::MAX_CHANGE`]).
+const EXACT_CHAIN_BUDGET: usize = 10_000;

@@ -21,6 +21,7 @@
 use nalgebra::Matrix3;
 
 use crate::flexure::Flexure;
+use crate::follow;
 use crate::load::{load_size, resultant, step_off_score, Resultant, TipLoad};
 use crate::model::{Equilibrium, FlexureModel, Status};
 use crate::multishoot::{self, System};
@@ -246,7 +247,9 @@ fn newton_by(
         if !r.is_finite() {
             return None;
         }
-        if r.abs() <= tol {
+        // Converged: to tolerance, or to the residual's floor where κ₀ is rounded to the
+        // last bit (under large loads r amplifies κ₀'s rounding error by ≈ e^√|F|).
+        if r.abs() <= tol.max(8.0 * f64::EPSILON * dr.abs() * (1.0 + k.abs())) {
             return Some(Root {
                 kappa0: k,
                 shot,
@@ -357,37 +360,6 @@ fn scan_for_stable(start: f64, dir: f64, loads: &[TipLoad], iters: &mut usize) -
     None
 }
 
-/// All roots of r(κ₀) (every equilibrium) found by a scan of κ₀ over its bound with
-/// `samples` intervals, each refined by safeguarded Newton. Non-dimensional loads.
-fn scan_all(loads: &[TipLoad], samples: usize, iters: &mut usize) -> Vec<Root> {
-    let bound = kappa_bound(loads);
-    let eval = |k: f64| quick_residual(k, loads).map(|r| r.0);
-    let mut roots: Vec<Root> = Vec::new();
-    let mut prev: Option<(f64, f64)> = None;
-    for i in 0..=samples {
-        let k = -bound + 2.0 * bound * i as f64 / samples as f64;
-        *iters += 1;
-        let Some(r) = eval(k) else {
-            prev = None;
-            continue;
-        };
-        if let Some((kp, rp)) = prev {
-            if (r > 0.0) != (rp > 0.0) {
-                if let Some(root) = refine(kp, k, rp, loads, iters) {
-                    if roots
-                        .iter()
-                        .all(|o| (o.kappa0 - root.kappa0).abs() > 1e-9 * (1.0 + bound))
-                    {
-                        roots.push(root);
-                    }
-                }
-            }
-        }
-        prev = Some((k, r));
-    }
-    roots
-}
-
 /// Outcome of the non-dimensional solve.
 struct Solved {
     root: Option<Root>,
@@ -415,37 +387,103 @@ fn step_off(root: Root, loads: &[TipLoad], iters: &mut usize) -> (Root, bool) {
     (root, false)
 }
 
-/// Load continuation from the straight beam (λ: 0 → 1) with a tangent predictor: each step
-/// is solved by `solve` from the predicted κ₀ at λ·loads; a refused step is halved (down to
-/// `dl_min`), an accepted one doubles the next. The root at the full load, else
-/// `Err((λ reached, κ₀ there))`.
-fn continuation(
-    loads: &[TipLoad],
-    iters: &mut usize,
-    dl_min: f64,
-    solve: impl Fn(f64, &[TipLoad], &mut usize) -> Option<Root>,
-) -> Result<Root, (f64, f64)> {
-    let (mut lambda, mut k, mut slope) = (0.0f64, 0.0f64, 0.0f64);
-    let mut dl = (2.0 / scale(loads)).min(1.0);
-    loop {
-        let lt = (lambda + dl).min(1.0);
-        let here = scaled(loads, lt);
-        match solve(k + slope * (lt - lambda), &here, iters) {
-            Some(root) if lt >= 1.0 => return Ok(root),
-            Some(root) => {
-                lambda = lt;
-                k = root.kappa0;
-                slope = tangent(&root, loads, lambda);
-                dl = (dl * 2.0).min(1.0);
-            }
-            None => {
-                dl *= 0.5;
-                if dl < dl_min {
-                    return Err((lambda, k));
-                }
-            }
+/// The exact single flexure's side of [`follow::follow`]: Newton on r(κ₀) from the tangent
+/// predictor, shots from `shoot`; past the end of the stable branch, descent along the
+/// family of shooting solutions ([`descend`]).
+struct Shooting<'a, F: Fn(f64, f64, f64) -> Option<Shot>> {
+    unit: &'a [TipLoad],
+    shoot: F,
+    iters: usize,
+    /// A shot was refused (the closed form does not apply on the way).
+    unavailable: bool,
+}
+
+impl<F: Fn(f64, f64, f64) -> Option<Shot>> follow::Path for Shooting<'_, F> {
+    type State = Root;
+    fn correct(&mut self, lambda: f64, guess: &Root) -> Option<Root> {
+        let here = scaled(self.unit, lambda);
+        let sh = &self.shoot;
+        let refused = std::cell::Cell::new(false);
+        let root = newton_by(guess.kappa0, &here, &mut self.iters, |k, a, b| {
+            let s = sh(k, a, b);
+            refused.set(refused.get() | s.is_none());
+            s
+        });
+        self.unavailable |= refused.get();
+        root
+    }
+    fn stable(&self, r: &Root) -> bool {
+        r.stable()
+    }
+    fn gauge(&self, r: &Root) -> Vec<f64> {
+        vec![r.shot.y[2], r.shot.y[3], r.shot.y[0]]
+    }
+    fn predict(&self, r: &Root, l0: f64, l1: f64, _: Option<(&Root, f64)>) -> Root {
+        Root {
+            kappa0: r.kappa0 + tangent(r, self.unit, l0) * (l1 - l0),
+            ..r.clone()
         }
     }
+    fn pass(&mut self, _lambda: f64, past: f64, r: &Root) -> Option<Root> {
+        let here = scaled(self.unit, past);
+        descend(r, &here, &mut self.iters)
+    }
+    fn exhausted(&self) -> bool {
+        self.iters > SHOT_BUDGET
+    }
+}
+
+/// Most shots one cold exact solve may spend following the load.
+const SHOT_BUDGET: usize = 20_000;
+
+/// The stable equilibrium reached from `from` (a root at a slightly smaller load, where the
+/// stable branch ended) by descent along the one-parameter family of shooting solutions at
+/// `loads`: along it dV/dκ₀ = r(κ₀)·h(L) (h = ∂θ/∂κ₀), so descent moves κ₀ against the sign
+/// of r·h(L) to the first stable root. Where `from` is still a root (a bifurcation, where the
+/// straight beam turns unstable), the step-off rule decides the side.
+fn descend(from: &Root, loads: &[TipLoad], iters: &mut usize) -> Option<Root> {
+    let h1 = from.shot.d(0, 0);
+    let tol = 1e-9 * scale(loads);
+    let r = quick_residual(from.kappa0, loads).map(|r| r.0)?;
+    if r.abs() <= tol || h1 == 0.0 {
+        let (root, moved) = step_off(from.clone(), loads, iters);
+        return moved.then_some(root);
+    }
+    let dir = -(r * h1).signum();
+    scan_for_stable(from.kappa0, dir, loads, iters)
+        .or_else(|| scan_for_stable(from.kappa0, -dir, loads, iters))
+}
+
+/// The cold-solve rule ([`crate::follow`]) for one exact flexure at non-dimensional loads,
+/// shots from `shoot`: the followed path and the shots spent, or `None` when a shot was
+/// refused on the way and the path did not reach the full load.
+fn follow_exact(
+    loads: &[TipLoad],
+    dl_min: f64,
+    shoot: impl Fn(f64, f64, f64) -> Option<Shot>,
+) -> Option<(follow::Followed<Root>, usize)> {
+    let mut path = Shooting {
+        unit: loads,
+        shoot,
+        iters: 0,
+        unavailable: false,
+    };
+    // The straight beam, unloaded (shot by the ODE: the closed form needs a force).
+    let rest = Root {
+        kappa0: 0.0,
+        shot: shoot_ode(0.0, 0.0, 0.0, false).ok()?,
+        dr: 1.0,
+    };
+    let followed = follow::follow(
+        &mut path,
+        rest,
+        follow::Steps {
+            first: (2.0 / scale(loads)).min(1.0),
+            min: dl_min,
+            max: 1.0,
+        },
+    );
+    (!path.unavailable || followed.stalled.is_none()).then_some((followed, path.iters))
 }
 
 /// κ₀ of a warm-start state: its first entry in either layout (simple or multiple shooting).
@@ -456,7 +494,6 @@ fn warm_kappa0(warm: Option<&[f64]>) -> Option<f64> {
 
 fn solve_nd(loads: &[TipLoad], warm: Option<&[f64]>) -> Solved {
     let mut iters = 0;
-    let mut message = None;
     let warm_k0 = warm_kappa0(warm);
     if let Some(k) = warm_k0 {
         if let Some(root) = newton(k, loads, &mut iters) {
@@ -469,48 +506,28 @@ fn solve_nd(loads: &[TipLoad], warm: Option<&[f64]>) -> Solved {
             }
         }
     }
-    let root = match continuation(loads, &mut iters, 1e-6, newton) {
-        Ok(root) if root.stable() => root,
-        Ok(root) => {
-            let (r, moved) = step_off(root, loads, &mut iters);
-            if moved {
-                message = Some("stepped off an unstable equilibrium to a stable one".into());
-            }
-            r
-        }
-        Err((lambda, k)) => {
-            // The followed branch ends in a fold before the full load: jump to the stable
-            // equilibrium nearest the last one followed.
-            let roots = scan_all(loads, 400, &mut iters);
-            let best = roots
-                .into_iter()
-                .filter(Root::stable)
-                .min_by(|a, b| (a.kappa0 - k).abs().total_cmp(&(b.kappa0 - k).abs()));
-            match best {
-                Some(r) => {
-                    message = Some(format!(
-                        "the branch followed from the unloaded beam folds at {:.1}% of the load; jumped to the nearest stable equilibrium",
-                        100.0 * lambda
-                    ));
-                    r
-                }
-                None => {
-                    return Solved {
-                        root: None,
-                        iterations: iters,
-                        message: Some(format!(
-                            "no equilibrium found: load continuation stalled at {:.1}% of the load",
-                            100.0 * lambda
-                        )),
-                    }
-                }
-            }
-        }
+    let followed = follow_exact(loads, 1e-6, |k, a, b| shoot(k, a, b, false).ok());
+    let Some((followed, shots)) = followed else {
+        return Solved {
+            root: None,
+            iterations: iters,
+            message: Some("no equilibrium found: a shot failed on the way from rest".into()),
+        };
     };
+    iters += shots;
+    if let Some(stall) = followed.stalled {
+        return Solved {
+            root: None,
+            iterations: iters,
+            message: Some(stall_message(stall, followed.lambda)),
+        };
+    }
+    let root = followed.state;
+    let mut message = follow::fold_message(&followed.folds);
     // A previous equilibrium was given but could not be followed, and the one found lies
     // elsewhere: the beam snapped through.
     if let Some(w) = warm_k0 {
-        if message.is_none() && root.stable() && (root.kappa0 - w).abs() > 0.05 * (1.0 + w.abs()) {
+        if message.is_none() && (root.kappa0 - w).abs() > 0.05 * (1.0 + w.abs()) {
             message = Some(crate::generalised::SNAP_THROUGH.to_string());
         }
     }
@@ -518,6 +535,19 @@ fn solve_nd(loads: &[TipLoad], warm: Option<&[f64]>) -> Solved {
         root: Some(root),
         iterations: iters,
         message,
+    }
+}
+
+/// The message of a cold exact solve that stopped short of the full load.
+fn stall_message(stall: follow::Stall, lambda: f64) -> String {
+    match stall {
+        follow::Stall::NoStableBeyondFold => format!(
+            "no equilibrium found: no stable equilibrium past the end of the branch loaded from rest at λ = {lambda:.4}"
+        ),
+        follow::Stall::Budget => format!(
+            "no equilibrium found: load continuation stalled at {:.1}% of the load",
+            100.0 * lambda
+        ),
     }
 }
 
@@ -581,10 +611,9 @@ pub const CLOSED_SINGLE_MAX_FORCE: f64 = 100.0;
 
 /// Simple shooting in closed form for a load past the simple-shooting range of the ODE
 /// (|F| ≤ [`CLOSED_SINGLE_MAX_FORCE`]): Newton from the warm start (κ₀, the first entry of
-/// either state layout), else load continuation from the straight beam that stays on the
-/// stable branch (a step landing on an unstable root is halved, down to 1/1000 of the
-/// load), every shot in closed form. `None` — multiple shooting decides — when that does
-/// not reach the full load on a stable root, or the closed form does not apply on the way.
+/// either state layout), else the cold-solve rule ([`crate::follow`]) with every shot in
+/// closed form. `None` — multiple shooting decides — when the closed form does not apply on
+/// the way or no stable equilibrium is reached.
 fn closed_single(flexure: &Flexure, nd: &[TipLoad], warm: Option<&[f64]>) -> Option<Equilibrium> {
     let f = total_force(nd);
     if !CLOSED_FORM || f[0].hypot(f[1]) > CLOSED_SINGLE_MAX_FORCE {
@@ -598,26 +627,18 @@ fn closed_single(flexure: &Flexure, nd: &[TipLoad], warm: Option<&[f64]>) -> Opt
             return Some(from_root(flexure, nd, &root, iters, None));
         }
     }
-    let stable = |k0, here: &[TipLoad], iters: &mut usize| {
-        newton_by(k0, here, iters, closed).filter(Root::stable)
-    };
-    match continuation(nd, &mut iters, 1e-3, stable) {
-        Ok(root) => Some(from_root(flexure, nd, &root, iters, None)),
-        Err(_) => closed_single_jump(flexure, nd, iters),
+    let (followed, shots) = follow_exact(nd, 1e-6, closed)?;
+    if followed.stalled.is_some() {
+        return None;
     }
-}
-
-/// Where the stable branch from the straight beam does not reach the full load (a fold, a
-/// bifurcation): the simple-shooting rules of [`solve_nd`] — step off an unstable end, or
-/// jump from a fold to the nearest stable equilibrium, with its message — whose scans are
-/// cheap in closed form; accepted when its root is stable and in closed form.
-fn closed_single_jump(flexure: &Flexure, nd: &[TipLoad], mut iters: usize) -> Option<Equilibrium> {
-    let f = total_force(nd);
-    let solved = solve_nd(nd, None);
-    iters += solved.iterations;
-    let root = solved.root.filter(Root::stable)?;
-    crate::elastica_closed::tip_closed(root.kappa0, f[0], f[1])?;
-    Some(from_root(flexure, nd, &root, iters, solved.message))
+    let message = follow::fold_message(&followed.folds);
+    Some(from_root(
+        flexure,
+        nd,
+        &followed.state,
+        iters + shots,
+        message,
+    ))
 }
 
 /// The equilibrium (user units) of a converged simple-shooting root under non-dimensional
@@ -659,10 +680,68 @@ pub(crate) fn from_root(
     }
 }
 
+/// The multiple-shooting side of [`follow::follow`]: Newton on the multiple-shooting system
+/// from a secant predictor; past the end of the stable branch, descent along the family of
+/// simple shooting solutions ([`descend`]), propagated to the nodes and corrected.
+struct Multi<'a> {
+    unit: &'a [TipLoad],
+    m: usize,
+    iters: usize,
+}
+
+impl follow::Path for Multi<'_> {
+    type State = (Vec<f64>, System);
+    fn correct(&mut self, lambda: f64, guess: &Self::State) -> Option<Self::State> {
+        let here = scaled(self.unit, lambda);
+        multishoot::newton(&guess.0, &here, 1e-11 * scale(&here), &mut self.iters)
+    }
+    fn stable(&self, s: &Self::State) -> bool {
+        s.1.stable()
+    }
+    fn gauge(&self, s: &Self::State) -> Vec<f64> {
+        s.1.tip().to_vec()
+    }
+    fn predict(
+        &self,
+        from: &Self::State,
+        l0: f64,
+        l1: f64,
+        before: Option<(&Self::State, f64)>,
+    ) -> Self::State {
+        match before {
+            Some((b, lb)) if l0 > lb => {
+                let w = (l1 - l0) / (l0 - lb);
+                let z = from.0.iter().zip(&b.0).map(|(a, b)| a + w * (a - b));
+                (z.collect(), from.1.clone())
+            }
+            _ => from.clone(),
+        }
+    }
+    fn pass(&mut self, _lambda: f64, past: f64, s: &Self::State) -> Option<Self::State> {
+        let here = scaled(self.unit, past);
+        let f = total_force(&here);
+        let k = s.0[0];
+        let shot = shoot(k, f[0], f[1], false).ok()?;
+        let (_, dr, _) = residual(&shot, &here);
+        let root = descend(
+            &Root {
+                kappa0: k,
+                shot,
+                dr,
+            },
+            &here,
+            &mut self.iters,
+        )?;
+        let z0 = multishoot::propagate(root.kappa0, &here, self.m)?;
+        multishoot::newton(&z0, &here, 1e-11 * scale(&here), &mut self.iters)
+    }
+    fn exhausted(&self) -> bool {
+        self.iters > SHOT_BUDGET
+    }
+}
+
 /// Equilibrium by multiple shooting with `m` segments (large loads; see
-/// [`crate::multishoot`]): warm start, else load continuation from the straight beam with a
-/// secant predictor; where stability is lost at a load small enough for simple shooting,
-/// step off there (as in the single-shooting path) and continue on the stable branch.
+/// [`crate::multishoot`]): warm start, else the cold-solve rule ([`crate::follow`]).
 fn multi_equilibrium(
     flexure: &Flexure,
     loads: &[TipLoad],
@@ -691,95 +770,35 @@ fn multi_equilibrium(
         }
     }
     if found.is_none() {
-        let mut z = vec![0.0; n];
-        let mut zprev: Option<(Vec<f64>, f64)> = None;
-        let (mut lambda, mut dl) = (0.0f64, (2.0 / scale(loads)).min(1.0));
-        let mut was_stable = true;
-        while lambda < 1.0 {
-            let lt = (lambda + dl).min(1.0);
-            let here = scaled(loads, lt);
-            let guess: Vec<f64> = match &zprev {
-                Some((zp, lp)) if lambda > *lp => {
-                    let w = (lt - lambda) / (lambda - lp);
-                    z.iter().zip(zp).map(|(a, b)| a + w * (a - b)).collect()
-                }
-                _ => z.clone(),
-            };
-            match multishoot::newton(&guess, &here, 1e-11 * scale(&here), &mut iters) {
-                Some((mut zn, mut sys)) => {
-                    let mut jumped = false;
-                    if !sys.stable() && was_stable && multishoot::segment_count(&here) == 1 {
-                        if let Some(root) = newton(zn[0], &here, &mut iters) {
-                            let (r2, moved) = step_off(root, &here, &mut iters);
-                            if moved {
-                                if let Some((z2, s2)) = multishoot::propagate(r2.kappa0, &here, m)
-                                    .and_then(|z0| {
-                                        multishoot::newton(
-                                            &z0,
-                                            &here,
-                                            1e-11 * scale(&here),
-                                            &mut iters,
-                                        )
-                                    })
-                                {
-                                    zn = z2;
-                                    sys = s2;
-                                    jumped = true;
-                                    message = Some(
-                                        "stepped off an unstable equilibrium to a stable one"
-                                            .to_string(),
-                                    );
-                                }
-                            }
-                        }
+        let mut path = Multi {
+            unit: loads,
+            m,
+            iters,
+        };
+        let zero = vec![0.0; n];
+        match multishoot::evaluate(&zero, &scaled(loads, 0.0)) {
+            Some(rest) => {
+                let followed = follow::follow(
+                    &mut path,
+                    (zero, rest),
+                    follow::Steps {
+                        first: (2.0 / scale(loads)).min(1.0),
+                        min: 1e-6,
+                        max: 1.0,
+                    },
+                );
+                iters = path.iters;
+                match followed.stalled {
+                    None => {
+                        message = follow::fold_message(&followed.folds);
+                        found = Some(followed.state);
                     }
-                    if !sys.stable() && was_stable && dl > 1e-4 {
-                        // Stability lost inside a large step: retry smaller, to follow the
-                        // stable branch or reach the onset where simple shooting can step off.
-                        dl *= 0.5;
-                        continue;
-                    }
-                    was_stable = sys.stable();
-                    zprev = (!jumped).then(|| (z.clone(), lambda));
-                    z = zn;
-                    lambda = lt;
-                    dl = (dl * 2.0).min(1.0);
-                    if lambda >= 1.0 {
-                        found = Some((z.clone(), sys));
-                    }
-                }
-                None => {
-                    dl *= 0.5;
-                    if dl < 1e-7 {
-                        break;
-                    }
+                    Some(stall) => message = Some(stall_message(stall, followed.lambda)),
                 }
             }
-        }
-        if found.is_none() && total_force(loads)[0].hypot(total_force(loads)[1]) <= 200.0 {
-            // The followed branch folds before the full load: jump to the stable
-            // equilibrium nearest the last one followed, found by a scan.
-            let last = z[0];
-            let best = scan_all(loads, 1000, &mut iters)
-                .into_iter()
-                .filter(Root::stable)
-                .min_by(|a, b| (a.kappa0 - last).abs().total_cmp(&(b.kappa0 - last).abs()));
-            if let Some((z2, s2)) = best
-                .and_then(|r| multishoot::propagate(r.kappa0, loads, m))
-                .and_then(|z0| multishoot::newton(&z0, loads, tol, &mut iters))
-            {
-                found = Some((z2, s2));
-                message = Some(format!(
-                    "the branch followed from the unloaded beam folds at {:.1}% of the load; jumped to the nearest stable equilibrium",
-                    100.0 * lambda
-                ));
+            None => {
+                message = Some("no equilibrium found: the straight beam failed to evaluate".into())
             }
-        }
-        if found.is_none() {
-            message = Some(format!(
-                "no equilibrium found: load continuation stalled at {:.1}% of the load",
-                100.0 * lambda
-            ));
         }
     }
     let (l, ms) = (flexure.length(), flexure.moment_scale());

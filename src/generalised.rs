@@ -9,6 +9,7 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX};
 
 use crate::flexure::Flexure;
+use crate::follow;
 use crate::load::{load_size, step_off_score, TipLoad};
 use crate::minimize::{self, Evaluation, Options};
 use crate::model::{Equilibrium, Status};
@@ -108,13 +109,16 @@ pub const ITERATION_BUDGET: usize = 1500;
 pub type SideRule<'a> = &'a dyn Fn(f64, &DVector<f64>, &DVector<f64>) -> f64;
 
 /// Load continuation for a potential family V(λ, q), λ ∈ [0, 1]: warm start at λ = 1 first,
-/// else from q = 0 at λ = 0 in adaptive steps, minimising at each (with step-off).
+/// else the cold-solve rule of [`crate::follow`] from q = 0 at λ = 0 — each step minimised
+/// from the last state, accepted when stable, reached without a step-off and continuous in
+/// `gauge(q)` (flexure tips); where the stable branch ends, descent from there.
 /// `side(λ, q, v)` scores step-off directions. Returns the outcome at λ = 1 (or the last
 /// reached), total iterations and a message worth showing.
 pub fn continuation(
     n: usize,
     eval: &dyn Fn(f64, &DVector<f64>) -> Evaluation,
     side: SideRule,
+    gauge: &dyn Fn(&DVector<f64>) -> Vec<f64>,
     size: f64,
     warm: Option<&[f64]>,
 ) -> (minimize::Outcome, usize, Option<String>) {
@@ -122,15 +126,15 @@ pub fn continuation(
         gtol: 1e-12 * (1.0 + size),
         ..Options::default()
     };
-    let at = |lambda: f64, q0: DVector<f64>| {
+    let at = |lambda: f64, q0: DVector<f64>, opts: &Options| {
         let f = |q: &DVector<f64>| eval(lambda, q);
         let s = |q: &DVector<f64>, v: &DVector<f64>| side(lambda, q, v);
-        minimize::minimize(&f, q0, &s, &opts)
+        minimize::minimize(&f, q0, &s, opts)
     };
     let mut total = 0;
     let mut restarted = None;
     if let Some(w) = warm.filter(|w| w.len() == n && w.iter().all(|v| v.is_finite())) {
-        let out = at(1.0, DVector::from_column_slice(w));
+        let out = at(1.0, DVector::from_column_slice(w), &opts);
         total += out.iterations;
         let w = DVector::from_column_slice(w);
         if out.converged && out.stable {
@@ -141,66 +145,96 @@ pub fn continuation(
         }
         restarted = Some(w);
     }
-    let mut q = DVector::zeros(n);
-    let mut lambda = 0.0;
-    let mut dl: f64 = (2.0 / (1.0 + size)).min(1.0);
-    let mut last = None;
-    while lambda < 1.0 {
-        if total > ITERATION_BUDGET {
-            let msg = format!(
-                "no equilibrium found within {ITERATION_BUDGET} Newton iterations (continuation reached {:.1}% of the load)",
-                100.0 * lambda
-            );
-            let out = last.unwrap_or_else(|| at(lambda, q.clone()));
-            return (
-                minimize::Outcome {
-                    converged: false,
-                    ..out
-                },
-                total,
-                Some(msg),
-            );
-        }
-        let lt = (lambda + dl).min(1.0);
-        let out = at(lt, q.clone());
-        total += out.iterations;
-        if out.converged {
-            lambda = lt;
-            q = out.q.clone();
-            last = Some(out);
-            dl = (dl * 2.0).min(1.0);
-        } else {
-            dl *= 0.5;
-            if dl < 1e-5 {
-                let msg = format!(
-                    "load continuation stalled at {:.1}% of the load",
-                    100.0 * lambda
-                );
-                let out = last.unwrap_or(out);
-                return (
-                    minimize::Outcome {
-                        converged: false,
-                        ..out
-                    },
-                    total,
-                    Some(msg),
-                );
-            }
-        }
-    }
-    let out = match last {
-        Some(o) => o,
-        None => at(1.0, q),
+    let rest = at(0.0, DVector::zeros(n), &opts);
+    total += rest.iterations;
+    // A corrector step is short: one that needs many iterations has left the branch.
+    let step_opts = Options {
+        max_iter: 60,
+        max_step_offs: 0,
+        ..opts
     };
-    let msg = if !out.stable {
-        Some("no stable equilibrium found: the equilibrium returned is unstable".to_string())
-    } else if restarted.is_some_and(|w| far(&out.q, &w)) {
+    let mut path = Descent {
+        at: &at,
+        gauge,
+        opts,
+        step_opts,
+        total,
+    };
+    let followed = follow::follow(
+        &mut path,
+        rest,
+        follow::Steps {
+            first: (2.0 / (1.0 + size)).min(1.0),
+            min: 1e-5,
+            max: 1.0,
+        },
+    );
+    let total = path.total;
+    let out = followed.state;
+    let msg = match followed.stalled {
+        Some(follow::Stall::Budget) => Some(format!(
+            "no equilibrium found within {ITERATION_BUDGET} Newton iterations (continuation reached {:.1}% of the load)",
+            100.0 * followed.lambda
+        )),
+        Some(follow::Stall::NoStableBeyondFold) => Some(format!(
+            "no stable equilibrium found past the end of the branch loaded from rest at λ = {:.4}",
+            followed.lambda
+        )),
+        None => None,
+    };
+    if let Some(msg) = msg {
+        return (
+            minimize::Outcome {
+                converged: false,
+                ..out
+            },
+            total,
+            Some(msg),
+        );
+    }
+    let msg = if restarted.is_some_and(|w| far(&out.q, &w)) {
         Some(SNAP_THROUGH.to_string())
     } else {
-        (out.step_offs > 0)
-            .then(|| "stepped off an unstable equilibrium to a stable one".to_string())
+        follow::fold_message(&followed.folds)
     };
     (out, total, msg)
+}
+
+/// The generalised models' side of [`follow::follow`]: minimisation from the predicted state.
+struct Descent<'a> {
+    at: &'a dyn Fn(f64, DVector<f64>, &Options) -> minimize::Outcome,
+    gauge: &'a dyn Fn(&DVector<f64>) -> Vec<f64>,
+    opts: Options,
+    step_opts: Options,
+    total: usize,
+}
+
+impl follow::Path for Descent<'_> {
+    type State = minimize::Outcome;
+    fn correct(&mut self, lambda: f64, guess: &minimize::Outcome) -> Option<minimize::Outcome> {
+        let out = (self.at)(lambda, guess.q.clone(), &self.step_opts);
+        self.total += out.iterations;
+        (out.converged && out.step_offs == 0).then_some(out)
+    }
+    fn stable(&self, s: &minimize::Outcome) -> bool {
+        s.converged && s.stable
+    }
+    fn gauge(&self, s: &minimize::Outcome) -> Vec<f64> {
+        (self.gauge)(&s.q)
+    }
+    fn pass(
+        &mut self,
+        _lambda: f64,
+        past: f64,
+        s: &minimize::Outcome,
+    ) -> Option<minimize::Outcome> {
+        let out = (self.at)(past, s.q.clone(), &self.opts);
+        self.total += out.iterations;
+        out.converged.then_some(out)
+    }
+    fn exhausted(&self) -> bool {
+        self.total > ITERATION_BUDGET
+    }
 }
 
 /// The message when the equilibrium followed from the previous result ended (a fold, or it
@@ -229,7 +263,8 @@ pub fn solve_nd<D: Discretisation + ?Sized>(
         let disp = k.jac.rows(0, 2) * v;
         step_off_score([disp[0], disp[1]], &scaled)
     };
-    continuation(d.dofs(), &eval, &side, load_size(loads), warm)
+    let gauge = |q: &DVector<f64>| d.kinematics(q.as_slice()).tip.to_vec();
+    continuation(d.dofs(), &eval, &side, &gauge, load_size(loads), warm)
 }
 
 /// Equilibrium of `flexure` under `loads` (user units) for a discretised model.

@@ -27,6 +27,7 @@ pub mod elliptic;
 pub mod error;
 pub mod fem;
 pub mod flexure;
+pub mod follow;
 pub mod generalised;
 pub mod jet;
 pub mod legendre;

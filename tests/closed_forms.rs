@@ -361,7 +361,7 @@ fn closed_simple_shooting_agrees_with_multiple_shooting() {
         single
             .message
             .as_deref()
-            .is_some_and(|m| m.contains("folds")),
+            .is_some_and(|m| m.contains("fold") && m.contains("λ = 0.7370")),
         "{:?}",
         single.message
     );
