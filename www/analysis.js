@@ -6,7 +6,7 @@
 import { linePlot } from './plot.js';
 import { initPageTheme } from './theme.js';
 import { MODELS as BASE_MODELS } from './models.js';
-import { $ } from './dom.js';
+import { $, fixed } from './dom.js';
 
 initPageTheme();
 
@@ -37,10 +37,7 @@ let reqId = 0;
 const latest = { eq: 0, paths: 0 };
 const plots = {};
 
-function fmt(v, d = 3) {
-  if (!Number.isFinite(v)) return '–';
-  return v.toFixed(d).replace('-', '−');
-}
+const fmt = (/** @type {number} */ v, d = 3) => fixed(v, d);
 
 function put(id, spec) {
   if (plots[id]) plots[id].update(spec);

@@ -1,5 +1,5 @@
 // @ts-check
-// DOM helpers shared by the pages.
+// DOM and number-formatting helpers shared by the pages (main, rig, analysis).
 
 /** The element with this id (the pages' ids are fixed: see the HTML). @returns {any} */
 export const $ = (/** @type {string} */ id) => document.getElementById(id);
@@ -15,3 +15,9 @@ export const setAttr = (/** @type {Element} */ e, /** @type {string} */ k, /** @
 export const setProp = (/** @type {any} */ e, /** @type {string} */ k, /** @type {any} */ v) => {
   if (e[k] !== v) e[k] = v;
 };
+
+/** `v` with `d` decimals and a true minus sign; '–' when not finite (rig and analysis pages). */
+export function fixed(/** @type {number} */ v, d = 2) {
+  if (!Number.isFinite(v)) return '–';
+  return v.toFixed(d).replace('-', '−');
+}

@@ -1,7 +1,7 @@
 // @ts-check
 // The rig page's one state module: constants, the three force models' labels, the page state
 // (rods, last statics, results, playback) and the runtime references (`rt`); formatting.
-
+import { fixed } from '../dom.js';
 
 export const MM = 1000;
 export const DEG = 180 / Math.PI;
@@ -42,10 +42,7 @@ export const plots = {};
 
 // ------------------------------------------------------------------ formatting
 
-export function fmt(v, d = 2) {
-  if (!Number.isFinite(v)) return '–';
-  return v.toFixed(d).replace('-', '−');
-}
+export const fmt = (/** @type {number} */ v, d = 2) => fixed(v, d);
 
 /** A length in m, shown in the unit that suits it. */
 export function fmtLen(m) {
