@@ -62,7 +62,10 @@ export function buildPresets() {
   }
 }
 
-/** now: solve at once (the page's start: the first picture), not at the next frame. */
+/**
+ * now: solve at once (the page's start: the first picture), not at the next frame.
+ * @param {any} p a preset of presets.js @param {{ now?: boolean }} [options]
+ */
 export function applyPreset(p, { now = false } = {}) {
   const prev = presetById(ui().preset);
   const u = ui();

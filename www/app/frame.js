@@ -42,7 +42,10 @@ export function frame() {
   if (!state.inFlight && (state.dirty || state.track)) schedule();
 }
 
-/** World position of a point in the picture (exact model), or of the undeformed chain. */
+/**
+ * World position of a point in the picture (exact model), or of the undeformed chain.
+ * @param {any} mm a mechanism (mechanism.js) @returns {any[]}
+ */
 export function pictureSegments(mm) {
   return state.models.exact?.nd?.segments ?? M.undeformedPoses(mm);
 }

@@ -12,6 +12,7 @@ import * as M from '../mechanism.js';
 
 // ---------------------------------------------------------------- handles on the drawing
 
+/** @param {any} ev a DOM event @returns {HTMLElement | null} the handle it is on */
 export function handleOf(ev) {
   const h = ev.target.closest?.('.handle');
   return h && $('view').contains(h) ? h : null;
@@ -23,6 +24,7 @@ export function samePads() {
   return a.length === b.length && a.every((p, i) => M.samePoint(p.point, b[i].point));
 }
 
+/** @param {number} i a pad index @returns {{ x: number, y: number }} */
 export function padHead(i) {
   const mm = state.shownMech;
   const ex = state.models.exact?.nd;
@@ -32,12 +34,18 @@ export function padHead(i) {
   return { x: a[0] + ui().forceScale * F[0], y: a[1] + ui().forceScale * F[1] };
 }
 
-/** The point list and index behind a route/probe handle, in the requested mechanism. */
+/**
+ * The point list and index behind a route/probe handle, in the requested mechanism.
+ * @param {string} kind 'route' | 'probe' @param {number} i
+ */
 export function editablePoint(kind, i) {
   return kind === 'route' ? mech().tendon?.route[i] : mech().probes[i];
 }
 
-/** Move a route point / probe to local coordinates `at` (a probe's load moves with it). */
+/**
+ * Move a route point / probe to local coordinates `at` (a probe's load moves with it).
+ * @param {string} kind 'route' | 'probe' @param {number} i @param {number[]} at
+ */
 export function movePoint(kind, i, at) {
   const p = editablePoint(kind, i);
   if (!p) return;

@@ -12,6 +12,7 @@ import { expandView } from './world.js';
 
 // ---------------------------------------------------------------- inputs
 
+/** @param {string} k 'fx' | 'fy' | 'm' @returns {string} */
 export function inputText(k) {
   const v = toDisplay(state.sys, INPUT_QUANTITY[k], selectedLoadValues()[k]);
   if (!Number.isFinite(v)) return String(v);
@@ -58,7 +59,11 @@ export function requestSolve() {
   schedule();
 }
 
-/** Apply an edit to the requested mechanism and solve it. */
+/**
+ * Apply an edit to the requested mechanism and solve it.
+ * @param {(mech: any) => (string | void)} mutate  changes the requested mechanism; may return a note
+ * @param {{ structural?: boolean, fit?: boolean, cold?: boolean }} [options]
+ */
 export function edit(mutate, { structural = false, fit = false, cold = false } = {}) {
   const note = mutate(mech());
   state.editNote = typeof note === 'string' ? note : null;
@@ -73,6 +78,7 @@ export function edit(mutate, { structural = false, fit = false, cold = false } =
   requestSolve();
 }
 
+/** @param {string} [text] (default: the selected load) */
 export function announce(text) {
   clearTimeout(rt.srTimer);
   rt.srTimer = setTimeout(() => {
@@ -162,6 +168,7 @@ export function wireLoadInputs() {
   });
 }
 
+/** @param {number} i */
 export function selectPad(i) {
   if (ui().selected === i) return;
   ui().selected = i;

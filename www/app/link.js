@@ -24,6 +24,7 @@ export function getUiState() {
 /**
  * Adopt a UI state (e.g. from the URL hash); throws on a mechanism the page cannot hold.
  * `seed` ({model: [q…]}): the equilibria to start the first solve from (a link's branch).
+ * @param {Partial<import('./state.js').UiState>} u @param {any} [seed]
  */
 export function setUiState(u, seed = null) {
   const d = defaultUi();
@@ -84,6 +85,7 @@ export function scheduleHash() {
   rt.hashTimer = setTimeout(writeHash, 300);
 }
 
+/** @param {boolean} [force] */
 export function writeHash(force = false) {
   clearTimeout(rt.hashTimer);
   rt.hashTimer = 0;
@@ -103,6 +105,7 @@ export function writeHash(force = false) {
   }
 }
 
+/** @param {string | null} text @param {'bad' | 'note'} [kind] */
 export function linkMessage(text, kind = 'bad') {
   const el = $('link-message');
   el.hidden = !text;
@@ -128,6 +131,7 @@ export function restoreFromHash() {
   return true;
 }
 
+/** @param {string} reason */
 export function linkFailed(reason) {
   state.fromLink = false;
   linkMessage(`This link could not be opened: ${reason}. Showing the default preset instead.`);

@@ -8,12 +8,14 @@ import * as M from '../mechanism.js';
 
 export const isTip = (mm, p) => p.segment === mm.segments.length - 1 && p.at[0] === 0 && p.at[1] === 0;
 
+/** @param {any} mm @param {any} pad @param {number} i @returns {string} */
 export function padName(mm, pad, i) {
   if (isTip(mm, pad.point) && mm.probes.length <= 1 && mm.loads.length <= 1) return 'Tip';
   if (pad.probe != null) return `Pad ${pad.probe + 1}`;
   return `Load ${pad.load + 1}`;
 }
 
+/** @param {any} mm @param {{ segment: number, at: number[] }} p @returns {string} */
 export function pointText(mm, p) {
   const s = state.sys;
   const where = p.segment < 0 ? 'base' : `segment ${p.segment}`;
@@ -36,6 +38,7 @@ export function selectedLoadValues() {
   return { fx: l ? l.force[0] : 0, fy: l ? l.force[1] : 0, m: l ? l.moment : 0 };
 }
 
+/** @param {{ fx?: number, fy?: number, m?: number }} partial */
 export function setSelectedLoad(partial) {
   const l = padLoad(mech(), ui().selected, true);
   if (!l) return;

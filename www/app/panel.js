@@ -13,7 +13,10 @@ import { renderPlots, requestSweep, sweep } from './plots.js';
 import { LOAD_KEYS, PANEL_DRAG_INTERVAL_MS, interacting, mech, rt, state, stats, ui } from './state.js';
 import * as M from '../mechanism.js';
 
-/** A slider dragged with a pointer is an interaction too (until the pointer lets go). */
+/**
+ * A slider dragged with a pointer is an interaction too (until the pointer lets go).
+ * @param {HTMLInputElement} sl
+ */
 export function wireSliding(sl) {
   sl.addEventListener('pointerdown', () => {
     state.sliding = true;
@@ -29,6 +32,7 @@ export const panel = { timer: 0, last: -1e9, pending: false, partial: false };
 export const onScreen = new Map(); // element id -> intersects the viewport (IntersectionObserver)
 export const visibleNow = (id) => onScreen.get(id) !== false;
 
+/** @param {string[]} ids */
 export function observeVisibility(ids) {
   if (typeof IntersectionObserver !== 'function') return;
   const io = new IntersectionObserver((entries) => {
@@ -80,6 +84,7 @@ export function flushDeferred() {
 /**
  * The panel: load readouts, messages, tables, pad select, tendon, editor. `lazy` (during a
  * drag): the tables and the editor only if they are on screen (the rest waits for the end).
+ * @param {{ lazy?: boolean, light?: boolean }} [options]
  */
 export function renderPanel({ lazy = false, light = false } = {}) {
   clearTimeout(panel.timer);

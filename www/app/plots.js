@@ -139,6 +139,7 @@ export function onSweep(d, req) {
   renderPlots();
 }
 
+/** @param {boolean} busy */
 export function onSweepState(busy) {
   sweep.busy = busy;
   clearTimeout(sweep.busyTimer);
@@ -165,7 +166,10 @@ export function padPoint(nd, pads, i) {
   return nd.extraProbes?.[pads.slice(0, i).filter((p) => p.probe == null).length] ?? null;
 }
 
-/** Everything the plots show: curves (display units), the current state, labels. */
+/**
+ * Everything the plots show: curves (display units), the current state, labels.
+ * @param {{ withCurves?: boolean }} [options]
+ */
 export function plotCurves({ withCurves = true } = {}) {
   const mm = state.shownMech;
   if (!mm) return null;

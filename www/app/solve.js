@@ -111,6 +111,14 @@ export function startSolve() {
 
 export const pathOf = (text) => /^([A-Za-z_][\w.[\]]*): /.exec(text)?.[1] ?? null;
 
+/**
+ * @param {any[]} outcomes  solve-jobs.js outcomes, in job order
+ * @param {any} mm  the mechanism solved
+ * @param {any} sys  its unit system
+ * @param {string} key  units + structure
+ * @param {boolean} [quick]  the page's first round (the exact model alone)
+ * @returns {boolean} the exact model succeeded
+ */
 export function applyOutcomes(outcomes, mm, sys, key, quick = false) {
   if (sys !== state.sys) return true; // units switched meanwhile: a new cold solve is queued
   const failures = [];

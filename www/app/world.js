@@ -23,12 +23,16 @@ export function contentBox() {
   return M.bbox(pts);
 }
 
+/** @param {{ x0: number, x1: number, y0: number, y1: number }} win */
 export function setWorld(win) {
   ui().world = win;
   rt.view.setWorld(win);
 }
 
-/** Fit the window to the mechanism; with scales, also pick arrow, key-step and ellipse scales. */
+/**
+ * Fit the window to the mechanism; with scales, also pick arrow, key-step and ellipse scales.
+ * @param {{ scales?: boolean }} [options]
+ */
 export function fitView({ scales = false } = {}) {
   const box = contentBox();
   if (!box) return;
