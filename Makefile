@@ -6,7 +6,7 @@
 #                Node smoke test of www/pkg, browser tests (tests/browser)
 #   make build   wasm-pack --target web -> www/pkg/flexlab.js, www/pkg/flexlab_bg.wasm
 #   make bench   native/SciPy/Node/Chromium benchmarks: table with targets (target/bench/)
-#   make fuzz    the long form of the hostile-input tests (native proptest, Node fuzz)
+#   make fuzz    the long form of the hostile-input and differential tests
 #   make package the npm package: target/npm/flexlab/ and target/npm/flexlab-<version>.tgz
 
 SHELL := bash
@@ -124,6 +124,7 @@ FUZZ_CALLS ?= 200000
 fuzz: build
 	$(call header,fuzz: native proptest x$(FUZZ_SCALE), Node $(FUZZ_CALLS) hostile calls)
 	FLEXLAB_FUZZ_SCALE=$(FUZZ_SCALE) cargo test --release --test hostile
+	FLEXLAB_DIFF_SCALE=10 cargo test --release --test differential -- --nocapture
 	FLEXLAB_FUZZ_CALLS=$(FUZZ_CALLS) node --test tests/node/hostile.test.mjs
 
 clean:

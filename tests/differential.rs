@@ -427,7 +427,8 @@ fn finger_with_tendon_agrees_across_models() {
 /// An independent reference for the single flexure at large loads: the collocation BVP
 /// solver (Lobatto IIIa, `flexlab::bvp`, no shooting) continued in λ from the straight beam
 /// in small steps, each warm-started from the last. Where the exact model reports no fold on
-/// the path, both must end on the same equilibrium to 1e-6 L.
+/// the path, both must end on the same equilibrium to 1e-9 (the collocation tolerance;
+/// measured ≤ 2e-11).
 #[test]
 fn collocation_continued_in_lambda_confirms_the_exact_branch() {
     let mut rng = Rng(41);
@@ -487,7 +488,7 @@ fn collocation_continued_in_lambda_confirms_the_exact_branch() {
             "collocation vs exact, F = ({fx:.3}, {fy:.3}), m = {m:.3}: tip differs by {d:.2e}"
         );
         assert!(
-            d < 1e-6,
+            d < 1e-9,
             "F = ({fx}, {fy}), m = {m}: collocation path ends at {tip:?}, exact at {:?}",
             exact.tip
         );
