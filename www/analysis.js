@@ -33,7 +33,8 @@ const PRESETS = [
 ];
 
 const worker = new Worker(new URL('./analysis-worker.js', import.meta.url), { type: 'module' });
-let reqId = 0;
+// the page's counters and timers (one object, no module-level lets)
+const rt = { reqId: 0, eqTimer: 0, pathTimer: 0 };
 const latest = { eq: 0, paths: 0 };
 const plots = {};
 
@@ -71,10 +72,9 @@ function showAlpha(fx, fy, m) {
   $('si-load').textContent = `· in paper 002's 30 mm steel flexure: Fx = ${fmt(fx * F, 1)} N, Fy = ${fmt(fy * F, 1)} N, Fθ = ${fmt(m * M, 3)} N·m`;
 }
 
-let eqTimer = 0;
 function requestEquilibria() {
-  clearTimeout(eqTimer);
-  eqTimer = setTimeout(sendEquilibria, 120);
+  clearTimeout(rt.eqTimer);
+  rt.eqTimer = setTimeout(sendEquilibria, 120);
 }
 
 function sendEquilibria() {
@@ -90,7 +90,7 @@ function sendEquilibria() {
   }
   const [fx, fy, m, maxAngle] = l;
   showAlpha(fx, fy, m);
-  const id = ++reqId;
+  const id = ++rt.reqId;
   latest.eq = id;
   $('shapes-section').setAttribute('aria-busy', 'true');
   $('eq-busy').hidden = false;
@@ -168,10 +168,9 @@ function selectedModels() {
   return MODEL_ORDER.filter((k) => /** @type {HTMLInputElement} */ (document.querySelector(`input[name="model"][value="${k}"]`)).checked);
 }
 
-let pathTimer = 0;
 function requestPaths() {
-  clearTimeout(pathTimer);
-  pathTimer = setTimeout(sendPaths, 200);
+  clearTimeout(rt.pathTimer);
+  rt.pathTimer = setTimeout(sendPaths, 200);
 }
 
 function num(id, lo, hi) {
@@ -202,7 +201,7 @@ function sendPaths() {
     jobs.push({ key: `v:${k}`, scenario: scenario(0, 1, 0, k, opt), options: { max: vmax, steps: Math.round(steps) } });
     jobs.push({ key: `a:${k}`, scenario: scenario(-1, 0, 0, k, opt), options: { max: amax, steps: Math.round(steps) } });
   }
-  const id = ++reqId;
+  const id = ++rt.reqId;
   latest.paths = id;
   $('paths-section').setAttribute('aria-busy', 'true');
   $('paths-busy').hidden = false;
