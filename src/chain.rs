@@ -24,14 +24,16 @@
 
 use nalgebra::{DMatrix, DVector, Matrix2, Matrix3};
 
-use crate::elastica::{shoot, Shot};
+use crate::elastica::{shoot, ExactElastica, Shot};
 use crate::flexure::Flexure;
 use crate::follow;
 use crate::generalised::{
     continuation, energy, with_validity, Discretisation, Kinematics, SNAP_THROUGH,
 };
 use crate::jet::{Jet, PoseJet};
+use crate::load::TipLoad;
 use crate::minimize::Evaluation;
+use crate::multishoot;
 use crate::pose::Pose;
 use crate::scm::SmoothCurvature;
 
@@ -503,10 +505,19 @@ impl Chain {
     }
 }
 
-/// The linearised exact chain at shooting parameters p.
+/// The linearised exact chain at parameters p: per flexure (κ₀, fx, fy) in shooting mode,
+/// the tip wrench (fx, fy, m) in wrench mode ([`Chain::node_counts`]).
 #[derive(Clone)]
 struct ExactEval {
     shots: Vec<Shot>,
+    /// Wrench mode: each flexure's multiple-shooting nodes (empty in shooting mode).
+    nodes: Vec<Vec<f64>>,
+    /// Each flexure is stable as a cantilever under its own tip wrench.
+    cantilever_stable: Vec<bool>,
+    /// Each flexure's base curvature (non-dimensional).
+    base_kappa: Vec<f64>,
+    /// Wrench mode: multiple-shooting Newton iterations this evaluation took.
+    work: usize,
     /// ∂g_e/∂p_e (user units per non-dimensional p).
     jp: Vec<Matrix3<f64>>,
     /// ∂w_e/∂p_e.
@@ -522,19 +533,36 @@ struct ExactEval {
 }
 
 impl Chain {
-    fn exact_eval(&self, p: &[f64], lambda: f64) -> Option<ExactEval> {
+    /// Evaluate at parameters p; `nodes` (wrench mode) warm-start each flexure's multiple
+    /// shooting, empty in shooting mode.
+    fn exact_eval(&self, p: &[f64], lambda: f64, nodes: &[Vec<f64>]) -> Option<ExactEval> {
         let fl = self.flexures();
         let n = 3 * fl.len();
         let mut shots = Vec::with_capacity(fl.len());
         let mut jp = Vec::with_capacity(fl.len());
         let mut dwdp = Vec::with_capacity(fl.len());
         let mut locals = Vec::with_capacity(fl.len());
+        let mut new_nodes = Vec::with_capacity(nodes.len());
+        let mut cantilever_stable = Vec::with_capacity(fl.len());
+        let mut base_kappa = Vec::with_capacity(fl.len());
+        let mut work = 0;
         let mut w = DVector::zeros(n);
         for (e, (_, f)) in fl.iter().enumerate() {
-            let (k0, a, b) = (p[3 * e], p[3 * e + 1], p[3 * e + 2]);
-            // Record the shape: the last evaluation's shots draw the solution.
-            let shot = shoot(k0, a, b, true).ok()?;
-            let lin = linearise(f, &shot, a, b);
+            let (lin, shot) = if nodes.is_empty() {
+                let (k0, a, b) = (p[3 * e], p[3 * e + 1], p[3 * e + 2]);
+                // Record the shape: the last evaluation's shots draw the solution.
+                let shot = shoot(k0, a, b, true).ok()?;
+                cantilever_stable.push(shot.conjugate_free && shot.d(1, 0) > 0.0);
+                base_kappa.push(k0);
+                (linearise(f, &shot, a, b), shot)
+            } else {
+                let (z, sys) =
+                    wrench_flexure(&nodes[e], [p[3 * e], p[3 * e + 1], p[3 * e + 2]], &mut work)?;
+                cantilever_stable.push(sys.stable());
+                base_kappa.push(z[0]);
+                new_nodes.push(z);
+                linearise_wrench(f, &sys, [p[3 * e], p[3 * e + 1], p[3 * e + 2]])?
+            };
             let g = lin.g;
             jp.push(lin.jp);
             dwdp.push(lin.dwdp);
@@ -569,6 +597,10 @@ impl Chain {
         }
         Some(ExactEval {
             shots,
+            nodes: new_nodes,
+            cantilever_stable,
+            base_kappa,
+            work,
             jp,
             dwdp,
             r,
@@ -579,15 +611,18 @@ impl Chain {
         })
     }
 
+    /// Newton on the wrench balance from p0 (`nodes`: see [`Chain::exact_eval`]).
     fn exact_newton(
         &self,
         p0: &[f64],
         lambda: f64,
+        nodes: &[Vec<f64>],
         iters: &mut usize,
     ) -> Option<(Vec<f64>, ExactEval)> {
         let tol = 1e-11 * (1.0 + self.load_size());
         let mut p = p0.to_vec();
-        let mut ev = self.exact_eval(&p, lambda)?;
+        let mut ev = self.exact_eval(&p, lambda, nodes)?;
+        *iters += ev.work;
         for _ in 0..40 {
             let norm = ev.r_nd.amax();
             if norm <= tol {
@@ -603,7 +638,8 @@ impl Chain {
                     .zip(step.iter())
                     .map(|(a, d)| a + alpha * d)
                     .collect();
-                if let Some(et) = self.exact_eval(&pt, lambda) {
+                if let Some(et) = self.exact_eval(&pt, lambda, &ev.nodes) {
+                    *iters += et.work;
                     if et.r_nd.amax() < norm {
                         accepted = Some((pt, et));
                         break;
@@ -618,9 +654,10 @@ impl Chain {
         (ev.r_nd.amax() <= tol).then_some((p, ev))
     }
 
-    /// Shooting parameters of every flexure from a discretised equilibrium: base curvature
-    /// from the model, tip force from the loads transmitted at that configuration.
-    fn exact_seed(&self, d: &dyn Discretisation, q: &[f64]) -> Vec<f64> {
+    /// Parameters of every flexure from a discretised equilibrium at load factor `lambda`:
+    /// the tip force transmitted at that configuration, and the base curvature from the model
+    /// (shooting mode) or the transmitted tip moment (wrench mode).
+    fn exact_seed(&self, d: &dyn Discretisation, q: &[f64], lambda: f64) -> Vec<f64> {
         let fl = self.flexures();
         let nd = d.dofs();
         let n = 3 * fl.len();
@@ -637,14 +674,120 @@ impl Chain {
             })
             .collect();
         let frames = self.frames(&locals, n);
-        let phi = self.load_potential(&frames, 1.0, n);
+        let phi = self.load_potential(&frames, lambda, n);
         let mut p = vec![0.0; n];
+        let wrench = self.node_counts().is_some();
         for (e, (_, f)) in fl.iter().enumerate() {
-            p[3 * e] = d.base_moment(&q[e * nd..(e + 1) * nd]);
-            p[3 * e + 1] = -phi.g()[3 * e] / f.force_scale();
-            p[3 * e + 2] = -phi.g()[3 * e + 1] / f.force_scale();
+            let fx = -phi.g()[3 * e] / f.force_scale();
+            let fy = -phi.g()[3 * e + 1] / f.force_scale();
+            if wrench {
+                p[3 * e] = fx;
+                p[3 * e + 1] = fy;
+                p[3 * e + 2] = -phi.g()[3 * e + 2] / f.moment_scale();
+            } else {
+                // The model's base curvature, made consistent with the transmitted tip moment
+                // by Newton on that flexure alone (shooting amplifies a base-curvature error
+                // by up to e^√|F|, too much for the chain's Newton under large loads).
+                let k0 = d.base_moment(&q[e * nd..(e + 1) * nd]);
+                let mu = -phi.g()[3 * e + 2] / f.moment_scale();
+                p[3 * e] = crate::elastica::kappa0_for_tip_moment(k0, fx, fy, mu).unwrap_or(k0);
+                p[3 * e + 1] = fx;
+                p[3 * e + 2] = fy;
+            }
         }
         p
+    }
+
+    /// Wrench mode: each flexure's tip force bound (Σ|load forces| + tension × route points,
+    /// non-dimensional) exceeds what simple shooting resolves
+    /// ([`crate::elastica::CLOSED_SINGLE_MAX_FORCE`]); then each flexure is solved by
+    /// multiple shooting under its tip wrench, with these segment counts.
+    fn node_counts(&self) -> Option<Vec<usize>> {
+        let total: f64 = self
+            .loads
+            .iter()
+            .map(|l| l.force[0].hypot(l.force[1]))
+            .sum::<f64>()
+            + self
+                .tendon
+                .as_ref()
+                .map_or(0.0, |t| t.tension * t.route.len() as f64);
+        let bounds: Vec<f64> = self
+            .flexures()
+            .iter()
+            .map(|(_, f)| total / f.force_scale())
+            .collect();
+        bounds
+            .iter()
+            .any(|&b| b > crate::elastica::CLOSED_SINGLE_MAX_FORCE)
+            .then(|| {
+                bounds
+                    .iter()
+                    .map(|&b| multishoot::segment_count(&[TipLoad::at_tip(b, 0.0, 0.0)]).max(2))
+                    .collect()
+            })
+    }
+
+    /// Wrench mode: multiple-shooting nodes for wrenches p, each flexure solved cold under
+    /// its own tip wrench (the load path from rest); empty in shooting mode.
+    fn wrench_nodes(&self, p: &[f64]) -> Option<Vec<Vec<f64>>> {
+        let Some(counts) = self.node_counts() else {
+            return Some(Vec::new());
+        };
+        let unit = Flexure::new(1.0, 1.0).ok()?;
+        counts
+            .iter()
+            .enumerate()
+            .map(|(e, &m)| {
+                let load = [TipLoad::at_tip(p[3 * e], p[3 * e + 1], p[3 * e + 2])];
+                let eq = ExactElastica.multiple_shooting(&unit, &load, None);
+                (eq.status == crate::model::Status::Converged)
+                    .then(|| multishoot::resample(&eq.state, m))
+            })
+            .collect()
+    }
+
+    /// The hinge rotations of the many-element model with `n` elements per flexure that
+    /// sample an exact chain state (p, ev): q_k = κ(s_k)/N at s_k = (k − ½)/N, κ(s) from
+    /// a short shot from the base (shooting mode) or from the nearest node before s (wrench
+    /// mode; the force rotated into that node's tangent frame).
+    fn exact_to_fem(&self, p: &[f64], ev: &ExactEval, n: usize) -> Option<Vec<f64>> {
+        let mut q = Vec::with_capacity(n * ev.shots.len());
+        for e in 0..ev.shots.len() {
+            let (a, b) = if ev.nodes.is_empty() {
+                (p[3 * e + 1], p[3 * e + 2])
+            } else {
+                (p[3 * e], p[3 * e + 1])
+            };
+            for k in 0..n {
+                let s = (k as f64 + 0.5) / n as f64;
+                let (start, theta0, kappa0) = if ev.nodes.is_empty() {
+                    (0.0, 0.0, p[3 * e])
+                } else {
+                    let z = &ev.nodes[e];
+                    let m = z.len().div_ceil(2);
+                    let j = ((s * m as f64).floor() as usize).min(m - 1);
+                    if j == 0 {
+                        (0.0, 0.0, z[0])
+                    } else {
+                        (j as f64 / m as f64, z[2 * j - 1], z[2 * j])
+                    }
+                };
+                let d = s - start;
+                let (sn, cs) = theta0.sin_cos();
+                let (ar, br) = (a * cs + b * sn, b * cs - a * sn);
+                let shot = shoot(kappa0 * d, ar * d * d, br * d * d, false).ok()?;
+                q.push(shot.kappa() / d / n as f64);
+            }
+        }
+        q.iter().all(|v| v.is_finite()).then_some(q)
+    }
+
+    /// Wrench mode at rest: straight flexures.
+    fn rest_nodes(&self) -> Vec<Vec<f64>> {
+        self.node_counts()
+            .map(|c| c.iter().map(|&m| vec![0.0; 2 * m - 1]).collect())
+            .unwrap_or_default()
     }
 
     /// Stability of an exact equilibrium (see the module docs); `None` when some flexure is
@@ -653,8 +796,7 @@ impl Chain {
         let nf = ev.shots.len();
         let mut s = DMatrix::zeros(3 * nf, 3 * nf);
         for e in 0..nf {
-            let shot = &ev.shots[e];
-            if !(shot.conjugate_free && shot.d(1, 0) > 0.0) {
+            if !ev.cantilever_stable[e] {
                 return None;
             }
             let c = ev.jp[e] * ev.dwdp[e].try_inverse()?;
@@ -680,8 +822,30 @@ impl Chain {
         let mut iterations = 0;
         let mut message = None;
         let mut found: Option<(Vec<f64>, ExactEval, Option<bool>)> = None;
-        if let Some(w) = warm.filter(|w| w.len() == n && w.iter().all(|v| v.is_finite())) {
-            if let Some((p, ev)) = self.exact_newton(w, 1.0, &mut iterations) {
+        let counts = self.node_counts();
+        let state_len = n + counts
+            .as_ref()
+            .map_or(0, |c| c.iter().map(|m| 2 * m - 1).sum());
+        let warm = warm.filter(|w| w.iter().all(|v| v.is_finite()));
+        // A warm state: p, then (wrench mode) every flexure's nodes; a state of p alone gets
+        // its nodes from cold solves of the flexures under their wrenches.
+        let warm_start = warm.and_then(|w| {
+            if w.len() == state_len {
+                let mut nodes = Vec::new();
+                let mut at = n;
+                for &m in counts.iter().flatten() {
+                    nodes.push(w[at..at + 2 * m - 1].to_vec());
+                    at += 2 * m - 1;
+                }
+                Some((w[..n].to_vec(), nodes))
+            } else if w.len() == n {
+                Some((w.to_vec(), self.wrench_nodes(w)?))
+            } else {
+                None
+            }
+        });
+        if let Some((w, nodes)) = &warm_start {
+            if let Some((p, ev)) = self.exact_newton(w, 1.0, nodes, &mut iterations) {
                 if self.exact_stable(&ev) == Some(true) {
                     found = Some((p, ev, None));
                 }
@@ -709,7 +873,7 @@ impl Chain {
                 iters: 0,
             };
             let zero = vec![0.0; n];
-            if let Some(rest) = self.exact_eval(&zero, 0.0) {
+            if let Some(rest) = self.exact_eval(&zero, 0.0, &self.rest_nodes()) {
                 let followed = follow::follow(
                     &mut path,
                     (zero, rest),
@@ -743,7 +907,7 @@ impl Chain {
         }
         let Some((p, ev, seed_stable)) = found else {
             let zero = vec![0.0; n];
-            let ev = self.exact_eval(&zero, 0.0);
+            let ev = self.exact_eval(&zero, 0.0, &self.rest_nodes());
             return self.exact_solution(&zero, ev, false, false, message, iterations);
         };
         let stable = match self.exact_stable(&ev) {
@@ -850,13 +1014,60 @@ impl Chain {
             ends: frames.iter().map(value).collect(),
             shapes,
             energy,
-            base_moment: fl.first().map_or(0.0, |(_, f)| p[0] * f.moment_scale()),
+            base_moment: fl
+                .first()
+                .map_or(0.0, |(_, f)| ev.base_kappa[0] * f.moment_scale()),
             probes,
             tip_compliance: Matrix3::from_fn(|i, j| ct[(i, j)]),
             tendon: self.tendon_path(frames),
-            state: p.to_vec(),
+            state: p.iter().chain(ev.nodes.iter().flatten()).copied().collect(),
         }
     }
+}
+
+/// One flexure under its tip wrench p = (fx, fy, m) (non-dimensional, base frame) by multiple
+/// shooting from the nodes `z0`: the nodes and the system.
+fn wrench_flexure(
+    z0: &[f64],
+    p: [f64; 3],
+    work: &mut usize,
+) -> Option<(Vec<f64>, multishoot::System)> {
+    let load = [TipLoad::at_tip(p[0], p[1], p[2])];
+    let tol = 1e-11 * (1.0 + p[0].hypot(p[1]) + p[2].abs());
+    *work += 1;
+    multishoot::newton(z0, &load, tol, work)
+}
+
+/// The linearisation of a flexure solved under its tip wrench p (wrench mode): g, ∂g/∂p =
+/// its tip compliance, w = p in user units; with a shot-like record of its tip, energy and
+/// shape for drawing.
+fn linearise_wrench(
+    f: &Flexure,
+    sys: &multishoot::System,
+    p: [f64; 3],
+) -> Option<(FlexureLinearisation, Shot)> {
+    let (l, fs, ms) = (f.length(), f.force_scale(), f.moment_scale());
+    let t = sys.tip();
+    let c = sys.tip_compliance()?;
+    let lin = FlexureLinearisation {
+        g: [l * t[0], l * t[1], t[2]],
+        jp: Matrix3::from_fn(|i, j| if i < 2 { l * c[(i, j)] } else { c[(i, j)] }),
+        w: [p[0] * fs, p[1] * fs, p[2] * ms],
+        dwdp: Matrix3::new(fs, 0.0, 0.0, 0.0, fs, 0.0, 0.0, 0.0, ms),
+    };
+    let mut y = [0.0; 17];
+    y[0] = t[2];
+    y[1] = p[2];
+    y[2] = t[0];
+    y[3] = t[1];
+    y[4] = sys.energy();
+    let shot = Shot {
+        y,
+        conjugate_free: sys.stable(),
+        shape: sys.shape(),
+        max_angle: 0.0,
+    };
+    Some((lin, shot))
 }
 
 /// Largest distance (in [`follow::gauge_distance`]) between a discretised seed's flexure
@@ -902,9 +1113,9 @@ impl Chain {
         lambda: f64,
         iters: &mut usize,
     ) -> Option<(Vec<f64>, ExactEval)> {
-        let scaled = self.scaled(lambda);
-        let p0 = scaled.exact_seed(d, &seed.state);
-        let (p, ev) = self.exact_newton(&p0, lambda, iters)?;
+        let p0 = self.exact_seed(d, &seed.state, lambda);
+        let nodes = self.wrench_nodes(&p0)?;
+        let (p, ev) = self.exact_newton(&p0, lambda, &nodes, iters)?;
         let near = follow::gauge_distance(
             &Self::exact_gauge(&ev),
             &self.discretised_gauge(d, &seed.state),
@@ -924,7 +1135,8 @@ struct ExactChain<'a> {
 impl follow::Path for ExactChain<'_> {
     type State = (Vec<f64>, ExactEval);
     fn correct(&mut self, lambda: f64, guess: &Self::State) -> Option<Self::State> {
-        self.chain.exact_newton(&guess.0, lambda, &mut self.iters)
+        self.chain
+            .exact_newton(&guess.0, lambda, &guess.1.nodes, &mut self.iters)
     }
     fn stable(&self, s: &Self::State) -> bool {
         // Undecided (a flexure past its cantilever limit) counts as stable while followed
@@ -950,18 +1162,28 @@ impl follow::Path for ExactChain<'_> {
             _ => from.clone(),
         }
     }
-    fn pass(&mut self, _lambda: f64, past: f64, _s: &Self::State) -> Option<Self::State> {
-        let here = self.chain.scaled(past);
-        let scm = SmoothCurvature::new(12).ok()?;
-        let fem = crate::fem::ManyElement::new(32).ok()?;
-        for d in [&scm as &dyn Discretisation, &fem] {
-            let seed = here.solve_discretised(d, None);
+    fn pass(&mut self, lambda: f64, past: f64, s: &Self::State) -> Option<(Self::State, f64)> {
+        // Descent from the fold state itself: FEM-64 started from the exact shape there
+        // (hinge rotations q_k = κ(s_k)/N), minimised at a load just past the fold, then made
+        // exact by Newton. FEM-64 places the fold a little apart from the exact one (its
+        // discretisation error, ≈ 1e-3 in λ for chains wound several turns), so a landing the
+        // exact model cannot reach yet is retried a little further on.
+        let fem64 = crate::fem::ManyElement::new(64).ok()?;
+        let q0 = self.chain.exact_to_fem(&s.0, &s.1, 64)?;
+        for beyond in [past, lambda + 2e-3, lambda + 6e-3] {
+            let beyond = beyond.min(1.0);
+            let seed = self
+                .chain
+                .scaled(beyond)
+                .solve_discretised(&fem64, Some(&q0));
             self.iters += seed.iterations;
-            if !(seed.converged && seed.stable) {
-                continue;
-            }
-            if let Some(hit) = self.chain.exact_from_seed(d, &seed, past, &mut self.iters) {
-                return Some(hit);
+            if seed.converged && seed.stable {
+                if let Some(hit) =
+                    self.chain
+                        .exact_from_seed(&fem64, &seed, beyond, &mut self.iters)
+                {
+                    return Some((hit, beyond));
+                }
             }
         }
         None
@@ -973,4 +1195,4 @@ impl follow::Path for ExactChain<'_> {
 
 /// Most Newton iterations the exact chain may spend following the load from rest (a chain
 /// wound several turns takes a few hundred steps of at most [`follow::MAX_CHANGE`]).
-const EXACT_CHAIN_BUDGET: usize = 10_000;
+const EXACT_CHAIN_BUDGET: usize = 50_000;

@@ -278,6 +278,12 @@ fn newton_by(
     None
 }
 
+/// The base curvature, nearest `k0` by Newton, of the elastica under tip force (fx, fy) and
+/// tip moment `m` (non-dimensional), stable or not; `None` when Newton fails.
+pub(crate) fn kappa0_for_tip_moment(k0: f64, fx: f64, fy: f64, m: f64) -> Option<f64> {
+    newton(k0, &[TipLoad::at_tip(fx, fy, m)], &mut 0).map(|r| r.kappa0)
+}
+
 pub(crate) fn total_force(loads: &[TipLoad]) -> [f64; 2] {
     resultant(loads, 0.0).force
 }
@@ -424,9 +430,9 @@ impl<F: Fn(f64, f64, f64) -> Option<Shot>> follow::Path for Shooting<'_, F> {
             ..r.clone()
         }
     }
-    fn pass(&mut self, _lambda: f64, past: f64, r: &Root) -> Option<Root> {
+    fn pass(&mut self, _lambda: f64, past: f64, r: &Root) -> Option<(Root, f64)> {
         let here = scaled(self.unit, past);
-        descend(r, &here, &mut self.iters)
+        descend(r, &here, &mut self.iters).map(|r| (r, past))
     }
     fn exhausted(&self) -> bool {
         self.iters > SHOT_BUDGET
@@ -717,7 +723,7 @@ impl follow::Path for Multi<'_> {
             _ => from.clone(),
         }
     }
-    fn pass(&mut self, _lambda: f64, past: f64, s: &Self::State) -> Option<Self::State> {
+    fn pass(&mut self, _lambda: f64, past: f64, s: &Self::State) -> Option<(Self::State, f64)> {
         let here = scaled(self.unit, past);
         let f = total_force(&here);
         let k = s.0[0];
@@ -733,7 +739,7 @@ impl follow::Path for Multi<'_> {
             &mut self.iters,
         )?;
         let z0 = multishoot::propagate(root.kappa0, &here, self.m)?;
-        multishoot::newton(&z0, &here, 1e-11 * scale(&here), &mut self.iters)
+        multishoot::newton(&z0, &here, 1e-11 * scale(&here), &mut self.iters).map(|s| (s, past))
     }
     fn exhausted(&self) -> bool {
         self.iters > SHOT_BUDGET

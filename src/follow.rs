@@ -58,8 +58,9 @@ pub trait Path {
         from.clone()
     }
     /// Leave the stable branch that ends at `lambda` (state `s`, the last followed): the
-    /// stable equilibrium reached by descent at `past` (> `lambda`), else `None`.
-    fn pass(&mut self, lambda: f64, past: f64, s: &Self::State) -> Option<Self::State>;
+    /// stable equilibrium reached by descent at `past` (> `lambda`), or at a load a little
+    /// further on where the model needs it (returned with it), else `None`.
+    fn pass(&mut self, lambda: f64, past: f64, s: &Self::State) -> Option<(Self::State, f64)>;
     /// Whether the work budget is spent (then the path stops where it is).
     fn exhausted(&self) -> bool {
         false
@@ -112,6 +113,8 @@ pub fn follow<P: Path>(path: &mut P, rest: P::State, steps: Steps) -> Followed<P
     let mut before: Option<(P::State, f64)> = None;
     let mut dl = steps.first.clamp(steps.min, steps.max);
     let mut folds = Vec::new();
+    // No step has been accepted since the last descent.
+    let mut just_passed = false;
     while lambda < 1.0 {
         if path.exhausted() {
             return Followed {
@@ -137,6 +140,7 @@ pub fn follow<P: Path>(path: &mut P, rest: P::State, steps: Steps) -> Followed<P
                 gauge = g;
                 lambda = lt;
                 dl = (dl * 2.0).min(steps.max);
+                just_passed = false;
             }
             None if dl > steps.min => dl = (dl * 0.5).max(steps.min),
             None => {
@@ -144,14 +148,15 @@ pub fn follow<P: Path>(path: &mut P, rest: P::State, steps: Steps) -> Followed<P
                 let past = (lambda + PAST.max(steps.min)).min(1.0);
                 // A branch left by descent that cannot be followed at all is no fold: the
                 // corrector fails there (accuracy), and the path stops.
-                let stuck = folds.last().is_some_and(|&f| lambda - f <= PAST * 1.5);
+                let stuck = just_passed;
                 match path.pass(lambda, past, &state).filter(|_| !stuck) {
-                    Some(s) if path.stable(&s) => {
+                    Some((s, reached)) if path.stable(&s) && reached > lambda => {
                         folds.push(lambda);
                         gauge = path.gauge(&s);
                         state = s;
                         before = None;
-                        lambda = past;
+                        lambda = reached.min(1.0);
+                        just_passed = true;
                         dl = PAST.clamp(steps.min, steps.max);
                     }
                     _ => {
@@ -221,7 +226,7 @@ mod tests {
         fn gauge(&self, x: &f64) -> Vec<f64> {
             vec![*x]
         }
-        fn pass(&mut self, lambda: f64, past: f64, x: &f64) -> Option<f64> {
+        fn pass(&mut self, lambda: f64, past: f64, x: &f64) -> Option<(f64, f64)> {
             // Descent of V = x⁴/4 − 3x²/2 − c x: from the fold, downhill.
             assert!(past > lambda);
             let c = 6.0 * past - 2.0;
@@ -229,7 +234,7 @@ mod tests {
             for _ in 0..100_000 {
                 y -= 1e-3 * (y * y * y - 3.0 * y - c);
             }
-            Some(y)
+            Some((y, past))
         }
     }
 

@@ -149,7 +149,7 @@ pub fn continuation(
     total += rest.iterations;
     // A corrector step is short: one that needs many iterations has left the branch.
     let step_opts = Options {
-        max_iter: 60,
+        max_iter: 30,
         max_step_offs: 0,
         ..opts
     };
@@ -227,10 +227,10 @@ impl follow::Path for Descent<'_> {
         _lambda: f64,
         past: f64,
         s: &minimize::Outcome,
-    ) -> Option<minimize::Outcome> {
+    ) -> Option<(minimize::Outcome, f64)> {
         let out = (self.at)(past, s.q.clone(), &self.opts);
         self.total += out.iterations;
-        out.converged.then_some(out)
+        out.converged.then_some((out, past))
     }
     fn exhausted(&self) -> bool {
         self.total > ITERATION_BUDGET

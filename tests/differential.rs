@@ -331,7 +331,12 @@ fn chains_agree_across_models() {
         &t,
     );
     all.push(t);
-    for (seed, alpha, m, n) in [(21u64, 50.0, 5.0, 30), (22, 100.0, 5.0, 30)] {
+    for (seed, alpha, m, n) in [
+        (21u64, 50.0, 5.0, 30),
+        (22, 100.0, 5.0, 30),
+        (24, 1000.0, 5.0, 30),
+        (23, 1000.0, 20.0, 30),
+    ] {
         all.push(random_chains(&vs, seed, alpha, m, n));
     }
     finish("chains", &all);
@@ -380,17 +385,18 @@ fn random_chains(vs: &[Versus], seed: u64, alpha: f64, m: f64, n: usize) -> Tall
     t
 }
 
-/// The frontier, not yet met: chains at α ≤ 1000 per flexure and |m| ≤ 20. The exact chain
-/// shoots each flexure simply, which loses accuracy past |F|L²/EI ≈ 100 (errors grow like
-/// e^√|F|), and chains wound five turns or more stop near λ ≈ 0.54 in every model.
-/// `cargo test --test differential -- --ignored` prints the table.
+/// The frontier, not yet met: the corpus with chains wound five turns or more (|m| up to 20
+/// on chains of 3–4 flexures at α ≤ 100). The exact model follows them (up to 11 turns and 7
+/// folds on the path), but SCM-12 and FEM-64 spend their 1500-iteration budget first, and one
+/// exact path ends at λ = 0.81 without a stable continuation found.
+/// `cargo test --test differential -- --ignored` prints the table and the disagreements.
 #[test]
-#[ignore = "known limit: exact chains past |F|L²/EI ≈ 100 per flexure need multiple shooting"]
-fn chains_at_large_loads_agree_across_models() {
+#[ignore = "known limit: chains wound five turns or more (see the README)"]
+fn chains_wound_many_turns_agree_across_models() {
     let vs = versus();
     println!("{HEADER}");
-    let t = random_chains(&vs, 23, 1000.0, 20.0, 30);
-    finish("chains at large loads", &[t]);
+    let t = random_chains(&vs, 22, 100.0, 20.0, 30);
+    finish("chains wound many turns", &[t]);
 }
 
 /// The paper-001 finger (two flexures, tendon) under a random pad load and tension.
