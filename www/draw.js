@@ -328,7 +328,8 @@ export function createView(svg) {
    *   models: {id: {nd: resultToNondim(...), stale: bool} | undefined},
    *   pads: [{ anchor: [x, y], angle, load: {force, moment} | null, selected, forceLabel,
    *            momentLabel, id, label }],
-   *   editPoints: bool, route: [[x, y]] (exact), probes: [[x, y]] (exact), drag: {kind, index} | null
+   *   editPoints: bool, route: [[x, y]] (exact), probes: [[x, y]] (exact), drag: {kind, index} | null,
+   *   labelsDue: bool (during a drag: update the handles' accessible labels in this frame)
    * }
    */
   function render(frame) {
@@ -418,8 +419,8 @@ export function createView(svg) {
       }
       set(h, { transform: `translate(${n2(hx)} ${n2(hy)})` });
       // the label (with the load's numbers) not at frame rate during a drag: it is for
-      // assistive technology, updated when the drag ends (the live region announces)
-      if (!frame.drag) set(h, { 'aria-label': pad.label });
+      // assistive technology, updated with the panel (≤ 10 Hz, frame.labelsDue)
+      if (!frame.drag || frame.labelsDue) set(h, { 'aria-label': pad.label });
       h.classList.toggle('dragging', frame.drag?.kind === 'pad' && frame.drag.index === i);
       h.classList.toggle('selected', !!pad.selected);
       show(h, !frame.editPoints);

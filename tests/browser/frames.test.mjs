@@ -72,7 +72,7 @@ test('the wasm is fetched once per page (solver worker, sweep worker); first sha
   await context.close();
 });
 
-test('a drag touches only the drawing: no element rebuilt, tables/editor/plots off screen wait for its end', async () => {
+test('a drag rebuilds no element: the drawing follows, tables/editor at ≤ 10 Hz, plots off screen wait for its end', async () => {
   const { context, page, problems } = await h.newPage({ viewport: { width: 1280, height: 900 } });
   await page.goto(h.url);
   await ready(page);
@@ -81,7 +81,7 @@ test('a drag touches only the drawing: no element rebuilt, tables/editor/plots o
   // the drawing is on screen, the tables, the editor and the plots below it are not
   const offscreen = await page.evaluate(() => ['results', 'editor', 'plots'].map((id) => document.getElementById(id).getBoundingClientRect().top > innerHeight));
   assert.deepEqual(offscreen, [true, true, true]);
-  const before = await page.evaluate(() => ({ rounds: window.flexlabDebug.stats.solveRounds, plots: window.flexlabDebug.stats.plotRenders, sweeps: window.flexlabDebug.sweep.count }));
+  const before = await page.evaluate(() => ({ rounds: window.flexlabDebug.stats.solveRounds, plots: window.flexlabDebug.stats.plotRenders, sweeps: window.flexlabDebug.sweep.count, panelRenders: window.flexlabDebug.stats.panelRenders, t: performance.now() }));
   const c = await centre(page, '#pad-handle-1');
   await page.mouse.move(c.x, c.y);
   await page.mouse.down();
@@ -91,8 +91,11 @@ test('a drag touches only the drawing: no element rebuilt, tables/editor/plots o
     await page.mouse.move(c.x + 60 * Math.sin((2 * Math.PI * i) / N), c.y + 30 * Math.sin((4 * Math.PI * i) / N));
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   }
+  // (not back where it started: the loads are rounded, a closed loop could end on the same load)
+  await page.mouse.move(c.x + 20, c.y - 10);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   const during = await takeMutations(page);
-  const mid = await page.evaluate(() => ({ rounds: window.flexlabDebug.stats.solveRounds, plots: window.flexlabDebug.stats.plotRenders, sweeps: window.flexlabDebug.sweep.count, dragging: !!window.flexlabDebug.state.drag }));
+  const mid = await page.evaluate(() => ({ rounds: window.flexlabDebug.stats.solveRounds, plots: window.flexlabDebug.stats.plotRenders, sweeps: window.flexlabDebug.sweep.count, dragging: !!window.flexlabDebug.state.drag, panelRenders: window.flexlabDebug.stats.panelRenders, t: performance.now() }));
   await stopMutations(page);
   assert.ok(mid.dragging, 'still dragging');
   const rounds = mid.rounds - before.rounds;
@@ -100,11 +103,13 @@ test('a drag touches only the drawing: no element rebuilt, tables/editor/plots o
   // the drawing: attributes (and label text) only, never an element added or removed
   assert.ok(during.view.attributes > rounds, `the drawing follows (${during.view.attributes} attribute changes)`);
   assert.equal(during.view.elementsAdded + during.view.elementsRemoved, 0, 'no SVG element rebuilt during the drag');
-  // off screen: untouched (they catch up when the drag ends)
+  // the tables and the editor follow (issue 16), throttled to ≤ 10 Hz, in place (nothing rebuilt)
   for (const id of ['results', 'editor']) {
     const m = during[id];
-    assert.equal(m.attributes + m.text + m.elementsAdded + m.elementsRemoved, 0, `#${id} untouched during the drag: ${JSON.stringify(m)}`);
+    assert.equal(m.elementsAdded + m.elementsRemoved, 0, `#${id} not rebuilt during the drag: ${JSON.stringify(m)}`);
   }
+  const hz = (mid.panelRenders - before.panelRenders) / ((mid.t - before.t) / 1000);
+  assert.ok(hz <= 11, `panel updates at most ~10 Hz during the drag: ${hz.toFixed(1)} Hz`);
   // the plots are never rebuilt during a drag; off screen no sweep runs either
   assert.equal(during.plots.elementsAdded + during.plots.elementsRemoved, 0, `plots not rebuilt: ${JSON.stringify(during.plots)}`);
   assert.equal(mid.plots, before.plots, 'no plot redraw during the drag');
@@ -120,7 +125,8 @@ test('a drag touches only the drawing: no element rebuilt, tables/editor/plots o
   const afterDrag = await takeMutations(page);
   await stopMutations(page);
   const end = await page.evaluate(() => ({ plots: window.flexlabDebug.stats.plotRenders, sweeps: window.flexlabDebug.sweep.count }));
-  assert.ok(afterDrag.table.text + afterDrag.table.attributes > 0, 'the tables show the final state');
+  // (the tables followed the drag: they may have nothing left to change; their numbers are checked below)
+  assert.equal(afterDrag.table.elementsAdded + afterDrag.table.elementsRemoved, 0, 'tables not rebuilt');
   assert.ok(end.plots > mid.plots, 'the plots are redrawn once the drag ends');
   assert.ok(end.sweeps > mid.sweeps, 'and swept at the final load');
   // the table's numbers are those of the picture

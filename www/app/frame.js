@@ -96,7 +96,11 @@ export function trackStep() {
   const maxStep = (0.16 * W) / s;
   const lim = n > maxStep ? maxStep / n : 1;
   const l = padLoad(mech(), tr.pad, true);
-  l.force = [F[0] + dx * damp * lim, F[1] + dy * damp * lim];
+  // (rounded to a meaningful resolution: 1/200 of a key press at most, so that the fields
+  // and the link do not show nine digits; the arrow head moves < 1e-5 of the window for it)
+  const dec = Math.max(0, Math.ceil(-Math.log10(ui().forceStep / 200)));
+  const r = (v) => Number(v.toFixed(Math.min(dec, 12)));
+  l.force = [r(F[0] + dx * damp * lim), r(F[1] + dy * damp * lim)];
   state.dirty = true;
   state.inputsStale = true; // the load fields follow with the panel (throttled while dragging)
   if (!state.drag) tr.framesLeft--;

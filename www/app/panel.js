@@ -82,8 +82,9 @@ export function flushDeferred() {
 }
 
 /**
- * The panel: load readouts, messages, tables, pad select, tendon, editor. `lazy` (during a
- * drag): the tables and the editor only if they are on screen (the rest waits for the end).
+ * The panel: load readouts, messages, tables, pad select, tendon, editor, the handles'
+ * accessible labels. `lazy` (during a drag, at most every PANEL_DRAG_INTERVAL_MS): all of it
+ * but the preset buttons (they wait for the end of the drag).
  * @param {{ lazy?: boolean, light?: boolean }} [options]
  */
 export function renderPanel({ lazy = false, light = false } = {}) {
@@ -92,8 +93,8 @@ export function renderPanel({ lazy = false, light = false } = {}) {
   panel.pending = false;
   panel.last = performance.now();
   stats.panelRenders++;
-  const skipTables = light || (lazy && !visibleNow('results'));
-  const skipEditor = light || (lazy && !visibleNow('editor'));
+  const skipTables = light;
+  const skipEditor = light;
   panel.partial = lazy; // e.g. the preset buttons wait for the end of the drag
   if (lazy && state.inputsStale) syncLoadInputs();
   const sys = state.sys;
@@ -143,6 +144,9 @@ export function renderPanel({ lazy = false, light = false } = {}) {
   renderPadSelect();
   renderTendon();
   if (!skipEditor) rt.editor.render(mech(), sys, errPath);
+  // the handles' accessible labels follow with the panel (not at frame rate: picture.js)
+  rt.labelsDue = true;
+  if (interacting()) schedule();
 }
 
 export function renderKeyStep() {

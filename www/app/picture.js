@@ -63,7 +63,9 @@ export function render() {
       probe: mm.probes.map((p, i) => `Probe ${i + 1} (${pointText(mm, p)})`),
     },
     drag: state.drag,
+    labelsDue: rt.labelsDue,
   });
+  rt.labelsDue = false;
   scheduleHash();
 }
 

@@ -206,8 +206,51 @@ export function plotCurves({ withCurves = true } = {}) {
       minor: el ? (rank1 ? 0 : el.minor * C) : NaN,
     };
   }
+  // during a drag the curves are those of the last sweep (a few per second): the markers show
+  // that sweep's state (its λ = 1 point, the state it was started from) so that they stay on
+  // their curves; once the drag ends, the state on screen (and a new sweep through it)
+  if (data && interacting()) {
+    const i0 = lambdaGrid().i0;
+    const fromSweep = sweepCurrent(data, i0, pi, p0, L, C);
+    if (fromSweep) Object.assign(cur, fromSweep);
+  }
   const curves = data && withCurves && rt.curvesOf ? rt.curvesOf(data) : null;
   return { data, curves, current: cur, labels, lambdas: data?.lambdas ?? [] };
+}
+
+/**
+ * The markers of a sweep's own state (λ = 1, index i0), in display units; null if the sweep has
+ * no exact point there.
+ * @param {any} data  plotCurves' data (sweep, display factors) @param {number} i0
+ * @param {number} pi  the pad @param {number[]} p0  its undeformed point
+ * @param {number} L  length factor @param {number} C  compliance factor
+ * @returns {{ x: number, models: Record<string, any> } | null}
+ */
+export function sweepCurrent(data, i0, pi, p0, L, C) {
+  if (data.lambdas[i0] !== 1) return null;
+  const at = (id) => {
+    const pt = data.models[id]?.[i0];
+    return pt?.ok ? pt.probes?.[pi] ?? null : null;
+  };
+  const exP = at('exact')?.position;
+  if (!exP) return null;
+  /** @type {Record<string, any>} */
+  const models = {};
+  for (const id of Object.keys(data.models)) {
+    if (!ui().visible[id]) continue;
+    const q = at(id);
+    const p = q?.position;
+    if (!p) continue;
+    const el = q.ellipse;
+    const rank1 = el && Math.abs(el.minor) <= 1e-9 * Math.abs(el.major);
+    models[id] = {
+      defl: Math.hypot(p[0] - p0[0], p[1] - p0[1]) * L,
+      err: id !== 'exact' ? Math.hypot(p[0] - exP[0], p[1] - exP[1]) * L : NaN,
+      major: el ? el.major * C : NaN,
+      minor: el ? (rank1 ? 0 : el.minor * C) : NaN,
+    };
+  }
+  return { x: data.xBase, models };
 }
 
 /**

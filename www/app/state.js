@@ -58,6 +58,7 @@ export const rt = {
   plotsTimer: 0,
   plotsLast: -1e9,
   plotsDeferred: false, // off screen during a drag: redrawn when it ends
+  labelsDue: false, // the handles' accessible labels are updated in the next drawing (panel.js)
 };
 
 export const LOAD_KEYS = ['fx', 'fy', 'm'];

@@ -1,0 +1,64 @@
+// Issue 16, "Lecture-ready": what a lecturer sees while dragging and what the notes say.
+// Debian chromium via playwright-core (harness.mjs). Run: node --test lecture.test.mjs
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { openBrowser, ready, settled, sweepSettled, centre } from './harness.mjs';
+
+let h;
+let page;
+let problems;
+
+before(async () => {
+  h = await openBrowser();
+  // tall enough that the tables and the plots are on screen with the drawing
+  ({ page, problems } = await h.newPage({ viewport: { width: 1280, height: 2400 } }));
+  await page.goto(h.url);
+  await ready(page);
+  await sweepSettled(page);
+});
+
+after(async () => {
+  await h?.close();
+});
+
+const snapshot = () => page.evaluate(() => ({
+  tip: document.querySelector('#row-exact')?.textContent,
+  compliance: document.querySelector('#compliance-body')?.textContent,
+  fy: /** @type {HTMLInputElement} */ (document.querySelector('#in-fy')).value,
+  label: document.querySelector('#tip-handle')?.getAttribute('aria-label'),
+  editor: [...document.querySelectorAll('#editor input')].map((i) => /** @type {HTMLInputElement} */ (i).value).join(' '),
+  marks: [...document.querySelectorAll('#plot-defl .fl-point.now')].map((p) => ({ model: p.dataset.model, x: Number(p.dataset.x), y: Number(p.dataset.y) })),
+  curves: window.flexlabDebug.plotCurves(),
+}));
+
+test('drag and hold: tables, fields, editor, handle label and plots follow before the pointer is released', async () => {
+  await page.click('#preset-vertical-load');
+  await sweepSettled(page);
+  const s0 = await snapshot();
+  const c = await centre(page, '#tip-handle');
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) await page.mouse.move(c.x + 4 * i, c.y - 3 * i);
+  // the pointer rests (not released)
+  await page.waitForTimeout(2000);
+  const s1 = await snapshot();
+  const stillDragging = await page.evaluate(() => !!window.flexlabDebug.state.drag);
+  assert.ok(stillDragging, 'the pointer is still down');
+  assert.notEqual(s1.tip, s0.tip, 'tip table follows the drag');
+  assert.notEqual(s1.compliance, s0.compliance, 'compliance table follows the drag');
+  assert.notEqual(s1.fy, s0.fy, 'fy field follows the drag');
+  assert.notEqual(s1.label, s0.label, "the handle's accessible label follows the drag");
+  assert.notEqual(s1.editor, s0.editor, 'the editor follows the drag');
+  assert.ok(!/\d\.\d{6,}/.test(s1.fy), `fy rounded to what is meaningful: ${s1.fy}`);
+  const ex0 = s0.marks.find((m) => m.model === 'exact');
+  const ex1 = s1.marks.find((m) => m.model === 'exact');
+  assert.ok(ex1 && ex1.x !== ex0.x, `the plot's marker moved: ${ex0.x} -> ${ex1?.x}`);
+  // the markers sit on their curves (the sweep was redone during the drag)
+  const cv = s1.curves.curves;
+  const i1 = cv.x.findIndex((x) => Math.abs(x - ex1.x) < 1e-9);
+  assert.ok(i1 >= 0, `the marker's x ${ex1.x} is a point of the curves`);
+  for (const m of s1.marks) assert.ok(Math.abs(cv.models[m.model].defl[i1] - m.y) < 1e-9, `${m.model} marker on its curve`);
+  await page.mouse.up();
+  await sweepSettled(page);
+  assert.deepEqual(problems, []);
+});
