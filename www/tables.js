@@ -39,13 +39,26 @@ export function axisDiff(a, b) {
   return d === -90 ? 90 : d;
 }
 
-export function stateCell(entry, visible) {
+/**
+ * Is a model's equilibrium on another branch than the exact one's: tip angles more than π
+ * apart (wound up differently) or tips more than half a length apart (another equilibrium)?
+ * @param {any} nd  a model's result (nondim) @param {any} ex  the exact model's
+ */
+export function otherBranch(nd, ex) {
+  const a = nd?.tip, b = ex?.tip;
+  if (!a || !b || nd === ex) return false;
+  return Math.abs(a.angle - b.angle) > Math.PI || Math.hypot(a.x - b.x, a.y - b.y) > 0.5;
+}
+
+/** @param {any} entry @param {boolean} visible @param {any} [ex] the exact result (nondim) */
+export function stateCell(entry, visible, ex) {
   if (!visible && entry?.outdated) return { icon: '–', text: 'hidden, not solved', cls: 'muted' };
   if (!entry?.nd) return { icon: '⚠', text: visible ? 'no result' : 'hidden, not solved', cls: visible ? 'bad' : 'muted' };
   if (entry.stale) return { icon: '⚠', text: `${entry.staleReason ?? 'failed'}, last good shown`, cls: 'bad' };
   if (entry.nd.stable === false) return { icon: '⚠', text: 'UNSTABLE', cls: 'bad' };
+  const branch = otherBranch(entry.nd, ex) ? ' · ⑂ other branch than exact' : '';
   const ms = Number.isFinite(entry.ms) ? ` · ${entry.ms < 0.01 ? '<0.01' : entry.ms < 1 ? entry.ms.toFixed(2) : entry.ms.toFixed(1)} ms` : '';
-  return { icon: '✓', text: `stable · ${entry.nd.iterations ?? '?'} it${ms}`, cls: 'good' };
+  return { icon: branch ? '⑂' : '✓', text: `stable · ${entry.nd.iterations ?? '?'} it${ms}${branch}`, cls: branch ? 'bad' : 'good' };
 }
 
 // writes only when the value changes (an unchanged write still invalidates style and layout)
@@ -89,7 +102,7 @@ export function renderTipTable(body, { sys, models, visible }) {
       setText(cells.dr, '—');
       setText(cells.dtheta, '—');
     }
-    const st = stateCell(e, visible[m.id]);
+    const st = stateCell(e, visible[m.id], m.id === 'exact' ? null : ex);
     if (!cells.state.firstChild) cells.state.innerHTML = '<span class="st-icon" aria-hidden="true"></span> <span class="st-text"></span>';
     setText(cells.state.firstChild, st.icon);
     setText(cells.state.lastChild, st.text);

@@ -62,3 +62,47 @@ test('drag and hold: tables, fields, editor, handle label and plots follow befor
   await sweepSettled(page);
   assert.deepEqual(problems, []);
 });
+
+const noteText = () => page.locator('#note').innerText();
+const typeLoad = async (k, v) => {
+  await page.fill(`#in-${k}`, String(v));
+  await page.press(`#in-${k}`, 'Enter');
+  await settled(page);
+};
+
+test('a typed load jump is no snap-through; zero load has no range note; one compact line per model, details on demand', async () => {
+  await page.click('#preset-vertical-load');
+  await settled(page);
+  await typeLoad('fy', 3.5);
+  await typeLoad('fy', 50);
+  const n50 = await noteText();
+  assert.doesNotMatch(n50, /snap/i, `no snap-through for a typed load: ${n50}`);
+  // one <details> per model with a note, its summary one short line
+  const notes = await page.$$eval('#note details.model-note', (ds) => ds.map((d) => ({ model: d.dataset.model, summary: d.querySelector('summary').textContent, full: d.querySelector('p').textContent })));
+  assert.ok(notes.length >= 1, 'notes at fy = 50');
+  assert.equal(new Set(notes.map((n) => n.model)).size, notes.length, 'one note per model');
+  for (const n of notes) assert.ok(n.summary.length < 60 && n.full.length >= n.summary.length - n.model.length - 2, `compact summary: ${JSON.stringify(n)}`);
+  // Home on the handle: zero load, cold; no model is "past its range" of nothing
+  await page.focus('#tip-handle');
+  await page.keyboard.press('Home');
+  await settled(page);
+  assert.doesNotMatch(await noteText(), /range|coarse/, 'no range note at zero load');
+  // the finger with its tendon slack and no load: nothing to be out of range of
+  await page.click('#preset-finger-slack');
+  await settled(page);
+  assert.doesNotMatch(await noteText(), /range|coarse/, 'no range note for an unloaded finger');
+  assert.deepEqual(problems, []);
+});
+
+test('notes go with the state they describe: none beside an error', async () => {
+  await page.click('#preset-vertical-load');
+  await settled(page);
+  await typeLoad('fy', 50);
+  assert.ok((await noteText()).length > 0, 'notes at fy = 50');
+  await typeLoad('fy', '1e300');
+  assert.equal(await page.locator('#message').isVisible(), true, 'an error is shown');
+  assert.equal((await noteText()).trim(), '', 'no note about the last good picture beside the error');
+  await typeLoad('fy', 2);
+  assert.equal(await page.locator('#message').isVisible(), false);
+  assert.deepEqual(problems, []);
+});

@@ -132,7 +132,7 @@ export function renderPanel({ lazy = false, light = false } = {}) {
   }
   const tIn = $('in-tension');
   setAttr(tIn, 'aria-invalid', tIn.dataset.parseError === '1' || errPath === 'tendon.tension' ? 'true' : 'false');
-  setText($('note'), [state.editNote, ...(state.notes ?? [])].filter(Boolean).join(' · '));
+  renderNotes();
   if (!skipTables) {
     renderTipTable($('table-body'), { sys, models: state.models, visible: ui().visible });
     const mm = state.shownMech ?? mech();
@@ -147,6 +147,38 @@ export function renderPanel({ lazy = false, light = false } = {}) {
   // the handles' accessible labels follow with the panel (not at frame rate: picture.js)
   rt.labelsDue = true;
   if (interacting()) schedule();
+}
+
+/**
+ * The notes under the drawing: the last edit's, then one compact line per model whose full
+ * text opens on demand (a <details>). Rebuilt only when the text changes.
+ */
+export function renderNotes() {
+  const box = $('note');
+  const notes = state.notes ?? [];
+  const key = JSON.stringify([state.editNote, notes]);
+  if (box.dataset.key === key) return;
+  box.dataset.key = key;
+  box.replaceChildren();
+  if (state.editNote) {
+    const p = document.createElement('p');
+    p.className = 'edit-note';
+    p.textContent = state.editNote;
+    box.append(p);
+  }
+  for (const n of notes) {
+    const d = document.createElement('details');
+    d.className = 'model-note';
+    d.dataset.model = n.model;
+    const s = document.createElement('summary');
+    const b = document.createElement('b');
+    b.textContent = `${n.model}: `;
+    s.append(b, n.short);
+    const p = document.createElement('p');
+    p.textContent = n.text;
+    d.append(s, p);
+    box.append(d);
+  }
 }
 
 export function renderKeyStep() {

@@ -67,7 +67,7 @@ export function startSolve() {
           rec.models[o.id] = o.ms;
           rec.solveMs += o.ms || 0;
         }
-        return applyOutcomes(outcomes, mm, sys, key, quick);
+        return applyOutcomes(outcomes, mm, sys, key, quick, cold);
       },
       (e) => {
         h0 = performance.now();
@@ -78,6 +78,7 @@ export function startSolve() {
           if (en) Object.assign(en, { stale: true, staleReason: 'timed out' });
         }
         state.error = { text: `Exact: ${text}`, path: null, whole: true, reason: 'timed out' };
+        state.notes = [];
         state.cold = true;
         if (!state.firstPicture && state.fromLink) linkFailed(`the link's scenario could not be solved (${text})`);
         return false;
@@ -109,6 +110,47 @@ export function startSolve() {
     });
 }
 
+/** @param {any} mm @returns {number} the size of its loads (forces, moments, tension) */
+const loadSize = (mm) => Math.hypot(...mm.loads.flatMap((l) => [l.force[0], l.force[1], l.moment]), mm.tendon?.tension ?? 0);
+
+/**
+ * The solver's messages as the page's notes: one per model, `short` (one line) and `text`.
+ * A snap-through is only reported where the equilibrium jumped under a small change of load
+ * (a warm round, the loads within 10 % (or two key steps) of the previous round's); nothing
+ * about a model's range at zero load (there is nothing to be out of range of).
+ * @param {{ model: string, text: string }[]} notes  @param {any} mm  the mechanism solved
+ * @param {any} prev  the previous round's @param {boolean} cold
+ * @returns {{ model: string, short: string, text: string }[]}
+ */
+export function modelNotes(notes, mm, prev, cold) {
+  const size = loadSize(mm);
+  let small = !cold && !!prev && prev.loads.length === mm.loads.length;
+  if (small) {
+    const d = Math.hypot(
+      ...mm.loads.flatMap((l, i) => [l.force[0] - prev.loads[i].force[0], l.force[1] - prev.loads[i].force[1], l.moment - prev.loads[i].moment]),
+      (mm.tendon?.tension ?? 0) - (prev.tendon?.tension ?? 0),
+    );
+    small = d <= Math.max(0.1 * size, 2 * ui().forceStep);
+  }
+  const out = [];
+  for (const n of notes) {
+    const parts = n.text.split(/;\s+/).filter(Boolean);
+    const kept = parts.filter((t) => {
+      if (/^snap-through/.test(t)) return small;
+      if (/past its range|is coarse here/.test(t)) return size > 0;
+      return true;
+    });
+    if (!kept.length) continue;
+    const text = kept.join('; ');
+    const first = kept[0];
+    const short = (/^snap-through/.test(first)
+      ? 'snap-through: the equilibrium jumped'
+      : (first.startsWith(`${n.model} `) ? first.slice(n.model.length + 1).replace(/^is /, '') : first).split(/[:(]/)[0].trim()) + (kept.length > 1 ? ' …' : '');
+    out.push({ model: n.model, short, text });
+  }
+  return out;
+}
+
 export const pathOf = (text) => /^([A-Za-z_][\w.[\]]*): /.exec(text)?.[1] ?? null;
 
 /**
@@ -119,7 +161,7 @@ export const pathOf = (text) => /^([A-Za-z_][\w.[\]]*): /.exec(text)?.[1] ?? nul
  * @param {boolean} [quick]  the page's first round (the exact model alone)
  * @returns {boolean} the exact model succeeded
  */
-export function applyOutcomes(outcomes, mm, sys, key, quick = false) {
+export function applyOutcomes(outcomes, mm, sys, key, quick = false, cold = false) {
   if (sys !== state.sys) return true; // units switched meanwhile: a new cold solve is queued
   const failures = [];
   const notes = [];
@@ -166,9 +208,9 @@ export function applyOutcomes(outcomes, mm, sys, key, quick = false) {
   } else {
     state.error = null;
   }
-  const grouped = new Map();
-  for (const n of notes) grouped.set(n.text, [...(grouped.get(n.text) ?? []), n.model]);
-  if (exactOk) state.notes = [...grouped].map(([text, who]) => `${who.join(', ')}: ${text}`);
+  // the notes describe the state on screen: none while it is an error's last good picture
+  state.notes = exactOk ? modelNotes(notes, mm, state.solvedMech, cold) : [];
+  if (exactOk) state.solvedMech = mm;
   if (exactOk && !state.drag) {
     if (state.fitPending) {
       fitView({ scales: state.fitPending === 'fit+scales' });

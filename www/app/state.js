@@ -110,7 +110,10 @@ export const state = {
   drag: null, // { kind: 'pad'|'route'|'probe', index, pointerId, offset, frame }
   track: null, // { pad, target: {x, y}, framesLeft, fails }
   error: null, // { text, path, whole, reason }
-  notes: [],
+  /** @type {{ model: string, short: string, text: string }[]} */
+  notes: [], // the solver's notes on the state on screen, one per model (solve.js modelNotes)
+  /** @type {any} */
+  solvedMech: null, // the mechanism of the last good round (what a snap-through is measured from)
   editNote: null,
   inFlight: false,
   ready: false,
