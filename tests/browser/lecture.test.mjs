@@ -106,3 +106,60 @@ test('notes go with the state they describe: none beside an error', async () => 
   assert.equal(await page.locator('#message').isVisible(), false);
   assert.deepEqual(problems, []);
 });
+
+/** The tip table's x and iterations per model, the CSV's and the JSON's. */
+async function tablesAndExports() {
+  return page.evaluate(async () => {
+    const d = window.flexlabDebug;
+    const csv = await d.exportCsvText();
+    const json = d.exportJsonData();
+    const table = {};
+    for (const r of document.querySelectorAll('#table-body tr')) {
+      const id = r.id.replace('row-', '');
+      const it = /(\d+) it/.exec(r.querySelector('[data-col="state"]').textContent);
+      table[id] = { x: r.querySelector('[data-col="x"]').textContent.replace('−', '-'), it: it ? Number(it[1]) : null };
+    }
+    const lines = csv.split('\n');
+    const start = lines.findIndex((l) => l.startsWith('model,status,stable'));
+    const fromCsv = {};
+    for (const l of lines.slice(start + 1)) {
+      const c = l.split(',');
+      if (!/^(exact|scm|cc|prb|fem)$/.test(c[0])) break;
+      fromCsv[c[0]] = { x: Number(c[3]), it: Number(c[8]) };
+    }
+    const fromJson = Object.fromEntries(Object.entries(json.results).map(([k, v]) => [k, { x: v.tip?.x, it: v.iterations }]));
+    return { table, csv: fromCsv, json: fromJson };
+  });
+}
+
+test('exports agree with the table: iterations and tips, also mid-drag and after a warm re-solve at the same load', async () => {
+  await page.click('#preset-vertical-load');
+  await sweepSettled(page);
+  const check = async (when) => {
+    const { table, csv, json } = await tablesAndExports();
+    for (const [id, t] of Object.entries(table)) {
+      if (t.it == null) continue;
+      assert.equal(csv[id]?.it, t.it, `${when}: CSV iterations of ${id} = table`);
+      assert.equal(json[id]?.it, t.it, `${when}: JSON iterations of ${id} = table`);
+      const dec = (t.x.split('.')[1] ?? '').length;
+      assert.ok(Math.abs(csv[id].x - Number(t.x)) <= 0.51 * 10 ** -dec, `${when}: CSV x of ${id} ${csv[id].x} = table ${t.x}`);
+    }
+  };
+  await check('settled');
+  // a warm re-solve at the same load (a model hidden and shown again)
+  await page.uncheck('#toggle-cc');
+  await settled(page);
+  await page.check('#toggle-cc');
+  await settled(page);
+  await check('warm re-solve');
+  // mid-drag (the panel throttled)
+  const c = await centre(page, '#tip-handle');
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 8; i++) await page.mouse.move(c.x + 5 * i, c.y - 2 * i);
+  await check('mid-drag');
+  await page.mouse.up();
+  await sweepSettled(page);
+  await check('after the drag');
+  assert.deepEqual(problems, []);
+});

@@ -5,6 +5,7 @@ import { VB_H, VB_W } from '../draw.js';
 import { MODELS } from '../models.js';
 import { mechToSolver, toDisplay } from '../units.js';
 import { copyLink, getUiState, linkMessage, restoreFromHash, scheduleHash, writeHash } from './link.js';
+import { panel, renderPanel } from './panel.js';
 import { plotCurves, renderPlots, requestSweep } from './plots.js';
 import { mech, rt, state, ui } from './state.js';
 
@@ -79,8 +80,17 @@ export async function exportPng() {
   download(blob, `${exportBase()}.png`);
 }
 
+/**
+ * An export shows what the tables show: a panel update that waits (a drag throttles it) is
+ * done first, so that the tables and the exported results are of the same solve round.
+ */
+function panelNow() {
+  if (panel.pending || panel.timer || state.inputsStale) renderPanel();
+}
+
 /** Results in the units shown: tip poses, segment poses, shapes, probe compliances, sweep curves. */
 export function exportTables() {
+  panelNow();
   const sys = state.sys;
   const L = (v) => toDisplay(sys, 'length', v);
   const Cu = (v) => toDisplay(sys, 'compliance', v);
@@ -140,6 +150,7 @@ export async function exportCsv() {
 }
 
 export function exportJsonData() {
+  panelNow();
   const meta = exportMeta();
   const mm = state.shownMech ?? mech();
   const results = {};
