@@ -39,7 +39,13 @@ async function main() {
     showFrame(i);
   });
   for (const r of document.querySelectorAll('input[name="traj"]')) {
-    r.addEventListener('change', () => status('Trajectory changed: press Run.'));
+    r.addEventListener('change', () => {
+      status('Trajectory changed: press Run.');
+      // the last run's trajectory on the arm is not the one chosen now
+      stopPlay();
+      state.overlay = null;
+      draw();
+    });
   }
   let rw = 0;
   new ResizeObserver(() => {

@@ -163,3 +163,48 @@ test('exports agree with the table: iterations and tips, also mid-drag and after
   await check('after the drag');
   assert.deepEqual(problems, []);
 });
+
+test('rig: a number box and its slider always agree; a rejected value reverts with a message; a moved rod clears the last run from the arm', async () => {
+  const { context, page: p, problems: pr } = await h.newPage({ viewport: { width: 1280, height: 800 } });
+  await p.goto(`${h.url}rig.html`);
+  await p.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
+  const vals = () => p.evaluate(() => ['l01', 'l02'].map((n) => ({
+    num: Number(/** @type {HTMLInputElement} */ (document.getElementById(`${n}-num`)).value),
+    range: Number(/** @type {HTMLInputElement} */ (document.getElementById(`${n}-range`)).value),
+    msg: document.getElementById(`${n}-msg`).hidden ? '' : document.getElementById(`${n}-msg`).textContent,
+  })));
+  const [l01] = await vals();
+  assert.equal(l01.num, l01.range, 'box = slider at the start');
+  // the box and the slider accept the same range
+  const ranges = await p.evaluate(() => ['l01', 'l02'].map((n) => ['num', 'range'].map((k) => { const e = /** @type {HTMLInputElement} */ (document.getElementById(`${n}-${k}`)); return `${e.min}-${e.max}`; })));
+  for (const [a, b] of ranges) assert.equal(a, b, 'same min and max');
+  for (const bad of ['40', '-500', '1e9']) {
+    await p.fill('#l01-num', bad);
+    await p.press('#l01-num', 'Enter');
+    await p.waitForTimeout(100);
+    const [v] = await vals();
+    assert.equal(v.num, l01.num, `${bad}: the box reverts to the value used`);
+    assert.equal(v.range, l01.range, `${bad}: the slider did not move`);
+    assert.match(v.msg, /kept/, `${bad}: a message next to the field: ${v.msg}`);
+  }
+  await p.fill('#l01-num', '120');
+  await p.press('#l01-num', 'Enter');
+  await p.waitForTimeout(100);
+  const [v1] = await vals();
+  assert.equal(v1.num, 120);
+  assert.equal(v1.range, 120, 'the slider follows an accepted value');
+  assert.equal(v1.msg, '', 'the message goes with the rejected value');
+  // a run draws its trajectory on the arm; moving a rod clears it
+  await p.click('#nominal');
+  await p.check('#traj-circle');
+  await p.click('#run');
+  await p.waitForSelector('#rig [data-testid="demand-path"]', { timeout: 60000 });
+  await p.focus('#l02-range');
+  await p.keyboard.press('ArrowRight');
+  await p.waitForTimeout(150);
+  assert.equal(await p.locator('#rig [data-testid="demand-path"]').count(), 0, 'the old trajectory is gone after the rods moved');
+  const [, v2] = await vals();
+  assert.equal(v2.num, v2.range, 'l02 box follows its slider');
+  assert.deepEqual(pr, []);
+  await context.close();
+});

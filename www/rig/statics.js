@@ -77,28 +77,58 @@ export function setRods(rods, { fromUser = false, source = null } = {}) {
     if (source !== range) range.value = String(mm);
     if (source !== num) { num.value = String(+mm.toFixed(1)); num.removeAttribute('aria-invalid'); }
   }
-  if (fromUser) stopPlay({ clearCursor: true });
+  if (fromUser) {
+    stopPlay({ clearCursor: true });
+    // the last run's trajectory is not of this pose: it goes (the plots keep the run)
+    state.overlay = null;
+    for (const k of [0, 1]) if (source !== $(`l0${k + 1}-num`)) fieldMessage(k, null);
+  }
   requestSolve();
+}
+
+/** The message next to rod k's number box (null: none). @param {number} k @param {string | null} text */
+export function fieldMessage(k, text) {
+  const m = $(`l0${k + 1}-msg`);
+  if (!m) return;
+  m.hidden = !text;
+  m.textContent = text ?? '';
 }
 
 export function bindRod(k) {
   const range = $(`l0${k + 1}-range`);
   const num = $(`l0${k + 1}-num`);
+  // the box accepts what the slider can show: one range for both (rig.html's slider's)
+  num.min = range.min;
+  num.max = range.max;
+  const name = `l0${k + 1}`;
   range.addEventListener('input', () => {
     const rods = state.rods.slice();
     rods[k] = Number(range.value) / MM;
     setRods(rods, { fromUser: true, source: range });
   });
-  const fromNum = () => {
+  /** @param {boolean} commit  the edit is over (change): a rejected value reverts */
+  const fromNum = (commit) => {
     const v = Number(num.value);
     const ok = num.value.trim() !== '' && Number.isFinite(v) && v >= Number(num.min) && v <= Number(num.max);
-    num.setAttribute('aria-invalid', ok ? 'false' : 'true');
-    if (!ok) return;
+    if (!ok) {
+      const kept = +(state.rods[k] * MM).toFixed(1);
+      const why = num.value.trim() === '' || !Number.isFinite(v) ? 'is not a number' : `is outside ${num.min}–${num.max} mm`;
+      if (commit) {
+        fieldMessage(k, `${name} = ${num.value.trim() || '(empty)'} ${why}: kept ${kept} mm.`);
+        num.value = String(kept);
+        num.removeAttribute('aria-invalid');
+      } else {
+        num.setAttribute('aria-invalid', 'true');
+        fieldMessage(k, `${name} ${why} (${num.min}–${num.max} mm); ${kept} mm is still used.`);
+      }
+      return;
+    }
+    num.setAttribute('aria-invalid', 'false');
+    fieldMessage(k, null);
     const rods = state.rods.slice();
     rods[k] = v / MM;
     setRods(rods, { fromUser: true, source: num });
   };
-  num.addEventListener('input', fromNum);
-  num.addEventListener('change', fromNum);
+  num.addEventListener('input', () => fromNum(false));
+  num.addEventListener('change', () => fromNum(true));
 }
-
