@@ -22,7 +22,7 @@ import { installModelCss } from './models.js';
 import { DEFAULT_PRESET, presetById } from './presets.js';
 import { createSolver } from './solver.js';
 import { applyTheme, effectiveTheme, wireThemeSelect } from './theme.js';
-import { applyPreset, buildLegend, buildPresets, syncEllipseSlider, updateUnitLabels, wireView } from './app/controls.js';
+import { applyModelOptions, applyPreset, buildLegend, buildPresets, syncEllipseSlider, updateUnitLabels, wireView } from './app/controls.js';
 import { drawingSvg, exportJsonData, exportTables, loadExport, wireShare } from './app/exports.js';
 import { wireHandles } from './app/handles.js';
 import { announce, edit, wireLoadInputs, wireTendon } from './app/inputs.js';
@@ -76,6 +76,7 @@ async function main() {
   if (!PLOTS_ON) $('plots').hidden = true;
   updateUnitLabels();
   syncEllipseSlider();
+  applyModelOptions();
   try {
     rt.solver = await solverP;
   } catch (e) {

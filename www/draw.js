@@ -90,6 +90,9 @@ export function createView(svg) {
   const gTips = el('g', { class: 'tips' }, gScene);
   const gProbes = el('g', { class: 'probe-marks', 'aria-hidden': 'true' }, gScene);
   const probeMarks = [];
+  // the exact ellipses' axis ratios (one label per probe, beyond the far end of the major axis)
+  const gEllLabels = el('g', { class: 'ellipse-labels', 'aria-hidden': 'true' }, gScene);
+  const ellLabels = [];
   const parts = {};
   for (const m of MODELS) {
     parts[m.id] = {
@@ -173,6 +176,7 @@ export function createView(svg) {
     svg.style.setProperty('--k', k);
     set(gLabels, { 'font-size': n2(12 * k) });
     set(gLoads, { 'font-size': n2(13 * k) });
+    set(gEllLabels, { 'font-size': n2(12 * k) });
     for (const m of MODELS) set(parts[m.id].tip, { r: n2(3.5 * k) });
     for (const h of [...padHandles, ...routeHandles, ...probeHandles]) sizeHandle(h);
     if (units) drawGrid(units);
@@ -329,7 +333,8 @@ export function createView(svg) {
    *   pads: [{ anchor: [x, y], angle, load: {force, moment} | null, selected, forceLabel,
    *            momentLabel, id, label }],
    *   editPoints: bool, route: [[x, y]] (exact), probes: [[x, y]] (exact), drag: {kind, index} | null,
-   *   labelsDue: bool (during a drag: update the handles' accessible labels in this frame)
+   *   labelsDue: bool (during a drag: update the handles' accessible labels in this frame),
+   *   ellipseMode: 'true' | 'sqrt' | 'off' (true scale, square-root scale, hidden)
    * }
    */
   function render(frame) {
@@ -352,11 +357,15 @@ export function createView(svg) {
     show(bones, !!bd);
 
     const nProbes = frame.mech.probes.length;
+    const mode = frame.ellipseMode ?? 'true';
+    /** @type {{ x: number, y: number, anchor: string, text: string }[]} */
+    const ratioLabels = [];
     for (const m of MODELS) {
       const p = parts[m.id];
       const entry = frame.models[m.id];
       const visible = !!(frame.visible[m.id] && entry && entry.nd);
-      for (const e of [p.path, p.ellGroup, p.tip]) show(e, visible);
+      for (const e of [p.path, p.tip]) show(e, visible);
+      show(p.ellGroup, visible && mode !== 'off');
       p.path.classList.toggle('stale', !!(entry && entry.stale));
       p.path.classList.toggle('unstable', !!(entry && entry.nd && entry.nd.stable === false));
       syncList(p.ellipses, visible ? Math.min(nProbes, entry.nd.probes.length) : p.ellipses.length, (j) =>
@@ -376,8 +385,26 @@ export function createView(svg) {
         const ok = pr?.position && ell && [ell.major, ell.minor, ell.angle].every(Number.isFinite);
         show(e, ok);
         if (!ok) return;
-        const rx = Math.abs(ell.major) * frame.ellipseScale * S;
-        const ry = Math.abs(ell.minor) * frame.ellipseScale * S;
+        // true scale: the displacement δ = C f itself; √ scale: a drawn radius √(δ L) (L = 1:
+        // the drawing is in L), so that a thin ellipse's minor axis shows (the ratio is printed)
+        const dMaj = Math.abs(ell.major) * frame.ellipseScale, dMin = Math.abs(ell.minor) * frame.ellipseScale;
+        const rx = (mode === 'sqrt' ? Math.sqrt(dMaj) : dMaj) * S;
+        const ry = (mode === 'sqrt' ? Math.sqrt(dMin) : dMin) * S;
+        if (m.id === 'exact' && mode !== 'off') {
+          const ratio = Math.abs(ell.minor) > 1e-9 * Math.abs(ell.major) ? Math.abs(ell.major / ell.minor) : Infinity;
+          const ca = Math.cos(ell.angle), sa = Math.sin(ell.angle);
+          const cx = sx(pr.position[0]), cy = sy(pr.position[1]);
+          // beyond the upper end of the major axis (the axis names and ticks are at the bottom and
+          // the left; the text runs away from the ellipse), 10 px clear of its stroke
+          const sgn = sa > 1e-9 || (Math.abs(sa) <= 1e-9 && ca > 0) ? 1 : -1;
+          const r = Math.min(rx, 40 * VB_W) + 10 * k;
+          ratioLabels.push({
+            x: cx + sgn * ca * r,
+            y: cy - sgn * sa * r - 6 * k,
+            anchor: sgn * ca < -0.2 ? 'end' : sgn * ca > 0.2 ? 'start' : 'middle',
+            text: !Number.isFinite(ratio) ? 'minor : major = 0 (a line)' : `minor : major = 1 : ${ratio < 100 ? ratio.toPrecision(2) : Math.round(ratio)}${mode === 'sqrt' ? ` (drawn 1 : ${Math.sqrt(ratio).toPrecision(2)})` : ''}`,
+          });
+        }
         // keep degenerate (rank-1: minor = 0) ellipses visible as a thin line
         set(e, {
           rx: n2(Math.min(Math.max(rx, 0.6 * k), 40 * VB_W)),
@@ -388,6 +415,14 @@ export function createView(svg) {
         e.classList.toggle('degenerate', Math.abs(ell.minor) <= 1e-6 * Math.abs(ell.major));
       });
     }
+
+    syncList(ellLabels, ratioLabels.length, () => el('text', { class: 'ellipse-label' }, gEllLabels));
+    ellLabels.forEach((t, j) => {
+      const q = ratioLabels[j];
+      // (kept inside the window, above the x tick labels)
+      set(t, { x: n2(Math.max(4, Math.min(VB_W - 4, q.x))), y: n2(Math.max(14 * k, Math.min(VB_H - 30 * k, q.y))), 'text-anchor': q.anchor, 'dominant-baseline': 'central' });
+      if (t.textContent !== q.text) t.textContent = q.text;
+    });
 
     // tendon of the exact model
     const td = ex?.nd?.tendon;

@@ -116,6 +116,21 @@ export function sanitiseUi(obj, defaults, known) {
     if (!THEMES.includes(obj.theme)) notes.push(`unknown theme ${JSON.stringify(obj.theme)} ignored`);
     else ui.theme = obj.theme;
   }
+  if ('modelOptions' in obj) {
+    const mo = obj.modelOptions;
+    if (!isObj(mo)) throw new Error('modelOptions: must be an object');
+    const int = (v, lo, hi, what) => {
+      if (!Number.isInteger(v) || v < lo || v > hi) throw new Error(`${what}: must be a whole number from ${lo} to ${hi}`);
+      return v;
+    };
+    ui.modelOptions = structuredClone(defaults.modelOptions);
+    if (isObj(mo.scm) && 'modes' in mo.scm) ui.modelOptions.scm.modes = int(mo.scm.modes, 1, 12, 'modelOptions.scm.modes');
+    if (isObj(mo.fem) && 'elements' in mo.fem) ui.modelOptions.fem.elements = int(mo.fem.elements, 1, 256, 'modelOptions.fem.elements');
+  }
+  if ('ellipses' in obj) {
+    if (!['true', 'sqrt', 'off'].includes(obj.ellipses)) notes.push(`unknown ellipse display ${JSON.stringify(obj.ellipses)} ignored`);
+    else ui.ellipses = obj.ellipses;
+  }
   if ('plots' in obj) {
     if (!isObj(obj.plots)) throw new Error('plots: must be an object');
     ui.plots = { ...defaults.plots };

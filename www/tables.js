@@ -41,13 +41,15 @@ export function axisDiff(a, b) {
 
 /**
  * Is a model's equilibrium on another branch than the exact one's: tip angles more than π
- * apart (wound up differently) or tips more than half a length apart (another equilibrium)?
+ * apart (wound up differently)?
  * @param {any} nd  a model's result (nondim) @param {any} ex  the exact model's
  */
 export function otherBranch(nd, ex) {
   const a = nd?.tip, b = ex?.tip;
   if (!a || !b || nd === ex) return false;
-  return Math.abs(a.angle - b.angle) > Math.PI || Math.hypot(a.x - b.x, a.y - b.y) > 0.5;
+  // (a tip far from the exact one is not enough: PRB's finger under a tendon is far off on the
+  // same branch, too stiff; a winding that differs by more than half a turn is another branch)
+  return Math.abs(a.angle - b.angle) > Math.PI;
 }
 
 /** @param {any} entry @param {boolean} visible @param {any} [ex] the exact result (nondim) */
@@ -56,9 +58,9 @@ export function stateCell(entry, visible, ex) {
   if (!entry?.nd) return { icon: '⚠', text: visible ? 'no result' : 'hidden, not solved', cls: visible ? 'bad' : 'muted' };
   if (entry.stale) return { icon: '⚠', text: `${entry.staleReason ?? 'failed'}, last good shown`, cls: 'bad' };
   if (entry.nd.stable === false) return { icon: '⚠', text: 'UNSTABLE', cls: 'bad' };
-  const branch = otherBranch(entry.nd, ex) ? ' · ⑂ other branch than exact' : '';
+  const branch = otherBranch(entry.nd, ex) ? ' · ≠ other branch than exact' : '';
   const ms = Number.isFinite(entry.ms) ? ` · ${entry.ms < 0.01 ? '<0.01' : entry.ms < 1 ? entry.ms.toFixed(2) : entry.ms.toFixed(1)} ms` : '';
-  return { icon: branch ? '⑂' : '✓', text: `stable · ${entry.nd.iterations ?? '?'} it${ms}${branch}`, cls: branch ? 'bad' : 'good' };
+  return { icon: branch ? '≠' : '✓', text: `stable · ${entry.nd.iterations ?? '?'} it${ms}${branch}`, cls: branch ? 'bad' : 'good' };
 }
 
 // writes only when the value changes (an unchanged write still invalidates style and layout)
@@ -83,6 +85,11 @@ export function renderTipTable(body, { sys, models, visible }) {
         '<td data-col="x"></td><td data-col="y"></td><td data-col="angle"></td>' +
         '<td data-col="dr"></td><td data-col="dtheta"></td><td data-col="state"></td>';
       body.appendChild(row);
+    }
+    const th = row.querySelector('th');
+    if (th.lastChild?.textContent !== m.short) {
+      th.lastChild.textContent = m.short;
+      th.title = m.title;
     }
     const e = models[m.id];
     const nd = e?.nd;
@@ -117,7 +124,7 @@ export function renderTipTable(body, { sys, models, visible }) {
 /** probeLabels: one label per probe ("Pad 1 · segment 1 at (−1.5, 0.3) L"). */
 export function renderComplianceTable(body, { sys, models, visible, probeLabels }) {
   const nProbes = probeLabels.length;
-  const sigKey = `${nProbes}`;
+  const sigKey = `${nProbes}|${MODELS.map((m) => m.short).join(',')}`;
   if (body.dataset.sig !== sigKey) {
     body.dataset.sig = sigKey;
     let html = '';

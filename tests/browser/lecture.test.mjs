@@ -2,7 +2,7 @@
 // Debian chromium via playwright-core (harness.mjs). Run: node --test lecture.test.mjs
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { openBrowser, ready, settled, sweepSettled, centre } from './harness.mjs';
+import { openBrowser, ready, settled, sweepSettled, centre, frames } from './harness.mjs';
 
 let h;
 let page;
@@ -207,4 +207,64 @@ test('rig: a number box and its slider always agree; a rejected value reverts wi
   assert.equal(v2.num, v2.range, 'l02 box follows its slider');
   assert.deepEqual(pr, []);
   await context.close();
+});
+
+test('model settings on the main page: SCM modes, FEM elements, ellipse display (true, √ with the axis ratio, hidden)', async () => {
+  await page.click('#preset-vertical-load');
+  await settled(page);
+  const setOpt = async (id, v) => {
+    await page.fill(`#opt-${id}`, String(v));
+    await page.press(`#opt-${id}`, 'Enter');
+    await settled(page);
+  };
+  await setOpt('scm', 6);
+  await setOpt('fem', 32);
+  assert.match(await page.locator('#row-scm th').innerText(), /SCM-6/);
+  assert.match(await page.locator('#row-fem th').innerText(), /FEM-32/);
+  assert.match(await page.locator('#legend').innerText(), /SCM-6[\s\S]*FEM-32/);
+  const q = await page.evaluate(() => ({ scm: window.flexlabDebug.state.models.scm.raw.state.q.length, fem: window.flexlabDebug.state.models.fem.raw.state.q.length }));
+  assert.deepEqual(q, { scm: 6, fem: 32 }, 'the solves use the settings');
+  // out of range: reverts, says so next to the field
+  await setOpt('scm', 99);
+  assert.equal(await page.inputValue('#opt-scm'), '6');
+  assert.match(await page.locator('#opt-scm-msg').innerText(), /1 to 12: kept 6/);
+  // kept in the link
+  const u = await page.evaluate(() => window.flexlabDebug.getUiState());
+  assert.deepEqual(u.modelOptions, { scm: { modes: 6 }, fem: { elements: 32 } });
+  // ellipses: true scale, then √ scale (the exact one's minor axis visibly larger, its ratio printed), then hidden
+  const ry = () => page.$eval('#ellipse-exact-0', (e) => Number(e.getAttribute('ry')));
+  const ry0 = await ry();
+  await page.selectOption('#ellipse-mode', 'sqrt');
+  await frames(page);
+  assert.ok((await ry()) > 5 * ry0, `√ scale shows the minor axis: ${ry0} -> ${await ry()}`);
+  const label = await page.locator('#view .ellipse-label').first().textContent();
+  assert.match(label, /minor : major = 1 : \d+ \(drawn 1 : [\d.]+\)/);
+  assert.match(await page.locator('#ellipse-mode-help').innerText(), /Square-root scale/);
+  await page.selectOption('#ellipse-mode', 'off');
+  await frames(page);
+  assert.equal(await page.locator('#ellipse-exact').isVisible(), false, 'ellipses hidden');
+  assert.equal(await page.locator('#view .ellipse-label').count(), 0, 'no ratio label without ellipses');
+  await page.selectOption('#ellipse-mode', 'true');
+  await setOpt('scm', 3);
+  await setOpt('fem', 16);
+  assert.match(await page.locator('#row-scm th').innerText(), /SCM-3/);
+  assert.deepEqual(problems, []);
+});
+
+test('a model wound up differently from exact (tip angles > π apart) is flagged in the table and on the drawing', async () => {
+  await page.click('#preset-vertical-load');
+  await settled(page);
+  await typeLoad('fy', 0);
+  await typeLoad('m', 8);
+  const angles = await page.evaluate(() => Object.fromEntries(Object.entries(window.flexlabDebug.state.models).map(([k, v]) => [k, v.nd?.tip?.angle])));
+  for (const id of ['scm', 'cc', 'prb', 'fem']) {
+    const far = Math.abs(angles[id] - angles.exact) > Math.PI;
+    assert.equal(await page.locator(`#badges [data-testid="branch-${id}"]`).count(), far ? 1 : 0, `${id} (${angles[id]} vs ${angles.exact}) flagged on the drawing iff > π apart`);
+    assert.equal(/other branch/.test(await page.locator(`#row-${id} [data-col="state"]`).innerText()), far, `${id} flagged in the table iff > π apart`);
+  }
+  assert.ok(Object.values(angles).some((a) => Math.abs(a - angles.exact) > Math.PI), `one model is > π off at m = 8: ${JSON.stringify(angles)}`);
+  await typeLoad('m', 0);
+  await typeLoad('fy', 2);
+  assert.equal(await page.locator('#badges [data-testid^="branch-"]').count(), 0, 'no flag at a small load');
+  assert.deepEqual(problems, []);
 });

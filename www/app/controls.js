@@ -10,7 +10,7 @@ import { renderPanel } from './panel.js';
 import { render } from './picture.js';
 import { renderPlots } from './plots.js';
 import { startSolve } from './solve.js';
-import { LOAD_KEYS, keyStepFor, rt, state, ui } from './state.js';
+import { LOAD_KEYS, MODEL_SETTINGS, keyStepFor, rt, state, ui } from './state.js';
 import { fitView } from './world.js';
 import * as M from '../mechanism.js';
 
@@ -25,7 +25,7 @@ export function buildLegend() {
     label.innerHTML =
       `<input type="checkbox" id="toggle-${m.id}" data-testid="toggle-${m.id}" checked>` +
       `<svg class="legend-swatch" viewBox="0 0 32 12" aria-hidden="true"><line x1="1" y1="6" x2="31" y2="6" class="shape m-${m.id}"/></svg>` +
-      `<span>${m.label}</span>`;
+      `<span class="legend-label">${m.label}</span>`;
     box.appendChild(label);
     const cb = label.querySelector('input');
     if (m.id === 'exact') cb.title = 'The exact model is always solved (it is the reference); this only hides it';
@@ -129,7 +129,75 @@ export function syncEllipseSlider() {
   updateEllipseOut();
 }
 
+/**
+ * The model settings of the UI state into the models' definitions (the options every solve
+ * and sweep sends, the labels every table, legend and plot shows) and the fields.
+ */
+export function applyModelOptions() {
+  for (const [id, st] of Object.entries(MODEL_SETTINGS)) {
+    const m = MODELS.find((x) => x.id === id);
+    const n = ui().modelOptions[id][st.key];
+    m.options = { [st.key]: n };
+    m.short = m.label = st.label(n);
+    m.title = st.title(n);
+    const lab = document.querySelector(`.legend-item.m-${id} .legend-label`);
+    if (lab && lab.textContent !== m.label) lab.textContent = m.label;
+    const inp = /** @type {HTMLInputElement} */ ($(`opt-${id}`));
+    if (inp && !(document.activeElement === inp && inp.dataset.editing === '1')) inp.value = String(n);
+  }
+  const sel = /** @type {HTMLSelectElement} */ ($('ellipse-mode'));
+  if (sel && sel.value !== ui().ellipses) sel.value = ui().ellipses;
+  renderEllipseHelp();
+}
+
+/** What the ellipses drawn are (under the View controls). */
+export function renderEllipseHelp() {
+  const t = {
+    true: 'True scale: each ellipse is the displacement C·f of its probe point for every probe force f of the size set above.',
+    sqrt: 'Square-root scale: the drawn radius is √(δ·L) for a displacement δ = C·f, so a thin ellipse\'s minor axis shows; the exact model\'s true axis ratio is printed next to it (and the drawn one).',
+    off: 'Ellipses hidden (the compliance table still lists them).',
+  }[ui().ellipses] ?? '';
+  const e = $('ellipse-mode-help');
+  if (e && e.textContent !== t) e.textContent = t;
+}
+
 export function wireView() {
+  for (const [id, st] of Object.entries(MODEL_SETTINGS)) {
+    const inp = /** @type {HTMLInputElement} */ ($(`opt-${id}`));
+    const msg = $(`opt-${id}-msg`);
+    inp.addEventListener('input', () => {
+      inp.dataset.editing = '1';
+    });
+    inp.addEventListener('change', () => {
+      delete inp.dataset.editing;
+      const v = Number(inp.value);
+      const ok = inp.value.trim() !== '' && Number.isInteger(v) && v >= st.min && v <= st.max;
+      const cur = ui().modelOptions[id][st.key];
+      if (!ok) {
+        msg.hidden = false;
+        msg.textContent = `${inp.value.trim() || '(empty)'} is not a whole number from ${st.min} to ${st.max}: kept ${cur}.`;
+        inp.value = String(cur);
+        return;
+      }
+      msg.hidden = true;
+      msg.textContent = '';
+      if (v === cur) return;
+      ui().modelOptions[id][st.key] = v;
+      applyModelOptions();
+      state.cold = true;
+      renderPanel();
+      renderPlots();
+      requestSolve();
+      announce(`${st.label(v)}: solving`);
+    });
+  }
+  $('ellipse-mode').addEventListener('change', (ev) => {
+    const v = /** @type {HTMLSelectElement} */ (ev.target).value;
+    if (!['true', 'sqrt', 'off'].includes(v)) return;
+    ui().ellipses = v;
+    renderEllipseHelp();
+    render();
+  });
   document.querySelectorAll('input[name="units"]').forEach((/** @type {HTMLInputElement} */ r) => {
     r.addEventListener('change', () => {
       if (!r.checked) return;

@@ -52,6 +52,7 @@ export function render() {
     undeformed: M.undeformedPoses(mm),
     visible: ui().visible,
     ellipseScale: ui().ellipseScale,
+    ellipseMode: ui().ellipses,
     forceScale: ui().forceScale,
     momentRange: 20 * Math.PI * ui().forceStep,
     models: state.models,
@@ -83,7 +84,7 @@ export function renderBadges() {
     if (!e?.nd || !ui().visible[m.id]) continue;
     if (e.stale) out.push(`<span class="badge bad">⚠ ${m.short}: ${e.staleReason ?? 'failed'}, last good shape</span>`);
     else if (e.nd.stable === false) out.push(`<span class="badge bad">⚠ ${m.short}: unstable equilibrium</span>`);
-    else if (m.id !== 'exact' && otherBranch(e.nd, state.models.exact?.nd)) out.push(`<span class="badge bad" data-testid="branch-${m.id}">⑂ ${m.short}: on another branch than exact</span>`);
+    else if (m.id !== 'exact' && otherBranch(e.nd, state.models.exact?.nd)) out.push(`<span class="badge bad" data-testid="branch-${m.id}">≠ ${m.short}: on another branch than exact</span>`);
   }
   const ex = state.models.exact;
   if (ex?.nd && !ex.stale && ex.nd.stable !== false) out.unshift('<span class="badge good">exact: stable</span>');

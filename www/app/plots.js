@@ -96,7 +96,7 @@ export function requestSweep() {
   const pads = M.padList(mm).map((p) => ({ segment: p.point.segment, at: [...p.point.at] }));
   const models = MODELS.filter((m) => m.id === 'exact' || ui().visible[m.id]);
   const { lambdas, i0 } = lambdaGrid();
-  const key = JSON.stringify([sys.id, mm, lambdas.length, models.map((m) => m.id)]);
+  const key = JSON.stringify([sys.id, mm, lambdas.length, models.map((m) => m.id), ui().modelOptions]);
   const jobs = models.map((m) => {
     const e = state.models[m.id];
     const ok = e?.raw && !e.stale && !e.outdated;

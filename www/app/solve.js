@@ -15,7 +15,8 @@ import * as M from '../mechanism.js';
 
 // ---------------------------------------------------------------- solve
 
-export const modelKey = () => `${state.sys.id}|${M.structureKey(mech())}`;
+// (a warm start needs the same coordinates: the SCM modes and FEM elements are part of the key)
+export const modelKey = () => `${state.sys.id}|${M.structureKey(mech())}|${ui().modelOptions.scm.modes}|${ui().modelOptions.fem.elements}`;
 
 /**
  * Start one solve round (every shown model once, the exact always, first) for the requested

@@ -24,6 +24,8 @@ import * as M from '../mechanism.js';
  * @property {boolean} editPoints
  * @property {string} theme  'auto' | 'light' | 'dark'
  * @property {{ open: boolean, lambdaMax: number }} plots
+ * @property {{ scm: { modes: number }, fem: { elements: number } }} modelOptions  SCM modes, FEM elements
+ * @property {string} ellipses  'true' (true scale) | 'sqrt' (square-root scale) | 'off'
  */
 /**
  * @typedef {object} ModelEntry  one model's last result
@@ -62,6 +64,11 @@ export const rt = {
 };
 
 export const LOAD_KEYS = ['fx', 'fy', 'm'];
+/** The model settings the page offers: option, label, bounds (the solver's: src/scm.rs, src/fem.rs). */
+export const MODEL_SETTINGS = {
+  scm: { key: 'modes', min: 1, max: 12, label: (n) => `SCM-${n}`, title: (n) => `Smooth curvature model, ${n} curvature mode${n === 1 ? '' : 's'} per flexure (paper 001)` },
+  fem: { key: 'elements', min: 1, max: 256, label: (n) => `FEM-${n}`, title: (n) => `${n} rigid element${n === 1 ? '' : 's'} with rotational springs per flexure` },
+};
 export const INPUT_QUANTITY = { fx: 'force', fy: 'force', m: 'moment' };
 export const SOLVE_TIMEOUT_MS = 5000;
 
@@ -86,6 +93,8 @@ export function defaultUi() {
     editPoints: false, // drag routing points and probes instead of loads
     theme: storedTheme(), // 'auto' (system) | 'light' | 'dark'
     plots: { open: true, lambdaMax: 1.5 }, // load sweep: λ ∈ [0, lambdaMax] times the current loads
+    modelOptions: { scm: { modes: 3 }, fem: { elements: 16 } }, // the SCM and FEM variants solved
+    ellipses: 'true', // compliance ellipses: 'true' scale | 'sqrt' scale | 'off'
   };
 }
 
