@@ -29,6 +29,7 @@ import { announce, edit, wireLoadInputs, wireTendon } from './app/inputs.js';
 import { copyLink, getUiState, restoreFromHash, scheduleHash, setUiState, writeHash } from './app/link.js';
 import { observeVisibility, renderPanel } from './app/panel.js';
 import { render } from './app/picture.js';
+import { ramping, startRamp, stopRamp, wirePresentation } from './app/present.js';
 import { plotCurves, plotsLoad, sweep } from './app/plots.js';
 import { PLOTS_ON, SOLVE_TIMEOUT_MS, mech, rt, state, ui } from './app/state.js';
 import * as M from './mechanism.js';
@@ -66,6 +67,7 @@ async function main() {
   wireHandles();
   wireView();
   wireShare();
+  wirePresentation();
   applyTheme(ui().theme, { remember: false });
   rt.themeSelect = wireThemeSelect($('theme'), (t) => {
     ui().theme = t;
@@ -106,6 +108,7 @@ async function main() {
     exportSvgText: drawingSvg, // (async: export.js loads on first use)
     exportCsvText: async () => (await loadExport()).toCSV([], exportTables()),
     exportJsonData,
+    ramp: { start: startRamp, stop: stopRamp, playing: ramping },
   });
   state.ready = true;
   if (!restoreFromHash()) applyPreset(presetById(DEFAULT_PRESET), { now: true });

@@ -172,7 +172,8 @@ export function createView(svg) {
     if (!w || !h) return;
     inv = null;
     // with "meet" the scale is the smaller ratio
-    k = Math.max(VB_W / w, VB_H / h);
+    // (full screen, the presentation mode: type, handles and markers 1.6× larger)
+    k = Math.max(VB_W / w, VB_H / h) * (document.fullscreenElement?.contains(svg) ? 1.6 : 1);
     svg.style.setProperty('--k', k);
     set(gLabels, { 'font-size': n2(12 * k) });
     set(gLoads, { 'font-size': n2(13 * k) });

@@ -268,3 +268,56 @@ test('a model wound up differently from exact (tip angles > π apart) is flagged
   assert.equal(await page.locator('#badges [data-testid^="branch-"]').count(), 0, 'no flag at a small load');
   assert.deepEqual(problems, []);
 });
+
+test('presentation: the load ramp goes from zero to the load set and back, solved warm; shortcuts help on ?; full screen on F', async () => {
+  await page.click('#preset-vertical-load');
+  await sweepSettled(page);
+  const fy0 = await page.inputValue('#in-fy');
+  const tip0 = await page.locator('#row-exact td[data-col="x"]').innerText();
+  const rounds0 = await page.evaluate(() => window.flexlabDebug.stats.solveRounds);
+  await page.click('#play-ramp');
+  assert.equal(await page.getAttribute('#play-ramp', 'aria-pressed'), 'true');
+  // sample the exact model's load along the ramp
+  const samples = await page.evaluate(() => new Promise((resolve) => {
+    const out = [];
+    const t0 = performance.now();
+    const tick = () => {
+      const l = window.flexlabDebug.state.shownMech.loads[0];
+      out.push(Math.hypot(l.force[0], l.force[1]));
+      if (performance.now() - t0 < 5400 && window.flexlabDebug.ramp.playing()) requestAnimationFrame(tick);
+      else resolve(out);
+    };
+    tick();
+  }));
+  await settled(page);
+  const peak = Math.max(...samples);
+  const iPeak = samples.indexOf(peak);
+  assert.ok(samples.slice(0, 5).some((v) => v < 0.3), `starts near zero: ${samples.slice(0, 5)}`);
+  assert.ok(peak > 1.8 && peak <= 2 + 1e-9, `reaches the load set (α = 2): ${peak}`);
+  assert.ok(samples.slice(iPeak).some((v) => v < 0.5), 'and comes back down');
+  const rounds = (await page.evaluate(() => window.flexlabDebug.stats.solveRounds)) - rounds0;
+  assert.ok(rounds > 20, `solved along the ramp: ${rounds} rounds`);
+  assert.equal(await page.getAttribute('#play-ramp', 'aria-pressed'), 'false', 'stopped at the end');
+  assert.equal(await page.inputValue('#in-fy'), fy0, 'the load set is back');
+  assert.equal(await page.locator('#row-exact td[data-col="x"]').innerText(), tip0, 'and its picture');
+  assert.equal(await page.locator('#message').isVisible(), false, 'no error along the ramp');
+  // the shortcuts: ? opens the list, Escape closes it
+  await page.locator('body').click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('?');
+  assert.equal(await page.locator('#help').isVisible(), true, '? opens the shortcut list');
+  assert.match(await page.locator('#help').innerText(), /P[\s\S]*load ramp[\s\S]*F[\s\S]*full screen/i);
+  await page.keyboard.press('Escape');
+  assert.equal(await page.locator('#help').isVisible(), false, 'Escape closes it');
+  // F: the drawing full screen (where the browser allows it)
+  await page.keyboard.press('f');
+  await page.waitForTimeout(300);
+  const fs = await page.evaluate(() => document.fullscreenElement?.id ?? null);
+  if (fs) {
+    assert.equal(fs, 'figure', 'the drawing is full screen');
+    assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'true');
+    await page.keyboard.press('f');
+    await page.waitForTimeout(300);
+    assert.equal(await page.evaluate(() => document.fullscreenElement), null);
+  }
+  assert.deepEqual(problems, []);
+});

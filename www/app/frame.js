@@ -2,6 +2,7 @@
 // The frame loop: at most one solve round per animation frame, the drag tracking step, the
 // drawing.
 import { padLoad } from './pads.js';
+import { rampStep } from './present.js';
 import { flushDeferred } from './panel.js';
 import { render } from './picture.js';
 import { startSolve } from './solve.js';
@@ -20,6 +21,7 @@ export function frame() {
   if (!state.ready) return;
   if (!state.inFlight && rt.solver) {
     if (state.track) trackStep();
+    rampStep();
     if (state.dirty) {
       state.dirty = false;
       startSolve();
