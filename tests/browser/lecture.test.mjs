@@ -198,7 +198,8 @@ test('rig: a number box and its slider always agree; a rejected value reverts wi
   await p.click('#nominal');
   await p.check('#traj-circle');
   await p.click('#run');
-  await p.waitForSelector('#rig [data-testid="demand-path"]', { timeout: 60000 });
+  await p.waitForFunction(() => document.querySelector('#run-status').textContent.startsWith('Done'), null, { timeout: 60000 });
+  await p.waitForSelector('#rig [data-testid="demand-path"]', { timeout: 10000 });
   await p.focus('#l02-range');
   await p.keyboard.press('ArrowRight');
   await p.waitForTimeout(150);
