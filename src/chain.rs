@@ -516,7 +516,8 @@ struct ExactEval {
     cantilever_stable: Vec<bool>,
     /// Each flexure's base curvature (non-dimensional).
     base_kappa: Vec<f64>,
-    /// Wrench mode: multiple-shooting Newton iterations this evaluation took.
+    /// Work this evaluation took: shots (shooting mode) or multiple-shooting segment
+    /// integrations (wrench mode).
     work: usize,
     /// ∂g_e/∂p_e (user units per non-dimensional p).
     jp: Vec<Matrix3<f64>>,
@@ -552,6 +553,7 @@ impl Chain {
                 let (k0, a, b) = (p[3 * e], p[3 * e + 1], p[3 * e + 2]);
                 // Record the shape: the last evaluation's shots draw the solution.
                 let shot = shoot(k0, a, b, true).ok()?;
+                work += 1;
                 cantilever_stable.push(shot.conjugate_free && shot.d(1, 0) > 0.0);
                 base_kappa.push(k0);
                 (linearise(f, &shot, a, b), shot)
@@ -871,6 +873,11 @@ impl Chain {
             let mut path = ExactChain {
                 chain: self,
                 iters: 0,
+                budget: if counts.is_some() {
+                    WRENCH_CHAIN_BUDGET
+                } else {
+                    EXACT_CHAIN_BUDGET
+                },
             };
             let zero = vec![0.0; n];
             if let Some(rest) = self.exact_eval(&zero, 0.0, &self.rest_nodes()) {
@@ -1034,8 +1041,10 @@ fn wrench_flexure(
 ) -> Option<(Vec<f64>, multishoot::System)> {
     let load = [TipLoad::at_tip(p[0], p[1], p[2])];
     let tol = 1e-11 * (1.0 + p[0].hypot(p[1]) + p[2].abs());
-    *work += 1;
-    multishoot::newton(z0, &load, tol, work)
+    let mut iters = 1;
+    let out = multishoot::newton(z0, &load, tol, &mut iters);
+    *work += iters * z0.len().div_ceil(2);
+    out
 }
 
 /// The linearisation of a flexure solved under its tip wrench p (wrench mode): g, ∂g/∂p =
@@ -1130,6 +1139,8 @@ impl Chain {
 struct ExactChain<'a> {
     chain: &'a Chain,
     iters: usize,
+    /// [`EXACT_CHAIN_BUDGET`], or [`WRENCH_CHAIN_BUDGET`] in wrench mode.
+    budget: usize,
 }
 
 impl follow::Path for ExactChain<'_> {
@@ -1157,7 +1168,14 @@ impl follow::Path for ExactChain<'_> {
             Some((b, lb)) if l0 > lb => {
                 let w = (l1 - l0) / (l0 - lb);
                 let p = from.0.iter().zip(&b.0).map(|(a, b)| a + w * (a - b));
-                (p.collect(), from.1.clone())
+                let mut ev = from.1.clone();
+                // Wrench mode: the flexures' nodes extrapolated alike.
+                for (z, zb) in ev.nodes.iter_mut().zip(&b.1.nodes) {
+                    for (v, vb) in z.iter_mut().zip(zb) {
+                        *v += w * (*v - vb);
+                    }
+                }
+                (p.collect(), ev)
             }
             _ => from.clone(),
         }
@@ -1189,10 +1207,14 @@ impl follow::Path for ExactChain<'_> {
         None
     }
     fn exhausted(&self) -> bool {
-        self.iters > EXACT_CHAIN_BUDGET
+        self.iters > self.budget
     }
 }
 
-/// Most Newton iterations the exact chain may spend following the load from rest (a chain
-/// wound several turns takes a few hundred steps of at most [`follow::MAX_CHANGE`]).
-const EXACT_CHAIN_BUDGET: usize = 50_000;
+/// Most work (flexure shots, or multiple-shooting segment integrations) the exact chain may
+/// spend following the load from rest, bounding the time of a hopeless load (a chain wound
+/// several turns takes a few hundred steps of at most [`follow::MAX_CHANGE`]).
+const EXACT_CHAIN_BUDGET: usize = 60_000;
+
+/// The same in wrench mode, in segment integrations (a few µs each).
+const WRENCH_CHAIN_BUDGET: usize = 250_000;

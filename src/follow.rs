@@ -136,10 +136,14 @@ pub fn follow<P: Path>(path: &mut P, rest: P::State, steps: Steps) -> Followed<P
             .filter(|(_, g)| gauge_distance(g, &gauge) <= MAX_CHANGE);
         match accepted {
             Some((s, g)) => {
+                // The next step aims at half the largest change: at most doubled, at least
+                // halved.
+                let change = gauge_distance(&g, &gauge);
+                let grow = (0.5 * MAX_CHANGE / change.max(1e-300)).clamp(0.5, 2.0);
                 before = Some((std::mem::replace(&mut state, s), lambda));
                 gauge = g;
                 lambda = lt;
-                dl = (dl * 2.0).min(steps.max);
+                dl = (dl * grow).clamp(steps.min, steps.max);
                 just_passed = false;
             }
             None if dl > steps.min => dl = (dl * 0.5).max(steps.min),
