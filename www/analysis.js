@@ -69,7 +69,7 @@ function showAlpha(fx, fy, m) {
   $('alpha').textContent = fmt(Math.hypot(fx, fy), 3);
   const F = PAPER.EI / PAPER.L ** 2;
   const M = PAPER.EI / PAPER.L;
-  $('si-load').textContent = `· in paper 002's 30 mm steel flexure: Fx = ${fmt(fx * F, 1)} N, Fy = ${fmt(fy * F, 1)} N, Fθ = ${fmt(m * M, 3)} N·m`;
+  $('si-load').textContent = `· on the 30 mm steel flexure of Bailey, Lusty & Keogh 2018 [002]: Fx = ${fmt(fx * F, 1)} N, Fy = ${fmt(fy * F, 1)} N, m = ${fmt(m * M, 3)} N·m`;
 }
 
 function requestEquilibria() {

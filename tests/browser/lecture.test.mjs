@@ -322,3 +322,20 @@ test('presentation: the load ramp goes from zero to the load set and back, solve
   }
   assert.deepEqual(problems, []);
 });
+
+test('every page has its references; mentions of papers 001 / 002 name them and link there', async () => {
+  for (const p of ['index.html', 'rig.html', 'analysis.html']) {
+    const { context, page: o, problems: pr } = await h.newPage();
+    await o.goto(h.url + p);
+    const refs = await o.locator('#references').innerText();
+    for (const re of [/Odhner and A\. M\. Dollar[\s\S]*Fast, accurate models for predicting the compliance of elastic\s+flexure-jointed robots/, /Bailey, C\. Lusty and P\. Keogh[\s\S]*Nonlinear flexure coupling elements/, /10\.1098\/rspa\.2018\.0395/, /Howell, Compliant Mechanisms, Wiley/, /Bisshopp and D\. C\. Drucker[\s\S]*Q\. Appl\. Math\.\s+3\(3\), 272–275, 1945/]) {
+      assert.match(refs, re, `${p}: ${re}`);
+    }
+    const body = await o.locator('body').innerText();
+    assert.doesNotMatch(body, /paper 00[12]/, `${p}: no bare "paper 001/002"`);
+    const hrefs = await o.$$eval('a.ref', (as) => as.map((a) => a.getAttribute('href')));
+    assert.ok(hrefs.length > 0 && hrefs.every((x) => /^#ref-00[12]$/.test(x)), `${p}: named mentions link to the references`);
+    assert.deepEqual(pr, []);
+    await context.close();
+  }
+});
