@@ -34,11 +34,25 @@ const GOOD: &str = r#"{ "model": "exact", "options": { "modes": 3 },
   "loads": [ { "segment": 0, "at": [0, 0], "force": [0.0, 1.0], "moment": 0.0 } ],
   "probes": [ { "segment": 0, "at": [0, 0] } ] }"#;
 
+/// The message of a rejected `solve`, after checking that the error is a JS `Error` whose
+/// `field` property names the path its message starts with.
 fn error_message(scenario: JsValue, previous: JsValue) -> String {
-    let e = solve(scenario, previous).expect_err("should be rejected");
-    let v: JsValue = e.into();
+    let v = solve(scenario, previous).expect_err("should be rejected");
+    message_with_field(v)
+}
+
+fn message_with_field(v: JsValue) -> String {
+    let field = Reflect::get(&v, &"field".into())
+        .ok()
+        .and_then(|f| f.as_string())
+        .expect("the error has a string `field`");
     let err: js_sys::Error = v.dyn_into().expect("a JS Error");
-    String::from(err.message())
+    let msg = String::from(err.message());
+    assert!(
+        msg.starts_with(&format!("{field}: ")),
+        "field {field:?} is not the start of {msg:?}"
+    );
+    msg
 }
 
 #[wasm_bindgen_test]
@@ -122,7 +136,15 @@ fn every_error_names_its_field_and_the_module_survives() {
     ];
     for _ in 0..3 {
         for (json, field) in cases {
-            let msg = error_message(js(json), JsValue::UNDEFINED);
+            let e = solve(js(json), JsValue::UNDEFINED).expect_err("should be rejected");
+            let f = Reflect::get(&e, &"field".into())
+                .ok()
+                .and_then(|f| f.as_string());
+            assert!(
+                f.as_deref().is_some_and(|f| f.contains(field)),
+                "{json}: field {f:?} does not name {field}"
+            );
+            let msg = message_with_field(e);
             assert!(
                 msg.contains(field),
                 "{json}: message {msg:?} does not name {field}"
@@ -303,16 +325,14 @@ fn analyses_and_rig_through_the_boundary() {
     assert_eq!(Array::from(&get(&r, &["t"])).length(), 21);
     assert!(num(&r, &["max_error", "1"]) > 5e-3);
     let bad = js(r#"{ "trajectory": { "kind": "spiral" }, "feedforward": "hinge" }"#);
-    let msg = RigTracker::new(JsValue::NULL, bad).err().map(|e| {
-        let v: JsValue = e.into();
-        String::from(v.dyn_into::<js_sys::Error>().unwrap().message())
-    });
+    let msg = RigTracker::new(JsValue::NULL, bad)
+        .err()
+        .map(message_with_field);
     assert!(msg.unwrap().starts_with("options"));
 }
 
-fn error_message_of(r: Result<JsValue, wasm_bindgen::JsError>) -> String {
-    let v: JsValue = r.expect_err("should be rejected").into();
-    String::from(v.dyn_into::<js_sys::Error>().unwrap().message())
+fn error_message_of(r: Result<JsValue, JsValue>) -> String {
+    message_with_field(r.expect_err("should be rejected"))
 }
 
 /// Deep equality of two JS values: same keys in the same order, numbers by `Object.is`

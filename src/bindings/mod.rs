@@ -1,6 +1,7 @@
 //! The WebAssembly boundary: every `#[wasm_bindgen]` export lives here. Thin: conversion
 //! through serde (with one-crossing fast paths for `solve`'s scenario and result in
-//! `codec.rs`), errors as `JsError` naming the field, everything else in the core.
+//! `codec.rs`), errors as JS `Error`s whose `field` property names the offending input path,
+//! everything else in the core.
 
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
@@ -13,7 +14,7 @@ pub use codec::{result_via_serde, scenario_fast};
 
 /// The generic reading of a scenario argument (serde-wasm-bindgen, after the bounded walk):
 /// what [`scenario_fast`] must equal where it applies (tests/wasm_api.rs).
-pub fn scenario_via_serde(scenario: JsValue) -> Result<Scenario, JsError> {
+pub fn scenario_via_serde(scenario: JsValue) -> Result<Scenario, JsValue> {
     from_js(scenario, "")
 }
 
@@ -100,7 +101,7 @@ const MAX_DEPTH: u32 = 32;
 /// Deserialize an argument (serde-wasm-bindgen), after the bounded walk `flexlab_check`
 /// (which also drops undefined-valued fields, as JS treats them as absent), with the path of
 /// the first bad field in the error.
-fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T, JsError> {
+fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T, JsValue> {
     let name = if root.is_empty() { "scenario" } else { root };
     let value = match flexlab_check(&value, MAX_VALUES, MAX_DEPTH) {
         Ok(v) => v,
@@ -109,7 +110,7 @@ fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T
                 .ok()
                 .and_then(|m| m.as_string())
                 .unwrap_or_else(|| "could not be read".into());
-            return Err(JsError::new(&format!("{name}: {why}")));
+            return Err(field_error(&format!("{name}: {why}")));
         }
     };
     let de = serde_wasm_bindgen::Deserializer::from(value);
@@ -124,21 +125,21 @@ fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T
         } else {
             format!("{root}.{path}")
         };
-        JsError::new(&format!("{field}: {}", plain(&e.into_inner().to_string())))
+        field_error(&format!("{field}: {}", plain(&e.into_inner().to_string())))
     })
 }
 
 /// A small object with only `keys` of `value` (e.g. the warm-start part of a previous
 /// result), so that the rest is never read or converted.
-fn slim(value: &JsValue, keys: &[&str], root: &str) -> Result<JsValue, JsError> {
+fn slim(value: &JsValue, keys: &[&str], root: &str) -> Result<JsValue, JsValue> {
     if !value.is_object() {
-        return Err(JsError::new(&format!("{root}: expected an object")));
+        return Err(field_error(&format!("{root}: expected an object")));
     }
     let out = js_sys::Object::new();
     for k in keys {
         let k = JsValue::from_str(k);
         let v = js_sys::Reflect::get(value, &k)
-            .map_err(|_| JsError::new(&format!("{root}: could not be read")))?;
+            .map_err(|_| field_error(&format!("{root}: could not be read")))?;
         if !v.is_undefined() {
             let _ = js_sys::Reflect::set(&out, &k, &v);
         }
@@ -187,6 +188,19 @@ fn clip(s: &str) -> String {
     }
 }
 
+/// A JS `Error` for `message`, with a `field` property naming the offending input path when
+/// the message starts with one (`segments[0].flexure.length: must be > 0, got -1` →
+/// `field = "segments[0].flexure.length"`), so that callers need not parse the text.
+fn field_error(message: &str) -> JsValue {
+    let error = js_sys::Error::new(message);
+    if let Some((field, _)) = message.split_once(": ") {
+        if !field.is_empty() && !field.contains(' ') {
+            let _ = js_sys::Reflect::set(&error, &"field".into(), &field.into());
+        }
+    }
+    error.into()
+}
+
 /// Solve a scenario (see the README for the format). `previous`, optional, is an earlier
 /// result of the same scenario shape, used as a warm start.
 #[wasm_bindgen(unchecked_return_type = "SolveResult")]
@@ -196,7 +210,7 @@ pub fn solve(
         unchecked_optional_param_type = "{ model?: string | null; state?: State | null } | null"
     )]
     previous: JsValue,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let validated = validate(scenario)?;
     let warm = if previous.is_undefined() || previous.is_null() {
         None
@@ -217,25 +231,23 @@ pub fn solve(
                 .is_none_or(|m| m == validated.model().name())
         })
     };
-    result_to_js(validated.solve(warm.as_deref()))
+    result_to_js(validated.solve(warm.as_deref())).map_err(JsValue::from)
 }
 
 /// A scenario argument read (the fast path for a well-formed one, else the generic one with
 /// its error messages) and validated.
-fn validate(scenario: JsValue) -> Result<crate::scenario::Validated, JsError> {
+fn validate(scenario: JsValue) -> Result<crate::scenario::Validated, JsValue> {
     if !scenario.is_object() || js_sys::Array::is_array(&scenario) {
-        return Err(JsError::new("scenario: expected an object"));
+        return Err(field_error("scenario: expected an object"));
     }
     let scenario: Scenario = match codec::scenario_fast(&scenario) {
         Some(s) => s,
         None => from_js(scenario, "")?,
     };
-    scenario
-        .validate()
-        .map_err(|e| JsError::new(&e.to_string()))
+    scenario.validate().map_err(|e| field_error(&e.to_string()))
 }
 
-fn options<T: for<'de> Deserialize<'de> + Default>(options: JsValue) -> Result<T, JsError> {
+fn options<T: for<'de> Deserialize<'de> + Default>(options: JsValue) -> Result<T, JsValue> {
     if options.is_undefined() || options.is_null() {
         Ok(T::default())
     } else {
@@ -243,13 +255,13 @@ fn options<T: for<'de> Deserialize<'de> + Default>(options: JsValue) -> Result<T
     }
 }
 
-fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
+fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsValue> {
     let ser = serde_wasm_bindgen::Serializer::new()
         .serialize_maps_as_objects(true)
         .serialize_missing_as_null(true);
     value
         .serialize(&ser)
-        .map_err(|e| JsError::new(&format!("result: {e}")))
+        .map_err(|e| field_error(&format!("result: {e}")))
 }
 
 /// Every equilibrium of a single-flexure scenario under its load (exact elastica), each
@@ -259,10 +271,10 @@ fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
 pub fn equilibria(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "EquilibriaOptions | null")] options: JsValue,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let v = validate(scenario)?;
     let opts: crate::analysis::EquilibriaOptions = self::options(options)?;
-    let r = crate::analysis::equilibria(&v, &opts).map_err(|e| JsError::new(&e.to_string()))?;
+    let r = crate::analysis::equilibria(&v, &opts).map_err(|e| field_error(&e.to_string()))?;
     to_js(&r)
 }
 
@@ -273,10 +285,10 @@ pub fn equilibria(
 pub fn load_path(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "PathOptions | null")] options: JsValue,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let v = validate(scenario)?;
     let opts: crate::analysis::PathOptions = self::options(options)?;
-    let r = crate::analysis::load_path(&v, &opts).map_err(|e| JsError::new(&e.to_string()))?;
+    let r = crate::analysis::load_path(&v, &opts).map_err(|e| field_error(&e.to_string()))?;
     to_js(&r)
 }
 
@@ -287,9 +299,9 @@ pub fn load_path(
     js_name = rigDefaults,
     unchecked_return_type = "{ params: RigParams; nominal_rods: [number, number]; circle_centre: [number, number] }"
 )]
-pub fn rig_defaults() -> Result<JsValue, JsError> {
+pub fn rig_defaults() -> Result<JsValue, JsValue> {
     let rig = crate::rig::Rig::new(crate::rig::RigParams::default())
-        .map_err(|e| JsError::new(&e.to_string()))?;
+        .map_err(|e| field_error(&e.to_string()))?;
     #[derive(serde::Serialize)]
     struct Defaults {
         params: crate::rig::RigParams,
@@ -303,13 +315,13 @@ pub fn rig_defaults() -> Result<JsValue, JsError> {
     })
 }
 
-fn rig_from(params: JsValue) -> Result<crate::rig::Rig, JsError> {
+fn rig_from(params: JsValue) -> Result<crate::rig::Rig, JsValue> {
     let p: crate::rig::RigParams = if params.is_undefined() || params.is_null() {
         Default::default()
     } else {
         from_js(params, "params")?
     };
-    crate::rig::Rig::new(p).map_err(|e| JsError::new(&e.to_string()))
+    crate::rig::Rig::new(p).map_err(|e| field_error(&e.to_string()))
 }
 
 /// Static pose of the double flexure–rigid-body system for rod extensions `rods` = [l01, l02]
@@ -325,12 +337,12 @@ pub fn rig_statics(
     #[wasm_bindgen(unchecked_param_type = "[number, number]")] rods: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "{ unknowns?: number[] } | null")]
     previous: JsValue,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let rig = rig_from(params)?;
     let rods: [f64; 2] = from_js(rods, "rods")?;
     for (i, r) in rods.iter().enumerate() {
         if !r.is_finite() {
-            return Err(JsError::new(&format!(
+            return Err(field_error(&format!(
                 "rods[{i}]: must be a finite number, got {r}"
             )));
         }
@@ -348,7 +360,7 @@ pub fn rig_statics(
     let state = rig
         .statics(rods, warm.as_deref())
         .or_else(|| rig.statics(rods, None))
-        .ok_or_else(|| JsError::new("rods: no static equilibrium found for these rod extensions (out of the linkage's reach?)"))?;
+        .ok_or_else(|| field_error("rods: no static equilibrium found for these rod extensions (out of the linkage's reach?)"))?;
     #[derive(serde::Serialize)]
     struct Out<'a> {
         #[serde(flatten)]
@@ -385,14 +397,14 @@ impl RigTracker {
         #[wasm_bindgen(unchecked_param_type = "Partial<RigParams> | null | undefined")]
         params: JsValue,
         #[wasm_bindgen(unchecked_param_type = "TrackOptions")] options: JsValue,
-    ) -> Result<RigTracker, JsError> {
+    ) -> Result<RigTracker, JsValue> {
         let p: crate::rig::RigParams = if params.is_undefined() || params.is_null() {
             Default::default()
         } else {
             from_js(params, "params")?
         };
         let opts: crate::rig::TrackOptions = from_js(options, "options")?;
-        let inner = crate::rig::Tracker::new(p, opts).map_err(|e| JsError::new(&e.to_string()))?;
+        let inner = crate::rig::Tracker::new(p, opts).map_err(|e| field_error(&e.to_string()))?;
         Ok(RigTracker { inner })
     }
 
@@ -414,7 +426,7 @@ impl RigTracker {
 
     /// Results so far: `{t, demand, rods, end, error, forces, max_error, rms_error, message}`.
     #[wasm_bindgen(unchecked_return_type = "Tracking")]
-    pub fn result(&self) -> Result<JsValue, JsError> {
+    pub fn result(&self) -> Result<JsValue, JsValue> {
         to_js(self.inner.result())
     }
 }
@@ -430,7 +442,7 @@ pub fn linkage_curve(
         unchecked_optional_param_type = "{ from?: number; to?: number; steps?: number } | null"
     )]
     options: JsValue,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let p: crate::linkage::LinkageParams = if params.is_undefined() || params.is_null() {
         Default::default()
     } else {
@@ -458,16 +470,16 @@ pub fn linkage_curve(
         from_js(options, "options")?
     };
     if !(o.from.is_finite() && o.to.is_finite() && o.to > o.from) {
-        return Err(JsError::new(
+        return Err(field_error(
             "options.to: must be a finite extension above options.from",
         ));
     }
     if !(o.steps.is_finite() && (2.0..=1000.0).contains(&o.steps)) {
-        return Err(JsError::new(&format!(
+        return Err(field_error(&format!(
             "options.steps: must be from 2 to 1000, got {}",
             o.steps
         )));
     }
-    let lk = crate::linkage::Linkage::new(p).map_err(|e| JsError::new(&e.to_string()))?;
+    let lk = crate::linkage::Linkage::new(p).map_err(|e| field_error(&e.to_string()))?;
     to_js(&lk.curve(o.from, o.to, o.steps as usize))
 }
