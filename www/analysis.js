@@ -34,7 +34,8 @@ const PRESETS = [
 
 const worker = new Worker(new URL('./analysis-worker.js', import.meta.url), { type: 'module' });
 // the page's counters and timers (one object, no module-level lets)
-const rt = { reqId: 0, eqTimer: 0, pathTimer: 0 };
+/** @type {{ reqId: number, eqTimer: number, pathTimer: number, eqLoad: number[] | null }} */
+const rt = { reqId: 0, eqTimer: 0, pathTimer: 0, eqLoad: null }; // eqLoad: the load of the newest equilibria request
 const latest = { eq: 0, paths: 0 };
 const plots = {};
 
@@ -65,6 +66,20 @@ function readLoad() {
   return vals.includes(null) ? null : vals;
 }
 
+/** The load fields' problems in plain words. @returns {string[]} */
+function loadProblems() {
+  const names = { fx: 'fx', fy: 'fy', m: 'm', 'max-angle': 'The max angle' };
+  const out = [];
+  for (const id of ['fx', 'fy', 'm', 'max-angle']) {
+    const inp = /** @type {HTMLInputElement} */ ($(id));
+    if (inp.getAttribute('aria-invalid') !== 'true') continue;
+    out.push(id === 'max-angle'
+      ? `${names[id]} must be a number above 0 and at most 30 rad.`
+      : `${names[id]} must be a finite number (got “${inp.value.trim() || 'nothing'}”).`);
+  }
+  return out;
+}
+
 function showAlpha(fx, fy, m) {
   $('alpha').textContent = fmt(Math.hypot(fx, fy), 3);
   const F = PAPER.EI / PAPER.L ** 2;
@@ -84,16 +99,24 @@ function sendEquilibria() {
     b.setAttribute('aria-pressed', l && p.load.every((v, i) => Math.abs(v - l[i]) < 1e-9) ? 'true' : 'false');
   }
   if (!l) {
+    // an older request's answer must not replace the message, and what is shown is of the
+    // last valid load: marked stale until a valid one is solved
+    latest.eq = ++rt.reqId;
+    $('eq-busy').hidden = true;
+    $('shapes-section').setAttribute('aria-busy', 'false');
+    $('shapes-section').classList.add('stale');
     $('eq-error').hidden = false;
-    $('eq-error').textContent = 'Enter finite numbers (max angle between 0 and 30 rad).';
+    $('eq-error').textContent = `${loadProblems().join(' ')} The shapes and the list below are still those of the last valid load.`;
     return;
   }
+  $('shapes-section').classList.remove('stale');
   const [fx, fy, m, maxAngle] = l;
   showAlpha(fx, fy, m);
   const id = ++rt.reqId;
   latest.eq = id;
   $('shapes-section').setAttribute('aria-busy', 'true');
   $('eq-busy').hidden = false;
+  rt.eqLoad = l;
   worker.postMessage({ id, channel: 'eq', type: 'equilibria', scenario: scenario(fx, fy, m), options: { max_angle: maxAngle }, load: l });
 }
 
@@ -112,6 +135,7 @@ function showEquilibria(msg) {
   err.hidden = true;
   const res = msg.result;
   const eqs = [...res.equilibria].sort((a, b) => a.energy - b.energy);
+  /** @type {any[]} */
   const series = eqs.map((e, i) => ({
     id: `eq-${i}-${e.stable ? 'stable' : 'unstable'}`,
     label: `#${i + 1} ${e.stable ? 'stable' : 'unstable'}`,
@@ -121,8 +145,21 @@ function showEquilibria(msg) {
     width: e.stable ? 2.8 : 2,
     dash: dashFor(e.stable),
   }));
+  // the load: an arrow at each tip along the force (0.3 L long, whatever its size)
+  const [lfx, lfy, lm] = rt.eqLoad ?? [0, 0, 0];
+  const Fn = Math.hypot(lfx, lfy);
+  if (Fn > 0) {
+    const ux = lfx / Fn, uy = lfy / Fn, A = 0.3, H = 0.07;
+    const ax = [], ay = [];
+    for (const e of eqs) {
+      const x1 = e.tip.x + A * ux, y1 = e.tip.y + A * uy;
+      ax.push(e.tip.x, x1, NaN, x1 - H * (ux + 0.5 * uy), x1, x1 - H * (ux - 0.5 * uy), NaN);
+      ay.push(e.tip.y, y1, NaN, y1 - H * (uy - 0.5 * ux), y1, y1 - H * (uy + 0.5 * ux), NaN);
+    }
+    series.push({ id: 'load-arrow', label: `load f = (${fmt(lfx, 2)}, ${fmt(lfy, 2)})${lm ? `, m = ${fmt(lm, 2)}` : ''}`, x: ax, y: ay, color: 'var(--c-force, var(--fg))', width: 2.2, dash: false, annotation: true });
+  }
   put('eq-plot', {
-    title: 'Equilibrium shapes',
+    title: `Equilibrium shapes under f = (${fmt(lfx, 2)}, ${fmt(lfy, 2)}), m = ${fmt(lm, 2)} (arrows: the force at each tip)`,
     xLabel: 'x / L',
     yLabel: 'y / L',
     equal: true,
@@ -173,10 +210,10 @@ function requestPaths() {
   rt.pathTimer = setTimeout(sendPaths, 200);
 }
 
-function num(id, lo, hi) {
+function num(id, lo, hi, integer = false) {
   const inp = $(id);
   const v = Number(inp.value);
-  const ok = inp.value.trim() !== '' && Number.isFinite(v) && v >= lo && v <= hi;
+  const ok = inp.value.trim() !== '' && Number.isFinite(v) && v >= lo && v <= hi && (!integer || Number.isInteger(v));
   inp.setAttribute('aria-invalid', ok ? 'false' : 'true');
   return ok ? v : null;
 }
@@ -185,13 +222,26 @@ function sendPaths() {
   const vmax = num('vmax', 0.1, 100);
   const amax = num('amax', 0.1, 100);
   const steps = num('steps', 4, 400);
-  const modes = num('scm-modes', 1, 12);
-  const elements = num('fem-elements', 1, 256);
-  if ([vmax, amax, steps, modes, elements].includes(null)) {
+  const modes = num('scm-modes', 1, 12, true);
+  const elements = num('fem-elements', 1, 256, true);
+  const problems = [
+    vmax == null && 'The vertical load range must be a number from 0.1 to 100.',
+    amax == null && 'The axial load range must be a number from 0.1 to 100.',
+    steps == null && 'Steps must be a number from 4 to 400.',
+    modes == null && `SCM modes must be a whole number from 1 to 12 (got “${/** @type {HTMLInputElement} */ ($('scm-modes')).value.trim() || 'nothing'}”).`,
+    elements == null && `FEM elements must be a whole number from 1 to 256 (got “${/** @type {HTMLInputElement} */ ($('fem-elements')).value.trim() || 'nothing'}”).`,
+  ].filter(Boolean);
+  if (problems.length) {
+    // an older request's answer must not wipe the message; the plots are of the last valid inputs
+    latest.paths = ++rt.reqId;
+    $('paths-busy').hidden = true;
+    $('paths-section').setAttribute('aria-busy', 'false');
+    $('paths-section').classList.add('stale');
     $('paths-error').hidden = false;
-    $('paths-error').textContent = 'Check the highlighted inputs.';
+    $('paths-error').textContent = `${problems.join(' ')} The plots are still those of the last valid inputs.`;
     return;
   }
+  $('paths-section').classList.remove('stale');
   const models = selectedModels();
   const n = Math.round(steps);
   /** @type {object[]} */

@@ -12,6 +12,7 @@
 //   title, xLabel, yLabel, ariaLabel,
 //   series: [{ id, label, x: [...], y: [...], color, dash (true | 'dasharray'), width,
 //              marker ('circle' | 'square' | 'diamond' | 'triangle' | null), markerEvery,
+//              annotation (true: drawn as a path of class fl-annotation, e.g. an arrow),
 //              line (default true), legend (default true), opacity }],
 //   points: [{ x, y, label, color, shape, size, className, data: {k: v} }],  // annotated markers
 //   xDomain: [min, max], yDomain: [min, max]   (optional, else from the data, padded)
@@ -294,7 +295,9 @@ function render(container, spec, width) {
         pen = true;
       }
       if (d) {
-        const p = el('path', { class: 'fl-series', d, 'data-dashed': s.dash ? 'true' : 'false' }, g);
+        // (an annotation, e.g. a load arrow: drawn like a series, not counted as one)
+        const p = el('path', { class: s.annotation ? 'fl-annotation' : 'fl-series', d, 'data-dashed': s.dash ? 'true' : 'false' }, g);
+        if (s.annotation) p.style.fill = 'none';
         p.style.stroke = s.color ?? 'currentColor';
         p.style.strokeWidth = `${w}px`;
         if (s.opacity != null) p.style.opacity = s.opacity;

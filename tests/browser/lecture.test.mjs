@@ -355,3 +355,31 @@ test('one navigation on every page: same labels, same order, the current page ma
     assert.deepEqual(n.filter((a) => a.current === 'page').map((a) => a.href), [pages[i]], `${pages[i]}: marked current`);
   });
 });
+
+test('analysis: an out-of-range input says so in plain words and keeps saying it; what is shown is marked stale; the shapes plot has its load arrow; the moment is m', async () => {
+  const { context, page: o, problems: pr } = await h.newPage();
+  await o.goto(`${h.url}analysis.html`);
+  await o.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
+  assert.equal(await o.locator('#eq-plot path.fl-annotation').count(), 1, 'the load arrows on the shapes plot');
+  assert.match(await o.locator('#si-load').innerText(), /\bm = /);
+  assert.doesNotMatch(await o.locator('body').innerText(), /Fθ/);
+  // a valid change (a request in flight), then an out-of-range SCM modes value
+  await o.fill('#steps', '40');
+  await o.fill('#scm-modes', '99');
+  await o.waitForTimeout(2500); // the older request's answer arrives meanwhile
+  const msg = await o.locator('#paths-error').innerText();
+  assert.match(msg, /SCM modes must be a whole number from 1 to 12 \(got “99”\)/);
+  assert.match(msg, /still those of the last valid inputs/);
+  assert.equal(await o.locator('#paths-section.stale').count(), 1, 'the plots marked stale');
+  await o.fill('#scm-modes', '3');
+  await o.waitForFunction(() => !document.querySelector('#paths-section').classList.contains('stale'), null, { timeout: 30000 });
+  // the equilibria: an input error marks the list stale
+  await o.fill('#fx', '');
+  await o.waitForTimeout(400);
+  assert.equal(await o.locator('#shapes-section.stale').count(), 1, 'the equilibria marked stale');
+  assert.match(await o.locator('#eq-error').innerText(), /fx must be a finite number/);
+  await o.fill('#fx', '-10');
+  await o.waitForFunction(() => !document.querySelector('#shapes-section').classList.contains('stale'), null, { timeout: 30000 });
+  assert.deepEqual(pr, []);
+  await context.close();
+});
