@@ -383,3 +383,16 @@ test('analysis: an out-of-range input says so in plain words and keeps saying it
   assert.deepEqual(pr, []);
   await context.close();
 });
+
+test('a load field that is not a number says so next to the field; the message goes with the fix', async () => {
+  await page.click('#preset-vertical-load');
+  await settled(page);
+  await page.fill('#in-fy', '2x');
+  await page.press('#in-fy', 'Enter');
+  await settled(page);
+  assert.equal(await page.locator('#load-msg').isVisible(), true);
+  assert.match(await page.locator('#load-msg').innerText(), /fy = “2x” is not a number/);
+  await typeLoad('fy', 2);
+  assert.equal(await page.locator('#load-msg').isVisible(), false, 'gone once the value is a number');
+  assert.deepEqual(problems, []);
+});

@@ -130,6 +130,17 @@ export function renderPanel({ lazy = false, light = false } = {}) {
     const invalid = inp.dataset.parseError === '1' || (errPath && paths[k] && errPath === paths[k]);
     setAttr(inp, 'aria-invalid', invalid ? 'true' : 'false');
   }
+  // the problem in plain words next to the load fields
+  const fieldMsgs = [];
+  for (const k of LOAD_KEYS) {
+    const inp = $(`in-${k}`);
+    if (inp.dataset.parseError === '1') fieldMsgs.push(`${k} = “${inp.value.trim()}” is not a number; the last valid value is used.`);
+    else if (errPath && paths[k] && errPath === paths[k]) fieldMsgs.push(`${k}: ${plainError(state.error.text)}`);
+  }
+  if (errPath === 'tendon.tension') fieldMsgs.push(`tension: ${plainError(state.error.text)}`);
+  const lm = $('load-msg');
+  setText(lm, fieldMsgs.join(' '));
+  setProp(lm, 'hidden', !fieldMsgs.length);
   const tIn = $('in-tension');
   setAttr(tIn, 'aria-invalid', tIn.dataset.parseError === '1' || errPath === 'tendon.tension' ? 'true' : 'false');
   renderNotes();
@@ -180,6 +191,9 @@ export function renderNotes() {
     box.append(d);
   }
 }
+
+/** A solver message without its model and path prefixes ("Exact: loads[0].force[1]: …"). @param {string} t */
+export const plainError = (t) => String(t).replace(/^[A-Za-z0-9-]+: /, '').replace(/^[A-Za-z_][\w.[\]]*: /, '');
 
 export function renderKeyStep() {
   const sys = state.sys;

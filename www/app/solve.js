@@ -185,7 +185,7 @@ export function applyOutcomes(outcomes, mm, sys, key, quick = false, cold = fals
     }
     if (failure) {
       if (reason === 'skipped') continue;
-      failures.push({ model: m, text: failure, reason });
+      failures.push({ model: m, text: failure, reason, field: o.field ?? null });
       markStale(m.id, reason);
       if (m.id === 'exact') for (const x of MODELS) markStale(x.id, reason);
       continue;
@@ -205,7 +205,8 @@ export function applyOutcomes(outcomes, mm, sys, key, quick = false, cold = fals
   }
   if (failures.length) {
     const text = failures.map((f) => `${f.model.short}: ${f.text}`).join(' · ');
-    state.error = { text, path: pathOf(failures[0].text), whole: !exactOk, reason: failures[0].reason };
+    // the offending field: the solver's `field` when it gives one, else read from its message
+    state.error = { text, path: failures[0].field ?? pathOf(failures[0].text), whole: !exactOk, reason: failures[0].reason };
   } else {
     state.error = null;
   }
