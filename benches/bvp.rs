@@ -14,8 +14,8 @@
 
 use std::time::Instant;
 
-use flexlab::bvp::elastica::{shape_guess, solve_rectangular, tip_pose, TipLoadElastica};
-use flexlab::bvp::{solve_bvp, solve_bvp_from, BvpOptions, BvpSolution};
+use flexlab::math::bvp::{solve_bvp, solve_bvp_from, BvpOptions, BvpSolution};
+use flexlab::models::elastica::bvp::{shape_guess, solve_rectangular, tip_pose, TipLoadElastica};
 use flexlab::{ExactElastica, Flexure, FlexureModel, Pose, TipLoad};
 
 /// Median wall time of `f` in microseconds, over at least `reps` runs and ~`budget` s.

@@ -1,3 +1,4 @@
+use flexlab::analysis::paths;
 use flexlab::*;
 fn main() {
     let f = Flexure::new(1.0, 1.0).unwrap();

@@ -1,9 +1,23 @@
-//! Flexlab: large-deflection planar flexures.
+//! Flexlab: large-deflection planar flexures and flexure mechanisms — the exact elastica
+//! and the models that approximate it, compared on the same load.
 //!
-//! The core is pure Rust on nalgebra: a validated [`Flexure`], the [`FlexureModel`] trait
-//! with the exact elastica ([`ExactElastica`]), the smooth curvature model of Odhner & Dollar
-//! ([`SmoothCurvature`], paper 001) and its one-mode truncation, the constant-curvature
-//! model; compliance ellipses; and the scenario format the JS API speaks ([`solve`]).
+//! # The map
+//!
+//! The folders are layers; each uses only the ones listed before it.
+//!
+//! | layer | what lives there |
+//! |---|---|
+//! | [`math`] | numerics that know nothing of flexures: poses, second-order jets, Dormand–Prince, Gauss–Legendre, shifted Legendre, elliptic functions with duals, Newton minimisation with step-off, the collocation BVP solver |
+//! | [`flexure`] | one flexure ([`Flexure`]: length, EI, scales), dead tip-frame loads ([`TipLoad`]), compliance ellipses ([`Ellipse`]) |
+//! | [`models`] | the [`FlexureModel`] interface; the exact elastica ([`ExactElastica`]: closed-form and integrated shooting, multiple shooting, the collocation posing), the models in generalised coordinates ([`SmoothCurvature`] and constant curvature — Odhner & Dollar, paper 001 — [`PseudoRigidBody`] after Howell, [`ManyElement`]); the cold-solve rule every model follows ([`models::follow`]) |
+//! | [`mechanism`] | serial chains of flexures and rigid links with loads and a tendon (paper 001's finger); exact chains with constraints and unknown parameters (paper 002's rig) |
+//! | [`analysis`] | every equilibrium under one load, load paths with folds and bifurcations |
+//! | [`rig`] | paper 002: the double flexure–rigid-body system, statics, dynamics, feedforward, the actuator linkage |
+//! | [`scenario`] | the JS API's data format, validated, and its dispatch to the models ([`solve`]) |
+//! | [`bindings`] | the wasm boundary (the only module with wasm imports) |
+//!
+//! [`error`] holds the one error type, [`FlexlabError`] (a field path and a reason). Nothing
+//! in the core panics on user input; non-convergence is a value ([`Status`]).
 //!
 //! ```
 //! use flexlab::{ExactElastica, Flexure, FlexureModel, TipLoad};
@@ -16,36 +30,25 @@
 // Index loops read better than iterator chains in the numerical kernels.
 #![allow(clippy::needless_range_loop)]
 
+// The layers, each using only those above it in this list.
 pub mod analysis;
 pub mod bindings;
-pub mod bvp;
-pub mod chain;
-pub mod elastica;
-pub mod elastica_closed;
-pub mod ellipse;
-pub mod elliptic;
 pub mod error;
-pub mod fem;
 pub mod flexure;
-pub mod follow;
-pub mod generalised;
-pub mod jet;
-pub mod legendre;
-pub mod linkage;
-pub mod load;
-pub mod minimize;
-pub mod model;
-pub mod multishoot;
-pub mod ode;
-pub mod paths;
-pub mod pose;
-pub mod prb;
-pub mod quadrature;
+pub mod math;
+pub mod mechanism;
+pub mod models;
 pub mod rig;
 pub mod scenario;
-pub mod scm;
-pub mod shapes;
-pub mod system;
+
+// Short crate-internal paths to the modules (their names before the layer folders).
+pub(crate) use analysis::{paths, shapes};
+pub(crate) use flexure::{ellipse, load};
+pub(crate) use math::{bvp, elliptic, jet, legendre, minimize, ode, pose, quadrature};
+pub(crate) use mechanism::{chain, system};
+pub(crate) use models::elastica::{closed as elastica_closed, multishoot};
+pub(crate) use models::{elastica, fem, follow, generalised, model, prb, scm};
+pub(crate) use rig::linkage;
 
 pub use elastica::ExactElastica;
 pub use ellipse::Ellipse;

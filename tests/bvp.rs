@@ -1,13 +1,13 @@
-//! The collocation BVP solver (`flexlab::bvp`) against closed forms and against the shooting
+//! The collocation BVP solver (`flexlab::math::bvp`) against closed forms and against the shooting
 //! solver of the exact elastica. These run natively and, compiled to wasm32, under Node.
 #![allow(clippy::needless_range_loop)]
 
-use flexlab::bvp::elastica::{
-    shape_guess, solve_rectangular, solve_tip_load, tip_pose, RectangularElastica, TipLoadElastica,
-};
-use flexlab::bvp::{
+use flexlab::math::bvp::{
     guess_from_fn, solve_bvp, solve_bvp_from, BvpOptions, BvpProblem, BvpSolution, BvpStatus,
     ClosureProblem,
+};
+use flexlab::models::elastica::bvp::{
+    shape_guess, solve_rectangular, solve_tip_load, tip_pose, RectangularElastica, TipLoadElastica,
 };
 use flexlab::{ExactElastica, Flexure, FlexureModel, Status, TipLoad};
 use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI};

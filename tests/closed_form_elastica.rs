@@ -1,18 +1,18 @@
-//! The closed-form elastica (`flexlab::elastica_closed`) against the integrated one: every
+//! The closed-form elastica (`flexlab::models::elastica::closed`) against the integrated one: every
 //! state component and variational derivative, the conjugate-point test, max |θ| and the shape,
 //! on a dense grid and (natively) on random draws of κ₀ ∈ [−20, 20], a, b ∈ [−50, 50]; the
 //! fraction of cases the closed form takes; closed forms it must reproduce; and (ignored by
 //! default) timings of `shoot_ode` against `shoot_closed`.
 #![allow(clippy::needless_range_loop)]
 
-use flexlab::elastica::{shoot, shoot_ode, Shot};
-use flexlab::elastica_closed::{shoot_closed, tip_closed};
-use flexlab::ode::{integrate, Settings};
+use flexlab::math::ode::{integrate, Settings};
+use flexlab::models::elastica::closed::{shoot_closed, tip_closed};
+use flexlab::models::elastica::{shoot, shoot_ode, Shot};
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-/// The elastica with its variational equations (as in `flexlab::elastica`).
+/// The elastica with its variational equations (as in `flexlab::models::elastica`).
 fn rhs(y: &[f64; 17], a: f64, b: f64) -> [f64; 17] {
     let (s, c) = y[0].sin_cos();
     let mut d = [0.0; 17];

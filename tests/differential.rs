@@ -1,7 +1,7 @@
 //! Differential tests: the models check each other on seeded random loads.
 //!
 //! Every cold solve (no previous result) follows the load from rest on the stable branch
-//! (`flexlab::follow`), in every model, so the exact elastica and the discretised models at
+//! (`flexlab::models::follow`), in every model, so the exact elastica and the discretised models at
 //! high resolution (SCM-12, FEM-64) must land on the same equilibrium: their flexure tips
 //! agree within the discretisation error bounds below, and they report the same folds of the
 //! path from rest (at the same λ). A disagreement fails and prints the load.
@@ -11,7 +11,8 @@
 //! per corpus, how many loads the exact model and SCM-12 disagree on by more than 0.01 L,
 //! and of those how many have the exact model at the higher energy (a wound-up equilibrium).
 
-use flexlab::bvp::{self, BvpOptions};
+use flexlab::math::bvp::{self, BvpOptions};
+use flexlab::models::elastica::bvp as elastica_bvp;
 use flexlab::{solve, Scenario, SolveResult};
 use serde_json::{json, Value};
 
@@ -431,7 +432,7 @@ fn finger_with_tendon_agrees_across_models() {
 }
 
 /// An independent reference for the single flexure at large loads: the collocation BVP
-/// solver (Lobatto IIIa, `flexlab::bvp`, no shooting) continued in λ from the straight beam
+/// solver (Lobatto IIIa, `flexlab::math::bvp`, no shooting) continued in λ from the straight beam
 /// in small steps, each warm-started from the last. Where the exact model reports no fold on
 /// the path, both must end on the same equilibrium to 1e-9 (the collocation tolerance;
 /// measured ≤ 2e-11).
@@ -450,20 +451,20 @@ fn collocation_continued_in_lambda_confirms_the_exact_branch() {
         if !folds(&exact).is_empty() {
             continue;
         }
-        let (mut s, mut y) = bvp::elastica::shape_guess(41, |_| 0.0, |_| 0.0);
+        let (mut s, mut y) = elastica_bvp::shape_guess(41, |_| 0.0, |_| 0.0);
         let mut lambda = 0.0f64;
         let mut dl = 0.02f64;
         let mut last_tip = [1.0f64, 0.0, 0.0];
         let mut sol = None;
         while lambda < 1.0 {
             let lt = (lambda + dl).min(1.0);
-            let p = bvp::elastica::TipLoadElastica {
+            let p = elastica_bvp::TipLoadElastica {
                 fx: lt * fx,
                 fy: lt * fy,
                 m: lt * m,
             };
             let out = bvp::solve_bvp(&p, &s, &y, &[], &opts);
-            let tip = bvp::elastica::tip_pose(&out);
+            let tip = elastica_bvp::tip_pose(&out);
             let tip = [tip.x, tip.y, tip.angle];
             let step = tip
                 .iter()
@@ -485,7 +486,7 @@ fn collocation_continued_in_lambda_confirms_the_exact_branch() {
                 );
             }
         }
-        let tip = bvp::elastica::tip_pose(&sol.expect("solved"));
+        let tip = elastica_bvp::tip_pose(&sol.expect("solved"));
         let d = (tip.x - exact.tip.x)
             .abs()
             .max((tip.y - exact.tip.y).abs())

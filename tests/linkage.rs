@@ -2,7 +2,7 @@
 //! force (collocation BVP with unknowns l₀ and φ, as the paper does) and by extension (the
 //! constrained exact solver); the two agree.
 
-use flexlab::linkage::{Linkage, LinkageParams};
+use flexlab::rig::linkage::{Linkage, LinkageParams};
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;

@@ -94,7 +94,7 @@ proptest! {
         q in (1usize..=12).prop_flat_map(|n| prop::collection::vec(-1.0f64..1.0, n)),
         prb in any::<bool>(),
     ) {
-        use flexlab::generalised::Discretisation;
+        use flexlab::models::generalised::Discretisation;
         let d: Box<dyn Discretisation> = if prb {
             Box::new(flexlab::PseudoRigidBody)
         } else {

@@ -1,6 +1,6 @@
 //! Several shapes under one load (paper 002 Fig. 4). Runs natively and under Node.
 
-use flexlab::shapes::all_equilibria;
+use flexlab::analysis::shapes::all_equilibria;
 use flexlab::{ExactElastica, Flexure, FlexureModel, TipLoad};
 use std::f64::consts::PI;
 

@@ -14,9 +14,9 @@ use flexlab::analysis::{
     BranchResult, EquilibriaOptions, EquilibriaResult, PathOptions, PathResult, PointResult,
     ShapeResult,
 };
-use flexlab::ellipse::Ellipse;
-use flexlab::linkage::{LinkageParams, LinkageState};
-use flexlab::pose::Pose;
+use flexlab::flexure::ellipse::Ellipse;
+use flexlab::math::pose::Pose;
+use flexlab::rig::linkage::{LinkageParams, LinkageState};
 use flexlab::rig::{
     Feedforward, RigParams, RigState, Scheme, Simulation, TrackOptions, Tracking, Trajectory,
 };

@@ -27,6 +27,8 @@
 //! same length with a frictionless pin at its middle; its kinematics alone fix the rod
 //! extensions for a demanded end point.
 
+pub mod linkage;
+
 use serde::{Deserialize, Serialize};
 
 use crate::chain::{Chain, ChainLoad, Link, PointRef};

@@ -55,7 +55,7 @@
 //! problem is advisable.
 //!
 //! ```
-//! use flexlab::bvp::{solve_bvp, BvpOptions, ClosureProblem};
+//! use flexlab::math::bvp::{solve_bvp, BvpOptions, ClosureProblem};
 //! // y'' = −y, y(0) = 0, y(π/2) = 1  →  y = sin x.
 //! let problem = ClosureProblem::new(
 //!     2,
@@ -83,7 +83,7 @@
 //! Comput. 13 (1992) 742–764.
 
 mod collocation;
-pub mod elastica;
+
 mod linalg;
 
 use nalgebra::DMatrix;

@@ -18,15 +18,19 @@
 //!
 //! Internally non-dimensional (L = EI = 1).
 
+pub mod bvp;
+pub mod closed;
+pub mod multishoot;
+
 use nalgebra::Matrix3;
 
 use crate::flexure::Flexure;
 use crate::follow;
 use crate::load::{load_size, resultant, step_off_score, Resultant, TipLoad};
 use crate::model::{Equilibrium, FlexureModel, Status};
-use crate::multishoot::{self, System};
 use crate::ode::{self, Settings};
 use crate::pose::Pose;
+use multishoot::System;
 
 /// State size: θ, κ, x, y, energy, then (hθ, hκ, hx, hy) for each of κ₀, fx, fy.
 const D: usize = 17;

@@ -1,6 +1,9 @@
 //! Scenario-level analyses beyond one equilibrium: every shape under one load
 //! ([`crate::shapes`]) and load paths ([`crate::paths`]), in the JS API's result format.
 
+pub mod paths;
+pub mod shapes;
+
 use serde::{Deserialize, Serialize};
 
 use crate::error::FlexlabError;

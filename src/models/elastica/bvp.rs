@@ -20,7 +20,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use nalgebra::DMatrix;
 
-use super::{solve_bvp, BvpOptions, BvpProblem, BvpSolution};
+use crate::math::bvp::{solve_bvp, BvpOptions, BvpProblem, BvpSolution};
 use crate::pose::Pose;
 
 /// The elastica under a given tip load (non-dimensional): κ(1) = `m`.
