@@ -73,6 +73,8 @@ export function createView(svg) {
   const gAxes = el('g', { class: 'axes', 'aria-hidden': 'true' }, svg);
   const gLabels = el('g', { class: 'tick-labels', 'aria-hidden': 'true' }, svg);
   const gScene = el('g', { 'clip-path': 'url(#world-clip)' }, svg);
+  // the tick labels and axis names over the scene (with a halo: style.css), under the handles
+  svg.appendChild(gLabels);
 
   const undeformed = el('path', { class: 'undeformed', 'data-testid': 'undeformed' }, gScene);
   const bones = el('path', { class: 'bones', 'aria-hidden': 'true' }, gScene);
