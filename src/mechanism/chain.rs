@@ -412,6 +412,21 @@ impl Chain {
     }
 
     fn solve_discretised(&self, d: &dyn Discretisation, warm: Option<&[f64]>) -> ChainSolution {
+        self.discretised(d, warm, false)
+    }
+
+    /// The discretised equilibrium reached by descent (minimisation of the total potential)
+    /// from `q0` at the full load, without the path from rest as a fallback.
+    fn descend_discretised(&self, d: &dyn Discretisation, q0: &[f64]) -> ChainSolution {
+        self.discretised(d, Some(q0), true)
+    }
+
+    fn discretised(
+        &self,
+        d: &dyn Discretisation,
+        warm: Option<&[f64]>,
+        descend_only: bool,
+    ) -> ChainSolution {
         let nd = d.dofs();
         let fl = self.flexures();
         let n = nd * fl.len();
@@ -446,8 +461,14 @@ impl Chain {
                 .flat_map(|e| d.kinematics(&q.as_slice()[e * nd..(e + 1) * nd]).tip)
                 .collect::<Vec<f64>>()
         };
-        let (out, iterations, message) =
-            continuation(n, &eval, &side, &gauge, self.load_size(), warm);
+        let (out, iterations, message) = match warm.filter(|_| descend_only) {
+            Some(q0) => {
+                let out = crate::generalised::descend(n, &eval, &side, self.load_size(), q0);
+                let iterations = out.iterations;
+                (out, iterations, None)
+            }
+            None => continuation(n, &eval, &side, &gauge, self.load_size(), warm),
+        };
         let q = out.q.as_slice();
         let (ev, frames, jq) = self.discretised_potential(d, 1.0, q);
         let lu = ev.hess.clone().lu();
@@ -1181,24 +1202,21 @@ impl follow::Path for ExactChain<'_> {
         }
     }
     fn pass(&mut self, lambda: f64, past: f64, s: &Self::State) -> Option<(Self::State, f64)> {
-        // Descent from the fold state itself: FEM-64 started from the exact shape there
+        // Descent from the fold state itself: FEM-32 started from the exact shape there
         // (hinge rotations q_k = κ(s_k)/N), minimised at a load just past the fold, then made
-        // exact by Newton. FEM-64 places the fold a little apart from the exact one (its
+        // exact by Newton. FEM-32 places the fold a little apart from the exact one (its
         // discretisation error, ≈ 1e-3 in λ for chains wound several turns), so a landing the
         // exact model cannot reach yet is retried a little further on.
-        let fem64 = crate::fem::ManyElement::new(64).ok()?;
-        let q0 = self.chain.exact_to_fem(&s.0, &s.1, 64)?;
+        let fem = crate::fem::ManyElement::new(PASS_ELEMENTS).ok()?;
+        let q0 = self.chain.exact_to_fem(&s.0, &s.1, PASS_ELEMENTS)?;
         for beyond in [past, lambda + 2e-3, lambda + 6e-3] {
             let beyond = beyond.min(1.0);
-            let seed = self
-                .chain
-                .scaled(beyond)
-                .solve_discretised(&fem64, Some(&q0));
+            let seed = self.chain.scaled(beyond).descend_discretised(&fem, &q0);
             self.iters += seed.iterations;
             if seed.converged && seed.stable {
-                if let Some(hit) =
-                    self.chain
-                        .exact_from_seed(&fem64, &seed, beyond, &mut self.iters)
+                if let Some(hit) = self
+                    .chain
+                    .exact_from_seed(&fem, &seed, beyond, &mut self.iters)
                 {
                     return Some((hit, beyond));
                 }
@@ -1210,6 +1228,10 @@ impl follow::Path for ExactChain<'_> {
         self.iters > self.budget
     }
 }
+
+/// Elements per flexure of the many-element model whose descent leaves a fold of the exact
+/// chain (its error, ≈ 8e-3 rad at α_e = 100, is far below [`SEED_GAUGE`]).
+const PASS_ELEMENTS: usize = 32;
 
 /// Most work (flexure shots, or multiple-shooting segment integrations) the exact chain may
 /// spend following the load from rest, bounding the time of a hopeless load (a chain wound

@@ -200,6 +200,29 @@ pub fn continuation(
     (out, total, msg)
 }
 
+/// The stable equilibrium reached by descent (Newton minimisation with step-off) of
+/// V(1, q) from `q0`: no path from rest (the exact chain's descent past a fold).
+pub fn descend(
+    n: usize,
+    eval: &dyn Fn(f64, &DVector<f64>) -> Evaluation,
+    side: SideRule,
+    size: f64,
+    q0: &[f64],
+) -> minimize::Outcome {
+    let opts = Options {
+        gtol: 1e-12 * (1.0 + size),
+        ..Options::default()
+    };
+    let f = |q: &DVector<f64>| eval(1.0, q);
+    let s = |q: &DVector<f64>, v: &DVector<f64>| side(1.0, q, v);
+    let q0 = if q0.len() == n {
+        DVector::from_column_slice(q0)
+    } else {
+        DVector::zeros(n)
+    };
+    minimize::minimize(&f, q0, &s, &opts)
+}
+
 /// The generalised models' side of [`follow::follow`]: minimisation from the predicted state.
 struct Descent<'a> {
     at: &'a dyn Fn(f64, DVector<f64>, &Options) -> minimize::Outcome,
