@@ -145,6 +145,9 @@ export function applyModelOptions() {
     const inp = /** @type {HTMLInputElement} */ ($(`opt-${id}`));
     if (inp && !(document.activeElement === inp && inp.dataset.editing === '1')) inp.value = String(n);
   }
+  const o = ui().modelOptions;
+  const foot = { 'foot-scm': `SCM-${o.scm.modes} = smooth curvature, ${o.scm.modes} mode${o.scm.modes === 1 ? '' : 's'}`, 'foot-fem': `FEM-${o.fem.elements} = ${o.fem.elements} element${o.fem.elements === 1 ? '' : 's'} per flexure` };
+  for (const [fid, t] of Object.entries(foot)) if ($(fid) && $(fid).textContent !== t) $(fid).textContent = t;
   const sel = /** @type {HTMLSelectElement} */ ($('ellipse-mode'));
   if (sel && sel.value !== ui().ellipses) sel.value = ui().ellipses;
   renderEllipseHelp();
