@@ -1188,15 +1188,12 @@ impl follow::Path for ExactChain<'_> {
         match before {
             Some((b, lb)) if l0 > lb => {
                 let w = (l1 - l0) / (l0 - lb);
-                let p = from.0.iter().zip(&b.0).map(|(a, b)| a + w * (a - b));
                 let mut ev = from.1.clone();
                 // Wrench mode: the flexures' nodes extrapolated alike.
                 for (z, zb) in ev.nodes.iter_mut().zip(&b.1.nodes) {
-                    for (v, vb) in z.iter_mut().zip(zb) {
-                        *v += w * (*v - vb);
-                    }
+                    *z = follow::extrapolate(z, zb, w);
                 }
-                (p.collect(), ev)
+                (follow::extrapolate(&from.0, &b.0, w), ev)
             }
             _ => from.clone(),
         }

@@ -67,6 +67,12 @@ pub trait Path {
     }
 }
 
+/// The secant predictor's coordinates a + w (a − b), from the last state `a` and the one
+/// before it `b`, w = (λ₁ − λ₀)/(λ₀ − λ_b).
+pub fn extrapolate(a: &[f64], b: &[f64], w: f64) -> Vec<f64> {
+    a.iter().zip(b).map(|(x, y)| x + w * (x - y)).collect()
+}
+
 /// How the path ended.
 #[derive(Debug, Clone)]
 pub struct Followed<S> {

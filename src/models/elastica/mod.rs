@@ -721,8 +721,7 @@ impl follow::Path for Multi<'_> {
         match before {
             Some((b, lb)) if l0 > lb => {
                 let w = (l1 - l0) / (l0 - lb);
-                let z = from.0.iter().zip(&b.0).map(|(a, b)| a + w * (a - b));
-                (z.collect(), from.1.clone())
+                (follow::extrapolate(&from.0, &b.0, w), from.1.clone())
             }
             _ => from.clone(),
         }
