@@ -1236,4 +1236,4 @@ const PASS_ELEMENTS: usize = 32;
 const EXACT_CHAIN_BUDGET: usize = 60_000;
 
 /// The same in wrench mode, in segment integrations (a few µs each).
-const WRENCH_CHAIN_BUDGET: usize = 250_000;
+const WRENCH_CHAIN_BUDGET: usize = 100_000;
