@@ -116,16 +116,25 @@ fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T
     let de = serde_wasm_bindgen::Deserializer::from(value);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
-        let field = if path == "." {
-            name.to_string()
-        } else if path.starts_with('[') {
-            format!("{name}{path}")
-        } else if root.is_empty() {
-            path
-        } else {
-            format!("{root}.{path}")
+        let why = plain(&e.into_inner().to_string());
+        // A missing field is named by its own path, not its parent's.
+        let missing = why
+            .split("missing field `")
+            .nth(1)
+            .and_then(|t| t.split('`').next());
+        let field = match (path.as_str(), missing) {
+            (".", Some(m)) if root.is_empty() => m.to_string(),
+            (".", Some(m)) => format!("{name}.{m}"),
+            (".", None) => name.to_string(),
+            (p, _) if p.starts_with('[') => format!("{name}{p}"),
+            (p, _) if root.is_empty() => p.to_string(),
+            (p, _) => format!("{root}.{p}"),
         };
-        field_error(&format!("{field}: {}", plain(&e.into_inner().to_string())))
+        let field = match (missing, path.as_str()) {
+            (Some(m), p) if p != "." => format!("{field}.{m}"),
+            _ => field,
+        };
+        field_error(&format!("{field}: {why}"))
     })
 }
 
