@@ -7,8 +7,13 @@ import { fmt, show, toDisplay } from './units.js';
 
 const deg = (a) => (a * 180) / Math.PI;
 
-/** Short number for the error columns: fixed decimals, or a 2-digit mantissa when tiny. */
+/** Below this a difference is rounding at the solvers' tolerance (≈ 1e-11 relative), shown as 0. */
+const NOISE = 1e-12;
+
+/** Short number for the error columns: fixed decimals, or a 2-digit mantissa when tiny; a
+ * difference below {@link NOISE} is shown as 0 (it changes with the path a solve took). */
 export function compact(v, digits) {
+  if (Number.isFinite(v) && Math.abs(v) < NOISE) return fmt(0, digits);
   if (Number.isFinite(v) && v !== 0 && Math.abs(v) < 10 ** -digits) return v.toExponential(1).replace(/-/g, '−');
   return fmt(v, digits);
 }
