@@ -44,6 +44,11 @@ pub struct FlexureOut {
     pub energy: f64,
     /// Stable with both ends held (welded flexures) or as a cantilever (free tips).
     pub stable: bool,
+    /// The tip wrench in the flexure's base frame (force, moment), user units.
+    pub local_wrench: [f64; 3],
+    /// The model's coordinates of the flexure (its `Equilibrium::state`: κ₀ for the exact
+    /// elastica, q for the discretised models).
+    pub coordinates: Vec<f64>,
 }
 
 /// A solved mechanism.
@@ -585,6 +590,8 @@ fn finish(
             tip_wrench: [fw[0], fw[1], w[i][2]],
             energy: e.energy,
             stable: true,
+            local_wrench: w[i],
+            coordinates: e.state.clone(),
         });
     }
     let mut reactions = Vec::with_capacity(m.drives.len());
