@@ -15,6 +15,7 @@ import { drawScene, nice } from './draw.js';
 import { createSweep } from './sweep.js';
 import { renderTable } from './table.js';
 import { solveRobust } from './robust.js';
+import { prepare, approach, dropReaction, reactionBase } from './bistable.js';
 
 installModelCss();
 initPageTheme();
@@ -38,6 +39,9 @@ let results = {};
 /** warm starts: `${preset}|${model}|${kind}` → {model, state} */
 /** @type {Record<string, any>} */
 const warm = {};
+/** the drag state each warm start was solved at */
+/** @type {Record<string, import('./scenario.js').DragState>} */
+const warmS = {};
 let lastError = '';
 
 const active = () => MODELS.filter((m) => !ONE_COORDINATE.has(m.id) && (m.id === 'exact' || state.on[m.id]));
@@ -51,8 +55,13 @@ const sweep = createSweep(solver, $('fd-plot'), (st) => {
   $('fd-plot').dataset.state = st.startsWith('failed') ? 'failed' : st.startsWith('done') ? 'done' : st;
   setText($('fd-note'), st.startsWith('failed')
     ? `The sweep stopped (${st.slice(8)}); the curve shows what was solved before.`
-    : st.startsWith('done: ') ? `Stable equilibria solid, unstable dashed; ${st.slice(6)}.` : 'Stable equilibria solid, unstable dashed. Drive mode: the drive\u2019s reaction along the drag against the handle\u2019s displacement along it; force mode: the dead load.');
-});
+    : st.startsWith('done: ') ? `${fdNote()} ${st.slice(6)}.` : fdNote());
+}, () => results.exact);
+function fdNote() {
+  return state.preset.bootstrap
+    ? 'The exact beam driven at its middle from the upper stable state to the lower one (48 warm steps): the drive\u2019s reaction f\u1d67 against the middle\u2019s y. Solid: stable with positive stiffness; dashed: negative stiffness, where a dead force would snap through.'
+    : 'Stable equilibria solid, unstable or negative-stiffness parts dashed. Drive mode: the drive\u2019s reaction along the drag against the handle\u2019s displacement along it; force mode: the dead load.';
+}
 
 let wanted = 0, done = 0, busy = false;
 let sweepTimer = 0;
@@ -92,11 +101,30 @@ async function round(/** @type {{preset: any, s: any, models: any[]}} */ snap) {
   const { preset: p, s, models } = snap;
   const kind = kindOf(s);
   const jobs = models.map((m) => ({ id: m.id, scenario: scenarioFor(p, s, m.id, m.options), previous: warm[keyOf(m.id, kind)] ?? null }));
-  const outs = await solver.run(jobs);
-  for (let i = 0; i < outs.length; i++) {
-    if (outs[i].ok || p !== state.preset) continue;
-    const m = models[i];
-    outs[i] = await solveRobust(solver, m.id, (f) => scenarioFor(p, s, m.id, m.options, f), jobs[i].previous, outs[i]);
+  /** @type {any[]} */
+  let outs;
+  if (p.bootstrap) {
+    // no cold solve starts this preset: a warm start prepared the first time (bistable.js),
+    // then from the last equilibrium, in smaller steps of the drag if the whole step fails
+    outs = [];
+    for (let i = 0; i < jobs.length; i++) {
+      const m = models[i], key = keyOf(m.id, kind);
+      const from = warmS[key];
+      /** @type {any} */
+      let w = null;
+      if (jobs[i].previous && from) {
+        w = await approach(solver, (t) => scenarioFor(p, { ...s, d: [from.d[0] + (s.d[0] - from.d[0]) * t, from.d[1] + (s.d[1] - from.d[1]) * t] }, m.id, m.options), jobs[i].previous, 8);
+      }
+      if (!w && p === state.preset) w = await prepare(solver, jobs[i].scenario);
+      outs.push(w ? { id: m.id, ok: true, result: w.result } : { id: m.id, ok: false, reason: 'not converged', error: 'no equilibrium reached from the last one or from the prepared pre-compressed beam' });
+    }
+  } else {
+    outs = await solver.run(jobs);
+    for (let i = 0; i < outs.length; i++) {
+      if (outs[i].ok || p !== state.preset) continue;
+      const m = models[i];
+      outs[i] = await solveRobust(solver, m.id, (f) => scenarioFor(p, s, m.id, m.options, f), jobs[i].previous, outs[i]);
+    }
   }
   if (p !== state.preset) return;
   const errors = [];
@@ -105,6 +133,7 @@ async function round(/** @type {{preset: any, s: any, models: any[]}} */ snap) {
     if (o.ok) {
       r.result = o.result; r.error = ''; r.s = s;
       warm[keyOf(o.id, kind)] = { model: o.result.model, state: o.result.state };
+      warmS[keyOf(o.id, kind)] = s;
       if (s.mode !== 'drive') r.released = o.result;
     } else {
       r.error = o.error;
@@ -112,7 +141,15 @@ async function round(/** @type {{preset: any, s: any, models: any[]}} */ snap) {
     }
   }
   if (s.mode === 'drive') {
-    const rel = outs.filter((o) => o.ok).map((o) => ({ id: o.id, scenario: releasedScenario(p, s, o.id, models.find((m) => m.id === o.id)?.options, o.result), previous: warm[keyOf(o.id, 'released')] ?? warm[keyOf(o.id, 'force')] ?? null }));
+    // (a bootstrap preset's released solve starts from its driven one: the same z without the
+    // stage drive's reaction; it converges at once)
+    const relWarm = (/** @type {any} */ o, /** @type {any} */ sc) => p.bootstrap && sc
+      ? dropReaction({ model: o.result.model, state: o.result.state }, reactionBase(sc))
+      : warm[keyOf(o.id, 'released')] ?? warm[keyOf(o.id, 'force')] ?? null;
+    const rel = outs.filter((o) => o.ok).map((o) => {
+      const scenario = releasedScenario(p, s, o.id, models.find((m) => m.id === o.id)?.options, o.result);
+      return { id: o.id, scenario, previous: relWarm(o, scenario) };
+    });
     const routs = rel.length ? await solver.run(rel) : [];
     if (p !== state.preset) return;
     for (const o of routs) {
@@ -202,6 +239,10 @@ function choosePreset(/** @type {string} */ id) {
   state.s.d = [...p.start];
   for (const b of $('presets').querySelectorAll('button')) b.setAttribute('aria-pressed', String(b.dataset.preset === id));
   setText($('preset-note'), p.note);
+  setText($('fd-title'), p.bootstrap
+    ? 'Force–displacement (exact and FEM-16, the middle driven from the upper stable state to the lower one)'
+    : 'Force–displacement (exact, drag from rest to now in 25 steps)');
+  setText($('fd-note'), fdNote());
   modeHint();
   sweep.clear();
   request();

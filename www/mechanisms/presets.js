@@ -16,6 +16,15 @@
 //               translating stage), 'pivot' (shift of the pivot centre, the body origin) or 'none'
 //   view        world window drawn: {x0, y0, x1, y1}
 //   drag        the largest drag offset allowed (|d| ≤ drag, in L)
+//   pre         (optional) a drive always applied, whatever the drag: the bistable beam's
+//               pre-compression (its right clamp driven to x = 2L − δ, y = 0, angle 0)
+//   home        (optional) the handle's reference offset from its rest point (L): the drag
+//               offset d is taken from rest + home (the bistable beam: its upper stable state)
+//   moment      (optional) a small moment on the stage (imperfection: the bistable beam's
+//               symmetric path would otherwise go on past the bifurcation, unstable)
+//   bootstrap   (optional) cold solves cannot start this preset from rest (the straight
+//               inextensible beam under end shortening has an indeterminate axial force):
+//               the page prepares a warm start (bistable.js)
 
 /**
  * @typedef {{x: number, y: number, angle: number}} Pose
@@ -34,13 +43,24 @@
  * @property {number} gain
  * @property {{angle?: number}} hold
  * @property {0 | 1} axis
- * @property {'guide' | 'pivot' | 'none'} parasitic
+ * @property {'guide' | 'pivot' | 'none' | 'bistable'} parasitic
  * @property {Box} view
  * @property {number} drag
  * @property {[number, number]} start   the initial drag offset
+ * @property {{body: number, at: [number, number], x?: number, y?: number, angle?: number}} [pre]
+ * @property {[number, number]} [home]
+ * @property {boolean} [bootstrap]
+ * @property {number} [delta]          the bistable beam's pre-compression δ (L)
+ * @property {number} [moment]         a small moment always applied to the stage (EI/L): an
+ *                                     imperfection that picks the asymmetric branch
  */
 
 const unit = { length: 1, ei: 1 };
+// The bistable beam: two flexures (2L in all) clamped at both ends, the right clamp pushed in by
+// DELTA; small-deflection buckled amplitude of the mid-point (mode 1 of the clamped–clamped
+// beam of length 2L): sqrt(8 δ L)/π.
+const DELTA = 0.1;
+export const BISTABLE_AMPLITUDE = 0.2802; // L: the exact elastica's upper stable state (small-deflection sqrt(8 δ L)/π = 0.2847)
 const Q = Math.PI / 4;
 const H = 0.5 / Math.SQRT2; // cross-axis pivot: the flexures cross at their midpoints, at the origin
 
@@ -125,6 +145,21 @@ export const PRESETS = [
     stage: 2, handle: [0, 0], gain: 80, hold: {}, axis: 0, parasitic: 'none',
     view: { x0: -0.75, y0: -0.3, x1: 1.95, y1: 1.35 }, drag: 0.5, start: [0.15, 0],
   },
+  {
+    id: 'bistable',
+    label: 'Bistable beam',
+    note: `A clamped–clamped beam (two flexures, 2L) pre-compressed by δ = ${DELTA} L buckles up; driving its middle down passes through the S-shaped (second-mode) snap region with negative stiffness to the lower stable state. Force control would snap.`,
+    bodies: [{ pose: { x: 1, y: 0, angle: 0 } }, { pose: { x: 2, y: 0, angle: 0 } }],
+    outline: [{ x0: -0.05, y0: -0.05, x1: 0.05, y1: 0.05 }, { x0: 0, y0: -0.2, x1: 0.14, y1: 0.2 }],
+    flexures: [
+      { ...unit, base: { body: -1, at: [0, 0], angle: 0 }, tip: { body: 0 } },
+      { ...unit, base: { body: 0, at: [0, 0], angle: 0 }, tip: { body: 1 } },
+    ],
+    ground: [{ x0: -0.14, y0: -0.25, x1: 0, y1: 0.25 }],
+    stage: 0, handle: [0, 0], gain: 15, hold: {}, axis: 1, parasitic: 'bistable',
+    view: { x0: -0.3, y0: -0.75, x1: 2.35, y1: 0.75 }, drag: 2 * BISTABLE_AMPLITUDE + 0.05, start: [0, 0],
+    pre: { body: 1, at: [0, 0], x: 2 - DELTA, y: 0, angle: 0 }, home: [0, BISTABLE_AMPLITUDE], bootstrap: true, delta: DELTA, moment: 0.01,
+  },
 ];
 
 /** @param {string} id */
@@ -137,4 +172,7 @@ export function worldPoint(/** @type {Pose} */ pose, /** @type {[number, number]
 }
 
 /** The handle's rest position in the world. */
-export const restHandle = (/** @type {Preset} */ p) => worldPoint(p.bodies[p.stage].pose, p.handle);
+export function restHandle(/** @type {Preset} */ p) {
+  const w = worldPoint(p.bodies[p.stage].pose, p.handle);
+  return /** @type {[number, number]} */ (p.home ? [w[0] + p.home[0], w[1] + p.home[1]] : w);
+}

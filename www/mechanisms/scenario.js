@@ -29,7 +29,15 @@ export function scenarioFor(/** @type {Preset} */ p, /** @type {DragState} */ s,
   } else {
     loads.push({ body: p.stage, at: [...p.handle], force: [p.gain * d[0], p.gain * d[1]], moment: 0 });
   }
+  // (the stage's drive first: readouts take reactions[0]; then the preset's standing drive)
+  // (a preset's imperfection: a small moment on the stage, e.g. the bistable beam's, which
+  // lets a symmetric path turn onto the asymmetric branch instead of staying on the unstable one)
+  if (p.moment) {
+    if (loads.length) loads[0].moment = p.moment;
+    else loads.push({ body: p.stage, at: [...p.handle], force: [0, 0], moment: p.moment });
+  }
   const drives = Object.keys(drive).length > 2 ? [drive] : [];
+  if (p.pre) drives.push({ ...p.pre, at: [...p.pre.at] });
   return {
     model,
     ...(options ? { options: { ...options } } : {}),
@@ -50,8 +58,13 @@ export function releasedScenario(/** @type {Preset} */ p, /** @type {DragState} 
   const r = driven?.reactions?.[0];
   if (s.mode !== 'drive' || !r) return null;
   const sc = scenarioFor(p, { ...s, mode: 'force', d: [0, 0] }, model, options);
-  sc.loads = [{ body: p.stage, at: [...p.handle], force: [r.force[0], r.force[1]], moment: 0 }];
+  sc.loads = [{ body: p.stage, at: [...p.handle], force: [r.force[0], r.force[1]], moment: p.moment ?? 0 }];
   return sc;
+}
+
+/** Does the scenario of drag state s drive the stage (reactions[0] its reaction)? */
+export function hasStageDrive(/** @type {Preset} */ p, /** @type {DragState} */ s) {
+  return s.mode === 'drive' || Object.keys(p.hold).length > 0;
 }
 
 /** The direction the readouts take the stiffness along: the drive's axis, or the force's
@@ -80,7 +93,7 @@ export function readouts(/** @type {Preset} */ p, /** @type {DragState} */ s, /*
     const c = u[0] * (compliance[0][0] * u[0] + compliance[0][1] * u[1]) + u[1] * (compliance[1][0] * u[0] + compliance[1][1] * u[1]);
     stiffness = c > 0 ? 1 / c : NaN;
   }
-  const reaction = s.mode === 'drive' && r.reactions?.[0] ? r.reactions[0] : null;
+  const reaction = s.mode === 'drive' && hasStageDrive(p, s) && r.reactions?.[0] ? r.reactions[0] : null;
   const rest0 = p.bodies[p.stage].pose;
   const out = {
     x: at[0], y: at[1], dx: at[0] - rest[0], dy: at[1] - rest[1],
@@ -89,10 +102,15 @@ export function readouts(/** @type {Preset} */ p, /** @type {DragState} */ s, /*
     load: s.mode === 'force' ? /** @type {[number, number]} */ ([p.gain * s.d[0], p.gain * s.d[1]]) : null,
     stiffness, u,
     /** @type {string} */ parasitic: '',
+    axial: NaN,
     energy: r.energy, stable: !!r.stable, status: r.status, message: r.message ?? '',
   };
   if (p.parasitic === 'guide') out.parasitic = `Δx ${fmt(out.dx)} L, θ ${fmt(out.angle)} rad`;
-  else if (p.parasitic === 'pivot') out.parasitic = `centre shift ${fmt(Math.hypot(pose.x - rest0.x, pose.y - rest0.y))} L`;
+  else if (p.parasitic === 'bistable') {
+    const pre = r.reactions?.[r.reactions.length - 1];
+    out.parasitic = `mid slope ${fmt(out.angle)} rad, axial force ${pre ? fmt(-pre.force[0]) : '–'} EI/L²`;
+    out.axial = pre ? -pre.force[0] : NaN;
+  } else if (p.parasitic === 'pivot') out.parasitic = `centre shift ${fmt(Math.hypot(pose.x - rest0.x, pose.y - rest0.y))} L`;
   else out.parasitic = `θ ${fmt(out.angle)} rad`;
   return out;
 }
