@@ -16,6 +16,8 @@ import { createSweep } from './sweep.js';
 import { renderTable } from './table.js';
 import { solveRobust } from './robust.js';
 import { prepare, approach, dropReaction, reactionBase } from './bistable.js';
+import { encodeLink, decodeLink } from './link.js';
+import { toCSV, download } from '../export.js';
 
 installModelCss();
 initPageTheme();
@@ -92,6 +94,7 @@ async function pump() {
   if (done !== wanted) pump();
   else {
     frame();
+    writeHash();
     sweepTimer = window.setTimeout(() => sweep.start(state.preset, structuredClone(state.s)), 250);
   }
 }
@@ -230,13 +233,13 @@ function setDrag(/** @type {number[]} */ d) {
   request();
 }
 
-function choosePreset(/** @type {string} */ id) {
+function choosePreset(/** @type {string} */ id, /** @type {[number, number] | null} */ d = null) {
   const p = presetById(id);
   if (!p) return;
   state.preset = p;
   results = {};
   lastError = '';
-  state.s.d = [...p.start];
+  state.s.d = d ? [d[0], d[1]] : [...p.start];
   for (const b of $('presets').querySelectorAll('button')) b.setAttribute('aria-pressed', String(b.dataset.preset === id));
   setText($('preset-note'), p.note);
   setText($('fd-title'), p.bootstrap
@@ -341,5 +344,128 @@ view.addEventListener('keydown', (/** @type {KeyboardEvent} */ e) => {
   state, setDrag, request, get results() { return results; }, get solved() { return done === wanted && !busy; },
 };
 
+// ------------------------------------------------------------------ link and exports
+
+const KNOWN = { presets: new Map(PRESETS.map((p) => [p.id, p.drag])), models: MODELS.filter((m) => !ONE_COORDINATE.has(m.id) && m.id !== 'exact').map((m) => m.id) };
+let lastHash = '';
+const linkState = () => ({ preset: state.preset.id, mode: state.s.mode, d: state.s.d, on: Object.fromEntries(KNOWN.models.map((id) => [id, !!state.on[id]])) });
+
+/** The hash follows the state (history.replaceState: no new history entries). */
+function writeHash() {
+  const h = encodeLink(linkState());
+  lastHash = h;
+  if (location.hash.slice(1) === h) return;
+  try {
+    history.replaceState(history.state, '', `${location.pathname}${location.search}#${h}`);
+  } catch {
+    // a sandboxed frame may refuse: Copy link still shows the link
+  }
+}
+
+function linkMessage(/** @type {string} */ text) {
+  const el = $('link-message');
+  el.hidden = !text;
+  setText(el, text);
+}
+
+/** Adopt the state in location.hash: true if one was adopted (else the defaults, and why). */
+function restoreFromHash() {
+  let got;
+  try {
+    got = decodeLink(location.hash, KNOWN);
+  } catch (e) {
+    linkMessage(`This link could not be opened: ${e?.message ?? e}. Showing the default preset instead.`);
+    return false;
+  }
+  if (!got) return false;
+  const { state: ls, notes } = got;
+  lastHash = location.hash.slice(1);
+  state.s.mode = ls.mode;
+  /** @type {HTMLInputElement} */ ($('drive')).checked = ls.mode === 'drive';
+  for (const id of KNOWN.models) {
+    if (id in ls.on) state.on[id] = ls.on[id];
+    const inp = /** @type {HTMLInputElement | null} */ (document.getElementById(`model-${id}`));
+    if (inp) inp.checked = state.on[id];
+  }
+  linkMessage(notes.length ? `Link opened; ${notes.join('; ')}.` : '');
+  choosePreset(ls.preset, ls.d);
+  modeHint();
+  return true;
+}
+
+window.addEventListener('hashchange', () => {
+  if (location.hash.slice(1) === lastHash) return;
+  if (!restoreFromHash()) choosePreset(state.preset.id);
+});
+
+$('copy-link').addEventListener('click', async () => {
+  writeHash();
+  const url = `${location.origin}${location.pathname}${location.search}#${lastHash}`;
+  const field = /** @type {HTMLInputElement} */ ($('link-field'));
+  field.value = url;
+  $('link-box').hidden = false;
+  let ok = false;
+  try {
+    if (navigator.clipboard?.writeText) { await navigator.clipboard.writeText(url); ok = true; }
+  } catch { ok = false; }
+  if (!ok) { field.focus(); field.select(); }
+  setText($('share-status'), ok ? 'Link copied.' : 'Copy the link from the field above.');
+});
+
+/** The readouts of every model shown, as rows (numbers, not formatted text). */
+function readoutRows() {
+  return active().map((m) => {
+    const r = results[m.id], o = r?.readout;
+    const f = o ? (o.reaction ?? o.load) : null;
+    return [
+      m.id, r?.error ? 'not converged' : o ? 'converged' : 'solving', o ? String(o.stable) : '',
+      o?.x, o?.y, o?.dx, o?.dy, o?.angle, f?.[0], f?.[1], o?.reaction ? 'reaction' : o ? 'load' : '',
+      o?.stiffness, o?.u?.[0], o?.u?.[1], o?.parasitic ?? '', o?.axial, o?.energy, r?.error || o?.message || '',
+    ];
+  });
+}
+
+function curveData() {
+  const c = $('fd-plot').dataset.curve;
+  try { return c ? JSON.parse(c) : null; } catch { return null; }
+}
+
+$('export-csv').addEventListener('click', () => {
+  const p = state.preset, s = state.s;
+  const sections = [{
+    title: 'Readouts (one row per model)',
+    header: ['model', 'status', 'stable', 'handle_x_L', 'handle_y_L', 'dx_L', 'dy_L', 'rotation_rad', 'fx_EI/L2', 'fy_EI/L2', 'force_kind', 'stiffness_EI/L3', 'ux', 'uy', 'parasitic', 'axial_force_EI/L2', 'energy_EI/L', 'message'],
+    rows: readoutRows(),
+  }];
+  const c = curveData();
+  if (c) {
+    const curves = c.x ? { exact: c } : c;
+    for (const [id, cv] of Object.entries(curves)) {
+      sections.push({
+        title: `Force–displacement, ${id} (${p.bootstrap ? 'x = mid-point y (L), y = drive reaction f_y' : 'x = handle displacement along the drag (L), y = force along it'} (EI/L²))`,
+        header: ['x', 'force', 'stable', 'solid'],
+        rows: cv.x.map((/** @type {number} */ x, /** @type {number} */ i) => [x, cv.y[i], String(cv.stable?.[i] ?? ''), String(cv.solid?.[i] ?? '')]),
+      });
+    }
+  }
+  const text = toCSV([
+    'Flexlab stages & pivots (mechanisms.html)', `preset ${p.id}: ${p.label}`, `mode ${s.mode}, drag offset (${s.d[0]}, ${s.d[1]}) L`,
+    'units: EI = L = 1 (lengths in L, forces in EI/L², stiffness in EI/L³, energy in EI/L)', `link #${encodeLink(linkState())}`,
+  ], sections);
+  download(new Blob([text], { type: 'text/csv' }), `flexlab-${p.id}.csv`);
+  setText($('share-status'), 'CSV written.');
+});
+
+$('export-json').addEventListener('click', () => {
+  const p = state.preset, s = state.s;
+  const models = Object.fromEntries(active().map((m) => {
+    const r = results[m.id];
+    return [m.id, { scenario: scenarioFor(p, s, m.id, m.options), result: r?.result ?? null, released: r?.released ?? null, readout: r?.readout ?? null, error: r?.error || null }];
+  }));
+  const out = { flexlab: 'mechanisms.html', version: solver.version, link: `#${encodeLink(linkState())}`, state: linkState(), preset: p, models, curve: curveData() };
+  download(new Blob([JSON.stringify(out, null, 1)], { type: 'application/json' }), `flexlab-${p.id}.json`);
+  setText($('share-status'), 'JSON written.');
+});
+
 modeHint();
-choosePreset(state.preset.id);
+if (!restoreFromHash()) choosePreset(state.preset.id);

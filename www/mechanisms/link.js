@@ -1,0 +1,73 @@
+// @ts-check
+// mechanisms.html: the page state in the URL hash, "#m1=" + base64url(UTF-8 JSON of
+// {v: 1, preset, mode, d, on}) (the base64url of ../share.js). No DOM. Anything read from a
+// URL is hostile until checked: decodeLink() throws an Error with a plain message for a hash
+// that claims to hold a state but does not hold a valid one, and never returns a half-valid
+// state; unknown fields and models are ignored with a note.
+import { toBase64Url, fromBase64Url } from '../share.js';
+
+export const LINK_PREFIX = 'm1=';
+const MAX_CHARS = 20000;
+
+/**
+ * @typedef {object} LinkState
+ * @property {string} preset
+ * @property {'force' | 'drive'} mode
+ * @property {[number, number]} d
+ * @property {Record<string, boolean>} on
+ */
+
+const isObj = (/** @type {any} */ v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+const finite = (/** @type {any} */ v) => typeof v === 'number' && Number.isFinite(v);
+const r10 = (/** @type {number} */ v) => Number(v.toPrecision(10));
+
+/** The state -> "m1=…" (without "#"). */
+export function encodeLink(/** @type {LinkState} */ s) {
+  return LINK_PREFIX + toBase64Url(JSON.stringify({ v: 1, preset: s.preset, mode: s.mode, d: [r10(s.d[0]), r10(s.d[1])], on: s.on }));
+}
+
+/**
+ * location.hash -> null (no state in it) or {state, notes}. known = {presets: Map id -> drag
+ * limit, models: [ids]}. Throws Error(message).
+ * @param {string} hash
+ * @param {{presets: Map<string, number>, models: string[]}} known
+ * @returns {{state: LinkState, notes: string[]} | null}
+ */
+export function decodeLink(hash, known) {
+  const h = String(hash ?? '').replace(/^#/, '');
+  if (h === '') return null;
+  if (h.length > MAX_CHARS) throw new Error(`the link is too long (${h.length} characters)`);
+  if (!h.startsWith(LINK_PREFIX)) {
+    if (/^[ms]\d+=/.test(h)) throw new Error('the link was made by a different page or version of Flexlab');
+    throw new Error('the link does not hold a state of this page (expected "#m1=…")');
+  }
+  const text = fromBase64Url(h.slice(LINK_PREFIX.length));
+  let o;
+  try {
+    o = JSON.parse(text);
+  } catch (e) {
+    throw new Error(`the link is damaged (${e?.message ?? e})`);
+  }
+  if (!isObj(o)) throw new Error('the link is damaged (not a JSON object)');
+  if (o.v !== 1) throw new Error(`state version ${JSON.stringify(o.v)} is not one this page understands (1)`);
+  const notes = [];
+  for (const k of Object.keys(o)) if (!['v', 'preset', 'mode', 'd', 'on'].includes(k)) notes.push(`unknown field "${k}" ignored`);
+  if (typeof o.preset !== 'string' || !known.presets.has(o.preset)) throw new Error(`preset: unknown preset ${JSON.stringify(o.preset)}`);
+  if (o.mode !== 'force' && o.mode !== 'drive') throw new Error(`mode: must be "force" or "drive", got ${JSON.stringify(o.mode)}`);
+  if (!Array.isArray(o.d) || o.d.length !== 2 || !o.d.every(finite)) throw new Error('d: must be a pair of finite numbers [dx, dy]');
+  const lim = /** @type {number} */ (known.presets.get(o.preset));
+  const n = Math.hypot(o.d[0], o.d[1]);
+  const k = n > lim ? lim / n : 1;
+  if (k < 1) notes.push(`the drag offset was cut to the preset's limit (${lim.toFixed(3)} L)`);
+  /** @type {Record<string, boolean>} */
+  const on = {};
+  if (o.on !== undefined) {
+    if (!isObj(o.on)) throw new Error('on: must be an object {model: true | false}');
+    for (const [id, v] of Object.entries(o.on)) {
+      if (!known.models.includes(id)) notes.push(`unknown model "${id}" ignored`);
+      else if (typeof v !== 'boolean') throw new Error(`on.${id}: must be true or false`);
+      else on[id] = v;
+    }
+  }
+  return { state: { preset: o.preset, mode: o.mode, d: [o.d[0] * k, o.d[1] * k], on }, notes };
+}
