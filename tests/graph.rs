@@ -328,15 +328,12 @@ fn driven_path_matches_direct_solves() {
     }
 }
 
-/// Known limit (ignored; `cargo test --test graph -- --ignored`): where a welded flexure passes
-/// its *cantilever* critical load (here the compressed flexure of a parallelogram loaded off
-/// centre, near y = 0.3414), its tip compliance under a prescribed tip wrench is singular and
-/// the wrench formulation cannot step past, although the held flexure is regular there. The
-/// next step: a welded exact flexure's shooting parameter κ₀ as an unknown of the outer system
-/// (and a discretised flexure's q), its residual an equation, so no cantilever is ever solved
-/// under a prescribed wrench.
+/// A welded flexure past its *cantilever* critical load: the compressed flexure of a
+/// parallelogram loaded off centre (the stage at y ≈ 0.351) is past the load where its tip
+/// compliance under a prescribed wrench is singular, though held at both ends it is regular.
+/// The exact model (mixed: force and κ₀ unknowns, module docs of `graph::solve`) passes it;
+/// FEM-N converges to it at second order.
 #[test]
-#[ignore]
 fn offset_load_past_a_flexure_cantilever_critical_load() {
     let m = Mechanism::new(
         vec![Pose::new(1.0, 0.25, 0.0)],
@@ -353,7 +350,183 @@ fn offset_load_past_a_flexure_cantilever_critical_load() {
         vec![],
     )
     .unwrap();
-    // FEM-64 and SCM-3 pass this load (stage at y = 0.35101); the exact model stops at λ = 0.903
-    let s = solve(&m, &model("exact"), None);
-    assert!(s.converged, "{:?}", s.message);
+    let ex = solve(&m, &model("exact"), None);
+    assert!(ex.converged && ex.stable, "{:?}", ex.message);
+    let b = ex.bodies[0];
+    let err = |n: usize| {
+        let fem = ModelKind::parse("fem", |k| (k == "elements").then_some(n as f64)).unwrap();
+        let s = solve(&m, &fem, None);
+        assert!(s.converged, "fem-{n}: {:?}", s.message);
+        let p = s.bodies[0];
+        (p.x - b.x).hypot(p.y - b.y)
+    };
+    let e: Vec<f64> = [8, 16, 32].iter().map(|n| err(*n)).collect();
+    let order: Vec<f64> = e.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+    println!(
+        "offset-loaded parallelogram, exact stage ({:.6}, {:.6}); FEM-8/16/32 errors {:?}, orders {order:.2?}",
+        b.x,
+        b.y,
+        e.iter().map(|v| format!("{v:.2e}")).collect::<Vec<_>>()
+    );
+    assert!((b.y - 0.351).abs() < 2e-3, "{}", b.y);
+    assert!(order.iter().all(|o| (o - 2.0).abs() < 0.3), "{order:?}");
+}
+
+/// The fixed-guided beam at large deflection (δ = 0.6 L, x free) is two cantilevers of
+/// length L/2 under the same transverse force, meeting at the inflection point: the mechanism
+/// solve against the single-flexure solver (closed form and Newton on κ₀, an independent
+/// path) to 1e-9.
+#[test]
+fn fixed_guided_beam_is_two_half_cantilevers() {
+    let s = solve(&fixed_guided(0.6), &model("exact"), None);
+    assert!(s.converged && s.stable, "{:?}", s.message);
+    let f = s.reactions[0][1];
+    let half = Flexure::new(0.5, 1.0).unwrap();
+    let c = ExactElastica.equilibrium(&half, &[TipLoad::at_tip(0.0, f, 0.0)], None);
+    println!(
+        "fixed-guided δ = 0.6: force {f:.9}, half cantilever tip ({:.9}, {:.9}) vs guided end / 2 ({:.9}, 0.3)",
+        c.tip.x,
+        c.tip.y,
+        s.bodies[0].x / 2.0
+    );
+    assert!((c.tip.y - 0.3).abs() < 1e-9, "{}", c.tip.y);
+    assert!((2.0 * c.tip.x - s.bodies[0].x).abs() < 1e-9);
+    assert!((s.reactions[0][2]).abs() > 0.0);
+}
+
+/// The clamped–clamped bistable beam: two flexures, ground — mid body — right clamp body. The
+/// clamp is driven 0.1 L inward (x = 1.9, y = 0, angle 0); a 0.01 EI/L² lift on the mid body
+/// picks the upper buckled state (compressive force just above the Euler load of the 2 L
+/// span, π² EI/L²). Then the mid body's y is driven from that state down to its mirror image,
+/// each solve warm-started from the last (the warm state carries over from the scenario
+/// without the mid drive), in shorter steps where Newton needs them. Under displacement
+/// control the curve is S-shaped: zero force at both stable states and at the middle (the
+/// antisymmetric S shape, mid body turned), negative stiffness between, odd in y, every
+/// point stable with the drive held (under force control the beam snaps at the largest
+/// force). FEM-64 draws the same curve.
+#[test]
+fn bistable_beam_force_displacement_under_displacement_control() {
+    let bodies = vec![Pose::new(1.0, 0.0, 0.0), Pose::new(2.0, 0.0, 0.0)];
+    let flexures = vec![
+        (unit(), GROUND, Pose::default(), Some(0)),
+        (unit(), 0, Pose::default(), Some(1)),
+    ];
+    let clamp = Drive {
+        body: 1,
+        at: [0.0, 0.0],
+        x: Some(1.9),
+        y: Some(0.0),
+        angle: Some(0.0),
+    };
+    let curve = |name: &str| {
+        let md = model(name);
+        let lift = GraphLoad::Body {
+            body: 0,
+            at: [0.0, 0.0],
+            force: [0.0, 0.01],
+            moment: 0.0,
+        };
+        let pre = Mechanism::new(
+            bodies.clone(),
+            flexures.clone(),
+            vec![lift],
+            vec![clamp],
+        )
+        .unwrap();
+        let up = solve(&pre, &md, None);
+        assert!(up.converged && up.stable, "{name}: {:?}", up.message);
+        let axial = -up.reactions[0][0];
+        assert!(axial > 9.8 && axial < 10.5, "{name}: {axial}");
+        let y0 = up.bodies[0].y;
+        let mut state = up.state.clone();
+        let mut out = Vec::new();
+        let at = |y: f64, state: &[f64]| {
+            let mid = Drive {
+                body: 0,
+                at: [0.0, 0.0],
+                x: None,
+                y: Some(y),
+                angle: None,
+            };
+            let mech = Mechanism::new(
+                bodies.clone(),
+                flexures.clone(),
+                vec![],
+                vec![clamp, mid],
+            )
+            .unwrap();
+            flexlab::mechanism::graph::solve_warm(&mech, &md, state)
+        };
+        let n = 40;
+        let mut y = y0;
+        for k in 0..=n {
+            // to the next grid point, in shorter steps where Newton from the last one fails
+            let target = y0 * (1.0 - 2.0 * k as f64 / n as f64);
+            let mut h = target - y;
+            let s = loop {
+                match at(y + h, &state) {
+                    Some(s) if (y + h - target).abs() < 1e-15 => break s,
+                    Some(s) => {
+                        y += h;
+                        state = s.state.clone();
+                        h = target - y;
+                    }
+                    None => {
+                        h *= 0.5;
+                        assert!(h.abs() > 1e-6 * y0, "{name}: stuck at y = {y}");
+                    }
+                }
+            };
+            y = target;
+            state = s.state.clone();
+            out.push((y, -s.reactions[1][1], s.stable, s.bodies[0].angle));
+        }
+        (y0, out)
+    };
+    let (y0, ex) = curve("exact");
+    let n = ex.len() - 1;
+    let fmax = ex.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
+    println!(
+        "bistable beam, exact: y0 = {y0:.6}, force (push down) at y0 {:.2e}, middle {:.2e}, largest |F| {fmax:.4}; stable at {:?}",
+        ex[0].1,
+        ex[n / 2].1,
+        ex.iter().filter(|p| p.2).map(|p| (p.0 * 1e3).round() / 1e3).collect::<Vec<_>>()
+    );
+    // the stable states carry only the 0.01 lift that picked them; the middle carries nothing
+    assert!((ex[0].1 + 0.01).abs() < 1e-3, "{}", ex[0].1);
+    assert!(ex[n / 2].1.abs() < 1e-6 * fmax, "{}", ex[n / 2].1);
+    // odd in y
+    for k in 0..=n {
+        assert!(
+            (ex[k].1 + ex[n - k].1).abs() < 1e-6 * fmax,
+            "{k}: {:?} {:?}",
+            ex[k],
+            ex[n - k]
+        );
+    }
+    // pushing down from the upper state takes force, then less: negative stiffness between
+    assert!(ex[n / 4].1 > 0.5 * fmax, "{:?}", ex[n / 4]);
+    let slope_mid = (ex[n / 2 + 1].1 - ex[n / 2 - 1].1) / (ex[n / 2 + 1].0 - ex[n / 2 - 1].0);
+    assert!(
+        slope_mid > 0.0,
+        "dF/dy at the middle {slope_mid}: F falls as y falls"
+    );
+    // held by the drive, every point is stable (negative stiffness is unstable under force
+    // control only: there the beam snaps at the largest force); the middle is the
+    // antisymmetric S shape, the mid body turned
+    assert!(ex.iter().all(|p| p.2));
+    assert!(ex[n / 2].3.abs() > 0.1, "{:?}", ex[n / 2]);
+    let peak = ex.iter().position(|p| p.1.abs() == fmax).unwrap();
+    println!(
+        "bistable beam, exact: force-control fold (snap) at y = {:.4}, F = {:.4}; mid angle at y = 0: {:.4} rad",
+        ex[peak].0, ex[peak].1, ex[n / 2].3
+    );
+    let (_, fe) = curve("fem");
+    let dev = ex
+        .iter()
+        .zip(&fe)
+        .map(|(a, b)| (a.1 - b.1).abs())
+        .fold(0.0, f64::max);
+    println!("bistable beam, FEM-64 vs exact: largest force difference {dev:.2e} (of {fmax:.3})");
+    assert!(dev < 1e-2 * fmax, "{dev}");
 }

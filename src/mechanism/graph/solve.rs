@@ -5,6 +5,13 @@
 //! derivative of the rigid geometry (cheap, no solves) chained with each flexure's tip
 //! compliance C = ∂tip/∂wrench. Loads and drives are followed from rest in λ.
 //!
+//! A welded *exact* flexure is mixed instead: its unknowns are the tip force and the base
+//! moment EI κ₀ (the shooting parameter), and the tip moment is what one shot gives,
+//! EI κ(L). The shot is explicit — no cantilever is solved under a prescribed wrench — so the
+//! formulation stays regular where the flexure passes its cantilever critical load (where
+//! ∂tip/∂wrench is singular but the flexure held at both ends is not); it is singular only
+//! where ∂tip/∂(force, κ₀) is, the clamped–clamped conjugate point.
+//!
 //! Stability: with the welds held, the body-pose stiffness is the Schur complement
 //! K = −(∂r_b/∂p − ∂r_b/∂W (∂r_w/∂W)⁻¹ ∂r_w/∂p); the equilibrium is stable when K is positive
 //! definite on the motions the drives allow and every flexure is stable as a cantilever
@@ -13,14 +20,14 @@
 
 use std::cell::Cell;
 
-use nalgebra::{DMatrix, DVector, Matrix2};
+use nalgebra::{DMatrix, DVector, Matrix2, Matrix3};
 
 use super::{body_pose, relative, GraphLoad, Mechanism};
 use crate::flexure::load::TipLoad;
 use crate::flexure::Flexure;
 use crate::math::newton;
 use crate::math::pose::{cross, rotate, Pose};
-use crate::models::elastica::shoot;
+use crate::models::elastica::{from_root, residual, shoot, Root};
 use crate::models::fem::ManyElement;
 use crate::models::generalised::{potential, Discretisation};
 use crate::models::model::{point_jacobian, Equilibrium, Status};
@@ -100,12 +107,14 @@ struct Layout {
     bodies: usize,
     /// Index in z of each flexure's wrench (welded flexures only).
     wrench: Vec<Option<usize>>,
+    /// Welded exact flexures: z holds (force, base moment), see the module docs.
+    mixed: Vec<bool>,
     /// Index in z of the first reaction.
     reactions: usize,
     len: usize,
 }
 
-fn layout(m: &Mechanism) -> Layout {
+fn layout(m: &Mechanism, model: &ModelKind) -> Layout {
     let mut k = 3 * m.bodies.len();
     let wrench = m
         .flexures
@@ -119,8 +128,14 @@ fn layout(m: &Mechanism) -> Layout {
         .collect();
     let reactions = k;
     let nd: usize = m.drives.iter().map(|d| d.components().count()).sum();
+    let exact = matches!(model, ModelKind::Exact);
     Layout {
         bodies: m.bodies.len(),
+        mixed: m
+            .flexures
+            .iter()
+            .map(|f| exact && f.tip_body.is_some())
+            .collect(),
         wrench,
         reactions,
         len: k + nd,
@@ -136,6 +151,67 @@ struct Eval {
     r: DVector<f64>,
     /// Each flexure's cantilever equilibrium (base frame, user units).
     eqs: Vec<Equilibrium>,
+    /// Mixed flexures: the shot's tip moment and its derivatives.
+    mixed: Vec<Option<Mixed>>,
+}
+
+/// A mixed flexure's shot (user units): the tip moment EI κ(L), ∂(x, y, θ)_tip and ∂m_tip
+/// with respect to its unknowns (fx, fy, EI κ₀).
+#[derive(Clone)]
+struct Mixed {
+    moment: f64,
+    dtip: Matrix3<f64>,
+    dmoment: [f64; 3],
+}
+
+impl Mixed {
+    /// The mixed flexure `f` with base-frame tip force `force` and base moment `m0`: one shot.
+    fn shoot(f: &Flexure, force: [f64; 2], m0: f64) -> Option<(Mixed, Equilibrium)> {
+        let (l, fs, ms) = (f.length(), f.force_scale(), f.moment_scale());
+        let k0 = m0 / ms;
+        let shot = shoot(k0, force[0] / fs, force[1] / fs, false).ok()?;
+        if !shot.y.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        // unknown c ↔ shooting parameter j (κ₀ 0, a 1, b 2) and its scale
+        let param = [(1, 1.0 / fs), (2, 1.0 / fs), (0, 1.0 / ms)];
+        let rows = [(2, l), (3, l), (0, 1.0)];
+        let dtip = Matrix3::from_fn(|r, c| rows[r].1 * shot.d(rows[r].0, param[c].0) * param[c].1);
+        let dmoment = param.map(|(j, sc)| ms * shot.d(1, j) * sc);
+        let eq = Equilibrium {
+            status: Status::Converged,
+            stable: shot.conjugate_free,
+            message: None,
+            tip: Pose::new(shot.y[2], shot.y[3], shot.y[0]).scaled(l),
+            tip_compliance: Matrix3::from_element(f64::NAN),
+            energy: shot.y[4] * ms,
+            base_moment: m0,
+            shape: Vec::new(),
+            state: vec![k0],
+            iterations: 0,
+        };
+        let mixed = Mixed {
+            moment: shot.kappa() * ms,
+            dtip,
+            dmoment,
+        };
+        Some((mixed, eq))
+    }
+
+    /// The full equilibrium (shape, stability as a cantilever) at a converged point.
+    fn equilibrium(f: &Flexure, force: [f64; 2], m0: f64) -> Option<Equilibrium> {
+        let (fs, ms) = (f.force_scale(), f.moment_scale());
+        let (k0, a, b) = (m0 / ms, force[0] / fs, force[1] / fs);
+        let shot = shoot(k0, a, b, false).ok()?;
+        let nd = [TipLoad::at_tip(a, b, shot.kappa())];
+        let (_, dr, _) = residual(&shot, &nd);
+        let root = Root {
+            kappa0: k0,
+            shot,
+            dr,
+        };
+        Some(from_root(f, &nd, &root, 0, None))
+    }
 }
 
 /// The cantilever under the local wrench `w` (base frame) by `model`, warm-started.
@@ -168,15 +244,20 @@ fn poses(z: &[f64], nb: usize) -> Vec<Pose> {
         .collect()
 }
 
-/// The local wrench of each flexure: from z (welded) or its tip loads rotated into its base
-/// frame (free).
-fn local_wrenches(m: &Mechanism, lay: &Layout, z: &[f64]) -> Vec<[f64; 3]> {
+/// The local wrench of each flexure: from z (welded; a mixed flexure's moment from its shot,
+/// `moments`) or its tip loads rotated into its base frame (free).
+fn local_wrenches(
+    m: &Mechanism,
+    lay: &Layout,
+    z: &[f64],
+    moments: &[Option<f64>],
+) -> Vec<[f64; 3]> {
     let ps = poses(z, lay.bodies);
     m.flexures
         .iter()
         .enumerate()
         .map(|(i, g)| match lay.wrench[i] {
-            Some(k) => [z[k], z[k + 1], z[k + 2]],
+            Some(k) => [z[k], z[k + 1], moments[i].unwrap_or(z[k + 2])],
             None => {
                 let beta = body_pose(&ps, g.base_body).angle + g.base.angle;
                 let mut w = [0.0; 3];
@@ -204,9 +285,16 @@ fn local_wrenches(m: &Mechanism, lay: &Layout, z: &[f64]) -> Vec<[f64; 3]> {
 /// The residual of the rigid geometry at z with the flexure tips `tips` (base frames):
 /// welds (3 per welded flexure, lengths / L_ref and rad), body equilibria (3 per body, forces
 /// / F_ref, moments / (F_ref L_ref)), drives (lengths / L_ref, rad).
-fn geometry(m: &Mechanism, lay: &Layout, s: Scales, z: &[f64], tips: &[Pose]) -> DVector<f64> {
+fn geometry(
+    m: &Mechanism,
+    lay: &Layout,
+    s: Scales,
+    z: &[f64],
+    tips: &[Pose],
+    moments: &[Option<f64>],
+) -> DVector<f64> {
     let ps = poses(z, lay.bodies);
-    let w = local_wrenches(m, lay, z);
+    let w = local_wrenches(m, lay, z, moments);
     let mut r = Vec::with_capacity(lay.len);
     let mut eq = vec![[0.0f64; 3]; lay.bodies];
     let mut add = |b: i64, at: [f64; 2], f: [f64; 2], mo: f64, ps: &[Pose]| {
@@ -303,11 +391,19 @@ fn evaluate(
     warm: Option<&[&[f64]]>,
     budget: &Cell<usize>,
 ) -> Option<Eval> {
-    let w = local_wrenches(m, lay, z);
+    let none = vec![None; m.flexures.len()];
+    let w = local_wrenches(m, lay, z, &none);
     let mut eqs = Vec::with_capacity(m.flexures.len());
+    let mut mixed = Vec::with_capacity(m.flexures.len());
     for (i, g) in m.flexures.iter().enumerate() {
         let left = budget.get().checked_sub(1)?;
         budget.set(left);
+        if lay.mixed[i] {
+            let (mx, eq) = Mixed::shoot(&g.flexure, [w[i][0], w[i][1]], w[i][2])?;
+            eqs.push(eq);
+            mixed.push(Some(mx));
+            continue;
+        }
         let ws = warm.map(|e| e[i]).filter(|s| !s.is_empty());
         eqs.push(cantilever(
             model,
@@ -316,20 +412,29 @@ fn evaluate(
             ws,
             g.tip_body.is_some(),
         )?);
+        mixed.push(None);
     }
     let tips: Vec<Pose> = eqs.iter().map(|e| e.tip).collect();
-    let r = geometry(m, lay, s, z, &tips);
+    let moments = moments(&mixed);
+    let r = geometry(m, lay, s, z, &tips, &moments);
     r.iter().all(|v| v.is_finite()).then_some(Eval {
         z: z.to_vec(),
         r,
         eqs,
+        mixed,
     })
 }
 
+/// The mixed flexures' tip moments (`None` for the others).
+fn moments(mixed: &[Option<Mixed>]) -> Vec<Option<f64>> {
+    mixed.iter().map(|x| x.as_ref().map(|x| x.moment)).collect()
+}
+
 /// ∂r/∂z: central differences of the geometry in z and in the tips, chained with each
-/// flexure's tip compliance.
+/// flexure's tip compliance (a mixed flexure: its shot's derivatives).
 fn jacobian(m: &Mechanism, lay: &Layout, s: Scales, z: &[f64], ev: &Eval) -> DMatrix<f64> {
     let tips: Vec<Pose> = ev.eqs.iter().map(|e| e.tip).collect();
+    let mo = moments(&ev.mixed);
     let n = lay.len;
     let mut jac = DMatrix::zeros(n, n);
     let step = |k: usize| -> f64 {
@@ -350,12 +455,13 @@ fn jacobian(m: &Mechanism, lay: &Layout, s: Scales, z: &[f64], ev: &Eval) -> DMa
         let mut zm = z.to_vec();
         zp[k] += h;
         zm[k] -= h;
-        let col = (geometry(m, lay, s, &zp, &tips) - geometry(m, lay, s, &zm, &tips)) / (2.0 * h);
+        let col = (geometry(m, lay, s, &zp, &tips, &mo) - geometry(m, lay, s, &zm, &tips, &mo))
+            / (2.0 * h);
         jac.set_column(k, &col);
     }
     // d r/d tip_i, chained with C_i = ∂tip_i/∂w_i into the wrench columns (welded) or the base
     // body's angle column (free tips: the local load turns with the base).
-    let w = local_wrenches(m, lay, z);
+    let w = local_wrenches(m, lay, z, &mo);
     for (i, g) in m.flexures.iter().enumerate() {
         let mut dt = DMatrix::zeros(n, 3);
         for c in 0..3 {
@@ -368,8 +474,25 @@ fn jacobian(m: &Mechanism, lay: &Layout, s: Scales, z: &[f64], ev: &Eval) -> DMa
             };
             bump(&mut tp[i], h);
             bump(&mut tm[i], -h);
-            let col = (geometry(m, lay, s, z, &tp) - geometry(m, lay, s, z, &tm)) / (2.0 * h);
+            let col =
+                (geometry(m, lay, s, z, &tp, &mo) - geometry(m, lay, s, z, &tm, &mo)) / (2.0 * h);
             dt.set_column(c, &col);
+        }
+        if let (Some(mx), Some(k)) = (&ev.mixed[i], lay.wrench[i]) {
+            // r depends on the unknowns through the tip and the tip moment
+            let h = 1e-6 * s.force * s.length;
+            let (mut mp, mut mm) = (mo.clone(), mo.clone());
+            mp[i] = Some(mx.moment + h);
+            mm[i] = Some(mx.moment - h);
+            let dm = (geometry(m, lay, s, z, &tips, &mp) - geometry(m, lay, s, z, &tips, &mm))
+                / (2.0 * h);
+            let dtip = DMatrix::from_fn(3, 3, |a, b| mx.dtip[(a, b)]);
+            let add = &dt * dtip;
+            for c in 0..3 {
+                let mut col = jac.column_mut(k + c);
+                col += add.column(c) + &dm * mx.dmoment[c];
+            }
+            continue;
         }
         let cmp = ev.eqs[i].tip_compliance;
         let cm = DMatrix::from_fn(3, 3, |a, b| cmp[(a, b)]);
@@ -416,7 +539,7 @@ fn solve_with(
     warm: Option<&[f64]>,
     cold: bool,
 ) -> Option<GraphSolution> {
-    let lay = layout(m);
+    let lay = layout(m, model);
     let length = m
         .flexures
         .iter()
@@ -456,8 +579,8 @@ fn solve_with(
     };
     // warm start at the full load
     let mut result: Option<Eval> = None;
-    if let Some((wz, ws)) = warm.and_then(|w| split_state(w, lay.len, m.flexures.len())) {
-        if let Some(ev) = evaluate(m, model, &lay, s, wz, Some(&ws), &budget) {
+    if let Some((wz, ws)) = warm.and_then(|w| split_state(w, &lay, m.flexures.len())) {
+        if let Some(ev) = evaluate(m, model, &lay, s, &wz, Some(&ws), &budget) {
             result = run(m, ev, &mut steps);
         }
     }
@@ -475,15 +598,22 @@ fn solve_with(
                 "the mechanism could not be evaluated at rest",
             ));
         };
+        let mut seeded = false;
         while lambda < 1.0 && h > 1e-4 {
             let target = (lambda + h).min(1.0);
             let mech = m.scaled(target);
+            // the first step failed from rest (a straight flexure compressed by a drive is a
+            // singular point): from rest nudged along the loads
+            let from = match seed(m, &lay, s, &z0) {
+                Some(z) if lambda == 0.0 && seeded => z,
+                _ => ev.z.clone(),
+            };
             let start = evaluate(
                 &mech,
                 model,
                 &lay,
                 s,
-                &ev.z,
+                &from,
                 Some(&states(&ev.eqs)),
                 &budget,
             );
@@ -493,7 +623,10 @@ fn solve_with(
                     lambda = target;
                     h = (h * 1.5).min(0.5);
                 }
-                None => h *= 0.5,
+                None => {
+                    h *= 0.5;
+                    seeded = lambda == 0.0;
+                }
             }
             if budget.get() == 0 {
                 break;
@@ -526,17 +659,88 @@ fn solve_with(
     Some(finish(m, model, &lay, s, &ev, steps))
 }
 
+/// Rest poses nudged by 0.05 L_ref on each body along the net dead force on it and the
+/// displacement its drives prescribe, and the welded flexures' wrenches that bend them to
+/// match by small-deflection theory (tip force and moment EI/L³ [[12, −6L], [−6L, 4L²]]
+/// (δy, δθ)); `None` when nothing moves a body. A start that breaks the symmetry of a
+/// straight, compressed state (a clamped–clamped beam whose span a drive shortens).
+fn seed(m: &Mechanism, lay: &Layout, s: Scales, z0: &[f64]) -> Option<Vec<f64>> {
+    let mut dir = vec![[0.0f64; 2]; lay.bodies];
+    let mut push = |b: usize, v: [f64; 2]| {
+        let n = v[0].hypot(v[1]);
+        if n > 0.0 && n.is_finite() {
+            dir[b][0] += v[0] / n;
+            dir[b][1] += v[1] / n;
+        }
+    };
+    for l in &m.loads {
+        if let GraphLoad::Body { body, force, .. } = *l {
+            push(body, force);
+        }
+    }
+    for d in &m.drives {
+        let p = m.bodies[d.body].transform(d.at);
+        push(
+            d.body,
+            [d.x.map_or(0.0, |x| x - p[0]), d.y.map_or(0.0, |y| y - p[1])],
+        );
+    }
+    let mut z = z0.to_vec();
+    let mut any = false;
+    for (b, v) in dir.iter().enumerate() {
+        let n = v[0].hypot(v[1]);
+        if n > 1e-12 {
+            z[3 * b] += 0.05 * s.length * v[0] / n;
+            z[3 * b + 1] += 0.05 * s.length * v[1] / n;
+            any = true;
+        }
+    }
+    if !any {
+        return None;
+    }
+    let ps = poses(&z, lay.bodies);
+    for (i, g) in m.flexures.iter().enumerate() {
+        let (Some(k), Some(t)) = (lay.wrench[i], g.tip_body) else {
+            continue;
+        };
+        let base = body_pose(&ps, g.base_body).compose(&g.base);
+        let e = relative(&base, &body_pose(&ps, t).compose(&g.weld));
+        let (l, ei) = (g.flexure.length(), g.flexure.ei());
+        let fy = ei / l.powi(3) * (12.0 * e.y - 6.0 * l * e.angle);
+        let mo = ei / l.powi(3) * (-6.0 * l * e.y + 4.0 * l * l * e.angle);
+        z[k + 1] = fy;
+        z[k + 2] = if lay.mixed[i] { mo + fy * l } else { mo };
+    }
+    Some(z)
+}
+
 /// The flexures' states of an evaluation, for warm starts.
 fn states(eqs: &[Equilibrium]) -> Vec<&[f64]> {
     eqs.iter().map(|e| e.state.as_slice()).collect()
 }
 
-/// A solution's `state` split into z and the flexures' states (`None` if it does not fit).
-fn split_state(w: &[f64], n: usize, flexures: usize) -> Option<(&[f64], Vec<&[f64]>)> {
-    if w.len() < n || w.iter().any(|v| !v.is_finite()) {
+/// A solution's `state` — the length of its z, z, then each flexure's state after its
+/// length — split into z for the layout `lay` and the flexures' states (`None` if it does not
+/// fit). A state from the same bodies and flexures under other drives keeps its poses and
+/// wrenches; the reactions start at zero.
+fn split_state<'a>(
+    w: &'a [f64],
+    lay: &Layout,
+    flexures: usize,
+) -> Option<(Vec<f64>, Vec<&'a [f64]>)> {
+    if w.iter().any(|v| !v.is_finite()) {
         return None;
     }
-    let (z, mut rest) = w.split_at(n);
+    let (&n, rest) = w.split_first()?;
+    if n < 0.0 || n.fract() != 0.0 || n as usize > rest.len() || (n as usize) < lay.reactions {
+        return None;
+    }
+    let (z, mut rest) = rest.split_at(n as usize);
+    let mut z = z.to_vec();
+    if z.len() != lay.len {
+        z.truncate(lay.reactions);
+        z.resize(lay.len, 0.0);
+    }
     let mut out = Vec::with_capacity(flexures);
     for _ in 0..flexures {
         let (&len, tail) = rest.split_first()?;
@@ -576,11 +780,25 @@ fn finish(
 ) -> GraphSolution {
     let z = &ev.z;
     let ps = poses(z, lay.bodies);
-    let w = local_wrenches(m, lay, z);
+    let w = local_wrenches(m, lay, z, &moments(&ev.mixed));
+    // the mixed flexures' full equilibria (shapes), from their shots
+    let eqs: Vec<Equilibrium> = m
+        .flexures
+        .iter()
+        .enumerate()
+        .map(|(i, g)| {
+            let e = &ev.eqs[i];
+            match lay.wrench[i].filter(|_| lay.mixed[i]) {
+                Some(k) => Mixed::equilibrium(&g.flexure, [z[k], z[k + 1]], z[k + 2])
+                    .unwrap_or_else(|| e.clone()),
+                None => e.clone(),
+            }
+        })
+        .collect();
     let mut flexures = Vec::with_capacity(m.flexures.len());
     for (i, g) in m.flexures.iter().enumerate() {
         let base = body_pose(&ps, g.base_body).compose(&g.base);
-        let e = &ev.eqs[i];
+        let e = &eqs[i];
         let fw = rotate(base.angle, [w[i][0], w[i][1]]);
         flexures.push(FlexureOut {
             base,
@@ -630,7 +848,7 @@ fn finish(
     let held: Vec<bool> = m
         .flexures
         .iter()
-        .zip(&ev.eqs)
+        .zip(&eqs)
         .zip(&w)
         .map(|((g, e), w)| match g.tip_body {
             Some(_) => held_stable(model, &g.flexure, e, *w),
@@ -638,8 +856,9 @@ fn finish(
         })
         .collect();
     let stable = held.iter().all(|h| *h) && semidefinite(&compliance, s);
-    let mut state = z.to_vec();
-    for e in &ev.eqs {
+    let mut state = vec![z.len() as f64];
+    state.extend_from_slice(z);
+    for e in &eqs {
         state.push(e.state.len() as f64);
         state.extend_from_slice(&e.state);
     }
