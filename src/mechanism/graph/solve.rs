@@ -14,9 +14,8 @@
 //!
 //! Stability: with the welds held, the body-pose stiffness is the Schur complement
 //! K = −(∂r_b/∂p − ∂r_b/∂W (∂r_w/∂W)⁻¹ ∂r_w/∂p); the equilibrium is stable when K is positive
-//! definite on the motions the drives allow and every flexure is stable as a cantilever
-//! under its tip wrench. (A flexure that would buckle as a cantilever but is held at both
-//! ends is reported unstable: a conservative verdict, the clamped–clamped test is not made.)
+//! definite on the motions the drives allow, every welded flexure is stable with both ends
+//! held (`held_stable`) and every free one as a cantilever.
 
 use std::cell::Cell;
 
