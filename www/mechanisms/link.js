@@ -5,6 +5,7 @@
 // that claims to hold a state but does not hold a valid one, and never returns a half-valid
 // state; unknown fields and models are ignored with a note.
 import { toBase64Url, fromBase64Url } from '../share.js';
+import { parseEditable, customPreset, FieldError } from './editor.js';
 
 export const LINK_PREFIX = 'm1=';
 const MAX_CHARS = 20000;
@@ -15,6 +16,7 @@ const MAX_CHARS = 20000;
  * @property {'force' | 'drive'} mode
  * @property {[number, number]} d
  * @property {Record<string, boolean>} on
+ * @property {any} [custom]   the editor's scenario (preset "custom"): editor.js's editable form
  */
 
 const isObj = (/** @type {any} */ v) => v !== null && typeof v === 'object' && !Array.isArray(v);
@@ -23,7 +25,7 @@ const r10 = (/** @type {number} */ v) => Number(v.toPrecision(10));
 
 /** The state -> "m1=…" (without "#"). */
 export function encodeLink(/** @type {LinkState} */ s) {
-  return LINK_PREFIX + toBase64Url(JSON.stringify({ v: 1, preset: s.preset, mode: s.mode, d: [r10(s.d[0]), r10(s.d[1])], on: s.on }));
+  return LINK_PREFIX + toBase64Url(JSON.stringify({ v: 1, preset: s.preset, mode: s.mode, d: [r10(s.d[0]), r10(s.d[1])], on: s.on, ...(s.custom ? { custom: s.custom } : {}) }));
 }
 
 /**
@@ -51,11 +53,19 @@ export function decodeLink(hash, known) {
   if (!isObj(o)) throw new Error('the link is damaged (not a JSON object)');
   if (o.v !== 1) throw new Error(`state version ${JSON.stringify(o.v)} is not one this page understands (1)`);
   const notes = [];
-  for (const k of Object.keys(o)) if (!['v', 'preset', 'mode', 'd', 'on'].includes(k)) notes.push(`unknown field "${k}" ignored`);
-  if (typeof o.preset !== 'string' || !known.presets.has(o.preset)) throw new Error(`preset: unknown preset ${JSON.stringify(o.preset)}`);
+  for (const k of Object.keys(o)) if (!['v', 'preset', 'mode', 'd', 'on', 'custom'].includes(k)) notes.push(`unknown field "${k}" ignored`);
+  let custom;
+  if (o.preset === 'custom') {
+    if (!isObj(o.custom)) throw new Error('custom: the edited scenario is missing');
+    try {
+      custom = parseEditable(JSON.stringify(o.custom));
+    } catch (e) {
+      throw new Error(e instanceof FieldError ? `custom.${e.message}` : `custom: ${e?.message ?? e}`);
+    }
+  } else if (typeof o.preset !== 'string' || !known.presets.has(o.preset)) throw new Error(`preset: unknown preset ${JSON.stringify(o.preset)}`);
   if (o.mode !== 'force' && o.mode !== 'drive') throw new Error(`mode: must be "force" or "drive", got ${JSON.stringify(o.mode)}`);
   if (!Array.isArray(o.d) || o.d.length !== 2 || !o.d.every(finite)) throw new Error('d: must be a pair of finite numbers [dx, dy]');
-  const lim = /** @type {number} */ (known.presets.get(o.preset));
+  const lim = custom ? customPreset(custom).drag : /** @type {number} */ (known.presets.get(o.preset));
   const n = Math.hypot(o.d[0], o.d[1]);
   const k = n > lim ? lim / n : 1;
   if (k < 1) notes.push(`the drag offset was cut to the preset's limit (${lim.toFixed(3)} L)`);
@@ -69,5 +79,5 @@ export function decodeLink(hash, known) {
       else on[id] = v;
     }
   }
-  return { state: { preset: o.preset, mode: o.mode, d: [o.d[0] * k, o.d[1] * k], on }, notes };
+  return { state: { preset: o.preset, mode: o.mode, d: [o.d[0] * k, o.d[1] * k], on, ...(custom ? { custom } : {}) }, notes };
 }

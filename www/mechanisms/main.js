@@ -18,6 +18,8 @@ import { solveRobust } from './robust.js';
 import { prepare, approach, dropReaction, reactionBase } from './bistable.js';
 import { encodeLink, decodeLink } from './link.js';
 import { toCSV, download } from '../export.js';
+import { formatJSON } from '../mechanism.js';
+import { toEditable, parseEditable, customPreset, FieldError } from './editor.js';
 
 installModelCss();
 initPageTheme();
@@ -233,9 +235,16 @@ function setDrag(/** @type {number[]} */ d) {
   request();
 }
 
+/** @type {import('./presets.js').Preset | null} */
+let custom = null; // the editor's scenario, once applied
+
 function choosePreset(/** @type {string} */ id, /** @type {[number, number] | null} */ d = null) {
-  const p = presetById(id);
+  const p = id === 'custom' ? custom : presetById(id);
   if (!p) return;
+  if (p !== custom) {
+    /** @type {HTMLTextAreaElement} */ ($('scenario-text')).value = formatJSON(toEditable(p));
+    editorError(null);
+  }
   state.preset = p;
   results = {};
   lastError = '';
@@ -344,11 +353,54 @@ view.addEventListener('keydown', (/** @type {KeyboardEvent} */ e) => {
   state, setDrag, request, get results() { return results; }, get solved() { return done === wanted && !busy; },
 };
 
+// ------------------------------------------------------------------ the editor
+
+function editorError(/** @type {{message: string, field?: string} | null} */ e) {
+  const box = $('editor-error');
+  box.hidden = !e;
+  setText(box, e ? e.message : '');
+  box.dataset.field = e?.field ?? '';
+  $('scenario-text').setAttribute('aria-invalid', String(!!e));
+}
+
+/** Check the editor's JSON, try it at rest (the solver checks the numbers and names the field), adopt it. */
+async function applyEditor() {
+  let e;
+  try {
+    e = parseEditable(/** @type {HTMLTextAreaElement} */ ($('scenario-text')).value);
+  } catch (err) {
+    editorError(err instanceof FieldError ? { message: err.message, field: err.field } : { message: String(err?.message ?? err) });
+    return false;
+  }
+  const trial = customPreset(e);
+  const [o] = await solver.run([{ id: 'trial', scenario: scenarioFor(trial, { d: [0, 0], mode: 'force' }, 'exact', undefined), previous: null }]);
+  if (!o.ok) {
+    editorError({ message: o.reason === 'input rejected' ? o.error : `Not solvable at rest: ${o.error}`, field: o.field });
+    return false;
+  }
+  const C = o.result.probes?.[0]?.compliance;
+  const u = trial.axis ? [0, 1] : [1, 0];
+  const c = C ? u[0] * (C[0][0] * u[0] + C[0][1] * u[1]) + u[1] * (C[1][0] * u[0] + C[1][1] * u[1]) : NaN;
+  custom = customPreset(e, c > 0 ? Math.min(1e6, 1 / c) : 1);
+  for (const b of $('presets').querySelectorAll('button')) b.setAttribute('aria-pressed', 'false');
+  editorError(null);
+  choosePreset('custom');
+  return true;
+}
+$('apply').addEventListener('click', () => { applyEditor(); });
+$('revert').addEventListener('click', () => {
+  const p = state.preset.id === 'custom' ? PRESETS[1] : state.preset;
+  choosePreset(p.id);
+});
+
 // ------------------------------------------------------------------ link and exports
 
 const KNOWN = { presets: new Map(PRESETS.map((p) => [p.id, p.drag])), models: MODELS.filter((m) => !ONE_COORDINATE.has(m.id) && m.id !== 'exact').map((m) => m.id) };
 let lastHash = '';
-const linkState = () => ({ preset: state.preset.id, mode: state.s.mode, d: state.s.d, on: Object.fromEntries(KNOWN.models.map((id) => [id, !!state.on[id]])) });
+const linkState = () => ({
+  preset: state.preset.id, mode: state.s.mode, d: state.s.d, on: Object.fromEntries(KNOWN.models.map((id) => [id, !!state.on[id]])),
+  ...(state.preset.id === 'custom' ? { custom: toEditable(state.preset) } : {}),
+});
 
 /** The hash follows the state (history.replaceState: no new history entries). */
 function writeHash() {
@@ -388,7 +440,16 @@ function restoreFromHash() {
     if (inp) inp.checked = state.on[id];
   }
   linkMessage(notes.length ? `Link opened; ${notes.join('; ')}.` : '');
-  choosePreset(ls.preset, ls.d);
+  if (ls.custom) {
+    // an edited scenario: through the editor (its trial solve), then the drag
+    /** @type {HTMLTextAreaElement} */ ($('scenario-text')).value = formatJSON(ls.custom);
+    /** @type {HTMLDetailsElement} */ ($('editor-box')).open = true;
+    applyEditor().then((ok) => {
+      if (ok) { setDrag(ls.d); return; }
+      linkMessage(`This link's edited scenario could not be solved: ${$('editor-error').textContent}. Showing the default preset instead.`);
+      choosePreset(PRESETS[1].id);
+    });
+  } else choosePreset(ls.preset, ls.d);
   modeHint();
   return true;
 }

@@ -103,6 +103,7 @@ export function readouts(/** @type {Preset} */ p, /** @type {DragState} */ s, /*
     stiffness, u,
     /** @type {string} */ parasitic: '',
     axial: NaN,
+    rotational: NaN,
     energy: r.energy, stable: !!r.stable, status: r.status, message: r.message ?? '',
   };
   if (p.parasitic === 'guide') out.parasitic = `Δx ${fmt(out.dx)} L, θ ${fmt(out.angle)} rad`;
@@ -110,7 +111,13 @@ export function readouts(/** @type {Preset} */ p, /** @type {DragState} */ s, /*
     const pre = r.reactions?.[r.reactions.length - 1];
     out.parasitic = `mid slope ${fmt(out.angle)} rad, axial force ${pre ? fmt(-pre.force[0]) : '–'} EI/L²`;
     out.axial = pre ? -pre.force[0] : NaN;
-  } else if (p.parasitic === 'pivot') out.parasitic = `centre shift ${fmt(Math.hypot(pose.x - rest0.x, pose.y - rest0.y))} L`;
+  } else if (p.parasitic === 'pivot') {
+    // rotational stiffness from the translational one at the handle, radius r from the pivot
+    // centre (the body origin at rest): k_θ = k r² for a drag across the radius
+    const r2 = p.handle[0] ** 2 + p.handle[1] ** 2;
+    out.rotational = stiffness * r2;
+    out.parasitic = `centre shift ${fmt(Math.hypot(pose.x - rest0.x, pose.y - rest0.y))} L; k\u03b8 \u2248 k r\u00b2 = ${fmt(out.rotational)} EI/L`;
+  }
   else out.parasitic = `θ ${fmt(out.angle)} rad`;
   return out;
 }
