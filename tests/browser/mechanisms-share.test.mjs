@@ -145,3 +145,39 @@ test('CSV: the readouts of every model shown, the numbers of the table; JSON: sc
   assert.equal(j.curve.x.length, 26);
   assert.deepEqual(problems, []);
 });
+
+test('units: the steel flexure of the main page (L = 30 mm, EI = 0.03088 N·m²) in the table, the plot and the link', async () => {
+  await page.click('[data-preset="parallelogram"]');
+  await page.check('#drive');
+  await page.click('#reset');
+  await solved();
+  await page.focus('#view');
+  await page.keyboard.press('ArrowUp'); // δ = 0.01 L = 0.3 mm
+  await solved();
+  await page.check('#units-steel');
+  await page.waitForFunction(() => /mm/.test(document.querySelector('#table-units')?.textContent ?? ''));
+  const cells = await page.$$eval('#tbody tr[data-model="exact"] td', (tds) => tds.map((t) => t.textContent));
+  const r = await page.evaluate(() => ({ ...(/** @type {HTMLElement} */ (document.querySelector('#tbody tr[data-model="exact"]')).dataset) }));
+  const F = (193e9 * 1.6e-13) / 0.03 ** 2; // N per EI/L²
+  const want = Number(r.fy) * F; // ≈ 24 · 0.01 · 34.31 N = 8.23 N
+  assert.ok(Math.abs(want - 8.235) < 0.05, `reaction in N ${want}`);
+  assert.match(cells[2], new RegExp(`\\(0, ${want.toPrecision(4)}\\) N reaction`), cells[2]);
+  assert.match(cells[0], /\(\d+\.\d+, 7\.8\d*\) mm/, `handle in mm: ${cells[0]}`); // y = 0.26 L = 7.8 mm
+  const k = (Number(r.stiffness) * F) / 30; // N/mm
+  assert.match(cells[3], new RegExp(`^${k.toPrecision(4)} N/mm along`), cells[3]);
+  await page.waitForFunction(() => document.querySelector('#fd-plot')?.dataset.state === 'done', null, { timeout: 30000 });
+  assert.match(await page.locator('#fd-plot').innerText(), /\(mm\)[\s\S]*\(N\)|\(N\)[\s\S]*\(mm\)/, 'the plot axes in mm and N');
+  await page.waitForFunction(() => {
+    try { return JSON.parse(atob(location.hash.slice(4).replace(/-/g, '+').replace(/_/g, '/'))).units === 'steel'; } catch { return false; }
+  });
+  const { context, page: p2 } = await h.newPage({ viewport: { width: 1000, height: 800 } });
+  await p2.goto(page.url());
+  await p2.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
+  await solved(p2);
+  assert.equal(await p2.locator('#units-steel').isChecked(), true);
+  await context.close();
+  await page.check('#units-nondim');
+  await page.uncheck('#drive');
+  await solved();
+  assert.deepEqual(problems, []);
+});

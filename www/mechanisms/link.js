@@ -16,6 +16,7 @@ const MAX_CHARS = 20000;
  * @property {'force' | 'drive'} mode
  * @property {[number, number]} d
  * @property {Record<string, boolean>} on
+ * @property {'nondim' | 'steel'} [units]
  * @property {any} [custom]   the editor's scenario (preset "custom"): editor.js's editable form
  */
 
@@ -25,7 +26,7 @@ const r10 = (/** @type {number} */ v) => Number(v.toPrecision(10));
 
 /** The state -> "m1=…" (without "#"). */
 export function encodeLink(/** @type {LinkState} */ s) {
-  return LINK_PREFIX + toBase64Url(JSON.stringify({ v: 1, preset: s.preset, mode: s.mode, d: [r10(s.d[0]), r10(s.d[1])], on: s.on, ...(s.custom ? { custom: s.custom } : {}) }));
+  return LINK_PREFIX + toBase64Url(JSON.stringify({ v: 1, ...(s.units && s.units !== 'nondim' ? { units: s.units } : {}), preset: s.preset, mode: s.mode, d: [r10(s.d[0]), r10(s.d[1])], on: s.on, ...(s.custom ? { custom: s.custom } : {}) }));
 }
 
 /**
@@ -53,7 +54,7 @@ export function decodeLink(hash, known) {
   if (!isObj(o)) throw new Error('the link is damaged (not a JSON object)');
   if (o.v !== 1) throw new Error(`state version ${JSON.stringify(o.v)} is not one this page understands (1)`);
   const notes = [];
-  for (const k of Object.keys(o)) if (!['v', 'preset', 'mode', 'd', 'on', 'custom'].includes(k)) notes.push(`unknown field "${k}" ignored`);
+  for (const k of Object.keys(o)) if (!['v', 'units', 'preset', 'mode', 'd', 'on', 'custom'].includes(k)) notes.push(`unknown field "${k}" ignored`);
   let custom;
   if (o.preset === 'custom') {
     if (!isObj(o.custom)) throw new Error('custom: the edited scenario is missing');
@@ -79,5 +80,6 @@ export function decodeLink(hash, known) {
       else on[id] = v;
     }
   }
-  return { state: { preset: o.preset, mode: o.mode, d: [o.d[0] * k, o.d[1] * k], on, ...(custom ? { custom } : {}) }, notes };
+  if (o.units !== undefined && o.units !== 'nondim' && o.units !== 'steel') throw new Error(`units: must be "nondim" or "steel", got ${JSON.stringify(o.units)}`);
+  return { state: { units: o.units ?? 'nondim', preset: o.preset, mode: o.mode, d: [o.d[0] * k, o.d[1] * k], on, ...(custom ? { custom } : {}) }, notes };
 }

@@ -20,6 +20,7 @@ import { encodeLink, decodeLink } from './link.js';
 import { toCSV, download } from '../export.js';
 import { formatJSON } from '../mechanism.js';
 import { toEditable, parseEditable, customPreset, FieldError } from './editor.js';
+import { displayUnits } from './units.js';
 
 installModelCss();
 initPageTheme();
@@ -31,6 +32,7 @@ const REASON = 'one coordinate per flexure cannot close a loop';
 const STEP = 0.01; // L per arrow key (Shift: 5 ×)
 
 const state = {
+  units: /** @type {'nondim' | 'steel'} */ ('nondim'),
   preset: PRESETS[1],
   /** @type {import('./scenario.js').DragState} */
   s: { d: [...PRESETS[1].start], mode: 'force' },
@@ -202,19 +204,25 @@ function draw() {
   /** @type {{at: number[], v: number[], label: string} | null} */
   let arrow = null;
   const f = s.mode === 'force' ? [p.gain * s.d[0], p.gain * s.d[1]] : ex?.readout?.reaction;
-  if (f) arrow = { at: stageAt, v: [f[0] / p.gain, f[1] / p.gain], label: `${fmt(Math.hypot(f[0], f[1]), 3)} EI/L²` };
+  const U = displayUnits(state.units);
+  if (f) arrow = { at: stageAt, v: [f[0] / p.gain, f[1] / p.gain], label: U.show('force', Math.hypot(f[0], f[1]), 3) };
   const major = models.find((m) => m.ellipse)?.ellipse?.major ?? 0;
   const ellipseScale = major > 0 ? nice(0.22 / major) : 1;
   drawScene($('svg'), { preset: p, models, mode: s.mode, arrow, handle, ellipseScale, box: svgBox });
   setText($('ellipse-note'), major > 0
     ? `Compliance ellipses at the handle (stage free, drive released): 1 L³/EI drawn as ${fmt(ellipseScale, 3)} L.`
     : '');
-  setText($('offset'), `Δ = (${fmt(s.d[0], 3)}, ${fmt(s.d[1], 3)}) L` + (s.mode === 'force' ? `, force (${fmt(p.gain * s.d[0], 3)}, ${fmt(p.gain * s.d[1], 3)}) EI/L²` : ''));
+  const kL = U.k.length, kF = U.k.force;
+  setText($('offset'), `Δ = (${fmt(s.d[0] * kL, 3)}, ${fmt(s.d[1] * kL, 3)}) ${U.u.length}` + (s.mode === 'force' ? `, force (${fmt(p.gain * s.d[0] * kF, 3)}, ${fmt(p.gain * s.d[1] * kF, 3)}) ${U.u.force}` : ''));
   // (the table only when a solve or the model choice changed it)
-  const tableKey = `${done}|${active().map((m) => m.id).join()}|${state.preset.id}`;
+  const tableKey = `${done}|${active().map((m) => m.id).join()}|${state.preset.id}|${state.units}`;
   if (tableKey !== lastTable) {
     lastTable = tableKey;
-    renderTable($('tbody'), active(), results, s);
+    renderTable($('tbody'), active(), results, s, p, U);
+    setText($('table-units'), state.units === 'nondim'
+      ? '(EI = L = 1: lengths in L, forces in EI/L², stiffness in EI/L³, energy in EI/L)'
+      : `(${U.description}; the presets' L = 30 mm: lengths in ${U.u.length}, forces in ${U.u.force}, stiffness in ${U.u.stiffness}, energy in ${U.u.moment})`);
+    sweep.units(U);
   }
   const err = $('error');
   err.hidden = !lastError;
@@ -353,6 +361,17 @@ view.addEventListener('keydown', (/** @type {KeyboardEvent} */ e) => {
   state, setDrag, request, get results() { return results; }, get solved() { return done === wanted && !busy; },
 };
 
+// ------------------------------------------------------------------ units
+
+function setUnits(/** @type {string} */ id) {
+  state.units = id === 'steel' ? 'steel' : 'nondim';
+  for (const r of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('input[name="units"]'))) r.checked = r.value === state.units;
+  frame();
+}
+for (const r of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('input[name="units"]'))) {
+  r.addEventListener('change', () => { if (r.checked) { setUnits(r.value); writeHash(); } });
+}
+
 // ------------------------------------------------------------------ the editor
 
 function editorError(/** @type {{message: string, field?: string} | null} */ e) {
@@ -398,6 +417,7 @@ $('revert').addEventListener('click', () => {
 const KNOWN = { presets: new Map(PRESETS.map((p) => [p.id, p.drag])), models: MODELS.filter((m) => !ONE_COORDINATE.has(m.id) && m.id !== 'exact').map((m) => m.id) };
 let lastHash = '';
 const linkState = () => ({
+  units: state.units,
   preset: state.preset.id, mode: state.s.mode, d: state.s.d, on: Object.fromEntries(KNOWN.models.map((id) => [id, !!state.on[id]])),
   ...(state.preset.id === 'custom' ? { custom: toEditable(state.preset) } : {}),
 });
@@ -433,6 +453,7 @@ function restoreFromHash() {
   const { state: ls, notes } = got;
   lastHash = location.hash.slice(1);
   state.s.mode = ls.mode;
+  setUnits(ls.units ?? 'nondim');
   /** @type {HTMLInputElement} */ ($('drive')).checked = ls.mode === 'drive';
   for (const id of KNOWN.models) {
     if (id in ls.on) state.on[id] = ls.on[id];

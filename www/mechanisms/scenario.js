@@ -104,22 +104,36 @@ export function readouts(/** @type {Preset} */ p, /** @type {DragState} */ s, /*
     /** @type {string} */ parasitic: '',
     axial: NaN,
     rotational: NaN,
+    shift: NaN,
     energy: r.energy, stable: !!r.stable, status: r.status, message: r.message ?? '',
   };
-  if (p.parasitic === 'guide') out.parasitic = `Δx ${fmt(out.dx)} L, θ ${fmt(out.angle)} rad`;
-  else if (p.parasitic === 'bistable') {
+  if (p.parasitic === 'bistable') {
     const pre = r.reactions?.[r.reactions.length - 1];
-    out.parasitic = `mid slope ${fmt(out.angle)} rad, axial force ${pre ? fmt(-pre.force[0]) : '–'} EI/L²`;
     out.axial = pre ? -pre.force[0] : NaN;
   } else if (p.parasitic === 'pivot') {
     // rotational stiffness from the translational one at the handle, radius r from the pivot
     // centre (the body origin at rest): k_θ = k r² for a drag across the radius
-    const r2 = p.handle[0] ** 2 + p.handle[1] ** 2;
-    out.rotational = stiffness * r2;
-    out.parasitic = `centre shift ${fmt(Math.hypot(pose.x - rest0.x, pose.y - rest0.y))} L; k\u03b8 \u2248 k r\u00b2 = ${fmt(out.rotational)} EI/L`;
+    out.shift = Math.hypot(pose.x - rest0.x, pose.y - rest0.y);
+    out.rotational = stiffness * (p.handle[0] ** 2 + p.handle[1] ** 2);
   }
-  else out.parasitic = `θ ${fmt(out.angle)} rad`;
+  out.parasitic = parasiticText(p, out);
   return out;
+}
+
+/**
+ * The parasitic-motion readout as text, in display units U (../mechanisms/units.js; default
+ * non-dimensional). o: readouts().
+ * @param {Preset} p
+ * @param {any} o
+ * @param {{show: (q: any, v: number) => string, k: {moment: number}, u: {rotational: string}} | null} [U]
+ */
+export function parasiticText(p, o, U = null) {
+  const len = (/** @type {number} */ v) => (U ? U.show('length', v) : `${fmt(v)} L`);
+  const force = (/** @type {number} */ v) => (U ? U.show('force', v) : `${fmt(v)} EI/L\u00b2`);
+  if (p.parasitic === 'guide') return `\u0394x ${len(o.dx)}, \u03b8 ${fmt(o.angle)} rad`;
+  if (p.parasitic === 'bistable') return `mid slope ${fmt(o.angle)} rad, axial force ${force(o.axial)}`;
+  if (p.parasitic === 'pivot') return `centre shift ${len(o.shift)}; k\u03b8 \u2248 k r\u00b2 = ${U ? `${fmt(o.rotational * U.k.moment)} ${U.u.rotational}` : `${fmt(o.rotational)} EI/L`}`;
+  return `\u03b8 ${fmt(o.angle)} rad`;
 }
 
 /** A number for the readouts: 4 significant digits, a true minus, '–' if not finite. */

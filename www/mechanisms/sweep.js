@@ -42,16 +42,30 @@ const dashed = (/** @type {boolean[]} */ st, /** @type {number} */ i) => !st[i] 
 export function createSweep(solver, container, onState = () => {}, results = undefined) {
   const exact = modelById('exact');
   let token = 0;
+  // display units: the curves are kept non-dimensional, drawn scaled; the last drawing is
+  // redrawn when the units change
+  /** @type {import('./units.js').DisplayUnits | null} */
+  let U = null;
+  /** @type {(() => void) | null} */
+  let redraw = null;
+  const kx = () => U?.k.length ?? 1, ky = () => U?.k.force ?? 1;
+  const ux = () => U?.u.length ?? 'L', uy = () => U?.u.force ?? 'EI/L\u00b2';
+  function units(/** @type {import('./units.js').DisplayUnits} */ u) {
+    if (U?.id === u.id) return;
+    U = u;
+    redraw?.();
+  }
   const plot = linePlot(container, emptySpec());
 
   function emptySpec() {
     return {
-      xLabel: 'handle displacement along the drag (L)', yLabel: 'force along the drag (EI/L²)',
+      xLabel: `handle displacement along the drag (${ux()})`, yLabel: `force along the drag (${uy()})`,
       ariaLabel: 'Force against displacement along the drag, exact model', series: [], legend: false, height: 240,
     };
   }
 
   function cancel() { token++; }
+
 
   /** @type {{id: string, curves: Record<string, {xs: number[], ys: number[], st: boolean[], missed: number}>, missed: number} | null} */
   let curve = null; // a bootstrap preset's whole curve (independent of the drag)
@@ -167,20 +181,21 @@ export function createSweep(solver, container, onState = () => {}, results = und
 
   /** The bistable curves: each model's stable part solid, the rest dashed (its colour). */
   function drawFull(/** @type {Record<string, {xs: number[], ys: number[], st: boolean[]}>} */ curves, /** @type {any} */ nowPoint) {
+    redraw = () => drawFull(curves, nowPoint);
     const series = [];
     for (const [id, c] of Object.entries(curves)) {
       const def = modelById(id);
       const color = def?.color ?? 'currentColor';
       const st = marks(c.xs, c.ys, c.st);
       series.push(
-        { id: `${id}-stable`, label: `${def?.short ?? id}: stable`, x: c.xs, y: c.ys.map((y, i) => (st[i] ? y : NaN)), color, width: id === 'exact' ? 3 : 2 },
-        { id: `${id}-unstable`, label: `${def?.short ?? id}: negative stiffness or unstable`, x: c.xs, y: c.ys.map((y, i) => (dashed(st, i) ? y : NaN)), color, width: id === 'exact' ? 2.5 : 1.6, dash: '6 4' },
+        { id: `${id}-stable`, label: `${def?.short ?? id}: stable`, x: c.xs.map((x) => x * kx()), y: c.ys.map((y, i) => (st[i] ? y * ky() : NaN)), color, width: id === 'exact' ? 3 : 2 },
+        { id: `${id}-unstable`, label: `${def?.short ?? id}: negative stiffness or unstable`, x: c.xs.map((x) => x * kx()), y: c.ys.map((y, i) => (dashed(st, i) ? y * ky() : NaN)), color, width: id === 'exact' ? 2.5 : 1.6, dash: '6 4' },
       );
     }
     plot.update({
-      ...emptySpec(), xLabel: 'mid-point y (L)', yLabel: 'drive reaction f\u1d67 (EI/L\u00b2)', series, legend: true,
+      ...emptySpec(), xLabel: `mid-point y (${ux()})`, yLabel: `drive reaction f\u1d67 (${uy()})`, series, legend: true,
       ariaLabel: 'Force against the mid-point position of the bistable beam, exact and FEM-16',
-      points: nowPoint ? [{ ...nowPoint, label: 'now', color: modelById('exact')?.color ?? 'currentColor' }] : [],
+      points: nowPoint ? [{ x: nowPoint.x * kx(), y: nowPoint.y * ky(), label: 'now', color: modelById('exact')?.color ?? 'currentColor' }] : [],
     });
     const ex = curves.exact;
     container.dataset.points = String(ex.xs.filter((x) => Number.isFinite(x)).length);
@@ -189,18 +204,20 @@ export function createSweep(solver, container, onState = () => {}, results = und
   }
 
   function draw(/** @type {number[]} */ xs, /** @type {number[]} */ ys, /** @type {boolean[]} */ st) {
+    redraw = () => draw(xs, ys, st);
     const n = xs.length;
+    const X = xs.map((x) => x * kx()), Y = ys.map((y) => y * ky());
     st = marks(xs, ys, st);
     const stable = ys.map((y, i) => (st[i] ? y : NaN));
     const unstable = ys.map((y, i) => (dashed(st, i) ? y : NaN));
     const color = exact?.color ?? 'currentColor';
     const series = [
-      { id: 'stable', label: 'stable', x: xs, y: stable, color, width: 2.5 },
-      { id: 'unstable', label: 'unstable or negative stiffness (snaps under force control)', x: xs, y: unstable, color, width: 2, dash: '6 4' },
+      { id: 'stable', label: 'stable', x: X, y: stable.map((y) => y * ky()), color, width: 2.5 },
+      { id: 'unstable', label: 'unstable or negative stiffness (snaps under force control)', x: X, y: unstable.map((y) => y * ky()), color, width: 2, dash: '6 4' },
     ];
     plot.update({
       ...emptySpec(), series, legend: true,
-      points: [{ x: xs[n - 1], y: ys[n - 1], label: 'now', color }],
+      points: [{ x: X[n - 1], y: Y[n - 1], label: 'now', color }],
     });
     container.dataset.points = String(xs.filter((x) => Number.isFinite(x)).length);
     container.dataset.unstable = String(st.filter((v) => !v).length);
@@ -209,10 +226,11 @@ export function createSweep(solver, container, onState = () => {}, results = und
 
   function clear() {
     cancel();
+    redraw = null;
     plot.update(emptySpec());
     container.dataset.points = '0';
     onState('idle');
   }
 
-  return { start, cancel, clear };
+  return { start, cancel, clear, units };
 }

@@ -1,7 +1,7 @@
 // @ts-check
 // mechanisms.html: the readouts table, one row per model shown (the exact elastica first).
 // Each row's cells carry the numbers as data attributes (data-x, data-fy, …) for the tests.
-import { fmt } from './scenario.js';
+import { fmt, parasiticText } from './scenario.js';
 
 /** @typedef {import('../models.js').ModelDef} ModelDef */
 
@@ -17,8 +17,12 @@ const td = (/** @type {string} */ text, /** @type {string} */ cls = '') => {
  * @param {ModelDef[]} models
  * @param {Record<string, any>} results  per model: { result, readout, error, s }
  * @param {import('./scenario.js').DragState} s  the page's drag state now
+ * @param {import('./presets.js').Preset} [p]  the preset (for the parasitic-motion text)
+ * @param {import('./units.js').DisplayUnits} [U]  display units (default non-dimensional)
  */
-export function renderTable(tbody, models, results, s) {
+export function renderTable(tbody, models, results, s, p = undefined, U = undefined) {
+  const L = (/** @type {number} */ v) => fmt(v * (U?.k.length ?? 1));
+  const F = (/** @type {number} */ v) => fmt(v * (U?.k.force ?? 1));
   const rows = [];
   for (const m of models) {
     const r = results[m.id];
@@ -39,14 +43,14 @@ export function renderTable(tbody, models, results, s) {
       continue;
     }
     const f = o.reaction ?? o.load;
-    const force = f ? `(${fmt(f[0])}, ${fmt(f[1])}) ${o.reaction ? 'reaction' : 'load'}` : '–';
+    const force = f ? `(${F(f[0])}, ${F(f[1])})${U ? ` ${U.u.force}` : ''} ${o.reaction ? 'reaction' : 'load'}` : '–';
     tr.append(
-      td(`(${fmt(o.x)}, ${fmt(o.y)})`),
+      td(`(${L(o.x)}, ${L(o.y)})${U ? ` ${U.u.length}` : ''}`),
       td(fmt(o.angle)),
       td(force),
-      td(Number.isFinite(o.stiffness) ? `${fmt(o.stiffness)} along (${fmt(o.u[0], 2)}, ${fmt(o.u[1], 2)})` : '–'),
-      td(o.parasitic),
-      td(fmt(o.energy)),
+      td(Number.isFinite(o.stiffness) ? `${U ? U.show('stiffness', o.stiffness) : fmt(o.stiffness)} along (${fmt(o.u[0], 2)}, ${fmt(o.u[1], 2)})` : '–'),
+      td(p ? parasiticText(p, o, U ?? null) : o.parasitic),
+      td(U ? U.show('moment', o.energy) : fmt(o.energy)),
     );
     const status = r.error ? 'not converged' : o.stable ? 'converged, stable' : 'converged, unstable';
     tr.append(td(status, r.error || !o.stable ? 'bad' : 'good'), td(r.error ? `${r.error} (showing the last equilibrium found)` : o.message, 'msg'));
