@@ -221,7 +221,7 @@ function draw() {
     renderTable($('tbody'), active(), results, s, p, U);
     setText($('table-units'), state.units === 'nondim'
       ? '(EI = L = 1: lengths in L, forces in EI/L², stiffness in EI/L³, energy in EI/L)'
-      : `(${U.description}; the presets' L = 30 mm: lengths in ${U.u.length}, forces in ${U.u.force}, stiffness in ${U.u.stiffness}, energy in ${U.u.moment})`);
+      : `(steel flexures, each preset's L = 30 mm, EI = 0.03088 N·m²: lengths in ${U.u.length}, forces in ${U.u.force}, stiffness in ${U.u.stiffness}, energy in ${U.u.moment})`);
     sweep.units(U);
   }
   const err = $('error');
