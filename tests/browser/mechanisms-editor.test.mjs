@@ -65,6 +65,10 @@ test('errors next to the editor name the field; the page keeps the last good sce
     [JSON.stringify({ ...good, bodies: [{ pose: { x: '1', y: 0 } }] }), 'bodies[0].pose.x', /must be a finite number/],
     [JSON.stringify({ ...good, axis: 'z' }), 'axis', /must be "x" or "y"/],
     [JSON.stringify({ ...good, wobble: 1 }), 'wobble', /unknown field/],
+    [JSON.stringify({ ...good, handle: [1e9, 0] }), 'handle', /more than 20 flexure lengths/],
+    [JSON.stringify({ ...good, bodies: Array(17).fill(good.bodies[0]) }), 'bodies', /1 to 16 bodies/],
+    ['{'.repeat(5000), 'json', /not valid JSON/],
+    [JSON.stringify({ ...good, flexures: good.flexures.map((f) => ({ ...f, length: 1e300 })) }), 'flexures[0].length', /must be between 1e-100 and 1e100/],
     // the solver's own checks, its Error.field
     [JSON.stringify({ ...good, flexures: [{ ...good.flexures[0], length: -1 }, good.flexures[1]] }), 'flexures[0].length', /flexures\[0\]\.length: must be > 0, got -1/],
     [JSON.stringify({ ...good, flexures: [{ ...good.flexures[0], base: { body: 0, at: [0, 0], angle: 0 }, tip: undefined }] }), 'bodies[0]', /not connected to the ground/],

@@ -82,6 +82,15 @@ export function parseEditable(/** @type {string} */ text) {
   });
   const stage = index(o.stage ?? 0, 'stage', 0, nb - 1);
   const handle = pair(o.handle, 'handle', [0, 0]);
+  // a drawing that fits: every point within 20 flexure lengths of the origin (the solver
+  // itself takes any size)
+  const size = Math.max(...flexures.map((/** @type {any} */ f) => Math.abs(f.length)));
+  const far = (/** @type {number[]} */ v, /** @type {string} */ f) => {
+    if (size > 0 && Math.hypot(v[0], v[1]) > 20 * size) throw new FieldError(f, `lies more than 20 flexure lengths (${20 * size}) from the origin: the drawing cannot show it`);
+  };
+  bodies.forEach((/** @type {any} */ b, /** @type {number} */ i) => far([b.pose.x, b.pose.y], `bodies[${i}].pose`));
+  flexures.forEach((/** @type {any} */ f, /** @type {number} */ i) => far(f.base.at, `flexures[${i}].base.at`));
+  far(handle, 'handle');
   const axis = o.axis ?? 'y';
   if (axis !== 'x' && axis !== 'y') throw new FieldError('axis', `must be "x" or "y", got ${JSON.stringify(axis)}`);
   let hold = {};

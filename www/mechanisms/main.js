@@ -392,7 +392,13 @@ async function applyEditor() {
     return false;
   }
   const trial = customPreset(e);
-  const [o] = await solver.run([{ id: 'trial', scenario: scenarioFor(trial, { d: [0, 0], mode: 'force' }, 'exact', undefined), previous: null }]);
+  let o;
+  try {
+    [o] = await solver.run([{ id: 'trial', scenario: scenarioFor(trial, { d: [0, 0], mode: 'force' }, 'exact', undefined), previous: null }]);
+  } catch (err) {
+    editorError({ message: err instanceof TimeoutError ? 'The trial solve at rest took longer than 8 s and was stopped.' : `The solver failed: ${err?.message ?? err}` });
+    return false;
+  }
   if (!o.ok) {
     editorError({ message: o.reason === 'input rejected' ? o.error : `Not solvable at rest: ${o.error}`, field: o.field });
     return false;
