@@ -407,6 +407,8 @@ async function applyEditor() {
   const u = trial.axis ? [0, 1] : [1, 0];
   const c = C ? u[0] * (C[0][0] * u[0] + C[0][1] * u[1]) + u[1] * (C[1][0] * u[0] + C[1][1] * u[1]) : NaN;
   custom = customPreset(e, c > 0 ? Math.min(1e6, 1 / c) : 1);
+  // (the warm starts of an earlier edited scenario belong to another mechanism)
+  for (const k of Object.keys(warm)) if (k.startsWith('custom|')) { delete warm[k]; delete warmS[k]; }
   for (const b of $('presets').querySelectorAll('button')) b.setAttribute('aria-pressed', 'false');
   editorError(null);
   choosePreset('custom');
