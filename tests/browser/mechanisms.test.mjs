@@ -206,6 +206,9 @@ test('bistable beam: pre-compressed and buckled up, its force–displacement S-c
   const fr = await page.evaluate(() => Object.fromEntries(Object.entries(/** @type {HTMLElement} */ (document.querySelector('#tbody tr[data-model="fem"]')).dataset)));
   assert.equal(fr.error, 'false');
   assert.ok(Math.abs(Number(fr.y) - 0.2602) < 1e-9 && Number(fr.fy) < -6, `FEM-16 driven to 0.2602, reaction ${fr.fy}`);
+  // on the second-mode branch: negative stiffness, the slope of the S-curve's middle (≈ −27 EI/L³)
+  const slope = (fem.y[mid + 4] - fem.y[mid - 4]) / (fem.x[mid + 4] - fem.x[mid - 4]);
+  assert.ok(slope < -20 && Math.abs(Number(fr.stiffness) - slope) < 0.1 * Math.abs(slope), `stiffness ${fr.stiffness} vs the curve's slope ${slope}`);
   const r2 = await exactRow();
   if (r2.error === 'true') assert.match(await page.locator('#error').innerText(), /Exact: /);
   else assert.ok(Math.abs(r2.y - 0.2602) < 1e-9 && r2.fy < -6, `exact driven to 0.2602, reaction ${r2.fy}`);

@@ -91,7 +91,8 @@ export function readouts(/** @type {Preset} */ p, /** @type {DragState} */ s, /*
   let stiffness = NaN;
   if (compliance) {
     const c = u[0] * (compliance[0][0] * u[0] + compliance[0][1] * u[1]) + u[1] * (compliance[1][0] * u[0] + compliance[1][1] * u[1]);
-    stiffness = c > 0 ? 1 / c : NaN;
+    // (negative where the stage is past a force maximum: the bistable beam's snap region)
+    stiffness = Number.isFinite(c) && Math.abs(c) > 1e-300 ? 1 / c : NaN;
   }
   const reaction = s.mode === 'drive' && hasStageDrive(p, s) && r.reactions?.[0] ? r.reactions[0] : null;
   const rest0 = p.bodies[p.stage].pose;
