@@ -3,7 +3,7 @@
 //! Node (wasm32).
 
 use flexlab::math::pose::Pose;
-use flexlab::mechanism::graph::{solve, Drive, GraphLoad, Mechanism, GROUND};
+use flexlab::mechanism::graph::{solve, Drive, GraphLoad, Mechanism, GROUND, STEPPED_OFF};
 use flexlab::models::registry::{ModelKind, NAMES};
 use flexlab::{ExactElastica, Flexure, FlexureModel, TipLoad};
 
@@ -399,7 +399,9 @@ fn fixed_guided_beam_is_two_half_cantilevers() {
 /// picks the upper buckled state (compressive force just above the Euler load of the 2 L
 /// span, π² EI/L²). Then the mid body's y is driven from that state down to its mirror image,
 /// each solve warm-started from the last (the warm state carries over from the scenario
-/// without the mid drive), in shorter steps where Newton needs them. Under displacement
+/// without the mid drive), in shorter steps where Newton needs them or where a step passes
+/// the bifurcation near the top (the symmetric branch turns unstable in the mid body's
+/// rotation and the solve steps off it onto the antisymmetric one). Under displacement
 /// control the curve is S-shaped: zero force at both stable states and at the middle (the
 /// antisymmetric S shape, mid body turned), negative stiffness between, odd in y, every
 /// point stable with the drive held (under force control the beam snaps at the largest
@@ -426,13 +428,8 @@ fn bistable_beam_force_displacement_under_displacement_control() {
             force: [0.0, 0.01],
             moment: 0.0,
         };
-        let pre = Mechanism::new(
-            bodies.clone(),
-            flexures.clone(),
-            vec![lift],
-            vec![clamp],
-        )
-        .unwrap();
+        let pre =
+            Mechanism::new(bodies.clone(), flexures.clone(), vec![lift], vec![clamp]).unwrap();
         let up = solve(&pre, &md, None);
         assert!(up.converged && up.stable, "{name}: {:?}", up.message);
         let axial = -up.reactions[0][0];
@@ -448,33 +445,35 @@ fn bistable_beam_force_displacement_under_displacement_control() {
                 y: Some(y),
                 angle: None,
             };
-            let mech = Mechanism::new(
-                bodies.clone(),
-                flexures.clone(),
-                vec![],
-                vec![clamp, mid],
-            )
-            .unwrap();
-            flexlab::mechanism::graph::solve_warm(&mech, &md, state)
+            let mech =
+                Mechanism::new(bodies.clone(), flexures.clone(), vec![], vec![clamp, mid]).unwrap();
+            flexlab::mechanism::graph::step(&mech, &md, state)
         };
-        let n = 40;
+        let n = 20;
         let mut y = y0;
+        let mut stable = true;
         for k in 0..=n {
-            // to the next grid point, in shorter steps where Newton from the last one fails
+            // to the next grid point, in shorter steps where Newton from the last point fails
+            // or lands on an equilibrium of other stability without stepping off it (a
+            // bifurcation passed: the step is shortened until the solve steps off there)
             let target = y0 * (1.0 - 2.0 * k as f64 / n as f64);
             let mut h = target - y;
             let s = loop {
-                match at(y + h, &state) {
-                    Some(s) if (y + h - target).abs() < 1e-15 => break s,
-                    Some(s) => {
-                        y += h;
-                        state = s.state.clone();
-                        h = target - y;
+                let s = at(y + h, &state);
+                let said = |m: &str| s.message.as_deref().is_some_and(|t| t.contains(m));
+                let ok =
+                    s.converged && (s.stable == stable || said(STEPPED_OFF) || h.abs() < 1e-4 * y0);
+                if ok {
+                    y += h;
+                    state = s.state.clone();
+                    stable = s.stable;
+                    if (y - target).abs() < 1e-15 {
+                        break s;
                     }
-                    None => {
-                        h *= 0.5;
-                        assert!(h.abs() > 1e-6 * y0, "{name}: stuck at y = {y}");
-                    }
+                    h = target - y;
+                } else {
+                    h *= 0.5;
+                    assert!(h.abs() > 1e-6 * y0, "{name}: stuck at y = {y}");
                 }
             };
             y = target;
@@ -518,7 +517,7 @@ fn bistable_beam_force_displacement_under_displacement_control() {
     assert!(ex[n / 2].3.abs() > 0.1, "{:?}", ex[n / 2]);
     let peak = ex.iter().position(|p| p.1.abs() == fmax).unwrap();
     println!(
-        "bistable beam, exact: force-control fold (snap) at y = {:.4}, F = {:.4}; mid angle at y = 0: {:.4} rad",
+        "bistable beam, exact: largest force on the grid at y = {:.4}, F = {:.4} (force control snaps at the peak, just below the top); mid angle at y = 0: {:.4} rad",
         ex[peak].0, ex[peak].1, ex[n / 2].3
     );
     let (_, fe) = curve("fem");

@@ -5,9 +5,13 @@
 export function solve(scenario: Scenario, previous?: { model?: string | null; state?: State | null } | null): SolveResult;
 /**
  * Solve a mechanism: rigid bodies joined by flexures (`flexures`, `bodies`), with dead loads,
- * displacement drives and probes: see the README, "Mechanisms".
+ * displacement drives and probes: see the README, "Mechanisms". `previous` warm-starts (its
+ * state carries over to other drives on the same bodies and flexures); with `warm_only` the
+ * solve is a step of a sweep: Newton from that state alone, `not_converged` if it fails (no
+ * continuation from rest). An unstable result is left for a stable one along its body motion
+ * of negative stiffness where Newton finds one (the message says so).
  */
-export function solve(scenario: MechanismScenario, previous?: { model?: string | null; state?: State | null } | null): MechanismResult;
+export function solve(scenario: MechanismScenario, previous?: { model?: string | null; state?: State | null; warm_only?: boolean | null } | null): MechanismResult;
 /**
  * The loads (and tension) times λ ∈ [0, max] of a serial chain: see the README, "More exports".
  */

@@ -36,6 +36,9 @@ struct Previous {
     model: Option<String>,
     #[serde(default)]
     state: Option<State>,
+    /// Mechanisms: Newton from `state` alone, a step of a sweep (no continuation from rest).
+    #[serde(default)]
+    warm_only: bool,
 }
 
 // A bounded walk over a JS value before it is deserialized: at most `maxValues` values and
@@ -216,16 +219,24 @@ fn solve_mechanism(scenario: JsValue, previous: JsValue) -> Result<JsValue, JsVa
         None
     } else {
         let p: Previous = from_js(
-            slim(&previous, &["model", "state"], "previous")?,
+            slim(&previous, &["model", "state", "warm_only"], "previous")?,
             "previous",
         )?;
-        p.state.map(|s| s.q).filter(|_| {
-            p.model
-                .as_deref()
-                .is_none_or(|m| m == validated.model().name())
-        })
+        let warm_only = p.warm_only;
+        p.state
+            .map(|s| s.q)
+            .filter(|_| {
+                p.model
+                    .as_deref()
+                    .is_none_or(|m| m == validated.model().name())
+            })
+            .map(|q| (q, warm_only))
     };
-    to_js(&validated.solve(warm.as_deref()))
+    to_js(&match warm {
+        Some((q, true)) => validated.step(&q),
+        Some((q, false)) => validated.solve(Some(&q)),
+        None => validated.solve(None),
+    })
 }
 
 /// A scenario argument read (the fast path for a well-formed one, else the generic one with

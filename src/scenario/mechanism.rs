@@ -405,7 +405,15 @@ impl ValidatedMechanism {
 
     /// Solve, warm-starting from `warm` (a previous result's `state.q`) when given.
     pub fn solve(&self, warm: Option<&[f64]>) -> MechanismResult {
-        let s = graph::solve(&self.mechanism, &self.model, warm);
+        self.result(graph::solve(&self.mechanism, &self.model, warm))
+    }
+
+    /// A step of a sweep from `warm` alone ([`graph::step`]: no continuation from rest).
+    pub fn step(&self, warm: &[f64]) -> MechanismResult {
+        self.result(graph::step(&self.mechanism, &self.model, warm))
+    }
+
+    fn result(&self, s: graph::GraphSolution) -> MechanismResult {
         let shape = |pts: &[[f64; 2]]| Shape {
             x: pts.iter().map(|p| p[0]).collect(),
             y: pts.iter().map(|p| p[1]).collect(),

@@ -16,7 +16,9 @@ mod path;
 mod solve;
 
 pub use path::{path, GraphPath, PathPoint};
-pub use solve::{solve, solve_warm, FlexureOut, GraphSolution, WORK_BUDGET};
+pub use solve::{
+    solve, solve_warm, step, FlexureOut, GraphSolution, FROM_REST, STEPPED_OFF, WORK_BUDGET,
+};
 
 use crate::error::{finite, FlexlabError};
 use crate::flexure::Flexure;

@@ -521,15 +521,29 @@ fn jacobian(m: &Mechanism, lay: &Layout, s: Scales, z: &[f64], ev: &Eval) -> DMa
 pub const WORK_BUDGET: usize = 20_000;
 
 /// Solve at the full load, from rest by load continuation (or from `warm`, a previous
-/// solution's `state`, first).
+/// solution's `state`, first; if that fails the message says [`FROM_REST`]). An unstable
+/// result whose body compliance has a negative eigenvalue is left along its eigenvector for a
+/// stable equilibrium when Newton finds one there (message [`STEPPED_OFF`]).
 pub fn solve(m: &Mechanism, model: &ModelKind, warm: Option<&[f64]>) -> GraphSolution {
-    solve_with(m, model, warm, true).expect("a cold solve always returns")
+    solve_with(m, model, warm, true, true).expect("a cold solve always returns")
+}
+
+/// A step of a sweep: Newton from `warm` alone (no continuation from rest; not converged
+/// when it fails: shorten the step), stepping off an unstable result as [`solve`] does.
+pub fn step(m: &Mechanism, model: &ModelKind, warm: &[f64]) -> GraphSolution {
+    solve_with(m, model, Some(warm), false, true).unwrap_or_else(|| {
+        failed(
+            m,
+            &layout(m, model),
+            "Newton from the warm start did not converge (no continuation from rest was tried: shorten the step)",
+        )
+    })
 }
 
 /// Newton from `warm` (a previous solution's `state`) alone, no continuation from rest: the
 /// step of a path. `None` when it does not converge.
 pub fn solve_warm(m: &Mechanism, model: &ModelKind, warm: &[f64]) -> Option<GraphSolution> {
-    solve_with(m, model, Some(warm), false)
+    solve_with(m, model, Some(warm), false, false)
 }
 
 fn solve_with(
@@ -537,6 +551,7 @@ fn solve_with(
     model: &ModelKind,
     warm: Option<&[f64]>,
     cold: bool,
+    stepping_off: bool,
 ) -> Option<GraphSolution> {
     let lay = layout(m, model);
     let length = m
@@ -586,6 +601,7 @@ fn solve_with(
     if result.is_none() && !cold {
         return None;
     }
+    let warm_failed = warm.is_some() && result.is_none();
     if result.is_none() {
         // continuation in λ from rest
         let mut lambda: f64 = 0.0;
@@ -655,7 +671,83 @@ fn solve_with(
         }
     }
     let ev = result.expect("set above");
-    Some(finish(m, model, &lay, s, &ev, steps))
+    let mut out = finish(m, model, &lay, s, &ev, steps);
+    if warm_failed {
+        out.message = Some(FROM_REST.to_string());
+    }
+    if stepping_off && !out.stable {
+        if let Some(off) = step_off(&lay, s, &ev, &out, |z, e| {
+            let mut it = 0;
+            let r = evaluate(m, model, &lay, s, z, Some(&states(&e.eqs)), &budget)
+                .and_then(|e0| run(m, e0, &mut it));
+            steps += it;
+            r
+        }) {
+            let mut off = finish(m, model, &lay, s, &off, steps);
+            if off.stable {
+                off.message = Some(match &out.message {
+                    Some(m0) => format!("{m0}; {STEPPED_OFF}"),
+                    None => STEPPED_OFF.to_string(),
+                });
+                return Some(off);
+            }
+        }
+    }
+    Some(out)
+}
+
+/// The message of a solve whose warm start did not converge, solved from rest instead (the
+/// result may lie on another branch than the warm start's).
+pub const FROM_REST: &str = "the warm start did not converge: solved from rest";
+
+/// The message of a solve that left an unstable equilibrium for a stable one.
+pub const STEPPED_OFF: &str =
+    "stepped off an unstable equilibrium (along the body motion of negative stiffness) to a stable one";
+
+/// From an unstable equilibrium whose body compliance (drives held) has a negative
+/// eigenvalue, Newton (`newton`) from the bodies displaced ±0.05 L_ref along its eigenvector
+/// (non-dimensional: lengths by L_ref, angles in rad): the first converged point, `None` when
+/// there is no such direction or neither side converges. (The caller keeps it if stable.)
+fn step_off(
+    lay: &Layout,
+    s: Scales,
+    ev: &Eval,
+    out: &GraphSolution,
+    mut newton: impl FnMut(&[f64], &Eval) -> Option<Eval>,
+) -> Option<Eval> {
+    let c = &out.compliance;
+    if c.nrows() == 0 || c.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let q = |i: usize| if i % 3 == 2 { 1.0 } else { s.length };
+    let f = |i: usize| {
+        if i % 3 == 2 {
+            s.force * s.length
+        } else {
+            s.force
+        }
+    };
+    let nd = DMatrix::from_fn(c.nrows(), c.ncols(), |a, b| c[(a, b)] * f(b) / q(a));
+    let eig = ((&nd + nd.transpose()) * 0.5).symmetric_eigen();
+    let (k, lowest) = eig
+        .eigenvalues
+        .iter()
+        .enumerate()
+        .fold(
+            (0, f64::INFINITY),
+            |a, (i, v)| if *v < a.1 { (i, *v) } else { a },
+        );
+    if lowest >= -1e-9 {
+        return None;
+    }
+    let v = eig.eigenvectors.column(k);
+    [1.0, -1.0].into_iter().find_map(|sign| {
+        let mut z = ev.z.clone();
+        for a in 0..3 * lay.bodies {
+            z[a] += sign * 0.05 * v[a] * q(a);
+        }
+        newton(&z, ev)
+    })
 }
 
 /// Rest poses nudged by 0.05 L_ref on each body along the net dead force on it and the
