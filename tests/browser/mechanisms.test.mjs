@@ -175,6 +175,7 @@ test('bistable beam: pre-compressed and buckled up, its force–displacement S-c
   const c = JSON.parse(await page.locator('#fd-plot').getAttribute('data-curve'));
   const fem = c.fem, ex = c.exact;
   assert.equal(fem.x.filter((v) => v !== null).length, 49, 'FEM-16 follows every step');
+  assert.equal(ex.x.filter((v) => v !== null).length, 49, 'the exact elastica follows every step');
   // S-shape: zero at the middle, a negative-stiffness stretch through it, peaks of opposite sign
   const mid = fem.x.findIndex((x) => x !== null && Math.abs(x) < 1e-9);
   assert.ok(mid > 0 && Math.abs(fem.y[mid]) < 1e-6, `zero force at y = 0: ${fem.y[mid]}`);
@@ -186,7 +187,7 @@ test('bistable beam: pre-compressed and buckled up, its force–displacement S-c
   // near the stable states the stiffness is positive (solid)
   assert.equal(fem.solid[1], true);
   assert.equal(fem.solid[fem.solid.length - 2], true);
-  // the exact elastica: through zero at the middle on the same line as FEM-16 where it converges
+  // the exact elastica: through zero at the middle on the same line as FEM-16
   const k = ex.x.findIndex((x) => x !== null && Math.abs(x) < 1e-9);
   assert.ok(k > 0 && Math.abs(ex.y[k]) < 1e-6, 'the exact curve through zero at the middle');
   for (let i = 0; i < ex.x.length; i++) {
@@ -195,9 +196,8 @@ test('bistable beam: pre-compressed and buckled up, its force–displacement S-c
   }
   assert.ok(Number(await page.locator('#fd-plot').getAttribute('data-unstable')) > 5, 'dashed points');
   assert.ok(await page.locator('#fd-plot path.fl-series').count() >= 3, 'curves drawn');
-  // a drag down by the keyboard: the drive now pulls the middle down against the beam (f_y < 0)
-  // in FEM-16; the exact graph solve, past the bifurcation (d ≈ −0.007 L), either follows or
-  // says it did not converge (today: not converged; the solver is being improved there)
+  // a drag down by the keyboard: the drive now pulls the middle down against the beam (f_y < 0),
+  // past the bifurcation (d ≈ −0.007 L) in FEM-16 and in the exact elastica
   await page.check('#model-fem');
   await solved(page, 60000);
   await page.focus('#view');
@@ -210,8 +210,8 @@ test('bistable beam: pre-compressed and buckled up, its force–displacement S-c
   const slope = (fem.y[mid + 4] - fem.y[mid - 4]) / (fem.x[mid + 4] - fem.x[mid - 4]);
   assert.ok(slope < -20 && Math.abs(Number(fr.stiffness) - slope) < 0.1 * Math.abs(slope), `stiffness ${fr.stiffness} vs the curve's slope ${slope}`);
   const r2 = await exactRow();
-  if (r2.error === 'true') assert.match(await page.locator('#error').innerText(), /Exact: /);
-  else assert.ok(Math.abs(r2.y - 0.2602) < 1e-9 && r2.fy < -6, `exact driven to 0.2602, reaction ${r2.fy}`);
+  assert.equal(r2.error, 'false');
+  assert.ok(Math.abs(r2.y - 0.2602) < 1e-9 && r2.fy < -6, `exact driven to 0.2602, reaction ${r2.fy}`);
   await page.uncheck('#model-fem');
   // force mode: no load, the beam stays up (the preset's warm start picks the upper branch)
   await page.click('#reset');

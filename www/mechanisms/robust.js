@@ -1,10 +1,11 @@
 // @ts-check
-// mechanisms.html: one model's solve with the fallbacks the mechanism solver needs today. The
-// exact graph solve misses isolated equilibria that its neighbours reach (the parallelogram
-// under a dead force of 2.448 EI/L² fails from rest and warm, 2.45 converges; its continuation
-// from rest stops where the load passes ≈ 2.21): so after a failed warm start, from rest; then
-// from rest at the drag scaled by 1 + 1e-4 (then 1 − 1e-3, 1 + 1e-2) and warm from there to
-// the drag itself. Every try is a round trip to the worker (a result warm-starts the next).
+// mechanisms.html: one model's solve with fallbacks for a drag the solver does not reach in one
+// go: after a failed warm start, from rest; then from rest at the drag scaled by 1 + 1e-4 (then
+// 1 − 1e-3, 1 + 1e-2) and warm from there to the drag itself. (It was written for the exact
+// model's wrench formulation, which stopped where a welded flexure passed its cantilever
+// critical load — the parallelogram under 2.448 EI/L² off centre; the mixed formulation now
+// passes it, and this is a fallback.) Every try is a round trip to the worker (a result
+// warm-starts the next).
 
 /**
  * @param {{ run: (jobs: any[]) => Promise<any[]> }} solver

@@ -119,9 +119,10 @@ export function createSweep(solver, container, onState = () => {}, results = und
    * A bootstrap preset (the bistable beam): the drive from the upper stable state (d = 0)
    * through to the lower one (d = −2·home), FULL_STEPS warm steps (a step that fails is
    * retried in halves, then left as a gap), for the exact elastica and for FEM-16 (drawn as
-   * well: the exact graph solve misses most of the branch past the bifurcation today, where
-   * its welded flexures carry several times their cantilever critical load). Solved once per
-   * preset; a later start only moves the "now" marker. Plotted against the handle's y.
+   * well, for comparison). Past the bifurcation just below the upper state the beam leaves
+   * the symmetric branch for the antisymmetric one (bistable.js approach: the solver steps off
+   * where the symmetric branch turns unstable). Solved once per preset; a later start only
+   * moves the "now" marker. Plotted against the handle's y.
    */
   async function startFull(/** @type {any} */ p, /** @type {any} */ s) {
     const my = ++token;
