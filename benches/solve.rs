@@ -129,6 +129,77 @@ fn main() {
             cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
         ));
     }
+    // Mechanisms (tools/bench-js-scipy/cases.mjs: parallelogram, crossPivot), exact and SCM-3,
+    // cold and warm (the drive or moment moving over 0.9…1.0 × nominal in 60 frames).
+    let mechanism = |model: &str, kind: &str, k: f64| -> flexlab::scenario::MechanismScenario {
+        let opts = if model == "scm" {
+            r#""options": { "modes": 3 },"#
+        } else {
+            ""
+        };
+        let h = 0.5 / 2f64.sqrt();
+        let body = if kind == "parallelogram" {
+            format!(
+                r#""bodies": [ {{ "pose": {{ "x": 1, "y": 0.25, "angle": 0 }} }} ],
+  "flexures": [ {{ "length": 1, "ei": 1, "base": {{ "body": -1, "at": [0, 0], "angle": 0 }}, "tip": {{ "body": 0 }} }},
+                {{ "length": 1, "ei": 1, "base": {{ "body": -1, "at": [0, 0.5], "angle": 0 }}, "tip": {{ "body": 0 }} }} ],
+  "drives": [ {{ "body": 0, "at": [0, 0], "y": {} }} ]"#,
+                0.25 + 0.1 * k
+            )
+        } else {
+            format!(
+                r#""bodies": [ {{ "pose": {{ "x": 0, "y": 0, "angle": 0 }} }} ],
+  "flexures": [ {{ "length": 1, "ei": 1, "base": {{ "body": -1, "at": [{}, {}], "angle": {} }}, "tip": {{ "body": 0 }} }},
+                {{ "length": 1, "ei": 1, "base": {{ "body": -1, "at": [{}, {}], "angle": {} }}, "tip": {{ "body": 0 }} }} ],
+  "loads": [ {{ "body": 0, "at": [0, 0], "force": [0, 0], "moment": {} }} ]"#,
+                -h,
+                -h,
+                std::f64::consts::FRAC_PI_4,
+                h,
+                -h,
+                3.0 * std::f64::consts::FRAC_PI_4,
+                0.5 * k
+            )
+        };
+        serde_json::from_str(&format!(
+            r#"{{ "model": "{model}", {opts} {body}, "probes": [ {{ "body": 0, "at": [0, 0] }} ] }}"#
+        ))
+        .unwrap()
+    };
+    for (kind, label) in [("parallelogram", "drive 0.1"), ("cross", "m=0.5")] {
+        for model in ["exact", "scm"] {
+            let name = if kind == "parallelogram" {
+                format!("parallelogram {model}, {label}")
+            } else {
+                format!("cross pivot {model}, {label}")
+            };
+            let s = mechanism(model, kind, 1.0);
+            let r = flexlab::scenario::solve_mechanism(&s, None).unwrap();
+            assert_eq!(r.status, "converged", "{name}: {:?}", r.message);
+            let cold = measure(budget, |_| {
+                std::hint::black_box(flexlab::scenario::solve_mechanism(&s, None).unwrap());
+            });
+            let frames: Vec<_> = (0..60)
+                .map(|i| mechanism(model, kind, 0.9 + 0.1 * i as f64 / 60.0))
+                .collect();
+            let mut prev = flexlab::scenario::solve_mechanism(&frames[0], None)
+                .unwrap()
+                .state
+                .q;
+            let warm = measure(budget, |i| {
+                let r = flexlab::scenario::solve_mechanism(&frames[i % 60], Some(&prev)).unwrap();
+                prev = r.state.q;
+            });
+            println!(
+                "{name:<22}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
+                cold.median_us, cold.p90_us, warm.median_us, warm.p90_us
+            );
+            json.push(format!(
+                r#"{{"case":"{name}","cold":{{"median_us":{},"p90_us":{},"calls":{}}},"warm":{{"median_us":{},"p90_us":{},"calls":{}}}}}"#,
+                cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
+            ));
+        }
+    }
     // The exact single-flexure elastica cases (tools/bench-js-scipy/elastica-cases.json): cold, and warm from
     // the solution at warm_factor × the load (the same previous for every call).
     let spec: serde_json::Value = serde_json::from_str(

@@ -24,6 +24,35 @@ export function finger(model, pad) {
   };
 }
 
+/** The parallelogram (two unit flexures 0.5 apart carrying a stage), its stage driven up by dy. */
+export function parallelogram(model, dy) {
+  return {
+    model, ...(model === 'scm' ? { options: { modes: 3 } } : {}),
+    bodies: [{ pose: { x: 1, y: 0.25, angle: 0 } }],
+    flexures: [
+      { length: 1, ei: 1, base: { body: -1, at: [0, 0], angle: 0 }, tip: { body: 0 } },
+      { length: 1, ei: 1, base: { body: -1, at: [0, 0.5], angle: 0 }, tip: { body: 0 } },
+    ],
+    drives: [{ body: 0, at: [0, 0], y: 0.25 + dy }],
+    probes: [{ body: 0, at: [0, 0] }],
+  };
+}
+
+/** The cross-axis pivot (two unit flexures crossing at their midpoints), a moment m on its body. */
+export function crossPivot(model, m) {
+  const h = 0.5 / Math.SQRT2;
+  return {
+    model, ...(model === 'scm' ? { options: { modes: 3 } } : {}),
+    bodies: [{ pose: { x: 0, y: 0, angle: 0 } }],
+    flexures: [
+      { length: 1, ei: 1, base: { body: -1, at: [-h, -h], angle: Math.PI / 4 }, tip: { body: 0 } },
+      { length: 1, ei: 1, base: { body: -1, at: [h, -h], angle: (3 * Math.PI) / 4 }, tip: { body: 0 } },
+    ],
+    loads: [{ body: 0, at: [0, 0], force: [0, 0], moment: m }],
+    probes: [{ body: 0, at: [0, 0] }],
+  };
+}
+
 /**
  * Solve cases, `make(scale)` builds the scenario at `scale` × the nominal load. Cold: the
  * nominal scenario without a warm start. Warm: a page-like drag, the load moving over
@@ -37,6 +66,8 @@ export const SOLVE_CASES = [
   { name: 'cc, fy=1', make: (k) => single('cc', k) },
   { name: 'fem elements=16, fy=1', make: (k) => single('fem', k, { elements: 16 }) },
   ...['exact', 'scm', 'cc', 'prb', 'fem'].map((m) => ({ name: `finger ${m}`, make: (k) => finger(m, -0.05 * k) })),
+  ...['exact', 'scm'].map((m) => ({ name: `parallelogram ${m}, drive 0.1`, make: (k) => parallelogram(m, 0.1 * k) })),
+  ...['exact', 'scm'].map((m) => ({ name: `cross pivot ${m}, m=0.5`, make: (k) => crossPivot(m, 0.5 * k) })),
 ];
 
 /** Runs fn repeatedly for the time budget (after a short warm-up); per-call stats in µs. */

@@ -942,7 +942,8 @@ fn finish(
         .zip(&eqs)
         .zip(&w)
         .map(|((g, e), w)| match g.tip_body {
-            Some(_) => held_stable(model, &g.flexure, e, *w),
+            // a cantilever-stable flexure is stable held (a subspace of its variations)
+            Some(_) => e.stable || held_stable(model, &g.flexure, e, *w),
             None => e.stable,
         })
         .collect();
