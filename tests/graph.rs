@@ -370,6 +370,22 @@ fn offset_load_past_a_flexure_cantilever_critical_load() {
     );
     assert!((b.y - 0.351).abs() < 2e-3, "{}", b.y);
     assert!(order.iter().all(|o| (o - 2.0).abs() < 0.3), "{order:?}");
+    // SCM-N: spectral (each added mode cuts the error by a large factor)
+    let scm: Vec<f64> = [3, 5, 7]
+        .iter()
+        .map(|n| {
+            let md = ModelKind::parse("scm", |k| (k == "modes").then_some(*n as f64)).unwrap();
+            let s = solve(&m, &md, None);
+            assert!(s.converged, "scm-{n}: {:?}", s.message);
+            let p = s.bodies[0];
+            (p.x - b.x).hypot(p.y - b.y)
+        })
+        .collect();
+    println!(
+        "offset-loaded parallelogram, SCM-3/5/7 errors {:?}",
+        scm.iter().map(|v| format!("{v:.2e}")).collect::<Vec<_>>()
+    );
+    assert!(scm[1] < 0.1 * scm[0] && scm[2] < 0.1 * scm[1], "{scm:?}");
 }
 
 /// The fixed-guided beam at large deflection (δ = 0.6 L, x free) is two cantilevers of
