@@ -545,3 +545,140 @@ fn bistable_beam_force_displacement_under_displacement_control() {
     println!("bistable beam, FEM-64 vs exact: largest force difference {dev:.2e} (of {fmax:.3})");
     assert!(dev < 1e-2 * fmax, "{dev}");
 }
+
+/// A serial chain through the graph format (two flexures and two rigid links, the finger of
+/// paper 001 Fig. 7 without its tendon, a dead load on the distal link): the same poses as
+/// the serial-chain solver to 1e-10, in the exact model and SCM-3.
+#[test]
+fn serial_chain_through_the_graph_matches_the_chain_solver() {
+    for name in ["exact", "scm"] {
+        let chain: flexlab::Scenario = serde_json::from_str(&format!(
+            r#"{{ "model": "{name}", "options": {{ "modes": 3 }},
+  "segments": [ {{ "flexure": {{ "length": 1, "ei": 1 }} }}, {{ "rigid": {{ "length": 3 }} }},
+                {{ "flexure": {{ "length": 1, "ei": 1 }} }}, {{ "rigid": {{ "length": 2.5 }} }} ],
+  "loads":  [ {{ "segment": 3, "at": [-1.25, 0.3], "force": [0.2, -0.3], "moment": 0.1 }} ] }}"#
+        ))
+        .unwrap();
+        let c = flexlab::solve(&chain, None).unwrap();
+        assert_eq!(c.status, "converged", "{name}: {:?}", c.message);
+        let m = Mechanism::new(
+            vec![Pose::new(1.0, 0.0, 0.0), Pose::new(5.0, 0.0, 0.0)],
+            vec![
+                (unit(), GROUND, Pose::default(), Some(0)),
+                (unit(), 0, Pose::new(3.0, 0.0, 0.0), Some(1)),
+            ],
+            vec![GraphLoad::Body {
+                body: 1,
+                at: [1.25, 0.3],
+                force: [0.2, -0.3],
+                moment: 0.1,
+            }],
+            vec![],
+        )
+        .unwrap();
+        let g = solve(&m, &model(name), None);
+        assert!(g.converged && g.stable, "{name}: {:?}", g.message);
+        // chain segment 1 starts where body 0 is; segment 3 starts where body 1 is
+        for (seg, body) in [(1, 0), (3, 1)] {
+            let (a, b) = (c.segments[seg].start, g.bodies[body]);
+            let d = (a.x - b.x)
+                .abs()
+                .max((a.y - b.y).abs())
+                .max((a.angle - b.angle).abs());
+            println!("{name}: chain segment {seg} vs body {body}: {d:.1e}");
+            assert!(d < 1e-10, "{name}: {a:?} vs {b:?}");
+        }
+    }
+}
+
+/// Maxwell–Betti and the probe compliance: finite differences of the stage's position under
+/// an extra force at the probe (two solves per direction) give a symmetric 2×2 matrix equal
+/// to the reported compliance (drives held), here a parallelogram loaded off centre at large
+/// deflection; and a drive's reaction is the derivative of the strain energy along it.
+#[test]
+fn probe_compliance_and_reactions_against_finite_differences() {
+    let at = [0.3, 0.1];
+    let loaded = |extra: [f64; 2]| {
+        Mechanism::new(
+            vec![Pose::new(1.0, 0.25, 0.0)],
+            vec![
+                (unit(), GROUND, Pose::default(), Some(0)),
+                (unit(), GROUND, Pose::new(0.0, 0.5, 0.0), Some(0)),
+            ],
+            vec![
+                GraphLoad::Body {
+                    body: 0,
+                    at: [0.08, 0.0],
+                    force: [0.5, 1.5],
+                    moment: 0.0,
+                },
+                GraphLoad::Body {
+                    body: 0,
+                    at,
+                    force: extra,
+                    moment: 0.0,
+                },
+            ],
+            vec![],
+        )
+        .unwrap()
+    };
+    for name in ["exact", "scm"] {
+        let md = model(name);
+        let s0 = solve(&loaded([0.0, 0.0]), &md, None);
+        assert!(s0.converged && s0.stable, "{name}: {:?}", s0.message);
+        let c = s0.point_compliance(0, at);
+        let h = 1e-5;
+        let mut fd = [[0.0; 2]; 2];
+        for j in 0..2 {
+            let mut e = [0.0; 2];
+            e[j] = h;
+            let p = solve(&loaded(e), &md, Some(&s0.state)).bodies[0].transform(at);
+            e[j] = -h;
+            let q = solve(&loaded(e), &md, Some(&s0.state)).bodies[0].transform(at);
+            for i in 0..2 {
+                fd[i][j] = (p[i] - q[i]) / (2.0 * h);
+            }
+        }
+        let asym = (fd[0][1] - fd[1][0]).abs();
+        let dev = (0..4)
+            .map(|k| (fd[k / 2][k % 2] - c[(k / 2, k % 2)]).abs())
+            .fold(0.0, f64::max);
+        println!(
+            "{name}: probe compliance FD {fd:.6?}, |C12 − C21| {asym:.1e}, vs reported {dev:.1e}"
+        );
+        assert!(asym < 1e-6 && dev < 1e-6, "{name}: {fd:?} vs {c}");
+    }
+    // a drive's reaction = dU/dy (no dead loads: the drive does all the work)
+    let driven = |y: f64| {
+        Mechanism::new(
+            vec![Pose::new(1.0, 0.25, 0.0)],
+            vec![
+                (unit(), GROUND, Pose::default(), Some(0)),
+                (unit(), GROUND, Pose::new(0.0, 0.5, 0.0), Some(0)),
+            ],
+            vec![],
+            vec![Drive {
+                body: 0,
+                at: [0.2, 0.0],
+                x: None,
+                y: Some(y),
+                angle: None,
+            }],
+        )
+        .unwrap()
+    };
+    for name in ["exact", "scm", "fem"] {
+        let md = model(name);
+        let s = solve(&driven(0.55), &md, None);
+        assert!(s.converged, "{name}: {:?}", s.message);
+        let h = 1e-5;
+        let u = |y: f64| solve(&driven(y), &md, Some(&s.state)).energy;
+        let du = (u(0.55 + h) - u(0.55 - h)) / (2.0 * h);
+        let f = s.reactions[0][1];
+        println!(
+            "{name}: driven parallelogram y = 0.55 (0.3 L up): reaction {f:.8}, dU/dy {du:.8}"
+        );
+        assert!((f - du).abs() < 1e-6 * f.abs(), "{name}: {f} vs {du}");
+    }
+}
