@@ -32,7 +32,12 @@ fn number() -> impl Strategy<Value = f64> {
 
 fn segment() -> impl Strategy<Value = Segment> {
     prop_oneof![
-        (number(), number()).prop_map(|(length, ei)| Segment::Flexure { length, ei }),
+        (number(), number()).prop_map(|(length, ei)| Segment::Flexure {
+            length,
+            ei: Some(ei),
+            section: None,
+            material: None,
+        }),
         (number(), number()).prop_map(|(length, angle)| Segment::Rigid { length, angle }),
     ]
 }
@@ -220,7 +225,9 @@ fn mechanism() -> impl Strategy<Value = flexlab::scenario::MechanismScenario> {
     )
         .prop_map(|(length, ei, b, u, angle, tip)| FlexureIn {
             length,
-            ei,
+            ei: Some(ei),
+            section: None,
+            material: None,
             base: BaseIn {
                 body: b,
                 at: [u, 0.0],

@@ -83,6 +83,33 @@ fn encode(r: &crate::scenario::SolveResult) -> Option<Vec<f64>> {
         pose(&mut v, &s.start);
         pose(&mut v, &s.end);
         shape(&mut v, &s.shape);
+        match &s.stress {
+            Some(st) => {
+                v.extend_from_slice(&[1.0, st.max, st.at]);
+                match st.safety_factor {
+                    Some(f) => v.extend_from_slice(&[1.0, f]),
+                    None => v.push(0.0),
+                }
+            }
+            None => v.push(0.0),
+        }
+        match &s.profile {
+            Some(p) => {
+                v.extend_from_slice(&[1.0, p.s.len() as f64]);
+                for a in [&p.s, &p.curvature, &p.moment] {
+                    debug_assert_eq!(a.len(), p.s.len());
+                    v.extend_from_slice(a);
+                }
+                match &p.stress {
+                    Some(a) => {
+                        v.push(1.0);
+                        v.extend_from_slice(a);
+                    }
+                    None => v.push(0.0),
+                }
+            }
+            None => v.push(0.0),
+        }
     }
     pose(&mut v, &r.tip);
     v.push(r.base_moment);
@@ -203,7 +230,9 @@ fn decode(v: &[f64]) -> Option<Scenario> {
             if kind == 0.0 {
                 Some(Segment::Flexure {
                     length: r.num()?,
-                    ei: r.num()?,
+                    ei: Some(r.num()?),
+                    section: None,
+                    material: None,
                 })
             } else if kind == 1.0 {
                 Some(Segment::Rigid {

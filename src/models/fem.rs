@@ -126,6 +126,24 @@ impl Discretisation for ManyElement {
         out
     }
 
+    /// The base, every hinge (k − ½)/N and the tip.
+    fn shape_arc(&self, _q: &[f64]) -> Vec<f64> {
+        let n = self.elements;
+        let mut s = vec![0.0];
+        s.extend((0..n).map(|k| (k as f64 + 0.5) / n as f64));
+        s.push(1.0);
+        s
+    }
+
+    /// The element curvatures: qₖ N (the midpoint rule, qₖ ≈ κ(sₖ) L/N) on element k,
+    /// s/L ∈ [(k − 1)/N, k/N) (the last element through the tip), so that each hinge carries
+    /// its own spring's moment EI N qₖ / L.
+    fn curvature(&self, q: &[f64], s: f64) -> Option<f64> {
+        let n = self.elements;
+        let k = ((s * n as f64).floor().max(0.0) as usize).min(n - 1);
+        Some(q[k] * n as f64)
+    }
+
     /// Moment in the first hinge (at s = L/2N).
     fn base_moment(&self, q: &[f64]) -> f64 {
         q[0] * self.elements as f64

@@ -42,6 +42,14 @@ pub trait Discretisation {
     fn shape(&self, q: &[f64]) -> Vec<[f64; 2]>;
     /// Bending moment at the base, EI κ(0) (non-dimensional).
     fn base_moment(&self, q: &[f64]) -> f64;
+    /// Arc length s/L of each point of [`Discretisation::shape`], base (0) to tip (1).
+    fn shape_arc(&self, q: &[f64]) -> Vec<f64>;
+    /// The model's own curvature field κ(s)·L at s/L ∈ [0, 1], where it has one (`None`: a
+    /// lumped model, its compliance concentrated at pins; the profile along the arc then
+    /// comes from statics, [`crate::models::profile`]).
+    fn curvature(&self, _q: &[f64], _s: f64) -> Option<f64> {
+        None
+    }
     /// A warning when the equilibrium q lies where this model stops representing the flexure
     /// well (too few modes or elements, past the model's range), judged from q alone.
     fn validity(&self, _q: &[f64]) -> Option<String> {

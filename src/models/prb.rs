@@ -68,6 +68,11 @@ impl Discretisation for PseudoRigidBody {
         })
     }
 
+    /// The clamp, the pivot at (1 − γ)L and the tip.
+    fn shape_arc(&self, _q: &[f64]) -> Vec<f64> {
+        vec![0.0, 1.0 - GAMMA, 1.0]
+    }
+
     /// The spring moment K Θ.
     fn base_moment(&self, q: &[f64]) -> f64 {
         GAMMA * K_THETA * q[0]

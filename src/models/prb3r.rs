@@ -100,6 +100,18 @@ impl Discretisation for PseudoRigidBody3R {
         out
     }
 
+    /// The clamp, the three joints at γ₀, γ₀ + γ₁, γ₀ + γ₁ + γ₂, and the tip.
+    fn shape_arc(&self, _q: &[f64]) -> Vec<f64> {
+        let mut s = vec![0.0];
+        let mut acc = 0.0;
+        for g in GAMMA {
+            acc += g;
+            s.push(acc);
+        }
+        s[4] = 1.0;
+        s
+    }
+
     /// The moment in the first spring, K₁ Θ₁ (at 0.10 L from the clamp).
     fn base_moment(&self, q: &[f64]) -> f64 {
         K_THETA[0] * q[0]

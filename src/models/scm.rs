@@ -175,6 +175,18 @@ impl Discretisation for SmoothCurvature {
         })
     }
 
+    /// The 64 equal intervals of `shape`.
+    fn shape_arc(&self, _q: &[f64]) -> Vec<f64> {
+        (0..=64).map(|k| k as f64 / 64.0).collect()
+    }
+
+    /// κ(s) L = Σ qᵢ P̃ᵢ(s/L) (eq. 5).
+    fn curvature(&self, q: &[f64], s: f64) -> Option<f64> {
+        let mut p = [0.0; MAX_MODES];
+        legendre::shifted(s, self.modes, &mut p);
+        Some((0..self.modes).map(|i| q[i] * p[i]).sum())
+    }
+
     fn base_moment(&self, q: &[f64]) -> f64 {
         let mut p = [0.0; MAX_MODES];
         legendre::shifted(0.0, self.modes, &mut p);

@@ -4,12 +4,17 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{ProbeResult, Shape, State};
+use super::{
+    flexure_outputs, MaterialIn, ProbeResult, ProfileResult, SectionIn, Shape, State,
+    StressResult,
+};
 use crate::error::{finite, FlexlabError};
 use crate::flexure::ellipse::Ellipse;
+use crate::flexure::strip::Strip;
 use crate::flexure::Flexure;
 use crate::math::pose::Pose;
 use crate::mechanism::graph::{self, Drive, GraphLoad, Mechanism};
+use crate::models::profile::profile;
 use crate::models::registry::ModelKind;
 use crate::scenario::{ModelOptions, PoseIn, MAX_DOFS, MAX_ITEMS};
 
@@ -58,8 +63,18 @@ pub struct BodyIn {
 pub struct FlexureIn {
     /// Length L.
     pub length: f64,
-    /// Bending stiffness EI.
-    pub ei: f64,
+    /// Bending stiffness EI (give this, or `section` and `material`).
+    #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub ei: Option<f64>,
+    /// Rectangular cross-section (with `material`, instead of `ei`; EI = E w t³/12).
+    #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub section: Option<SectionIn>,
+    /// Material (with `section`, instead of `ei`).
+    #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub material: Option<MaterialIn>,
     /// Where the base is clamped.
     pub base: BaseIn,
     /// The tip body; omitted: a free tip.
@@ -195,6 +210,11 @@ pub struct MechanismFlexureResult {
     pub tip_wrench: Wrench,
     /// Stable with both ends held (welded) or as a cantilever (free tip).
     pub stable: bool,
+    /// The largest bending stress (flexures given by `section` and `material`, else `null`).
+    pub stress: Option<StressResult>,
+    /// Curvature, moment and stress along the flexure at the points of `shape` (`null` when
+    /// the solve produced no shape).
+    pub profile: Option<ProfileResult>,
 }
 
 /// Solution of a mechanism.
@@ -233,6 +253,8 @@ pub struct ValidatedMechanism {
     model: ModelKind,
     mechanism: Mechanism,
     probes: Vec<(usize, [f64; 2])>,
+    /// Each flexure's strip (given by section and material).
+    strips: Vec<Option<Strip>>,
 }
 
 fn body_index(field: String, b: i64, n: usize, ground: bool) -> Result<usize, FlexlabError> {
@@ -302,12 +324,19 @@ impl MechanismScenario {
             })
             .collect::<Result<Vec<_>, FlexlabError>>()?;
         let mut flexures = Vec::with_capacity(self.flexures.len());
+        let mut strips = Vec::with_capacity(self.flexures.len());
         for (i, f) in self.flexures.iter().enumerate() {
-            let fl = Flexure::new(f.length, f.ei).map_err(|e| match e {
+            let named = |e: FlexlabError| match e {
                 FlexlabError::Invalid { field, reason } => {
                     FlexlabError::invalid(format!("flexures[{i}].{field}"), reason)
                 }
-            })?;
+            };
+            let (ei, strip) =
+                SectionIn::stiffness(f.ei, f.section.as_ref(), f.material.as_ref())
+                    .resolve()
+                    .map_err(named)?;
+            let fl = Flexure::new(f.length, ei).map_err(named)?;
+            strips.push(strip);
             body_index(format!("flexures[{i}].base.body"), f.base.body, nb, true)?;
             let at = point(format!("flexures[{i}].base.at"), f.base.at)?;
             let angle = finite(format_args!("flexures[{i}].base.angle"), f.base.angle)?;
@@ -388,6 +417,7 @@ impl MechanismScenario {
             model,
             mechanism,
             probes,
+            strips,
         })
     }
 }
@@ -425,11 +455,28 @@ impl ValidatedMechanism {
             flexures: s
                 .flexures
                 .iter()
-                .map(|f| MechanismFlexureResult {
-                    shape: shape(&f.shape),
-                    base_moment: f.base_moment,
-                    tip_wrench: f.tip_wrench.into(),
-                    stable: f.stable,
+                .zip(&self.mechanism.flexures)
+                .zip(&self.strips)
+                .map(|((f, g), strip)| {
+                    // World shape and world tip wrench (moment about the tip).
+                    let w = f.tip_wrench;
+                    let along = profile(
+                        self.model.discretisation(),
+                        &g.flexure,
+                        &f.coordinates,
+                        [w[0], w[1]],
+                        w[2],
+                        &f.shape,
+                    );
+                    let (stress, profile) = flexure_outputs(&along, strip.as_ref());
+                    MechanismFlexureResult {
+                        shape: shape(&f.shape),
+                        base_moment: f.base_moment,
+                        tip_wrench: f.tip_wrench.into(),
+                        stable: f.stable,
+                        stress,
+                        profile,
+                    }
                 })
                 .collect(),
             reactions: s.reactions.iter().map(|&r| r.into()).collect(),

@@ -13,11 +13,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{finite, FlexlabError};
 use crate::flexure::ellipse::Ellipse;
-use crate::flexure::load::TipLoad;
+use crate::flexure::load::{resultant, TipLoad};
+use crate::flexure::strip::{StiffnessInput, Strip};
 use crate::flexure::Flexure;
 use crate::math::pose::{rotate, Pose};
 use crate::mechanism::chain::{Chain, ChainLoad, ChainModel, Link, PointRef, Tendon};
 use crate::models::model::{Equilibrium, Status};
+use crate::models::profile::{profile, Profile};
 
 pub mod mechanism;
 
@@ -101,12 +103,23 @@ pub struct PoseIn {
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum Segment {
-    /// An elastic flexure.
+    /// An elastic flexure: its bending stiffness as `ei`, or as a rectangular `section` and
+    /// a `material` (EI = E w t³/12, and then its bending stress is reported).
     Flexure {
         /// Length L > 0.
         length: f64,
-        /// Bending stiffness EI > 0.
-        ei: f64,
+        /// Bending stiffness EI > 0 (give this, or `section` and `material`).
+        #[serde(default)]
+        #[cfg_attr(feature = "ts", ts(optional))]
+        ei: Option<f64>,
+        /// Rectangular cross-section (with `material`, instead of `ei`).
+        #[serde(default)]
+        #[cfg_attr(feature = "ts", ts(optional))]
+        section: Option<SectionIn>,
+        /// Material (with `section`, instead of `ei`).
+        #[serde(default)]
+        #[cfg_attr(feature = "ts", ts(optional))]
+        material: Option<MaterialIn>,
     },
     /// A rigid link, straight along the tangent where it starts, after an optional fixed
     /// bend `angle` (rad) at its start.
@@ -118,6 +131,49 @@ pub enum Segment {
         #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
         angle: f64,
     },
+}
+
+/// A rectangular cross-section as given by the user (length units, e.g. m).
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub struct SectionIn {
+    /// Width w, across the plane of bending.
+    pub width: f64,
+    /// Thickness t, in the plane of bending (I = w t³/12, outer fibre at c = t/2).
+    pub thickness: f64,
+}
+
+/// A material as given by the user (force/length², e.g. Pa; density mass/length³).
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub struct MaterialIn {
+    /// Young's modulus E.
+    #[serde(rename = "E")]
+    pub e: f64,
+    /// Yield stress (for the safety factor); optional.
+    #[serde(default, rename = "yield")]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub yield_stress: Option<f64>,
+    /// Density; optional.
+    #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub density: Option<f64>,
+}
+
+impl SectionIn {
+    /// The stiffness input of a flexure given `ei`, `section` and `material` (see
+    /// [`StiffnessInput::resolve`]).
+    pub fn stiffness(
+        ei: Option<f64>,
+        section: Option<&SectionIn>,
+        material: Option<&MaterialIn>,
+    ) -> StiffnessInput {
+        StiffnessInput {
+            ei,
+            section: section.map(|s| [s.width, s.thickness]),
+            material: material.map(|m| (m.e, m.yield_stress, m.density)),
+        }
+    }
 }
 
 /// A dead load on the mechanism at a point fixed in a segment's end frame.
@@ -211,6 +267,62 @@ pub struct SegmentResult {
     pub end: Pose,
     /// Sampled centre line.
     pub shape: Shape,
+    /// The largest bending stress (flexures given by `section` and `material`; `null` for
+    /// rigid links and flexures given by `ei`, which have no c/I).
+    pub stress: Option<StressResult>,
+    /// Curvature, moment and stress along the flexure at the points of `shape` (`null` for
+    /// rigid links).
+    pub profile: Option<ProfileResult>,
+}
+
+/// The largest bending stress |σ| = |M| c / I over a flexure's arc.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub struct StressResult {
+    /// Largest |σ| (force/length², Pa in SI).
+    pub max: f64,
+    /// Arc length from the base where it occurs (the first such point).
+    pub at: f64,
+    /// Yield stress / max (`null` without a yield stress; `Infinity` at zero stress).
+    pub safety_factor: Option<f64>,
+}
+
+/// Along a flexure, per point of its shape (see `crate::models::profile` for where the
+/// curvature comes from in each model).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub struct ProfileResult {
+    /// Arc length from the base.
+    pub s: Vec<f64>,
+    /// Curvature κ (counter-clockwise positive).
+    pub curvature: Vec<f64>,
+    /// Bending moment EI κ.
+    pub moment: Vec<f64>,
+    /// Outer-fibre stress |M| c / I (`null` for a flexure given by `ei`).
+    pub stress: Option<Vec<f64>>,
+}
+
+/// The stress and profile outputs of one flexure from its [`Profile`] and, when it was given
+/// by section and material, its [`Strip`]; `(None, None)` for an empty profile.
+pub(crate) fn flexure_outputs(
+    profile: &Profile,
+    strip: Option<&Strip>,
+) -> (Option<StressResult>, Option<ProfileResult>) {
+    if profile.s.is_empty() {
+        return (None, None);
+    }
+    let stress = strip.and_then(|st| profile.peak(st)).map(|p| StressResult {
+        max: p.max,
+        at: p.at,
+        safety_factor: p.safety_factor,
+    });
+    let out = ProfileResult {
+        s: profile.s.clone(),
+        curvature: profile.curvature.clone(),
+        moment: profile.moment.clone(),
+        stress: strip.map(|st| profile.stresses(st)),
+    };
+    (stress, Some(out))
 }
 
 /// A sampled curve.
@@ -254,6 +366,8 @@ pub struct Validated {
     loads: Vec<Load>,
     probes: Vec<Point>,
     chain: Chain,
+    /// Each segment's strip (flexures given by section and material).
+    strips: Vec<Option<Strip>>,
 }
 
 /// Most segments, loads, probes or tendon route points in a scenario.
@@ -307,14 +421,25 @@ impl Scenario {
         }
         let mut flexure = None;
         let mut links = Vec::with_capacity(self.segments.len());
+        let mut strips = Vec::with_capacity(self.segments.len());
         for (i, s) in self.segments.iter().enumerate() {
+            let named = |e: FlexlabError| match e {
+                FlexlabError::Invalid { field, reason } => {
+                    FlexlabError::invalid(format!("segments[{i}].flexure.{field}"), reason)
+                }
+            };
             match s {
-                Segment::Flexure { length, ei } => {
-                    let f = Flexure::new(*length, *ei).map_err(|e| match e {
-                        FlexlabError::Invalid { field, reason } => {
-                            FlexlabError::invalid(format!("segments[{i}].flexure.{field}"), reason)
-                        }
-                    })?;
+                Segment::Flexure {
+                    length,
+                    ei,
+                    section,
+                    material,
+                } => {
+                    let (ei, strip) = SectionIn::stiffness(*ei, section.as_ref(), material.as_ref())
+                        .resolve()
+                        .map_err(named)?;
+                    let f = Flexure::new(*length, ei).map_err(named)?;
+                    strips.push(strip);
                     if flexure.is_none() {
                         flexure = Some((i, f));
                     }
@@ -335,6 +460,7 @@ impl Scenario {
                         ));
                     }
                     finite(format_args!("segments[{i}].rigid.angle"), *angle)?;
+                    strips.push(None);
                     links.push(Link::Rigid {
                         length: l,
                         angle: *angle,
@@ -454,6 +580,7 @@ impl Scenario {
             loads: self.loads.clone(),
             probes: self.probes.clone(),
             chain,
+            strips,
         })
     }
 }
@@ -524,17 +651,25 @@ impl Validated {
             .links
             .iter()
             .enumerate()
-            .map(|(i, l)| SegmentResult {
-                kind: match l {
-                    Link::Flexure(_) => "flexure",
-                    Link::Rigid { .. } => "rigid",
-                },
-                start: sol.starts[i],
-                end: sol.ends[i],
-                shape: Shape {
-                    x: sol.shapes[i].iter().map(|p| p[0]).collect(),
-                    y: sol.shapes[i].iter().map(|p| p[1]).collect(),
-                },
+            .map(|(i, l)| {
+                let (stress, profile) = match sol.profiles.get(i) {
+                    Some(p) => flexure_outputs(p, self.strips[i].as_ref()),
+                    None => (None, None),
+                };
+                SegmentResult {
+                    kind: match l {
+                        Link::Flexure(_) => "flexure",
+                        Link::Rigid { .. } => "rigid",
+                    },
+                    start: sol.starts[i],
+                    end: sol.ends[i],
+                    shape: Shape {
+                        x: sol.shapes[i].iter().map(|p| p[0]).collect(),
+                        y: sol.shapes[i].iter().map(|p| p[1]).collect(),
+                    },
+                    stress,
+                    profile,
+                }
             })
             .collect();
         let c = sol.tip_compliance;
@@ -637,6 +772,18 @@ impl Validated {
 
     fn assemble(&self, start: Pose, eq: &Equilibrium) -> SolveResult {
         let fi = self.flexure_index;
+        // The wrench on the flexure's tip, base frame (moment about the tip).
+        let (flexure, _, tip_loads) = self.single_frame();
+        let res = resultant(&tip_loads, eq.tip.angle);
+        let along = profile(
+            self.model.discretisation(),
+            &flexure,
+            &eq.state,
+            res.force,
+            res.moment,
+            &eq.shape,
+        );
+        let (flexure_stress, flexure_profile) = flexure_outputs(&along, self.strips[fi].as_ref());
         let tip_world = start.compose(&eq.tip);
         let mut segments = Vec::with_capacity(self.segments.len());
         let mut pose = self.base;
@@ -660,11 +807,18 @@ impl Validated {
                     ("rigid", end, sh)
                 }
             };
+            let (stress, profile) = if i == fi {
+                (flexure_stress, flexure_profile.clone())
+            } else {
+                (None, None)
+            };
             segments.push(SegmentResult {
                 kind,
                 start: pose,
                 end,
                 shape,
+                stress,
+                profile,
             });
             pose = end;
         }

@@ -45,7 +45,23 @@ export function flexlab_result(v, message) {
     const kind = KINDS[v[o++]];
     const start = pose();
     const end = pose();
-    segments[i] = { kind, start, end, shape: shape() };
+    const sh = shape();
+    let stress = null;
+    if (v[o++] === 1) {
+      const max = v[o++];
+      const at = v[o++];
+      stress = { max, at, safety_factor: v[o++] === 1 ? v[o++] : null };
+    }
+    let profile = null;
+    if (v[o++] === 1) {
+      const n = v[o++];
+      const arr = () => { const a = new Array(n); for (let k = 0; k < n; k++) a[k] = v[o + k]; o += n; return a; };
+      const s = arr();
+      const curvature = arr();
+      const moment = arr();
+      profile = { s, curvature, moment, stress: v[o++] === 1 ? arr() : null };
+    }
+    segments[i] = { kind, start, end, shape: sh, stress, profile };
   }
   const tip = pose();
   const base_moment = v[o++];
@@ -116,7 +132,11 @@ export function flexlab_flatten(s, maxItems) {
       if (keys.length !== 1) throw 0;
       const body = g[keys[0]];
       if (!isObj(body)) throw 0;
-      if (keys[0] === 'flexure') { out.push(0); num(body.length); num(body.ei); }
+      if (keys[0] === 'flexure') {
+        // A section or material (instead of, or wrongly beside, ei): the generic path.
+        if (body.section !== undefined || body.material !== undefined) throw 0;
+        out.push(0); num(body.length); num(body.ei);
+      }
       else if (keys[0] === 'rigid') { out.push(1); num(body.length); def(body.angle); }
       else throw 0;
     });

@@ -179,6 +179,7 @@ impl Chain {
             tip_compliance: Matrix3::from_fn(|i, j| ct[(i, j)]),
             tendon: self.tendon_path(&frames),
             state: q.to_vec(),
+            profiles: Vec::new(),
         }
     }
 

@@ -27,13 +27,15 @@
 //! (`discretised.rs`); the exact chain's evaluation, Newton, stability and solve (`exact.rs`);
 //! wrench mode, each flexure by multiple shooting under its tip wrench (`wrench.rs`); the
 //! exact chain's load path from rest and past folds (`path.rs`); and the solution's shapes,
-//! compliances and tendon (`output.rs`).
+//! compliances, tendon, the wrench on each flexure's tip and the profiles along the flexures
+//! (`output.rs`).
 
 use nalgebra::{Matrix2, Matrix3};
 
 use crate::flexure::Flexure;
 use crate::math::pose::Pose;
 use crate::models::generalised::{with_validity, Discretisation};
+use crate::models::profile::Profile;
 
 mod discretised;
 mod exact;
@@ -144,18 +146,23 @@ pub struct ChainSolution {
     pub tendon: Option<(Vec<[f64; 2]>, f64)>,
     /// Stacked coordinates, for warm starts.
     pub state: Vec<f64>,
+    /// Curvature and moment along every segment (empty for rigid links and unsolved
+    /// flexures), at the points of `shapes` ([`crate::models::profile`]).
+    pub profiles: Vec<Profile>,
 }
 
 impl Chain {
     /// Solve the chain with `model`, warm-starting from a previous `state` when given.
     pub fn solve(&self, model: ChainModel, warm: Option<&[f64]>) -> ChainSolution {
-        match model {
+        let mut sol = match model {
             ChainModel::Discretised(d) => {
                 let mut sol = self.solve_discretised(d, warm);
                 sol.message = with_validity(d, sol.message.take(), sol.state.chunks(d.dofs()));
                 sol
             }
             ChainModel::Exact => self.solve_exact(warm),
-        }
+        };
+        sol.profiles = self.profiles(model, &sol);
+        sol
     }
 }

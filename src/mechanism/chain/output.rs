@@ -1,13 +1,15 @@
 //! A solved chain's outputs in world coordinates: segment start poses and centre lines, probe
-//! and tip compliances, the tendon's path, and the exact chain's [`ChainSolution`].
+//! and tip compliances, the tendon's path, the exact chain's [`ChainSolution`], the wrench
+//! on every segment's end and the profiles (curvature, moment) along the flexures.
 
 use nalgebra::{DMatrix, Matrix2, Matrix3};
 
 use super::exact::ExactEval;
-use super::{Chain, ChainSolution, Link, ProbeCompliance};
+use super::{Chain, ChainModel, ChainSolution, Link, ProbeCompliance};
 use crate::flexure::Flexure;
 use crate::math::jet::PoseJet;
-use crate::math::pose::Pose;
+use crate::math::pose::{cross, Pose};
+use crate::models::profile::{profile, Profile};
 
 pub(super) fn value(p: &PoseJet) -> Pose {
     Pose::new(p.x.v, p.y.v, p.angle.v)
@@ -119,6 +121,7 @@ impl Chain {
                 tip_compliance: Matrix3::from_element(f64::NAN),
                 tendon: None,
                 state: p.to_vec(),
+                profiles: Vec::new(),
             };
         };
         let mut blk_jp = DMatrix::zeros(n, n);
@@ -159,6 +162,100 @@ impl Chain {
             tip_compliance: Matrix3::from_fn(|i, j| ct[(i, j)]),
             tendon: self.tendon_path(frames),
             state: p.iter().chain(ev.nodes.iter().flatten()).copied().collect(),
+            profiles: Vec::new(),
         }
+    }
+}
+
+impl Chain {
+    /// The wrench that everything beyond the end of each segment applies there, in world
+    /// axes, moment about the segment's end point: the dead loads on segments from that one
+    /// outward, and the tendon's pull T (û to the previous + û to the next route point) on
+    /// its route points there. `ends` are the segments' end poses, `tendon` the route's world
+    /// points. At equilibrium it is the tip wrench a flexure segment carries.
+    pub fn end_wrenches(&self, ends: &[Pose], tendon: Option<&[[f64; 2]]>) -> Vec<[f64; 3]> {
+        let frame = |segment: i64| {
+            if segment < 0 {
+                self.base
+            } else {
+                ends[segment as usize]
+            }
+        };
+        // (segment, world point, force, moment) of every point load.
+        let mut point_loads: Vec<(i64, [f64; 2], [f64; 2], f64)> = self
+            .loads
+            .iter()
+            .map(|l| {
+                let p = frame(l.point.segment).transform(l.point.at);
+                (l.point.segment, p, l.force, l.moment)
+            })
+            .collect();
+        if let (Some(t), Some(pts)) = (&self.tendon, tendon) {
+            let unit = |a: [f64; 2], b: [f64; 2]| {
+                let d = [b[0] - a[0], b[1] - a[1]];
+                let n = d[0].hypot(d[1]);
+                if n > 0.0 {
+                    [d[0] / n, d[1] / n]
+                } else {
+                    [0.0, 0.0]
+                }
+            };
+            for (k, r) in t.route.iter().enumerate().take(pts.len()) {
+                let mut f = [0.0, 0.0];
+                for j in [k.wrapping_sub(1), k + 1] {
+                    if let Some(&q) = pts.get(j) {
+                        let u = unit(pts[k], q);
+                        f[0] += t.tension * u[0];
+                        f[1] += t.tension * u[1];
+                    }
+                }
+                point_loads.push((r.segment, pts[k], f, 0.0));
+            }
+        }
+        (0..self.links.len())
+            .map(|i| {
+                let at = [ends[i].x, ends[i].y];
+                let mut w = [0.0; 3];
+                for &(segment, p, f, m) in &point_loads {
+                    if segment >= i as i64 {
+                        w[0] += f[0];
+                        w[1] += f[1];
+                        w[2] += m + cross([p[0] - at[0], p[1] - at[1]], f);
+                    }
+                }
+                w
+            })
+            .collect()
+    }
+
+    /// Curvature and moment along every flexure of a solution (empty for rigid links and
+    /// for a solution without shapes), by [`profile`] with each flexure's coordinates and
+    /// the wrench on its tip ([`Chain::end_wrenches`]).
+    pub(super) fn profiles(&self, model: ChainModel, sol: &ChainSolution) -> Vec<Profile> {
+        if sol.ends.len() != self.links.len() || sol.shapes.len() != self.links.len() {
+            return vec![Profile::default(); self.links.len()];
+        }
+        let tendon = sol.tendon.as_ref().map(|(pts, _)| pts.as_slice());
+        let wrenches = self.end_wrenches(&sol.ends, tendon);
+        let d = match model {
+            ChainModel::Exact => None,
+            ChainModel::Discretised(d) => Some(d),
+        };
+        let mut e = 0;
+        self.links
+            .iter()
+            .enumerate()
+            .map(|(i, l)| match l {
+                Link::Rigid { .. } => Profile::default(),
+                Link::Flexure(f) => {
+                    let q = d
+                        .and_then(|d| sol.state.get(e * d.dofs()..(e + 1) * d.dofs()))
+                        .unwrap_or(&[]);
+                    e += 1;
+                    let w = wrenches[i];
+                    profile(d, f, q, [w[0], w[1]], w[2], &sol.shapes[i])
+                }
+            })
+            .collect()
     }
 }
