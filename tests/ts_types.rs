@@ -26,8 +26,9 @@ use flexlab::scenario::mechanism::{
     MechanismLoad, MechanismResult, MechanismScenario, TipIn, Wrench,
 };
 use flexlab::scenario::{
-    Load, ModelName, ModelOptions, Point, PoseIn, ProbeResult, Scenario, Segment, SegmentResult,
-    Shape, SolveResult, State, TendonIn, TendonResult,
+    Load, MaterialIn, ModelName, ModelOptions, Point, PoseIn, ProbeResult, ProfileResult, Scenario,
+    SectionIn, Segment, SegmentResult, Shape, SolveResult, State, StressResult, TendonIn,
+    TendonResult,
 };
 
 fn decl<T: TS>(cfg: &Config) -> String {
@@ -137,6 +138,8 @@ fn generate() -> String {
         decl::<ModelOptions>(&cfg),
         decl::<PoseIn>(&cfg),
         decl::<Segment>(&cfg),
+        decl::<SectionIn>(&cfg),
+        decl::<MaterialIn>(&cfg),
         decl::<Load>(&cfg),
         decl::<Point>(&cfg),
         decl::<TendonIn>(&cfg),
@@ -145,6 +148,8 @@ fn generate() -> String {
         decl::<SegmentResult>(&cfg),
         decl::<Pose>(&cfg),
         decl::<Shape>(&cfg),
+        decl::<StressResult>(&cfg),
+        decl::<ProfileResult>(&cfg),
         decl::<ProbeResult>(&cfg),
         decl::<Ellipse>(&cfg),
         decl::<TendonResult>(&cfg),

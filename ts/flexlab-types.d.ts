@@ -67,9 +67,17 @@ export type Segment = {
      */
     length: number,
     /**
-     * Bending stiffness EI > 0.
+     * Bending stiffness EI > 0 (give this, or `section` and `material`).
      */
-    ei: number,
+    ei?: number,
+    /**
+     * Rectangular cross-section (with `material`, instead of `ei`).
+     */
+    section?: SectionIn,
+    /**
+     * Material (with `section`, instead of `ei`).
+     */
+    material?: MaterialIn,
   }
 } | {
   "rigid": {
@@ -82,6 +90,32 @@ export type Segment = {
      */
     angle?: number,
   }
+};
+
+export type SectionIn = {
+  /**
+   * Width w, across the plane of bending.
+   */
+  width: number,
+  /**
+   * Thickness t, in the plane of bending (I = w t³/12, outer fibre at c = t/2).
+   */
+  thickness: number,
+};
+
+export type MaterialIn = {
+  /**
+   * Young's modulus E.
+   */
+  E: number,
+  /**
+   * Yield stress (for the safety factor); optional.
+   */
+  yield?: number,
+  /**
+   * Density; optional.
+   */
+  density?: number,
 };
 
 export type Load = {
@@ -197,6 +231,16 @@ export type SegmentResult = {
    * Sampled centre line.
    */
   shape: Shape,
+  /**
+   * The largest bending stress (flexures given by `section` and `material`; `null` for
+   * rigid links and flexures given by `ei`, which have no c/I).
+   */
+  stress: StressResult | null,
+  /**
+   * Curvature, moment and stress along the flexure at the points of `shape` (`null` for
+   * rigid links).
+   */
+  profile: ProfileResult | null,
 };
 
 export type Pose = {
@@ -223,6 +267,40 @@ export type Shape = {
    * y samples.
    */
   y: Array<number>,
+};
+
+export type StressResult = {
+  /**
+   * Largest |σ| (force/length², Pa in SI).
+   */
+  max: number,
+  /**
+   * Arc length from the base where it occurs (the first such point).
+   */
+  at: number,
+  /**
+   * Yield stress / max (`null` without a yield stress; `Infinity` at zero stress).
+   */
+  safety_factor: number | null,
+};
+
+export type ProfileResult = {
+  /**
+   * Arc length from the base.
+   */
+  s: Array<number>,
+  /**
+   * Curvature κ (counter-clockwise positive).
+   */
+  curvature: Array<number>,
+  /**
+   * Bending moment EI κ.
+   */
+  moment: Array<number>,
+  /**
+   * Outer-fibre stress |M| c / I (`null` for a flexure given by `ei`).
+   */
+  stress: Array<number> | null,
 };
 
 export type ProbeResult = {
@@ -321,9 +399,17 @@ export type FlexureIn = {
    */
   length: number,
   /**
-   * Bending stiffness EI.
+   * Bending stiffness EI (give this, or `section` and `material`).
    */
-  ei: number,
+  ei?: number,
+  /**
+   * Rectangular cross-section (with `material`, instead of `ei`; EI = E w t³/12).
+   */
+  section?: SectionIn,
+  /**
+   * Material (with `section`, instead of `ei`).
+   */
+  material?: MaterialIn,
   /**
    * Where the base is clamped.
    */
@@ -495,6 +581,15 @@ export type MechanismFlexureResult = {
    * Stable with both ends held (welded) or as a cantilever (free tip).
    */
   stable: boolean,
+  /**
+   * The largest bending stress (flexures given by `section` and `material`, else `null`).
+   */
+  stress: StressResult | null,
+  /**
+   * Curvature, moment and stress along the flexure at the points of `shape` (`null` when
+   * the solve produced no shape).
+   */
+  profile: ProfileResult | null,
 };
 
 export type MechanismPathResult = {
