@@ -396,6 +396,13 @@ fn fast_result_conversion_equals_the_generic_one() {
     cases.push(finger("exact", 15.0));
     cases.push(r#"{"model":"scm","segments":[{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":0,"force":[-30,0.001],"moment":0}]}"#.into());
     cases.push(r#"{"segments":[{"flexure":{"length":2,"ei":3}}],"base":{"x":1,"y":-1,"angle":0.5},"loads":[{"segment":-1,"force":[1,1]}],"probes":[]}"#.into());
+    // section and material: stress with and without a yield stress (and zero stress: Infinity)
+    let strip = r#"{"length":0.03,"section":{"width":0.03,"thickness":0.0004},"material":{"E":193e9,"yield":965e6}}"#;
+    let no_yield = r#"{"length":0.03,"section":{"width":0.03,"thickness":0.0004},"material":{"E":193e9}}"#;
+    for model in flexlab::models::registry::NAMES {
+        cases.push(format!(r#"{{"model":"{model}","segments":[{{"flexure":{strip}}},{{"rigid":{{"length":0.01}}}},{{"flexure":{no_yield}}}],"loads":[{{"segment":2,"force":[0,-0.5],"moment":0.01}}]}}"#));
+    }
+    cases.push(format!(r#"{{"segments":[{{"flexure":{strip}}}]}}"#));
     for json in &cases {
         let fast = solve(js(json), JsValue::UNDEFINED).unwrap();
         let s: flexlab::Scenario = serde_json::from_str(json).unwrap();
@@ -442,6 +449,8 @@ fn fast_scenario_reading_equals_the_generic_one() {
         r#"{"segments":[{"beam":{"length":1}}]}"#,
         r#"{"segments":[{"flexure":{"length":"1","ei":1}}]}"#,
         r#"{"segments":[{"flexure":{"length":1}}]}"#,
+        r#"{"segments":[{"flexure":{"length":1,"ei":1,"section":{"width":1,"thickness":0.1}}}]}"#,
+        r#"{"segments":[{"flexure":{"length":1,"ei":1,"material":{"E":1}}}]}"#,
         r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":0.5}]}"#,
         r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":0,"at":null}]}"#,
         r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":0,"at":[1,2,3]}]}"#,
