@@ -70,13 +70,24 @@ fn pure_moment_gives_uniform_stress() {
     // θ_tip = M L / EI = 1 rad.
     let m = EI / L;
     let sigma = m * C / I;
-    for (model, options) in [("exact", ""), ("scm", r#""modes": 3"#), ("fem", r#""elements": 16"#), ("cc", ""), ("prb", ""), ("prb3r", "")] {
+    for (model, options) in [
+        ("exact", ""),
+        ("scm", r#""modes": 3"#),
+        ("fem", r#""elements": 16"#),
+        ("cc", ""),
+        ("prb", ""),
+        ("prb3r", ""),
+    ] {
         let r = run(model, options, [0.0, 0.0], m);
         let seg = &r.segments[0];
         let p = seg.profile.as_ref().unwrap();
         let st = seg.stress.unwrap();
         let stresses = p.stress.as_ref().unwrap();
-        let spread = stresses.iter().map(|s| (s - sigma).abs()).fold(0.0, f64::max) / sigma;
+        let spread = stresses
+            .iter()
+            .map(|s| (s - sigma).abs())
+            .fold(0.0, f64::max)
+            / sigma;
         println!("{model}: pure moment σ = {:.6e} Pa (M c/I = {sigma:.6e}), spread {spread:.1e}, safety {:.4}", st.max, st.safety_factor.unwrap());
         assert!(spread < 1e-9, "{model}: {spread}");
         assert!((st.max - sigma).abs() < 1e-9 * sigma);
@@ -90,7 +101,11 @@ fn pure_moment_gives_uniform_stress() {
                 let (x, y) = (rad * (s / rad).sin(), rad * (1.0 - (s / rad).cos()));
                 worst = worst.max((x - seg.shape.x[k]).hypot(y - seg.shape.y[k]));
             }
-            println!("exact: {} points, arc-length error as distance {:.1e} L", p.s.len(), worst / L);
+            println!(
+                "exact: {} points, arc-length error as distance {:.1e} L",
+                p.s.len(),
+                worst / L
+            );
             assert!(worst < 1e-9 * L, "{worst}");
             assert!((p.s.last().unwrap() - L).abs() < 1e-15);
         }
@@ -135,7 +150,10 @@ fn tip_force_stress_is_largest_at_the_base() {
     let r = run("exact", "", [0.0, f], 0.0);
     let st = r.segments[0].stress.unwrap();
     let beam = f * L * C / I;
-    println!("small tip force: σ_max = {:.9e} Pa, F L c/I = {beam:.9e}, at s = {}", st.max, st.at);
+    println!(
+        "small tip force: σ_max = {:.9e} Pa, F L c/I = {beam:.9e}, at s = {}",
+        st.max, st.at
+    );
     assert_eq!(st.at, 0.0);
     assert!((st.max - beam).abs() < 1e-8 * beam, "{} vs {beam}", st.max);
     // Large load, α = 5 (tip angle ≈ 70°).
@@ -159,7 +177,10 @@ fn tip_force_stress_is_largest_at_the_base() {
         .map(|(k, c)| (k / L - c).abs())
         .fold(0.0, f64::max)
         * L;
-    println!("exact profile vs integrated elastica: max |Δκ| L = {worst:.2e} ({} points)", p.s.len());
+    println!(
+        "exact profile vs integrated elastica: max |Δκ| L = {worst:.2e} ({} points)",
+        p.s.len()
+    );
     assert!(worst < 1e-6, "{worst}");
     // Monotone: the moment F (x_tip − x(s)) falls along the arc to zero at the tip.
     assert!(p.moment.windows(2).all(|w| w[1] <= w[0] + 1e-12));
@@ -170,19 +191,31 @@ fn tip_force_stress_is_largest_at_the_base() {
 #[test]
 fn discretised_models_converge_to_exact_stress() {
     let f = 5.0 * EI / (L * L);
-    let exact = run("exact", "", [0.0, f], 0.0).segments[0].stress.unwrap().max;
+    let exact = run("exact", "", [0.0, f], 0.0).segments[0]
+        .stress
+        .unwrap()
+        .max;
     let err = |model: &str, options: &str| {
         let r = run(model, options, [0.0, f], 0.0);
         (r.segments[0].stress.unwrap().max - exact).abs() / exact
     };
-    let scm: Vec<f64> = [3, 6, 10].iter().map(|n| err("scm", &format!(r#""modes": {n}"#))).collect();
-    let fem: Vec<f64> = [16, 64, 256].iter().map(|n| err("fem", &format!(r#""elements": {n}"#))).collect();
+    let scm: Vec<f64> = [3, 6, 10]
+        .iter()
+        .map(|n| err("scm", &format!(r#""modes": {n}"#)))
+        .collect();
+    let fem: Vec<f64> = [16, 64, 256]
+        .iter()
+        .map(|n| err("fem", &format!(r#""elements": {n}"#)))
+        .collect();
     let prb = err("prb", "");
     let prb3r = err("prb3r", "");
     println!("σ_max relative error vs exact (α = 5): SCM-3/6/10 {scm:?}, FEM-16/64/256 {fem:?}, PRB {prb:.3}, PRB-3R {prb3r:.3}");
     assert!(scm[0] < 2e-2 && scm[1] < 2e-3 && scm[2] < 1e-5, "{scm:?}");
     // FEM: the first hinge at s = L/2N carries F (x_tip − x(L/2N)): first order in 1/N.
-    assert!(fem[0] < 6e-2 && fem[1] < fem[0] / 3.5 && fem[2] < fem[1] / 3.5, "{fem:?}");
+    assert!(
+        fem[0] < 6e-2 && fem[1] < fem[0] / 3.5 && fem[2] < fem[1] / 3.5,
+        "{fem:?}"
+    );
     assert!(prb < 0.5 && prb3r < 0.5);
 }
 
@@ -217,17 +250,31 @@ fn chain_profiles_and_tendon() {
         );
         maxes.push(st[0].max);
         if model == "exact" {
-            assert!((p0.moment[0] - r.base_moment).abs() < 1e-7 * r.base_moment.abs(), "{} vs {}", p0.moment[0], r.base_moment);
+            assert!(
+                (p0.moment[0] - r.base_moment).abs() < 1e-7 * r.base_moment.abs(),
+                "{} vs {}",
+                p0.moment[0],
+                r.base_moment
+            );
             // The second flexure's base moment: its own EI κ₀, the first entry of its shooting
             // parameters (κ₀, fx, fy) in the warm-start state.
             let k0 = r.state.q[3];
-            assert!((p2.moment[0] - k0 * EI / L).abs() < 1e-7 * p2.moment[0].abs(), "{} vs {}", p2.moment[0], k0 * EI / L);
+            assert!(
+                (p2.moment[0] - k0 * EI / L).abs() < 1e-7 * p2.moment[0].abs(),
+                "{} vs {}",
+                p2.moment[0],
+                k0 * EI / L
+            );
         }
         if model == "prb3r" {
             // Spring 1 at 0.10 L carries K₁ Θ₁ = 3.51 EI/L Θ₁; statics at that point agrees.
             let theta1 = r.state.q[0];
             let spring = 3.51 * EI / L * theta1;
-            assert!((p0.moment[1] - spring).abs() < 1e-7 * spring.abs(), "{} vs {spring}", p0.moment[1]);
+            assert!(
+                (p0.moment[1] - spring).abs() < 1e-7 * spring.abs(),
+                "{} vs {spring}",
+                p0.moment[1]
+            );
         }
     }
     // The models agree on the stress to their accuracy.
@@ -248,7 +295,9 @@ fn guided_beam_stress() {
     let delta = 1e-5;
     let sigma = 6.0 * EI * delta / (L * L) * C / I;
     for model in ["exact", "scm", "fem"] {
-        let json = GUIDED.replace("MODEL", model).replace("DELTA", &delta.to_string());
+        let json = GUIDED
+            .replace("MODEL", model)
+            .replace("DELTA", &delta.to_string());
         let m: MechanismScenario = serde_json::from_str(&json).unwrap();
         let r = solve_mechanism(&m, None).unwrap();
         assert_eq!(r.status, "converged", "{model}: {:?}", r.message);
@@ -259,7 +308,11 @@ fn guided_beam_stress() {
         println!("guided beam {model}: σ_max {:.6e} (6EIδ/L² c/I = {sigma:.6e}) at {:.3e}, moments {:.4e} … {:.4e}", st.max, st.at, p.moment[0], p.moment[n - 1]);
         assert_eq!(n, f.shape.x.len());
         let tol = if model == "fem" { 3e-2 } else { 1e-4 };
-        assert!((st.max - sigma).abs() < tol * sigma, "{model}: {} vs {sigma}", st.max);
+        assert!(
+            (st.max - sigma).abs() < tol * sigma,
+            "{model}: {} vs {sigma}",
+            st.max
+        );
         assert!((p.moment[0] + p.moment[n - 1]).abs() < tol * p.moment[0].abs());
         assert!(st.at < 0.05 * L || st.at > 0.95 * L);
         assert!((st.safety_factor.unwrap() - YIELD / st.max).abs() < 1e-12 * YIELD / st.max);
@@ -271,24 +324,57 @@ fn guided_beam_stress() {
 fn stiffness_errors_name_the_field() {
     let seg = |flexure: &str| format!(r#"{{ "segments": [ {{ "flexure": {flexure} }} ] }}"#);
     let cases = [
-        (r#"{ "length": 1, "ei": 1, "section": { "width": 1, "thickness": 0.1 }, "material": { "E": 1 } }"#, "segments[0].flexure.section"),
-        (r#"{ "length": 1, "ei": 1, "material": { "E": 1 } }"#, "segments[0].flexure.material"),
-        (r#"{ "length": 1, "section": { "width": 1, "thickness": 0.1 } }"#, "segments[0].flexure.material"),
-        (r#"{ "length": 1, "material": { "E": 1 } }"#, "segments[0].flexure.section"),
+        (
+            r#"{ "length": 1, "ei": 1, "section": { "width": 1, "thickness": 0.1 }, "material": { "E": 1 } }"#,
+            "segments[0].flexure.section",
+        ),
+        (
+            r#"{ "length": 1, "ei": 1, "material": { "E": 1 } }"#,
+            "segments[0].flexure.material",
+        ),
+        (
+            r#"{ "length": 1, "section": { "width": 1, "thickness": 0.1 } }"#,
+            "segments[0].flexure.material",
+        ),
+        (
+            r#"{ "length": 1, "material": { "E": 1 } }"#,
+            "segments[0].flexure.section",
+        ),
         (r#"{ "length": 1 }"#, "segments[0].flexure.ei"),
-        (r#"{ "length": 1, "section": { "width": -1, "thickness": 0.1 }, "material": { "E": 1 } }"#, "segments[0].flexure.section.width"),
-        (r#"{ "length": 1, "section": { "width": 1, "thickness": 0 }, "material": { "E": 1 } }"#, "segments[0].flexure.section.thickness"),
-        (r#"{ "length": 1, "section": { "width": 1, "thickness": 0.1 }, "material": { "E": -5 } }"#, "segments[0].flexure.material.E"),
-        (r#"{ "length": 1, "section": { "width": 1, "thickness": 0.1 }, "material": { "E": 1, "yield": 0 } }"#, "segments[0].flexure.material.yield"),
-        (r#"{ "length": 1, "section": { "width": 1, "thickness": 0.1 }, "material": { "E": 1, "density": -1 } }"#, "segments[0].flexure.material.density"),
-        (r#"{ "length": -1, "section": { "width": 1, "thickness": 0.1 }, "material": { "E": 1 } }"#, "segments[0].flexure.length"),
+        (
+            r#"{ "length": 1, "section": { "width": -1, "thickness": 0.1 }, "material": { "E": 1 } }"#,
+            "segments[0].flexure.section.width",
+        ),
+        (
+            r#"{ "length": 1, "section": { "width": 1, "thickness": 0 }, "material": { "E": 1 } }"#,
+            "segments[0].flexure.section.thickness",
+        ),
+        (
+            r#"{ "length": 1, "section": { "width": 1, "thickness": 0.1 }, "material": { "E": -5 } }"#,
+            "segments[0].flexure.material.E",
+        ),
+        (
+            r#"{ "length": 1, "section": { "width": 1, "thickness": 0.1 }, "material": { "E": 1, "yield": 0 } }"#,
+            "segments[0].flexure.material.yield",
+        ),
+        (
+            r#"{ "length": 1, "section": { "width": 1, "thickness": 0.1 }, "material": { "E": 1, "density": -1 } }"#,
+            "segments[0].flexure.material.density",
+        ),
+        (
+            r#"{ "length": -1, "section": { "width": 1, "thickness": 0.1 }, "material": { "E": 1 } }"#,
+            "segments[0].flexure.length",
+        ),
     ];
     for (flexure, field) in cases {
         let s: Scenario = serde_json::from_str(&seg(flexure)).unwrap();
         let e = s.validate().unwrap_err().to_string();
         assert!(e.starts_with(&format!("{field}:")), "{field}: {e}");
     }
-    let both = GUIDED.replace("MODEL", "exact").replace("DELTA", "0.001").replace(r#""length": 0.03,"#, r#""length": 0.03, "ei": 1,"#);
+    let both = GUIDED
+        .replace("MODEL", "exact")
+        .replace("DELTA", "0.001")
+        .replace(r#""length": 0.03,"#, r#""length": 0.03, "ei": 1,"#);
     let m: MechanismScenario = serde_json::from_str(&both).unwrap();
     let e = m.validate().unwrap_err().to_string();
     assert!(e.starts_with("flexures[0].section:"), "{e}");

@@ -398,7 +398,8 @@ fn fast_result_conversion_equals_the_generic_one() {
     cases.push(r#"{"segments":[{"flexure":{"length":2,"ei":3}}],"base":{"x":1,"y":-1,"angle":0.5},"loads":[{"segment":-1,"force":[1,1]}],"probes":[]}"#.into());
     // section and material: stress with and without a yield stress (and zero stress: Infinity)
     let strip = r#"{"length":0.03,"section":{"width":0.03,"thickness":0.0004},"material":{"E":193e9,"yield":965e6}}"#;
-    let no_yield = r#"{"length":0.03,"section":{"width":0.03,"thickness":0.0004},"material":{"E":193e9}}"#;
+    let no_yield =
+        r#"{"length":0.03,"section":{"width":0.03,"thickness":0.0004},"material":{"E":193e9}}"#;
     for model in flexlab::models::registry::NAMES {
         cases.push(format!(r#"{{"model":"{model}","segments":[{{"flexure":{strip}}},{{"rigid":{{"length":0.01}}}},{{"flexure":{no_yield}}}],"loads":[{{"segment":2,"force":[0,-0.5],"moment":0.01}}]}}"#));
     }

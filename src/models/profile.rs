@@ -140,7 +140,10 @@ pub fn arc_lengths(shape: &[[f64; 2]], curvature: &[f64], length: f64) -> Vec<f6
 impl Profile {
     /// Outer-fibre stress magnitude |M| c / I at every point.
     pub fn stresses(&self, strip: &Strip) -> Vec<f64> {
-        self.moment.iter().map(|m| strip.bending_stress(*m)).collect()
+        self.moment
+            .iter()
+            .map(|m| strip.bending_stress(*m))
+            .collect()
     }
 
     /// The largest stress, where it occurs and the safety factor; `None` for an empty

@@ -5,8 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{
-    flexure_outputs, MaterialIn, ProbeResult, ProfileResult, SectionIn, Shape, State,
-    StressResult,
+    flexure_outputs, MaterialIn, ProbeResult, ProfileResult, SectionIn, Shape, State, StressResult,
 };
 use crate::error::{finite, FlexlabError};
 use crate::flexure::ellipse::Ellipse;
@@ -331,10 +330,9 @@ impl MechanismScenario {
                     FlexlabError::invalid(format!("flexures[{i}].{field}"), reason)
                 }
             };
-            let (ei, strip) =
-                SectionIn::stiffness(f.ei, f.section.as_ref(), f.material.as_ref())
-                    .resolve()
-                    .map_err(named)?;
+            let (ei, strip) = SectionIn::stiffness(f.ei, f.section.as_ref(), f.material.as_ref())
+                .resolve()
+                .map_err(named)?;
             let fl = Flexure::new(f.length, ei).map_err(named)?;
             strips.push(strip);
             body_index(format!("flexures[{i}].base.body"), f.base.body, nb, true)?;

@@ -435,9 +435,10 @@ impl Scenario {
                     section,
                     material,
                 } => {
-                    let (ei, strip) = SectionIn::stiffness(*ei, section.as_ref(), material.as_ref())
-                        .resolve()
-                        .map_err(named)?;
+                    let (ei, strip) =
+                        SectionIn::stiffness(*ei, section.as_ref(), material.as_ref())
+                            .resolve()
+                            .map_err(named)?;
                     let f = Flexure::new(*length, ei).map_err(named)?;
                     strips.push(strip);
                     if flexure.is_none() {
