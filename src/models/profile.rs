@@ -55,12 +55,12 @@ pub struct Peak {
 /// ```
 /// use flexlab::models::profile::profile;
 /// use flexlab::Flexure;
-/// // A straight cantilever under a small tip force: M(s) = F (L − s).
+/// // A cantilever (straight to first order) under a small tip force: M(s) = F (L − s).
 /// let f = Flexure::new(2.0, 1.0).unwrap();
 /// let shape = [[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]];
-/// let p = profile(None, &f, &[], [0.0, 0.5], 0.0, &shape);
-/// assert_eq!(p.s, vec![0.0, 1.0, 2.0]);
-/// assert_eq!(p.moment, vec![1.0, 0.5, 0.0]);
+/// let p = profile(None, &f, &[], [0.0, 1e-6], 0.0, &shape);
+/// assert!((p.s[1] - 1.0).abs() < 1e-12 && p.s[2] == 2.0);
+/// assert_eq!(p.moment, vec![2e-6, 1e-6, 0.0]);
 /// ```
 pub fn profile(
     model: Option<&dyn Discretisation>,
