@@ -81,7 +81,7 @@ impl Preset {
 
 /// Material presets. Metals: minimum or typical handbook values; polymers (3D printed):
 /// typical datasheet values along the raster, for which the linear-elastic model is only a
-/// first estimate.
+/// first estimate. Check the supplier's datasheet for a design.
 pub const PRESETS: [Preset; 8] = [
     Preset {
         key: "steel301",
@@ -97,7 +97,7 @@ pub const PRESETS: [Preset; 8] = [
         e: 205e9,
         yield_stress: 1500e6,
         density: 7850.0,
-        source: "ASM Handbook vol. 1 (AISI 1095 quenched and tempered); E 205 GPa",
+        source: "typical handbook values for AISI 1095 quenched and tempered (ASM Handbook vol. 1); yield depends strongly on the temper",
     },
     Preset {
         key: "ti64",
@@ -118,10 +118,10 @@ pub const PRESETS: [Preset; 8] = [
     Preset {
         key: "pla",
         name: "PLA (3D printed)",
-        e: 3.5e9,
+        e: 2.3e9,
         yield_stress: 50e6,
         density: 1240.0,
-        source: "typical FDM datasheet values (e.g. Ultimaker PLA TDS: E 2.3–3.5 GPa, tensile strength 45–50 MPa)",
+        source: "typical FDM datasheet values (e.g. Ultimaker PLA TDS: tensile modulus ≈ 2.3 GPa, yield ≈ 50 MPa); printed parts vary with raster and infill",
     },
     Preset {
         key: "petg",
@@ -148,3 +148,18 @@ pub const PRESETS: [Preset; 8] = [
         source: "typical PP filament datasheet values (E ≈ 1.1 GPa, yield ≈ 25 MPa)",
     },
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every preset is a valid material with a unique key.
+    #[test]
+    fn presets_are_valid_and_unique() {
+        for (i, p) in PRESETS.iter().enumerate() {
+            let m = Material::new(p.e, Some(p.yield_stress), Some(p.density)).unwrap();
+            assert_eq!(m, p.material());
+            assert!(PRESETS[..i].iter().all(|q| q.key != p.key), "{}", p.key);
+        }
+    }
+}
