@@ -4,7 +4,8 @@
 //! ([`generalised`]: smooth curvature [`scm`] with constant curvature as its one-mode case,
 //! pseudo-rigid-body 1R [`prb`] and 3R [`prb3r`], many-element [`fem`]) — the rule by which
 //! every model picks an equilibrium without a previous one ([`follow`]), curvature, moment and
-//! stress along a solved flexure ([`profile`]), and the one table that names them ([`registry`]). Uses [`crate::math`] and [`crate::flexure`].
+//! stress along a solved flexure ([`profile`]), and the one table that names them
+//! ([`registry`]). Uses [`crate::math`] and [`crate::flexure`].
 
 pub mod elastica;
 pub mod fem;
