@@ -212,8 +212,11 @@ fn mechanism() -> impl Strategy<Value = flexlab::scenario::MechanismScenario> {
         BaseIn, BodyIn, BodyPoint, DriveIn, FlexureIn, MechanismLoad, MechanismScenario, TipIn,
     };
     use flexlab::scenario::PoseIn;
-    let body = (number(), number(), number()).prop_map(|(x, y, angle)| BodyIn {
+    let body = (number(), number(), number(), number()).prop_map(|(x, y, angle, mass)| BodyIn {
         pose: PoseIn { x, y, angle },
+        mass: Some(mass),
+        inertia: None,
+        com: None,
     });
     let flexure = (
         number(),
@@ -285,6 +288,7 @@ fn mechanism() -> impl Strategy<Value = flexlab::scenario::MechanismScenario> {
                     body: 0,
                     at: [0.0, 0.0],
                 }],
+                gravity: Some([0.0, -1.0]),
             },
         )
 }

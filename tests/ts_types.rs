@@ -25,6 +25,7 @@ use flexlab::scenario::mechanism::{
     BaseIn, BodyIn, BodyPoint, BodyResult, DriveIn, FlexureIn, MechanismFlexureResult,
     MechanismLoad, MechanismResult, MechanismScenario, TipIn, Wrench,
 };
+use flexlab::scenario::modes::{BodyMotion, ModeResult, ModeShape, ModesOptions, ModesResult};
 use flexlab::scenario::{
     Load, MaterialIn, ModelName, ModelOptions, Point, PoseIn, ProbeResult, ProfileResult, Scenario,
     SectionIn, Segment, SegmentResult, Shape, SolveResult, State, StressResult, TendonIn,
@@ -169,6 +170,12 @@ fn generate() -> String {
         decl::<MechanismFlexureResult>(&cfg),
         decl::<MechanismPathResult>(&cfg),
         decl::<MechanismPathPoint>(&cfg),
+        // modes
+        decl::<ModesOptions>(&cfg),
+        decl::<ModesResult>(&cfg),
+        decl::<ModeResult>(&cfg),
+        decl::<ModeShape>(&cfg),
+        decl::<BodyMotion>(&cfg),
         // equilibria, loadPath
         decl::<EquilibriaOptions>(&cfg),
         decl::<EquilibriaResult>(&cfg),

@@ -384,6 +384,11 @@ export type MechanismScenario = {
    * Compliance probes (body points).
    */
   probes?: Array<BodyPoint>,
+  /**
+   * Gravity [gx, gy] (length / time²): each body's weight m·g as a dead load at its
+   * centre of mass (flexures are massless).
+   */
+  gravity?: [number, number],
 };
 
 export type BodyIn = {
@@ -391,6 +396,18 @@ export type BodyIn = {
    * Rest pose in the world.
    */
   pose: PoseIn,
+  /**
+   * Mass (≥ 0, default 0).
+   */
+  mass?: number,
+  /**
+   * Rotary inertia about the centre of mass (mass × length², ≥ 0, default 0).
+   */
+  inertia?: number,
+  /**
+   * Centre of mass in the body frame (default [0, 0]).
+   */
+  com?: [number, number],
 };
 
 export type FlexureIn = {
@@ -632,6 +649,70 @@ export type MechanismPathPoint = {
    * Strain energy.
    */
   energy: number,
+};
+
+export type ModesOptions = {
+  /**
+   * How many of the lowest modes (1…64, default 6).
+   */
+  count?: number,
+};
+
+export type ModesResult = {
+  /**
+   * "converged" when the equilibrium was found, else "not_converged".
+   */
+  status: string,
+  /**
+   * What is worth saying (unstable, fewer finite frequencies than asked, …).
+   */
+  message: string | null,
+  /**
+   * The equilibrium is stable.
+   */
+  stable: boolean,
+  /**
+   * The frequencies, ascending.
+   */
+  frequencies: Array<number>,
+  /**
+   * The modes, in the same order.
+   */
+  modes: Array<ModeResult>,
+};
+
+export type ModeResult = {
+  /**
+   * Frequency (cycles per unit time: Hz for SI).
+   */
+  frequency: number,
+  /**
+   * Its shape.
+   */
+  shape: ModeShape,
+};
+
+export type ModeShape = {
+  /**
+   * Each body's motion, scaled so the largest component (angles times the longest
+   * flexure's length) is 1.
+   */
+  bodies: Array<BodyMotion>,
+};
+
+export type BodyMotion = {
+  /**
+   * δx of the body's origin.
+   */
+  x: number,
+  /**
+   * δy of the body's origin.
+   */
+  y: number,
+  /**
+   * δ angle (rad).
+   */
+  angle: number,
 };
 
 export type EquilibriaOptions = {

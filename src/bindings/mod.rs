@@ -283,6 +283,44 @@ pub fn equilibria(
     to_js(&r)
 }
 
+/// Natural frequencies and mode shapes of a mechanism (`bodies` with `mass`, `inertia`,
+/// `com`; massless flexures) about the equilibrium `solve` finds: `{status, message, stable,
+/// frequencies, modes: [{frequency, shape: {bodies: [{x, y, angle}]}}]}`. `options.count`
+/// (1…64, default 6); `previous` warm-starts the equilibrium as in `solve`.
+#[wasm_bindgen(unchecked_return_type = "ModesResult")]
+pub fn modes(
+    #[wasm_bindgen(unchecked_param_type = "MechanismScenario")] scenario: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "ModesOptions | null")] options: JsValue,
+    #[wasm_bindgen(
+        unchecked_optional_param_type = "{ model?: string | null; state?: State | null } | null"
+    )]
+    previous: JsValue,
+) -> Result<JsValue, JsValue> {
+    if !is_mechanism(&scenario) {
+        return Err(field_error(
+            "scenario: modes takes a mechanism (bodies with mass, flexures); a chain of segments has no masses yet",
+        ));
+    }
+    let s: crate::scenario::MechanismScenario = from_js(scenario, "")?;
+    let v = s.validate().map_err(|e| field_error(&e.to_string()))?;
+    let opts: crate::scenario::modes::ModesOptions = self::options(options)?;
+    let warm = if previous.is_undefined() || previous.is_null() {
+        None
+    } else {
+        let p: Previous = from_js(
+            slim(&previous, &["model", "state"], "previous")?,
+            "previous",
+        )?;
+        p.state
+            .map(|s| s.q)
+            .filter(|_| p.model.as_deref().is_none_or(|m| m == v.model().name()))
+    };
+    let r = v
+        .modes(&opts, warm.as_deref())
+        .map_err(|e| field_error(&e.to_string()))?;
+    to_js(&r)
+}
+
 /// The load path of a scenario as its loads (and tendon tension) grow, λ ∈ [0, options.max]:
 /// `{model, method, branches: [{kind, points: [{lambda, x, y, angle, stable}]}],
 /// bifurcations, folds}`. Options: `max` (default 1), `steps` (default 60).

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 use super::{
     flexure_outputs, MaterialIn, ProbeResult, ProfileResult, SectionIn, Shape, State, StressResult,
 };
+use crate::analysis::modes::BodyInertia;
 use crate::error::{finite, FlexlabError};
 use crate::flexure::ellipse::Ellipse;
 use crate::flexure::strip::Strip;
@@ -46,14 +47,31 @@ pub struct MechanismScenario {
     #[serde(default)]
     #[cfg_attr(feature = "ts", ts(as = "Option<_>", optional))]
     pub probes: Vec<BodyPoint>,
+    /// Gravity [gx, gy] (length / time²): each body's weight m·g as a dead load at its
+    /// centre of mass (flexures are massless).
+    #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub gravity: Option<[f64; 2]>,
 }
 
-/// A rigid body: its rest pose.
+/// A rigid body: its rest pose, and for `modes` and `gravity` its inertia.
 #[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BodyIn {
     /// Rest pose in the world.
     pub pose: PoseIn,
+    /// Mass (≥ 0, default 0).
+    #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub mass: Option<f64>,
+    /// Rotary inertia about the centre of mass (mass × length², ≥ 0, default 0).
+    #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub inertia: Option<f64>,
+    /// Centre of mass in the body frame (default [0, 0]).
+    #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub com: Option<[f64; 2]>,
 }
 
 /// A flexure joining a base body (or the ground, −1) to a tip body, or ending free.
@@ -254,6 +272,8 @@ pub struct ValidatedMechanism {
     probes: Vec<(usize, [f64; 2])>,
     /// Each flexure's strip (given by section and material).
     strips: Vec<Option<Strip>>,
+    /// Each body's inertia.
+    pub(crate) inertia: Vec<BodyInertia>,
 }
 
 fn body_index(field: String, b: i64, n: usize, ground: bool) -> Result<usize, FlexlabError> {
@@ -322,6 +342,24 @@ impl MechanismScenario {
                 ))
             })
             .collect::<Result<Vec<_>, FlexlabError>>()?;
+        let mut inertia = Vec::with_capacity(nb);
+        for (i, b) in self.bodies.iter().enumerate() {
+            let nonneg = |name: &str, v: Option<f64>| -> Result<f64, FlexlabError> {
+                let v = finite(format_args!("bodies[{i}].{name}"), v.unwrap_or(0.0))?;
+                if v < 0.0 {
+                    return Err(FlexlabError::invalid(
+                        format!("bodies[{i}].{name}"),
+                        format!("must be ≥ 0, got {v}"),
+                    ));
+                }
+                Ok(v)
+            };
+            inertia.push(BodyInertia {
+                mass: nonneg("mass", b.mass)?,
+                inertia: nonneg("inertia", b.inertia)?,
+                com: point(format!("bodies[{i}].com"), b.com.unwrap_or([0.0, 0.0]))?,
+            });
+        }
         let mut flexures = Vec::with_capacity(self.flexures.len());
         let mut strips = Vec::with_capacity(self.flexures.len());
         for (i, f) in self.flexures.iter().enumerate() {
@@ -379,6 +417,19 @@ impl MechanismScenario {
                 }
             });
         }
+        if let Some(g) = self.gravity {
+            let g = point("gravity".to_string(), g)?;
+            for (b, j) in inertia.iter().enumerate() {
+                if j.mass > 0.0 {
+                    loads.push(GraphLoad::Body {
+                        body: b,
+                        at: j.com,
+                        force: [j.mass * g[0], j.mass * g[1]],
+                        moment: 0.0,
+                    });
+                }
+            }
+        }
         let mut drives = Vec::with_capacity(self.drives.len());
         for (k, d) in self.drives.iter().enumerate() {
             if d.body < 0 {
@@ -416,6 +467,7 @@ impl MechanismScenario {
             mechanism,
             probes,
             strips,
+            inertia,
         })
     }
 }
@@ -429,6 +481,14 @@ impl ValidatedMechanism {
     /// The validated mechanism.
     pub fn mechanism(&self) -> &Mechanism {
         &self.mechanism
+    }
+
+    /// The first flexure whose material gives a density (a flexure mass `modes` does not
+    /// model yet), by index.
+    pub(crate) fn flexure_with_density(&self) -> Option<usize> {
+        self.strips
+            .iter()
+            .position(|s| s.as_ref().is_some_and(|s| s.material.density().is_some()))
     }
 
     /// Solve, warm-starting from `warm` (a previous result's `state.q`) when given.

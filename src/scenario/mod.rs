@@ -22,6 +22,7 @@ use crate::models::model::{Equilibrium, Status};
 use crate::models::profile::{profile, Profile};
 
 pub mod mechanism;
+pub mod modes;
 
 pub use crate::models::registry::ModelKind;
 #[cfg(feature = "ts")]

@@ -1,0 +1,131 @@
+//! Small vibrations about a mechanism's equilibrium (rigid bodies, massless flexures) against
+//! closed forms: the cantilever with a rigid tip body (the 2-DOF problem of the tip stiffness
+//! EI/L³ [[12, −6L], [−6L, 4L²]] and the body's mass matrix) and the compressed cantilever
+//! with a tip mass (its lateral stiffness P α / (tan αL − αL) → 0 at the buckling load).
+//! Runs natively and under Node (wasm32).
+
+use flexlab::analysis::modes::{mass_matrix, modes, BodyInertia};
+use flexlab::math::pose::Pose;
+use flexlab::mechanism::graph::{solve, GraphLoad, Mechanism, GROUND};
+use flexlab::models::registry::ModelKind;
+use flexlab::Flexure;
+use nalgebra::{Matrix2, SymmetricEigen};
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+fn model(name: &str) -> ModelKind {
+    ModelKind::parse(name, |k| (k == "elements").then_some(64.0)).unwrap()
+}
+
+/// A unit cantilever (L = 2, EI = 3) with a tip body (com at the tip), a dead force on it.
+fn cantilever(force: [f64; 2]) -> Mechanism {
+    Mechanism::new(
+        vec![Pose::new(2.0, 0.0, 0.0)],
+        vec![(
+            Flexure::new(2.0, 3.0).unwrap(),
+            GROUND,
+            Pose::default(),
+            Some(0),
+        )],
+        vec![GraphLoad::Body {
+            body: 0,
+            at: [0.0, 0.0],
+            force,
+            moment: 0.0,
+        }],
+        vec![],
+    )
+    .unwrap()
+}
+
+#[test]
+fn tip_body_on_a_cantilever_two_dof_closed_form() {
+    let (l, ei, m, j) = (2.0f64, 3.0f64, 0.7f64, 0.05f64);
+    let k = Matrix2::new(12.0, -6.0 * l, -6.0 * l, 4.0 * l * l) * (ei / l.powi(3));
+    // M^-1/2 K M^-1/2
+    let s = Matrix2::new(1.0 / m.sqrt(), 0.0, 0.0, 1.0 / j.sqrt());
+    let w2 = SymmetricEigen::new(s * k * s).eigenvalues;
+    let mut f: Vec<f64> = w2
+        .iter()
+        .map(|v| v.sqrt() / (2.0 * std::f64::consts::PI))
+        .collect();
+    f.sort_by(f64::total_cmp);
+    let inertia = [BodyInertia {
+        mass: m,
+        inertia: j,
+        com: [0.0, 0.0],
+    }];
+    for name in ["exact", "scm", "fem"] {
+        let sol = solve(&cantilever([0.0, 0.0]), &model(name), None);
+        assert!(sol.converged && sol.stable, "{name}");
+        let md = modes(&sol, &inertia, 6, l);
+        let got: Vec<f64> = md.modes.iter().map(|x| x.frequency).collect();
+        println!(
+            "{name}: tip body frequencies {got:.9?} vs closed form {f:.9?} ({:?})",
+            md.message
+        );
+        // the axial direction is infinitely stiff: two finite frequencies
+        assert_eq!(got.len(), 2, "{name}: {got:?}");
+        let tol = if name == "fem" { 1e-3 } else { 1e-7 };
+        for (a, b) in got.iter().zip(&f) {
+            assert!((a - b).abs() < tol * b, "{name}: {a} vs {b}");
+        }
+        // the first mode is mostly translation: its y component leads
+        let b0 = md.modes[0].bodies[0];
+        assert!(b0[0].abs() < 1e-6 && b0[1] > 0.0, "{b0:?}");
+    }
+}
+
+#[test]
+fn compressed_cantilever_with_a_tip_mass_softens_to_zero_at_buckling() {
+    let (l, ei, m) = (2.0f64, 3.0f64, 0.7f64);
+    let pcr = std::f64::consts::PI.powi(2) * ei / (4.0 * l * l);
+    let inertia = [BodyInertia {
+        mass: m,
+        inertia: 0.0,
+        com: [0.0, 0.0],
+    }];
+    let mut last = f64::INFINITY;
+    for r in [0.0, 0.3, 0.6, 0.9, 0.99] {
+        let p = r * pcr;
+        let sol = solve(&cantilever([-p, 0.0]), &model("exact"), None);
+        assert!(sol.converged && sol.stable, "P = {p}");
+        assert!(sol.bodies[0].y.abs() < 1e-12, "stays straight");
+        let md = modes(&sol, &inertia, 3, l);
+        assert_eq!(md.modes.len(), 1, "{:?}", md.message);
+        let f = md.modes[0].frequency;
+        let k = if p == 0.0 {
+            3.0 * ei / l.powi(3)
+        } else {
+            let a = (p / ei).sqrt();
+            p * a / ((a * l).tan() - a * l)
+        };
+        let expect = (k / m).sqrt() / (2.0 * std::f64::consts::PI);
+        println!("P = {r:.2} P_cr: f = {f:.9} (closed form {expect:.9})");
+        assert!((f - expect).abs() < 1e-6 * expect, "{f} vs {expect}");
+        assert!(f < last);
+        last = f;
+    }
+    // at 0.99 P_cr the first frequency is a tenth of the unloaded one, and falls as √(P_cr − P)
+    let f0 = (3.0 * ei / l.powi(3) / m).sqrt() / (2.0 * std::f64::consts::PI);
+    assert!(last < 0.15 * f0, "{last} vs {f0}");
+}
+
+#[test]
+fn mass_matrix_about_the_origin_with_an_offset_centre_of_mass() {
+    let sol = solve(&cantilever([0.0, 0.0]), &model("exact"), None);
+    let mm = mass_matrix(
+        &sol,
+        &[BodyInertia {
+            mass: 2.0,
+            inertia: 0.5,
+            com: [0.3, -0.4],
+        }],
+    );
+    // T = ½ m |v + ω × r|² + ½ I ω²: m r_x = 0.6, −m r_y = 0.8, I + m r² = 0.5 + 2·0.25
+    assert_eq!(mm[(0, 2)], 0.8);
+    assert_eq!(mm[(1, 2)], 2.0 * 0.3);
+    assert!((mm[(2, 2)] - 1.0).abs() < 1e-15);
+    assert_eq!(mm, mm.transpose());
+}
