@@ -47,6 +47,18 @@ fn measure(budget_s: f64, mut f: impl FnMut(usize)) -> Stats {
     }
 }
 
+/// Print a table row and return its JSON.
+fn row(name: &str, cold: &Stats, warm: &Stats) -> String {
+    println!(
+        "{name:<22}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
+        cold.median_us, cold.p90_us, warm.median_us, warm.p90_us
+    );
+    format!(
+        r#"{{"case":"{name}","cold":{{"median_us":{},"p90_us":{},"calls":{}}},"warm":{{"median_us":{},"p90_us":{},"calls":{}}}}}"#,
+        cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
+    )
+}
+
 fn main() {
     let budget: f64 = std::env::var("BENCH_SECONDS")
         .ok()
@@ -83,14 +95,7 @@ fn main() {
             let r = solve(&moving, Some(&prev)).unwrap();
             prev = r.state.q;
         });
-        println!(
-            "{name:<22}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
-            cold.median_us, cold.p90_us, warm.median_us, warm.p90_us
-        );
-        json.push(format!(
-            r#"{{"case":"{name}","cold":{{"median_us":{},"p90_us":{},"calls":{}}},"warm":{{"median_us":{},"p90_us":{},"calls":{}}}}}"#,
-            cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
-        ));
+        json.push(row(name, &cold, &warm));
     }
     // The two-link finger (paper 001 Fig. 7): equilibrium and both pad compliances, per model.
     let finger = |model: &str| -> Scenario {
@@ -120,14 +125,7 @@ fn main() {
             let r = solve(&moving, Some(&prev)).unwrap();
             prev = r.state.q;
         });
-        println!(
-            "{name:<22}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
-            cold.median_us, cold.p90_us, warm.median_us, warm.p90_us
-        );
-        json.push(format!(
-            r#"{{"case":"{name}","cold":{{"median_us":{},"p90_us":{},"calls":{}}},"warm":{{"median_us":{},"p90_us":{},"calls":{}}}}}"#,
-            cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
-        ));
+        json.push(row(&name, &cold, &warm));
     }
     // Mechanisms (tools/bench-js-scipy/cases.mjs: parallelogram, crossPivot), exact and SCM-3,
     // cold and warm (the drive or moment moving over 0.9…1.0 × nominal in 60 frames).
@@ -190,14 +188,7 @@ fn main() {
                 let r = flexlab::scenario::solve_mechanism(&frames[i % 60], Some(&prev)).unwrap();
                 prev = r.state.q;
             });
-            println!(
-                "{name:<22}  {:>11.1}  {:>8.1}  {:>11.1}  {:>8.1}",
-                cold.median_us, cold.p90_us, warm.median_us, warm.p90_us
-            );
-            json.push(format!(
-                r#"{{"case":"{name}","cold":{{"median_us":{},"p90_us":{},"calls":{}}},"warm":{{"median_us":{},"p90_us":{},"calls":{}}}}}"#,
-                cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
-            ));
+            json.push(row(&name, &cold, &warm));
         }
     }
     // The exact single-flexure elastica cases (tools/bench-js-scipy/elastica-cases.json): cold, and warm from

@@ -720,15 +720,7 @@ fn step_off(
         return None;
     }
     let q = |i: usize| if i % 3 == 2 { 1.0 } else { s.length };
-    let f = |i: usize| {
-        if i % 3 == 2 {
-            s.force * s.length
-        } else {
-            s.force
-        }
-    };
-    let nd = DMatrix::from_fn(c.nrows(), c.ncols(), |a, b| c[(a, b)] * f(b) / q(a));
-    let eig = ((&nd + nd.transpose()) * 0.5).symmetric_eigen();
+    let eig = nondimensional(c, s).symmetric_eigen();
     let (k, lowest) = eig
         .eigenvalues
         .iter()
@@ -1029,6 +1021,21 @@ fn held_stable(model: &ModelKind, f: &Flexure, e: &Equilibrium, w: [f64; 3]) -> 
     neg_k == neg_c
 }
 
+/// The symmetric part of the body compliance, non-dimensional: lengths by L_ref, forces by
+/// F_ref, moments by F_ref L_ref.
+fn nondimensional(c: &DMatrix<f64>, s: Scales) -> DMatrix<f64> {
+    let q = |i: usize| if i % 3 == 2 { 1.0 } else { s.length };
+    let f = |i: usize| {
+        if i % 3 == 2 {
+            s.force * s.length
+        } else {
+            s.force
+        }
+    };
+    let nd = DMatrix::from_fn(c.nrows(), c.ncols(), |a, b| c[(a, b)] * f(b) / q(a));
+    (&nd + nd.transpose()) * 0.5
+}
+
 /// The body compliance is positive semidefinite (up to rounding): non-dimensional (lengths
 /// by L_ref, forces by EI/L_ref², moments by EI/L_ref), every eigenvalue above −10⁻⁹. Past a
 /// fold the compliance has a large negative eigenvalue; an inextensible flexure's axial
@@ -1040,15 +1047,6 @@ fn semidefinite(c: &DMatrix<f64>, s: Scales) -> bool {
     if c.iter().any(|v| !v.is_finite()) {
         return false;
     }
-    let q = |i: usize| if i % 3 == 2 { 1.0 } else { s.length };
-    let f = |i: usize| {
-        if i % 3 == 2 {
-            s.force * s.length
-        } else {
-            s.force
-        }
-    };
-    let nd = DMatrix::from_fn(c.nrows(), c.ncols(), |a, b| c[(a, b)] * f(b) / q(a));
-    let nd = (&nd + nd.transpose()) * 0.5;
+    let nd = nondimensional(c, s);
     nd.symmetric_eigenvalues().iter().all(|v| *v >= -1e-9)
 }
