@@ -372,6 +372,40 @@ fn rig_from(params: JsValue) -> Result<crate::rig::Rig, JsValue> {
     crate::rig::Rig::new(p).map_err(|e| field_error(&e.to_string()))
 }
 
+/// The rig's natural frequencies (Hz, ascending) about the static pose at rod extensions
+/// `rods` (m) with the rods locked: the Table-1 masses and inertias on massless exact
+/// flexures (paper 002 §6 measures 13–14 Hz): `{frequencies, rods}`.
+#[wasm_bindgen(
+    js_name = rigModes,
+    unchecked_return_type = "{ frequencies: number[]; rods: [number, number] }"
+)]
+pub fn rig_modes(
+    #[wasm_bindgen(unchecked_param_type = "Partial<RigParams> | null | undefined")] params: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "[number, number]")] rods: JsValue,
+) -> Result<JsValue, JsValue> {
+    let rig = rig_from(params)?;
+    let rods: [f64; 2] = from_js(rods, "rods")?;
+    for (i, r) in rods.iter().enumerate() {
+        if !r.is_finite() {
+            return Err(field_error(&format!(
+                "rods[{i}]: must be a finite number, got {r}"
+            )));
+        }
+    }
+    let state = rig.statics(rods, None).ok_or_else(|| {
+        field_error("rods: no static equilibrium found for these rod extensions (out of the linkage's reach?)")
+    })?;
+    let frequencies = crate::rig::rig_modes(&rig, &state).ok_or_else(|| {
+        field_error("rods: the pose's perturbed solves failed (a kinematic singularity?)")
+    })?;
+    #[derive(serde::Serialize)]
+    struct Out {
+        frequencies: Vec<f64>,
+        rods: [f64; 2],
+    }
+    to_js(&Out { frequencies, rods })
+}
+
 /// Static pose of the double flexure–rigid-body system for rod extensions `rods` = [l01, l02]
 /// (m), warm-started from `previous` (an earlier result) when given. Returns the state with
 /// `shapes` (both flexures' centre lines) and `linkage` (rod ends R1, R2 and attachment

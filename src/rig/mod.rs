@@ -30,12 +30,14 @@
 //! The files: [`RigParams`] (`params.rs`); the rig, its linkage and states (`geometry.rs`);
 //! statics and the inverse problem (`statics.rs`); time stepping (`dynamics.rs`); the demanded
 //! trajectories (`trajectory.rs`); the idealised-hinge model (`hinge.rs`); feedforward
-//! tracking runs (`tracking.rs`); and the actuator linkage alone ([`linkage`]).
+//! tracking runs (`tracking.rs`); natural frequencies with the rods locked (`modes.rs`); and the
+//! actuator linkage alone ([`linkage`]).
 
 mod dynamics;
 mod geometry;
 mod hinge;
 pub mod linkage;
+mod modes;
 mod params;
 mod statics;
 mod tracking;
@@ -44,6 +46,7 @@ mod trajectory;
 pub use dynamics::{Sample, Scheme, Simulator};
 pub use geometry::{Rig, RigState};
 pub use hinge::HingeModel;
+pub use modes::{rig_modes, rig_modes_with};
 pub use params::RigParams;
 pub use tracking::{Feedforward, Simulation, TrackOptions, Tracker, Tracking};
 pub use trajectory::{Trajectory, CIRCLE_CENTRE};

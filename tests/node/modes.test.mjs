@@ -11,7 +11,7 @@ const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '.
 const pkgDir = path.join(root, 'www', 'pkg');
 const flexlab = await import(pathToFileURL(path.join(pkgDir, 'flexlab.js')).href);
 flexlab.initSync({ module: fs.readFileSync(path.join(pkgDir, 'flexlab_bg.wasm')) });
-const { modes } = flexlab;
+const { modes, rigModes, rigDefaults } = flexlab;
 
 const L = 2, EI = 3, m = 0.7, J = 0.05;
 /** A cantilever of length L leaving the ground at angle a, a tip body of mass m and inertia J. */
@@ -69,4 +69,15 @@ test('modes: errors name the field', () => {
   assert.equal(field(() => modes(bad)), 'bodies[0].mass');
   assert.equal(field(() => modes({ segments: [{ flexure: { length: 1, ei: 1 } }] })), 'scenario');
   assert.equal(field(() => modes(tipBody(0, { gravity: [0, NaN] }))), 'gravity[1]');
+});
+
+test('rigModes: the rig with its rods locked, the same frequencies as the native linearisation (paper 002 §6: 13–14 Hz measured)', () => {
+  const { nominal_rods: nom } = rigDefaults();
+  const bent = rigModes(null, [nom[0] + 0.01, nom[1] - 0.01]);
+  const straight = rigModes(null, nom);
+  // tests/rig_modes.rs: 13.699 Hz (bent, confirmed by a free vibration's spectrum), 14.5235 Hz (nominal)
+  assert.ok(Math.abs(bent.frequencies[0] - 13.699) < 1e-3, `${bent.frequencies}`);
+  assert.ok(Math.abs(straight.frequencies[0] - 14.5235) < 1e-3, `${straight.frequencies}`);
+  assert.ok(bent.frequencies.every((f, i, a) => i === 0 || f >= a[i - 1]));
+  assert.throws(() => rigModes(null, [NaN, 0.1]), (e) => e.field === 'rods[0]');
 });
