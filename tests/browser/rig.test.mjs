@@ -64,6 +64,11 @@ test('the arm is drawn to scale with its parts and readouts', async () => {
   assert.equal(await page.locator('#out-stable').innerText(), 'stable');
   assert.ok(await num('#out-f1') > 100, 'FA1 carries the arm');
   assert.equal(await page.locator('#rig-error').isHidden(), true);
+  // the natural frequencies with the rods locked, once the rods rest: rigModes at the nominal
+  // rods (14.52, 25.76 Hz: tests/rig_modes.rs, where a free vibration confirms the method)
+  await page.waitForFunction(() => /^\d+\.\d\d, \d+\.\d\d$/.test(document.querySelector('#out-modes')?.textContent ?? ''));
+  const [f1, f2] = (await page.locator('#out-modes').innerText()).split(', ').map(Number);
+  assert.ok(Math.abs(f1 - 14.52) < 0.006 && Math.abs(f2 - 25.76) < 0.006, `${f1}, ${f2} Hz`);
 });
 
 test('moving the l01 slider with the keyboard re-solves and redraws', async () => {

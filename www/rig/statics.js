@@ -1,7 +1,7 @@
 // @ts-check
 // Statics, live: the rods' lengths in, the equilibrium (rigStatics, warm-started) out.
 import { $ } from '../dom.js';
-import { rigStatics } from '../pkg/flexlab.js';
+import { rigModes, rigStatics } from '../pkg/flexlab.js';
 import { draw } from './render.js';
 import { stopPlay } from './runs.js';
 import { DEG, MM, fmt, rt, state } from './state.js';
@@ -32,6 +32,25 @@ export function readouts(r, ms) {
   if (ms != null) $('out-ms').textContent = ms.toFixed(ms < 10 ? 2 : 1);
 }
 
+// The natural frequencies with the rods locked (rigModes: six perturbed static solves), once
+// the rods have rested for MODES_IDLE ms: a drag stays at frame rate.
+const MODES_IDLE = 150;
+let modesTimer = 0;
+function scheduleModes(/** @type {[number, number]} */ rods) {
+  window.clearTimeout(modesTimer);
+  const out = $('out-modes');
+  out.textContent = '…';
+  modesTimer = window.setTimeout(() => {
+    try {
+      const m = rigModes(rt.P, rods);
+      out.textContent = m.frequencies.length ? m.frequencies.slice(0, 2).map((f) => fmt(f, 2)).join(', ') : '–';
+    } catch (e) {
+      out.textContent = '–';
+      out.title = String(/** @type {any} */ (e)?.message ?? e);
+    }
+  }, MODES_IDLE);
+}
+
 export function solveNow() {
   const rods = /** @type {[number, number]} */ (state.rods.slice());
   const t0 = performance.now();
@@ -55,6 +74,7 @@ export function solveNow() {
     state.stale = false;
     box.hidden = true;
     readouts(r, ms);
+    scheduleModes(rods);
   } else {
     state.stale = true;
     box.hidden = false;
