@@ -307,12 +307,20 @@ proptest! {
                 if r.status == "converged" {
                     prop_assert!(r.bodies.iter().all(|b| b.pose.x.is_finite() && b.pose.y.is_finite()));
                 }
+                // and its modes: finite, positive, ascending frequencies (or none, said why)
+                let v = s.validate().expect("it solved");
+                let m = v
+                    .modes(&flexlab::scenario::modes::ModesOptions::default(), Some(&r.state.q))
+                    .expect("default options are valid");
+                prop_assert!(m.frequencies.iter().all(|f| f.is_finite() && *f > 0.0));
+                prop_assert!(m.frequencies.windows(2).all(|w| w[0] <= w[1]));
+                prop_assert!(!m.frequencies.is_empty() || m.message.is_some());
             }
             Err(e) => {
                 let msg = e.to_string();
                 let field = msg.split(':').next().unwrap_or("");
                 prop_assert!(
-                    ["model", "options", "bodies", "flexures", "loads", "drives", "probes"].iter().any(|f| field.starts_with(f)),
+                    ["model", "options", "bodies", "flexures", "loads", "drives", "probes", "gravity"].iter().any(|f| field.starts_with(f)),
                     "message does not name a field: {}", msg
                 );
             }
