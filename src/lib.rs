@@ -10,10 +10,10 @@
 //! | [`math`] | numerics that know nothing of flexures: poses, second-order jets, Dormand–Prince, Gauss–Legendre, shifted Legendre, elliptic functions with duals, Newton minimisation with step-off, damped Newton on equations (`math::newton`), the collocation BVP solver |
 //! | [`flexure`] | one flexure ([`Flexure`]: length, EI, scales), its rectangular section and material when given instead of EI (`flexure::section`, `flexure::material` with presets, `flexure::strip`: EI = E w t³/12, σ = M c / I), dead tip-frame loads ([`TipLoad`]), compliance ellipses ([`Ellipse`]) |
 //! | [`models`] | the [`FlexureModel`] interface; the exact elastica ([`ExactElastica`]: closed-form and integrated shooting, multiple shooting, the collocation posing), the models in generalised coordinates ([`SmoothCurvature`] and constant curvature — Odhner & Dollar, paper 001 — [`PseudoRigidBody`] after Howell, [`PseudoRigidBody3R`] after Su, [`ManyElement`]); the cold-solve rule every model follows ([`models::follow`]); curvature, moment and stress along a solved flexure ([`models::profile`]); the registry that names them all ([`models::registry`]) |
-//! | [`mechanism`] | serial chains of flexures and rigid links with loads and a tendon (paper 001's finger); exact chains with constraints and unknown parameters (paper 002's rig) |
-//! | [`analysis`] | every equilibrium under one load, load paths with folds and bifurcations |
-//! | [`rig`] | paper 002: the double flexure–rigid-body system, statics, dynamics, feedforward, the actuator linkage |
-//! | [`scenario`] | the JS API's data format, validated, and its dispatch to the models ([`solve`]) |
+//! | [`mechanism`] | serial chains of flexures and rigid links with loads and a tendon (paper 001's finger); exact chains with constraints and unknown parameters (paper 002's rig); mechanism graphs — rigid bodies joined by flexures, closed loops, displacement drives (`mechanism::graph`) |
+//! | [`analysis`] | every equilibrium under one load, load paths with folds and bifurcations, mechanism paths, natural frequencies and mode shapes of a mechanism ([`analysis::modes`]) |
+//! | [`rig`] | paper 002: the double flexure–rigid-body system, statics, dynamics, feedforward, the actuator linkage, its natural frequencies with the rods locked ([`rig::rig_modes`]) |
+//! | [`scenario`] | the JS API's data format, validated, and its dispatch to the models ([`solve`]); the mechanism format (`scenario::mechanism`) and `modes` (`scenario::modes`) |
 //! | [`bindings`] | the wasm boundary (the only module with wasm imports) |
 //!
 //! [`error`] holds the one error type, [`FlexlabError`] (a field path and a reason). Nothing
