@@ -215,28 +215,32 @@ fn is_mechanism(scenario: &JsValue) -> bool {
 fn solve_mechanism(scenario: JsValue, previous: JsValue) -> Result<JsValue, JsValue> {
     let s: crate::scenario::MechanismScenario = from_js(scenario, "")?;
     let validated = s.validate().map_err(|e| field_error(&e.to_string()))?;
-    let warm = if previous.is_undefined() || previous.is_null() {
-        None
-    } else {
-        let p: Previous = from_js(
-            slim(&previous, &["model", "state", "warm_only"], "previous")?,
-            "previous",
-        )?;
-        let warm_only = p.warm_only;
-        p.state
-            .map(|s| s.q)
-            .filter(|_| {
-                p.model
-                    .as_deref()
-                    .is_none_or(|m| m == validated.model().name())
-            })
-            .map(|q| (q, warm_only))
-    };
+    let warm = mechanism_previous(&previous, &validated)?;
     to_js(&match warm {
         Some((q, true)) => validated.step(&q),
         Some((q, false)) => validated.solve(Some(&q)),
         None => validated.solve(None),
     })
+}
+
+/// A mechanism's warm start from `previous` (an earlier result of the same model, else none)
+/// and its `warm_only` flag.
+fn mechanism_previous(
+    previous: &JsValue,
+    validated: &crate::scenario::mechanism::ValidatedMechanism,
+) -> Result<Option<(Vec<f64>, bool)>, JsValue> {
+    if previous.is_undefined() || previous.is_null() {
+        return Ok(None);
+    }
+    let p: Previous = from_js(
+        slim(previous, &["model", "state", "warm_only"], "previous")?,
+        "previous",
+    )?;
+    let same = p
+        .model
+        .as_deref()
+        .is_none_or(|m| m == validated.model().name());
+    Ok(p.state.filter(|_| same).map(|s| (s.q, p.warm_only)))
 }
 
 /// A scenario argument read (the fast path for a well-formed one, else the generic one with
@@ -304,17 +308,7 @@ pub fn modes(
     let s: crate::scenario::MechanismScenario = from_js(scenario, "")?;
     let v = s.validate().map_err(|e| field_error(&e.to_string()))?;
     let opts: crate::scenario::modes::ModesOptions = self::options(options)?;
-    let warm = if previous.is_undefined() || previous.is_null() {
-        None
-    } else {
-        let p: Previous = from_js(
-            slim(&previous, &["model", "state"], "previous")?,
-            "previous",
-        )?;
-        p.state
-            .map(|s| s.q)
-            .filter(|_| p.model.as_deref().is_none_or(|m| m == v.model().name()))
-    };
+    let warm = mechanism_previous(&previous, &v)?.map(|(q, _)| q);
     let r = v
         .modes(&opts, warm.as_deref())
         .map_err(|e| field_error(&e.to_string()))?;
@@ -372,6 +366,23 @@ fn rig_from(params: JsValue) -> Result<crate::rig::Rig, JsValue> {
     crate::rig::Rig::new(p).map_err(|e| field_error(&e.to_string()))
 }
 
+/// The error when the rig has no static pose at the given rods.
+const NO_STATICS: &str =
+    "rods: no static equilibrium found for these rod extensions (out of the linkage's reach?)";
+
+/// Rod extensions [l01, l02] (m), finite, each error naming `rods[i]`.
+fn rods_from(rods: JsValue) -> Result<[f64; 2], JsValue> {
+    let rods: [f64; 2] = from_js(rods, "rods")?;
+    for (i, r) in rods.iter().enumerate() {
+        if !r.is_finite() {
+            return Err(field_error(&format!(
+                "rods[{i}]: must be a finite number, got {r}"
+            )));
+        }
+    }
+    Ok(rods)
+}
+
 /// The rig's natural frequencies (Hz, ascending) about the static pose at rod extensions
 /// `rods` (m) with the rods locked: the Table-1 masses and inertias on massless exact
 /// flexures (paper 002 §6 measures 13–14 Hz): `{frequencies, rods}`.
@@ -384,17 +395,10 @@ pub fn rig_modes(
     #[wasm_bindgen(unchecked_param_type = "[number, number]")] rods: JsValue,
 ) -> Result<JsValue, JsValue> {
     let rig = rig_from(params)?;
-    let rods: [f64; 2] = from_js(rods, "rods")?;
-    for (i, r) in rods.iter().enumerate() {
-        if !r.is_finite() {
-            return Err(field_error(&format!(
-                "rods[{i}]: must be a finite number, got {r}"
-            )));
-        }
-    }
-    let state = rig.statics(rods, None).ok_or_else(|| {
-        field_error("rods: no static equilibrium found for these rod extensions (out of the linkage's reach?)")
-    })?;
+    let rods = rods_from(rods)?;
+    let state = rig
+        .statics(rods, None)
+        .ok_or_else(|| field_error(NO_STATICS))?;
     let frequencies = crate::rig::rig_modes(&rig, &state).ok_or_else(|| {
         field_error("rods: the pose's perturbed solves failed (a kinematic singularity?)")
     })?;
@@ -421,14 +425,7 @@ pub fn rig_statics(
     previous: JsValue,
 ) -> Result<JsValue, JsValue> {
     let rig = rig_from(params)?;
-    let rods: [f64; 2] = from_js(rods, "rods")?;
-    for (i, r) in rods.iter().enumerate() {
-        if !r.is_finite() {
-            return Err(field_error(&format!(
-                "rods[{i}]: must be a finite number, got {r}"
-            )));
-        }
-    }
+    let rods = rods_from(rods)?;
     #[derive(Deserialize)]
     struct Prev {
         #[serde(default)]
@@ -442,7 +439,7 @@ pub fn rig_statics(
     let state = rig
         .statics(rods, warm.as_deref())
         .or_else(|| rig.statics(rods, None))
-        .ok_or_else(|| field_error("rods: no static equilibrium found for these rod extensions (out of the linkage's reach?)"))?;
+        .ok_or_else(|| field_error(NO_STATICS))?;
     #[derive(serde::Serialize)]
     struct Out<'a> {
         #[serde(flatten)]
