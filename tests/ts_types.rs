@@ -21,6 +21,7 @@ use flexlab::rig::linkage::{LinkageParams, LinkageState};
 use flexlab::rig::{
     Feedforward, RigParams, RigState, Scheme, Simulation, TrackOptions, Tracking, Trajectory,
 };
+use flexlab::scenario::materials::MaterialPreset;
 use flexlab::scenario::mechanism::{
     BaseIn, BodyIn, BodyPoint, BodyResult, DriveIn, FlexureIn, MechanismFlexureResult,
     MechanismLoad, MechanismResult, MechanismScenario, TipIn, Wrench,
@@ -171,6 +172,7 @@ fn generate() -> String {
         decl::<MechanismPathResult>(&cfg),
         decl::<MechanismPathPoint>(&cfg),
         // modes
+        decl::<MaterialPreset>(&cfg),
         decl::<ModesOptions>(&cfg),
         decl::<ModesResult>(&cfg),
         decl::<ModeResult>(&cfg),

@@ -315,6 +315,13 @@ pub fn modes(
     to_js(&r)
 }
 
+/// The named material presets (SI: Pa, kg/m³) with their sources: `[{key, name, E, yield,
+/// density, polymer, source}]`; a flexure's `material` takes `{E, yield, density}` from one.
+#[wasm_bindgen(unchecked_return_type = "MaterialPreset[]")]
+pub fn materials() -> Result<JsValue, JsValue> {
+    to_js(&crate::scenario::materials::materials())
+}
+
 /// The load path of a scenario as its loads (and tendon tension) grow, λ ∈ [0, options.max]:
 /// `{model, method, branches: [{kind, points: [{lambda, x, y, angle, stable}]}],
 /// bifurcations, folds}`. Options: `max` (default 1), `steps` (default 60).

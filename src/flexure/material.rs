@@ -64,6 +64,9 @@ pub struct Preset {
     pub yield_stress: f64,
     /// Density (kg/m³).
     pub density: f64,
+    /// A polymer: its linear-elastic model is only a first estimate (creep, rate and
+    /// raster dependence).
+    pub polymer: bool,
     /// Where the numbers come from.
     pub source: &'static str,
 }
@@ -89,6 +92,7 @@ pub const PRESETS: [Preset; 8] = [
         e: 193e9,
         yield_stress: 965e6,
         density: 7880.0,
+        polymer: false,
         source: "E = 193 GPa: paper 002, Section 3; yield ≥ 965 MPa: ASTM A666, grade 301 full hard; density: AISI 301 datasheet",
     },
     Preset {
@@ -97,6 +101,7 @@ pub const PRESETS: [Preset; 8] = [
         e: 205e9,
         yield_stress: 1500e6,
         density: 7850.0,
+        polymer: false,
         source: "typical handbook values for AISI 1095 quenched and tempered (ASM Handbook vol. 1); yield depends strongly on the temper",
     },
     Preset {
@@ -105,6 +110,7 @@ pub const PRESETS: [Preset; 8] = [
         e: 113.8e9,
         yield_stress: 880e6,
         density: 4430.0,
+        polymer: false,
         source: "ASM Aerospace Specification Metals, Ti-6Al-4V (Grade 5), annealed",
     },
     Preset {
@@ -113,6 +119,7 @@ pub const PRESETS: [Preset; 8] = [
         e: 71.7e9,
         yield_stress: 503e6,
         density: 2810.0,
+        polymer: false,
         source: "ASM Aerospace Specification Metals, aluminium 7075-T6",
     },
     Preset {
@@ -121,6 +128,7 @@ pub const PRESETS: [Preset; 8] = [
         e: 2.3e9,
         yield_stress: 50e6,
         density: 1240.0,
+        polymer: true,
         source: "typical FDM datasheet values (e.g. Ultimaker PLA TDS: tensile modulus ≈ 2.3 GPa, yield ≈ 50 MPa); printed parts vary with raster and infill",
     },
     Preset {
@@ -129,6 +137,7 @@ pub const PRESETS: [Preset; 8] = [
         e: 2.0e9,
         yield_stress: 50e6,
         density: 1270.0,
+        polymer: true,
         source: "typical FDM datasheet values (e.g. Prusament PETG TDS: E ≈ 1.9 GPa, yield ≈ 47 MPa)",
     },
     Preset {
@@ -137,6 +146,7 @@ pub const PRESETS: [Preset; 8] = [
         e: 1.7e9,
         yield_stress: 48e6,
         density: 1010.0,
+        polymer: true,
         source: "typical PA12 datasheet values (e.g. EOS PA 2200 / HP PA12: E 1.7–1.8 GPa, tensile strength 48 MPa)",
     },
     Preset {
@@ -145,6 +155,7 @@ pub const PRESETS: [Preset; 8] = [
         e: 1.1e9,
         yield_stress: 25e6,
         density: 900.0,
+        polymer: true,
         source: "typical PP filament datasheet values (E ≈ 1.1 GPa, yield ≈ 25 MPa)",
     },
 ];
