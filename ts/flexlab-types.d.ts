@@ -651,6 +651,37 @@ export type MechanismPathPoint = {
   energy: number,
 };
 
+export type MaterialPreset = {
+  /**
+   * Short key ("steel301", "pla", …).
+   */
+  key: string,
+  /**
+   * Name as shown.
+   */
+  name: string,
+  /**
+   * Young's modulus (Pa).
+   */
+  E: number,
+  /**
+   * Yield stress (Pa); for printed polymers the tensile strength, a first estimate.
+   */
+  yield: number,
+  /**
+   * Density (kg/m³).
+   */
+  density: number,
+  /**
+   * Polymer: the linear-elastic model is only a first estimate for it.
+   */
+  polymer: boolean,
+  /**
+   * Where the numbers come from.
+   */
+  source: string,
+};
+
 export type ModesOptions = {
   /**
    * How many of the lowest modes (1…64, default 6).
