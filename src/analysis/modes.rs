@@ -71,28 +71,19 @@ pub fn mass_matrix(sol: &GraphSolution, inertia: &[BodyInertia]) -> DMatrix<f64>
     m
 }
 
-/// The `count` lowest modes of the solved mechanism `sol` with body inertias `inertia` (one
-/// per body); `length` the reference length that weighs angles against displacements in the
-/// shapes' scaling.
-pub fn modes(sol: &GraphSolution, inertia: &[BodyInertia], count: usize, length: f64) -> Modes {
-    let none = |why: &str| Modes {
-        modes: Vec::new(),
-        message: Some(why.to_string()),
-    };
-    if !sol.converged {
-        return none("no equilibrium to vibrate about (the solve did not converge)");
-    }
-    let c = &sol.compliance;
-    if c.nrows() == 0 || c.iter().any(|v| !v.is_finite()) {
-        return none(
-            "the equilibrium's compliance is singular (a zero-stiffness motion): no modes",
-        );
-    }
-    let m = mass_matrix(sol, inertia);
+/// The lowest modes of K φ = ω² M φ given the compliance C = K⁻¹ and the mass matrix M (both
+/// symmetric, same coordinates): frequencies (ascending) with their vectors φ, at most
+/// `count`, and whether C has a negative eigenvalue (negative stiffness). Directions with
+/// μ = 1/ω² ≤ 0 relative to the largest are left out. `None` when M is zero.
+pub(crate) fn spectrum(
+    c: &DMatrix<f64>,
+    m: &DMatrix<f64>,
+    count: usize,
+) -> Option<(Vec<(f64, DVector<f64>)>, bool)> {
     let me = m.clone().symmetric_eigen();
     let mmax = me.eigenvalues.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     if mmax == 0.0 {
-        return none("no body has mass or inertia: give bodies[i].mass (and inertia)");
+        return None;
     }
     // L = V Λ^½ on the directions with mass
     let keep: Vec<usize> = (0..me.eigenvalues.len())
@@ -117,34 +108,67 @@ pub fn modes(sol: &GraphSolution, inertia: &[BodyInertia], count: usize, length:
         }
         let psi: DVector<f64> = e.eigenvectors.column(k).into_owned();
         let phi = c * (&l * psi) / mu;
-        let scale = (0..phi.len())
-            .map(|i| phi[i] * if i % 3 == 2 { length } else { 1.0 })
-            .fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
-        let bodies = (0..sol.bodies.len())
-            .map(|b| {
-                [
-                    phi[3 * b] / scale,
-                    phi[3 * b + 1] / scale,
-                    phi[3 * b + 2] / scale,
-                ]
-            })
-            .collect();
-        out.push(Mode {
-            frequency: 1.0 / (2.0 * std::f64::consts::PI * mu.sqrt()),
-            bodies,
-        });
+        out.push((1.0 / (2.0 * std::f64::consts::PI * mu.sqrt()), phi));
     }
-    let message = if negative || !sol.stable {
+    Some((out, negative))
+}
+
+/// The message of a spectrum with `found` of `count` modes: unstable (negative stiffness),
+/// fewer finite frequencies than asked, or none.
+pub(crate) fn spectrum_message(negative: bool, found: usize, count: usize) -> Option<String> {
+    if negative {
         Some("the equilibrium is unstable: its modes of negative stiffness have no real frequency and are left out".to_string())
-    } else if out.len() < count {
+    } else if found < count {
         Some(format!(
-            "{} finite frequenc{} (the other directions are massless or infinitely stiff)",
-            out.len(),
-            if out.len() == 1 { "y" } else { "ies" }
+            "{found} finite frequenc{} (the other directions are massless or infinitely stiff)",
+            if found == 1 { "y" } else { "ies" }
         ))
     } else {
         None
+    }
+}
+
+/// The `count` lowest modes of the solved mechanism `sol` with body inertias `inertia` (one
+/// per body); `length` the reference length that weighs angles against displacements in the
+/// shapes' scaling.
+pub fn modes(sol: &GraphSolution, inertia: &[BodyInertia], count: usize, length: f64) -> Modes {
+    let none = |why: &str| Modes {
+        modes: Vec::new(),
+        message: Some(why.to_string()),
     };
+    if !sol.converged {
+        return none("no equilibrium to vibrate about (the solve did not converge)");
+    }
+    let c = &sol.compliance;
+    if c.nrows() == 0 || c.iter().any(|v| !v.is_finite()) {
+        return none(
+            "the equilibrium's compliance is singular (a zero-stiffness motion): no modes",
+        );
+    }
+    let Some((found, negative)) = spectrum(c, &mass_matrix(sol, inertia), count) else {
+        return none("no body has mass or inertia: give bodies[i].mass (and inertia)");
+    };
+    let out: Vec<Mode> = found
+        .into_iter()
+        .map(|(frequency, phi)| {
+            let scale = (0..phi.len())
+                .map(|i| phi[i] * if i % 3 == 2 { length } else { 1.0 })
+                .fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
+            Mode {
+                frequency,
+                bodies: (0..sol.bodies.len())
+                    .map(|b| {
+                        [
+                            phi[3 * b] / scale,
+                            phi[3 * b + 1] / scale,
+                            phi[3 * b + 2] / scale,
+                        ]
+                    })
+                    .collect(),
+            }
+        })
+        .collect();
+    let message = spectrum_message(negative || !sol.stable, out.len(), count);
     Modes {
         modes: out,
         message,

@@ -233,6 +233,7 @@ fn decode(v: &[f64]) -> Option<Scenario> {
                     ei: Some(r.num()?),
                     section: None,
                     material: None,
+                    mass_per_length: None,
                 })
             } else if kind == 1.0 {
                 Some(Segment::Rigid {

@@ -50,6 +50,15 @@ pub trait Discretisation {
     fn curvature(&self, _q: &[f64], _s: f64) -> Option<f64> {
         None
     }
+    /// Points along the centre line (units of L, base to tip) at which the flexure's own
+    /// distributed mass is integrated, and how the velocity varies between them: `true`
+    /// smoothly (equally spaced points, an even number of intervals: Simpson's rule), `false`
+    /// linearly (straight rigid links between consecutive points: the exact rigid-bar rule,
+    /// which holds each link's translational and rotary inertia). Default: the shape's points
+    /// as rigid links, right for the lumped models (PRB, PRB-3R, FEM).
+    fn mass_points(&self, q: &[f64]) -> (Vec<[f64; 2]>, bool) {
+        (self.shape(q), false)
+    }
     /// A warning when the equilibrium q lies where this model stops representing the flexure
     /// well (too few modes or elements, past the model's range), judged from q alone.
     fn validity(&self, _q: &[f64]) -> Option<String> {

@@ -156,6 +156,11 @@ impl Discretisation for SmoothCurvature {
         SmoothCurvature::shape(self, q, 64)
     }
 
+    /// 256 equal intervals (Simpson's rule: the velocity field is smooth).
+    fn mass_points(&self, q: &[f64]) -> (Vec<[f64; 2]>, bool) {
+        (SmoothCurvature::shape(self, q, 256), true)
+    }
+
     /// SCM-N is truncated where its highest mode carries more than 5 % of the strain energy
     /// (for the vertical tip load that is α ≈ 7 at N = 3, where the tip error reaches about
     /// 0.1 % of L and grows quickly).

@@ -11,7 +11,7 @@ use std::fmt;
 use nalgebra::{Matrix2, Matrix3};
 use serde::{Deserialize, Serialize};
 
-use crate::error::{finite, FlexlabError};
+use crate::error::{finite, positive, FlexlabError};
 use crate::flexure::ellipse::Ellipse;
 use crate::flexure::load::{resultant, TipLoad};
 use crate::flexure::strip::{StiffnessInput, Strip};
@@ -122,6 +122,11 @@ pub enum Segment {
         #[serde(default)]
         #[cfg_attr(feature = "ts", ts(optional))]
         material: Option<MaterialIn>,
+        /// Mass per unit length (mass/length, e.g. kg/m), for `modes` with the discretised
+        /// models; or give `material.density` with a `section` (μ = ρ w t).
+        #[serde(default)]
+        #[cfg_attr(feature = "ts", ts(optional))]
+        mass_per_length: Option<f64>,
     },
     /// A rigid link, straight along the tangent where it starts, after an optional fixed
     /// bend `angle` (rad) at its start.
@@ -328,7 +333,7 @@ pub(crate) fn flexure_outputs(
 }
 
 /// A sampled curve.
-#[derive(Debug, Clone, Serialize, Default)]
+#[derive(Debug, Clone, Serialize, Default, PartialEq)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Shape {
     /// x samples.
@@ -370,6 +375,8 @@ pub struct Validated {
     chain: Chain,
     /// Each segment's strip (flexures given by section and material).
     strips: Vec<Option<Strip>>,
+    /// Each segment's mass per length (0: massless) and the input it came from.
+    masses: Vec<(f64, &'static str)>,
 }
 
 /// Most segments, loads, probes or tendon route points in a scenario.
@@ -394,6 +401,24 @@ fn check_point(field: fmt::Arguments<'_>, p: [f64; 2]) -> Result<(), FlexlabErro
     finite(format_args!("{field}[0]"), p[0])?;
     finite(format_args!("{field}[1]"), p[1])?;
     Ok(())
+}
+
+/// A flexure's mass per length from `mass_per_length` or its strip's density × area, with
+/// the input's name relative to the flexure; (0, "") when neither is given. Both is an error.
+fn flexure_mass(
+    mass_per_length: Option<f64>,
+    strip: Option<&Strip>,
+) -> Result<(f64, &'static str), FlexlabError> {
+    let density = strip.and_then(|s| s.material.density().map(|r| r * s.section.area()));
+    match (mass_per_length, density) {
+        (Some(_), Some(_)) => Err(FlexlabError::invalid(
+            "mass_per_length",
+            "give either mass_per_length or material.density, not both",
+        )),
+        (Some(m), None) => Ok((positive("mass_per_length", m)?, "mass_per_length")),
+        (None, Some(m)) => Ok((m, "material.density")),
+        (None, None) => Ok((0.0, "")),
+    }
 }
 
 impl Scenario {
@@ -424,6 +449,7 @@ impl Scenario {
         let mut flexure = None;
         let mut links = Vec::with_capacity(self.segments.len());
         let mut strips = Vec::with_capacity(self.segments.len());
+        let mut masses = Vec::with_capacity(self.segments.len());
         for (i, s) in self.segments.iter().enumerate() {
             let named = |e: FlexlabError| match e {
                 FlexlabError::Invalid { field, reason } => {
@@ -436,12 +462,14 @@ impl Scenario {
                     ei,
                     section,
                     material,
+                    mass_per_length,
                 } => {
                     let (ei, strip) =
                         SectionIn::stiffness(*ei, section.as_ref(), material.as_ref())
                             .resolve()
                             .map_err(named)?;
                     let f = Flexure::new(*length, ei).map_err(named)?;
+                    masses.push(flexure_mass(*mass_per_length, strip.as_ref()).map_err(named)?);
                     strips.push(strip);
                     if flexure.is_none() {
                         flexure = Some((i, f));
@@ -464,6 +492,7 @@ impl Scenario {
                     }
                     finite(format_args!("segments[{i}].rigid.angle"), *angle)?;
                     strips.push(None);
+                    masses.push((0.0, ""));
                     links.push(Link::Rigid {
                         length: l,
                         angle: *angle,
@@ -584,6 +613,7 @@ impl Scenario {
             probes: self.probes.clone(),
             chain,
             strips,
+            masses,
         })
     }
 }

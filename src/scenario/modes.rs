@@ -1,12 +1,16 @@
 //! `modes(scenario, {count})` in the JS API's format: the natural frequencies and mode shapes
-//! of a mechanism about the equilibrium `solve` finds ([`crate::analysis::modes`]: rigid
-//! bodies with `mass`, `inertia`, `com`; massless flexures).
+//! about the equilibrium `solve` finds, of a mechanism ([`crate::analysis::modes`]: rigid
+//! bodies with `mass`, `inertia`, `com`; massless flexures) or of a chain with the flexures'
+//! own mass and a discretised model ([`crate::analysis::chain_modes`]).
 
 use serde::{Deserialize, Serialize};
 
 use super::mechanism::ValidatedMechanism;
+use super::{Shape, Validated};
+use crate::analysis::chain_modes::chain_modes;
 use crate::analysis::modes::modes;
 use crate::error::FlexlabError;
+use crate::mechanism::chain::ChainModel;
 use crate::mechanism::graph;
 
 /// Most modes one call returns.
@@ -48,9 +52,12 @@ pub struct BodyMotion {
 #[derive(Debug, Clone, Serialize, PartialEq)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ModeShape {
-    /// Each body's motion, scaled so the largest component (angles times the longest
-    /// flexure's length) is 1.
+    /// A mechanism's bodies' motion, scaled so the largest component (angles times the
+    /// longest flexure's length) is 1 (empty for a chain).
     pub bodies: Vec<BodyMotion>,
+    /// A chain's segments' motion: δx, δy at the points of the solution's
+    /// `segments[i].shape`, scaled so that the largest |δp| is 1 (empty for a mechanism).
+    pub segments: Vec<Shape>,
 }
 
 /// One mode.
@@ -87,13 +94,7 @@ impl ValidatedMechanism {
         options: &ModesOptions,
         warm: Option<&[f64]>,
     ) -> Result<ModesResult, FlexlabError> {
-        let c = options.count;
-        if !(c.is_finite() && c >= 1.0 && c <= MAX_MODES as f64 && c.fract() == 0.0) {
-            return Err(FlexlabError::invalid(
-                "options.count",
-                format!("must be an integer in 1..={MAX_MODES}, got {c}"),
-            ));
-        }
+        let c = count(options)?;
         let m = self.mechanism();
         let sol = graph::solve(m, &self.model(), warm);
         let length = m
@@ -101,7 +102,7 @@ impl ValidatedMechanism {
             .iter()
             .map(|f| f.flexure.length())
             .fold(0.0, f64::max);
-        let out = modes(&sol, &self.inertia, c as usize, length);
+        let out = modes(&sol, &self.inertia, c, length);
         let mut message = out.message;
         if let Some(s) = sol.message.as_deref().filter(|_| !sol.converged) {
             message = Some(s.to_string());
@@ -137,6 +138,90 @@ impl ValidatedMechanism {
                                 x: b[0],
                                 y: b[1],
                                 angle: b[2],
+                            })
+                            .collect(),
+                        segments: Vec::new(),
+                    },
+                })
+                .collect(),
+        })
+    }
+}
+
+/// `options.count`, validated.
+fn count(options: &ModesOptions) -> Result<usize, FlexlabError> {
+    let c = options.count;
+    if !(c.is_finite() && c >= 1.0 && c <= MAX_MODES as f64 && c.fract() == 0.0) {
+        return Err(FlexlabError::invalid(
+            "options.count",
+            format!("must be an integer in 1..={MAX_MODES}, got {c}"),
+        ));
+    }
+    Ok(c as usize)
+}
+
+impl Validated {
+    /// The lowest `options.count` modes of the chain about the equilibrium the chain solver
+    /// finds with this (discretised) model, warm-started from `warm`; the flexures' own mass
+    /// is the only mass. The exact model treats flexures as massless: with a flexure mass
+    /// given, an error naming it.
+    pub fn modes(
+        &self,
+        options: &ModesOptions,
+        warm: Option<&[f64]>,
+    ) -> Result<ModesResult, FlexlabError> {
+        let c = count(options)?;
+        let mu: Vec<f64> = self.masses.iter().map(|m| m.0).collect();
+        let empty = |status: &'static str, message: String| ModesResult {
+            status,
+            message: Some(message),
+            stable: false,
+            frequencies: Vec::new(),
+            modes: Vec::new(),
+        };
+        let Some(d) = self.model.discretisation() else {
+            if let Some((i, m)) = self.masses.iter().enumerate().find(|(_, m)| m.0 > 0.0) {
+                return Err(FlexlabError::invalid(
+                    format!("segments[{i}].flexure.{}", m.1),
+                    "the exact model treats flexures as massless (quasi-static): use model \"scm\" or \"fem\" for a flexure's own mass",
+                ));
+            }
+            return Ok(empty(
+                "converged",
+                "the exact model's flexures are massless and a chain has no other mass: no modes (use scm or fem with a flexure mass)".into(),
+            ));
+        };
+        let warm = warm.filter(|w| w.len() == d.dofs() * self.chain.flexures().len());
+        let sol = self.chain.solve(ChainModel::Discretised(d), warm);
+        if !sol.converged {
+            return Ok(empty(
+                "not_converged",
+                sol.message
+                    .unwrap_or_else(|| "no equilibrium to vibrate about".into()),
+            ));
+        }
+        let out = chain_modes(&self.chain, d, &sol.state, &mu, c);
+        let message = out
+            .message
+            .or_else(|| (!sol.stable).then(|| "the equilibrium is unstable".to_string()));
+        Ok(ModesResult {
+            status: "converged",
+            message,
+            stable: sol.stable,
+            frequencies: out.modes.iter().map(|m| m.frequency).collect(),
+            modes: out
+                .modes
+                .iter()
+                .map(|m| ModeResult {
+                    frequency: m.frequency,
+                    shape: ModeShape {
+                        bodies: Vec::new(),
+                        segments: m
+                            .segments
+                            .iter()
+                            .map(|pts| Shape {
+                                x: pts.iter().map(|p| p[0]).collect(),
+                                y: pts.iter().map(|p| p[1]).collect(),
                             })
                             .collect(),
                     },

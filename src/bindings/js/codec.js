@@ -133,8 +133,9 @@ export function flexlab_flatten(s, maxItems) {
       const body = g[keys[0]];
       if (!isObj(body)) throw 0;
       if (keys[0] === 'flexure') {
-        // A section or material (instead of, or wrongly beside, ei): the generic path.
-        if (body.section !== undefined || body.material !== undefined) throw 0;
+        // A section, material or mass (instead of, or beside, ei): the generic path.
+        if (body.section !== undefined || body.material !== undefined
+          || body.mass_per_length !== undefined) throw 0;
         out.push(0); num(body.length); num(body.ei);
       }
       else if (keys[0] === 'rigid') { out.push(1); num(body.length); def(body.angle); }

@@ -14,7 +14,7 @@ use crate::models::generalised::{continuation, energy, Discretisation, Kinematic
 impl Chain {
     /// Local tip poses of every flexure of a discretised chain, their Jacobians stacked
     /// block-diagonally (3 per flexure × N per flexure) and the flexures' kinematics.
-    fn reduce(
+    pub(super) fn reduce(
         &self,
         d: &dyn Discretisation,
         q: &[f64],

@@ -28,7 +28,8 @@
 //! wrench mode, each flexure by multiple shooting under its tip wrench (`wrench.rs`); the
 //! exact chain's load path from rest and past folds (`path.rs`); and the solution's shapes,
 //! compliances, tendon, the wrench on each flexure's tip and the profiles along the flexures
-//! (`output.rs`).
+//! (`output.rs`); the distributed mass of a discretised chain, for its modes of vibration
+//! (`inertia.rs`).
 
 use nalgebra::{Matrix2, Matrix3};
 
@@ -39,6 +40,7 @@ use crate::models::profile::Profile;
 
 mod discretised;
 mod exact;
+mod inertia;
 mod kinematics;
 mod output;
 mod path;

@@ -1,0 +1,298 @@
+//! Vibrations of chains with the flexures' own mass (`modes` of a `segments` scenario, SCM and
+//! FEM) against the Euler–Bernoulli cantilever, f_n = β_n² / (2π) √(EI / (μ L⁴)) with
+//! β₁L = 1.875104, β₂L = 4.694091 (1 + cos βL cosh βL = 0), and against the beam-column
+//! cantilever under a dead axial load P, whose frequency equation is solved here from
+//! EI w'''' + P w'' = μ ω² w with w(0) = w'(0) = 0, w''(L) = 0, EI w'''(L) + P w'(L) = 0:
+//! its first frequency falls to zero at P_cr = π² EI / (4 L²). Runs natively and under Node.
+
+use flexlab::scenario::modes::{ModesOptions, ModesResult};
+use flexlab::scenario::Scenario;
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+const BETA: [f64; 2] = [1.875_104_068_711_96, 4.694_091_132_974_17];
+
+/// A cantilever of length `l`, stiffness `ei`, mass per length `mu`, in `parts` equal
+/// flexures in series, with a dead tip force `force`.
+fn cantilever(
+    model: &str,
+    option: &str,
+    l: f64,
+    ei: f64,
+    mu: f64,
+    parts: usize,
+    force: [f64; 2],
+) -> Scenario {
+    let seg = format!(
+        r#"{{"flexure": {{"length": {}, "ei": {ei}, "mass_per_length": {mu}}}}}"#,
+        l / parts as f64
+    );
+    let segs = vec![seg; parts].join(",");
+    let json = format!(
+        r#"{{"model": "{model}", "options": {option}, "segments": [{segs}],
+            "loads": [{{"segment": {}, "force": [{}, {}]}}]}}"#,
+        parts - 1,
+        force[0],
+        force[1]
+    );
+    serde_json::from_str(&json).unwrap()
+}
+
+fn modes(s: &Scenario, count: usize) -> ModesResult {
+    s.validate()
+        .unwrap()
+        .modes(
+            &ModesOptions {
+                count: count as f64,
+            },
+            None,
+        )
+        .unwrap()
+}
+
+fn euler_bernoulli(n: usize, l: f64, ei: f64, mu: f64) -> f64 {
+    BETA[n] * BETA[n] / (2.0 * std::f64::consts::PI) * (ei / (mu * l.powi(4))).sqrt()
+}
+
+/// SCM-N converges spectrally and FEM-N at second order to the Euler–Bernoulli cantilever's
+/// first two frequencies (L = 0.05, EI = 0.0309, μ = 0.0946: the paper-002 flexure in SI).
+#[test]
+fn unloaded_cantilever_converges_to_euler_bernoulli() {
+    let (l, ei, mu) = (0.05, 0.030_88, 0.094_56);
+    let f = [euler_bernoulli(0, l, ei, mu), euler_bernoulli(1, l, ei, mu)];
+    let err = |r: &ModesResult| [0, 1].map(|k| (r.frequencies[k] / f[k] - 1.0).abs());
+    let mut scm = Vec::new();
+    for n in [3, 5, 7, 9] {
+        let r = modes(
+            &cantilever(
+                "scm",
+                &format!(r#"{{"modes": {n}}}"#),
+                l,
+                ei,
+                mu,
+                1,
+                [0.0, 0.0],
+            ),
+            2,
+        );
+        assert_eq!(r.status, "converged");
+        assert!(r.stable && r.message.is_none(), "{:?}", r.message);
+        let e = err(&r);
+        println!(
+            "SCM-{n}: f1 {:.9} f2 {:.9}  errors {:.2e} {:.2e}",
+            r.frequencies[0], r.frequencies[1], e[0], e[1]
+        );
+        scm.push(e);
+    }
+    // spectral: each two extra modes gain more than a factor 10 on f1 until the floor
+    assert!(
+        scm[0][0] < 1e-2 && scm[1][0] < 1e-4 && scm[3][0] < 1e-7,
+        "{scm:?}"
+    );
+    assert!(scm[3][1] < 1e-5, "{scm:?}");
+    let mut fem = Vec::new();
+    for n in [8, 16, 32, 64] {
+        let r = modes(
+            &cantilever(
+                "fem",
+                &format!(r#"{{"elements": {n}}}"#),
+                l,
+                ei,
+                mu,
+                1,
+                [0.0, 0.0],
+            ),
+            2,
+        );
+        let e = err(&r);
+        println!(
+            "FEM-{n}: f1 {:.9} f2 {:.9}  errors {:.2e} {:.2e}",
+            r.frequencies[0], r.frequencies[1], e[0], e[1]
+        );
+        fem.push(e);
+    }
+    for w in fem.windows(2) {
+        for k in 0..2 {
+            let order = (w[0][k] / w[1][k]).log2();
+            println!("FEM order (mode {}): {order:.3}", k + 1);
+            assert!((order - 2.0).abs() < 0.15, "{fem:?}");
+        }
+    }
+    assert!(fem[3][0] < 1e-3);
+}
+
+/// The same beam as four flexures in series (the chain's coupling: each flexure moves with
+/// the frames before it) has the same frequencies.
+#[test]
+fn a_cantilever_in_four_parts_vibrates_as_one() {
+    let one = modes(
+        &cantilever("scm", r#"{"modes": 8}"#, 1.0, 1.0, 1.0, 1, [0.0, 0.0]),
+        3,
+    );
+    let four = modes(
+        &cantilever("scm", r#"{"modes": 5}"#, 1.0, 1.0, 1.0, 4, [0.0, 0.0]),
+        3,
+    );
+    for k in 0..2 {
+        let f = euler_bernoulli(k, 1.0, 1.0, 1.0);
+        assert!(
+            (four.frequencies[k] / f - 1.0).abs() < 1e-6,
+            "{:?}",
+            four.frequencies
+        );
+        assert!((one.frequencies[k] / four.frequencies[k] - 1.0).abs() < 1e-6);
+    }
+    // the mode shape: four segments, the tip moving most (first mode), base fixed
+    let s = &four.modes[0].shape.segments;
+    assert_eq!(s.len(), 4);
+    assert!(s[0].x[0].abs() < 1e-12 && s[0].y[0].abs() < 1e-12);
+    let tip = s[3].y[s[3].y.len() - 1];
+    assert!((tip - 1.0).abs() < 1e-9, "{tip}");
+    assert!(four.modes[0].shape.bodies.is_empty());
+}
+
+/// The first frequency of the beam-column cantilever, from its frequency equation: the
+/// determinant of the free end's conditions in the clamped solution's two constants.
+fn beam_column(l: f64, ei: f64, mu: f64, p: f64) -> f64 {
+    let a = p / ei;
+    let det = |omega: f64| {
+        let b4 = mu * omega * omega / ei;
+        let r = (a * a + 4.0 * b4).sqrt();
+        let (s1, s2) = (((r - a) / 2.0).sqrt(), ((r + a) / 2.0).sqrt());
+        let (ch, sh) = ((s1 * l).cosh(), (s1 * l).sinh());
+        let (c, sn) = ((s2 * l).cos(), (s2 * l).sin());
+        // w = A (cosh s1x − cos s2x) + B (sinh s1x − s1/s2 sin s2x)
+        let m = [s1 * s1 * ch + s2 * s2 * c, s1 * s1 * sh + s1 * s2 * sn];
+        let v = [
+            s1.powi(3) * sh - s2.powi(3) * sn + a * (s1 * sh + s2 * sn),
+            s1.powi(3) * ch + s1 * s2 * s2 * c + a * (s1 * ch - s1 * c),
+        ];
+        m[0] * v[1] - m[1] * v[0]
+    };
+    // scan up from a small frequency to the first sign change, then bisect
+    let f0 = euler_bernoulli(0, l, ei, mu) * 2.0 * std::f64::consts::PI;
+    let (mut lo, mut hi) = (1e-6 * f0, 1e-6 * f0);
+    while det(lo).signum() == det(hi).signum() {
+        lo = hi;
+        hi *= 1.01;
+        assert!(hi < 3.0 * f0, "no root");
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if det(mid).signum() == det(lo).signum() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi) / (2.0 * std::f64::consts::PI)
+}
+
+/// Under a dead axial load the first frequency follows the beam-column frequency equation:
+/// rising in tension, falling to zero as compression reaches π² EI / (4L²).
+#[test]
+fn axial_load_shifts_the_first_frequency_to_zero_at_buckling() {
+    let (l, ei, mu) = (1.0, 1.0, 1.0);
+    let pcr = std::f64::consts::PI.powi(2) / 4.0;
+    assert!((beam_column(l, ei, mu, 0.0) / euler_bernoulli(0, l, ei, mu) - 1.0).abs() < 1e-12);
+    let free = beam_column(l, ei, mu, 0.0);
+    let mut last = f64::INFINITY;
+    for ratio in [-1.0, 0.0, 0.3, 0.6, 0.9, 0.99] {
+        let p = ratio * pcr;
+        let want = beam_column(l, ei, mu, p);
+        let r = modes(
+            &cantilever("scm", r#"{"modes": 10}"#, l, ei, mu, 1, [-p, 0.0]),
+            1,
+        );
+        assert!(r.stable);
+        let got = r.frequencies[0];
+        println!(
+            "P/Pcr {ratio:5.2}: f1 {got:.9}  beam column {want:.9}  ({:.1e})",
+            got / want - 1.0
+        );
+        assert!((got / want - 1.0).abs() < 1e-6, "{ratio}: {got} vs {want}");
+        assert!(want < last);
+        last = want;
+        let fem = modes(
+            &cantilever("fem", r#"{"elements": 64}"#, l, ei, mu, 1, [-p, 0.0]),
+            1,
+        );
+        assert!((fem.frequencies[0] / want - 1.0).abs() < 2e-3 / (1.0 - ratio.min(0.9)));
+    }
+    assert!(last < 0.11 * free, "{last} vs {free}");
+}
+
+/// Input: the exact model with a flexure mass says it treats flexures as massless, naming
+/// the field; both a mass per length and a density is an error; no mass gives no modes.
+#[test]
+fn mass_inputs_and_the_massless_exact_model() {
+    let exact = cantilever("exact", "null", 1.0, 1.0, 1.0, 2, [0.0, 0.1]);
+    let e = exact
+        .validate()
+        .unwrap()
+        .modes(&ModesOptions::default(), None)
+        .unwrap_err();
+    assert!(
+        e.to_string().starts_with(
+            "segments[0].flexure.mass_per_length: the exact model treats flexures as massless"
+        ),
+        "{e}"
+    );
+    let both: Scenario = serde_json::from_str(
+        r#"{"model": "scm", "segments": [{"flexure": {"length": 0.05, "section": {"width": 0.03, "thickness": 0.0004},
+            "material": {"E": 193e9, "density": 7880}, "mass_per_length": 0.1}}]}"#,
+    )
+    .unwrap();
+    let e = both.validate().unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("segments[0].flexure.mass_per_length:"),
+        "{e}"
+    );
+    // density × section: the same frequencies as the equivalent mass per length
+    let by_density: Scenario = serde_json::from_str(
+        r#"{"model": "scm", "options": {"modes": 6}, "segments": [{"flexure": {"length": 0.05,
+            "section": {"width": 0.03, "thickness": 0.0004}, "material": {"E": 193e9, "density": 7880}}}]}"#,
+    )
+    .unwrap();
+    let a = modes(&by_density, 2);
+    let mu = 7880.0 * 0.03 * 0.0004;
+    let b = modes(
+        &cantilever(
+            "scm",
+            r#"{"modes": 6}"#,
+            0.05,
+            193e9 * 0.03 * 0.0004f64.powi(3) / 12.0,
+            mu,
+            1,
+            [0.0, 0.0],
+        ),
+        2,
+    );
+    assert!((a.frequencies[0] / b.frequencies[0] - 1.0).abs() < 1e-9);
+    println!(
+        "paper-002 flexure as a cantilever: f1 = {:.2} Hz, f2 = {:.2} Hz",
+        a.frequencies[0], a.frequencies[1]
+    );
+    let none: Scenario = serde_json::from_str(
+        r#"{"model": "fem", "segments": [{"flexure": {"length": 1, "ei": 1}}]}"#,
+    )
+    .unwrap();
+    let r = modes(&none, 3);
+    assert!(
+        r.frequencies.is_empty()
+            && r.message
+                .as_deref()
+                .unwrap()
+                .contains("no flexure has mass")
+    );
+    let bad = ModesOptions { count: 0.5 };
+    assert!(none
+        .validate()
+        .unwrap()
+        .modes(&bad, None)
+        .unwrap_err()
+        .to_string()
+        .starts_with("options.count"));
+}
