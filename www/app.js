@@ -27,6 +27,8 @@ import { drawingSvg, exportJsonData, exportTables, loadExport, wireShare } from 
 import { wireHandles } from './app/handles.js';
 import { announce, edit, wireLoadInputs, wireTendon } from './app/inputs.js';
 import { copyLink, getUiState, restoreFromHash, scheduleHash, setUiState, writeHash } from './app/link.js';
+import { loadMaterials, wireStiffness } from './app/materials.js';
+import { wireStress } from './app/stress.js';
 import { observeVisibility, renderPanel } from './app/panel.js';
 import { render } from './app/picture.js';
 import { ramping, startRamp, stopRamp, wirePresentation } from './app/present.js';
@@ -68,6 +70,8 @@ async function main() {
   wireView();
   wireShare();
   wirePresentation();
+  wireStiffness();
+  wireStress();
   applyTheme(ui().theme, { remember: false });
   rt.themeSelect = wireThemeSelect($('theme'), (t) => {
     ui().theme = t;
@@ -111,6 +115,7 @@ async function main() {
     ramp: { start: startRamp, stop: stopRamp, playing: ramping },
   });
   state.ready = true;
+  loadMaterials();
   if (!restoreFromHash()) applyPreset(presetById(DEFAULT_PRESET), { now: true });
 }
 

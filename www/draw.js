@@ -86,6 +86,8 @@ export function createView(svg) {
   // per model: ellipses (one per probe), shape, tip marker
   const gEll = el('g', { class: 'ellipses' }, gScene);
   const gShapes = el('g', { class: 'shapes' }, gScene);
+  // the page's overlays along the shapes (stress colouring: app/stress.js), over the shapes
+  const gOverlay = el('g', { class: 'shape-overlay', 'aria-hidden': 'true' }, gScene);
   const gTendon = el('g', { class: 'tendon-layer', 'aria-hidden': 'true' }, gScene);
   const tendonPath = el('path', { class: 'tendon', 'data-testid': 'tendon', id: 'tendon' }, gTendon);
   const tendonDots = [];
@@ -519,5 +521,9 @@ export function createView(svg) {
     measure,
     get world() { return world; },
     padHandle: (i) => padHandles[i],
+    /** World (L) -> viewBox coordinates of the current drawing. @param {number} x @param {number} y */
+    toView: (x, y) => [sx(x), sy(y)],
+    overlay: gOverlay,
+    defs,
   };
 }

@@ -71,6 +71,23 @@ function checkMech(m) {
   if (m.tendon && !(m.tendon.tension >= 0)) throw new Error('mech.tendon.tension: must be ≥ 0');
 }
 
+/** The section and material of a link: from 'ei' | 'section', positive sizes and modulus. */
+function checkStiffness(st, d) {
+  if (!isObj(st)) throw new Error('stiffness: must be an object');
+  const out = { ...d };
+  if ('from' in st) {
+    if (st.from !== 'ei' && st.from !== 'section') throw new Error(`stiffness.from: must be "ei" or "section", got ${JSON.stringify(st.from)}`);
+    out.from = st.from;
+  }
+  for (const k of ['width', 'thickness', 'E']) if (k in st) out[k] = positive(st[k], `stiffness.${k}`, 1e15);
+  for (const k of ['yield', 'density']) if (k in st) out[k] = st[k] === null ? null : positive(st[k], `stiffness.${k}`, 1e15);
+  if ('material' in st) {
+    if (typeof st.material !== 'string' || !/^[a-z0-9_]{1,32}$/.test(st.material)) throw new Error('stiffness.material: must be a material key');
+    out.material = st.material;
+  }
+  return out;
+}
+
 function checkWorld(w) {
   if (!isObj(w) || !['x0', 'x1', 'y0', 'y1'].every((k) => finite(w[k]))) throw new Error('world: must be {x0, x1, y0, y1} (finite numbers)');
   const W = w.x1 - w.x0, H = w.y1 - w.y0;
@@ -130,6 +147,12 @@ export function sanitiseUi(obj, defaults, known) {
   if ('ellipses' in obj) {
     if (!['true', 'sqrt', 'off'].includes(obj.ellipses)) notes.push(`unknown ellipse display ${JSON.stringify(obj.ellipses)} ignored`);
     else ui.ellipses = obj.ellipses;
+  }
+  if ('stiffness' in obj) ui.stiffness = checkStiffness(obj.stiffness, defaults.stiffness);
+  if ('stressColour' in obj) ui.stressColour = obj.stressColour === true;
+  if ('profileFlexure' in obj) {
+    if (!Number.isInteger(obj.profileFlexure) || obj.profileFlexure < 0 || obj.profileFlexure >= MAX_ITEMS) throw new Error('profileFlexure: must be a small integer ≥ 0');
+    ui.profileFlexure = obj.profileFlexure;
   }
   if ('plots' in obj) {
     if (!isObj(obj.plots)) throw new Error('plots: must be an object');

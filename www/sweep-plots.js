@@ -20,10 +20,38 @@ function logDomain(series, points) {
 }
 
 /**
+ * The load factor at which a model first yields along a sweep: the first point (λ ascending)
+ * whose smallest safety factor (yield / max stress) is ≤ 1, interpolated linearly in σ/σy
+ * from the point before it (if that one was followed too). Null if it never yields (or has
+ * no yield stress).
+ * @param {number[]} lambdas @param {any[]} pts
+ * @returns {{ lambda: number, i: number, frac: number, bracketed: boolean } | null}
+ */
+export function firstYield(lambdas, pts) {
+  let prev = null;
+  for (let i = 0; i < pts.length; i++) {
+    const sf = pts[i]?.ok ? pts[i].stress?.safety : null;
+    if (sf == null || Number.isNaN(sf)) {
+      prev = null;
+      continue;
+    }
+    const r = sf === Infinity ? 0 : 1 / sf;
+    if (r >= 1) {
+      if (!prev) return { lambda: lambdas[i], i, frac: 1, bracketed: false };
+      const frac = (1 - prev.r) / (r - prev.r);
+      return { lambda: prev.lambda + frac * (lambdas[i] - prev.lambda), i, frac, bracketed: true };
+    }
+    prev = { lambda: lambdas[i], r };
+  }
+  return null;
+}
+
+/**
  * Derived curves (display units) from sweep data.
  * data = { sys, lambdas, xBase (display units at λ = 1), pad, p0: [x, y] (undeformed, nondim),
  *          models: { id: [ {ok, lambda, probes: [{position, ellipse}], stable} | {ok: false} ] } }
- * -> { x: [...], models: { id: { defl, err, major, minor, fail: {lambda, error} | null } } }
+ * -> { x: [...], models: { id: { defl, err, major, minor, fail: {lambda, error} | null,
+ *        yieldAt: {lambda, x (load, display), y (deflection there)} | null } } }
  */
 export function curvesOf(data) {
   const { sys, lambdas, xBase, pad, p0 } = data;
@@ -48,7 +76,13 @@ export function curvesOf(data) {
       if (pt && !pt.ok && lambdas[i] > 1 && (!fail || lambdas[i] < fail.lambda)) fail = { lambda: lambdas[i], error: pt.error };
       if (pt && !pt.ok && lambdas[i] < 1 && !fail) fail = { lambda: lambdas[i], error: pt.error, below: true };
     });
-    out.models[id] = { defl, err, major, minor, fail };
+    const fy = firstYield(lambdas, pts);
+    let yieldAt = null;
+    if (fy) {
+      const a = fy.i > 0 ? defl[fy.i - 1] : NaN, b = defl[fy.i];
+      yieldAt = { lambda: fy.lambda, x: fy.lambda * xBase, y: fy.bracketed && Number.isFinite(a) ? a + fy.frac * (b - a) : b, bracketed: fy.bracketed };
+    }
+    out.models[id] = { defl, err, major, minor, fail, yieldAt };
   }
   return out;
 }
@@ -64,6 +98,8 @@ export function createSweepPlots(root) {
   const notes = root.querySelector('#sweep-notes');
   let last = null;
   let drawnWith = null; // what the plots were last drawn from (for moveMarks)
+  /** @type {any[]} */
+  let yieldPts = []; // the first-yield markers on the deflection plot (they move with the curves)
 
   /**
    * data: see curvesOf (or null: nothing to sweep, with data.empty text);
@@ -90,6 +126,7 @@ export function createSweepPlots(root) {
           legend: false,
         }));
     const marks = (key, opts = {}) => marksOf(shown, current, key, opts);
+    yieldPts = yieldMarks(shown, curves);
     const xs = [...(curves?.x ?? []), current?.x].filter(Number.isFinite);
     const xDomain = xs.length ? [0, Math.max(...xs) * 1.02 || 1] : [0, 1];
     const common = { xLabel: labels.x, xDomain, legend: false, aspect: 0.72, minHeight: 190, maxHeight: 300, emptyText };
@@ -102,7 +139,7 @@ export function createSweepPlots(root) {
         yLabel: `|Δr| [${labels.length}]`,
         ariaLabel: `Deflection of ${labels.pad} against ${labels.x}, one curve per model; the state on screen is marked`,
         series: series('defl'),
-        points: marks('defl'),
+        points: [...marks('defl'), ...yieldPts],
         testId: 'plot-defl',
       },
       err: {
@@ -139,6 +176,7 @@ export function createSweepPlots(root) {
         const at = fmt(f.lambda * (data.xBase ?? 1), 3);
         lines.push(`${m.short}: ${f.below ? 'lost' : 'not followed'} ${f.below ? 'below' : 'beyond'} ${at} (${f.error})`);
       }
+      if (yieldPts.length) lines.unshift('▲ = the first yield (largest stress = yield stress)');
     }
     const text = lines.join(' · ');
     if (notes.textContent !== text) notes.textContent = text;
@@ -155,7 +193,7 @@ export function createSweepPlots(root) {
     const { curves } = drawnWith;
     for (const m of MODELS) if (!!visible[m.id] !== !!drawnWith.visible[m.id]) return false;
     const shown = MODELS.filter((m) => visible[m.id] && (curves?.models[m.id] || current?.models?.[m.id]));
-    const ok = plots.defl.updatePoints(marksOf(shown, current, 'defl'))
+    const ok = plots.defl.updatePoints([...marksOf(shown, current, 'defl'), ...yieldPts])
       && plots.err.updatePoints(marksOf(shown, current, 'err', { skipExact: true }))
       && plots.comp.updatePoints([...marksOf(shown, current, 'major'), ...marksOf(shown, current, 'minor')]);
     if (ok) last = { curves, current };
@@ -163,6 +201,23 @@ export function createSweepPlots(root) {
   }
 
   return { update, moveMarks, get last() { return last; } };
+}
+
+/** The first-yield markers (triangles) on the deflection curves, one per shown model that yields. */
+function yieldMarks(shown, curves) {
+  return shown
+    .map((m) => ({ m, y: curves?.models[m.id]?.yieldAt }))
+    .filter(({ y }) => y && Number.isFinite(y.x) && Number.isFinite(y.y))
+    .map(({ m, y }) => ({
+      x: y.x,
+      y: y.y,
+      color: m.color,
+      shape: 'triangle',
+      size: 5,
+      className: 'yield-mark',
+      title: `${m.short}: first yield at ${fmt(y.x, 4)} (λ = ${fmt(y.lambda, 3)})`,
+      data: { model: m.id, lambda: y.lambda, x: y.x },
+    }));
 }
 
 /** The markers of the state on screen, one per shown model, for one quantity. */

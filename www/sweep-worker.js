@@ -30,13 +30,31 @@ function scaled(sc, lambda) {
   return s;
 }
 
-/** What the plots need of a result: tip, probe points and compliances, stability. */
+/**
+ * The largest bending stress over the flexures and the smallest safety factor (yield / max),
+ * null for flexures given by EI alone.
+ * @returns {{ max: number, safety: number | null } | null}
+ */
+function stressOf(r) {
+  let out = null;
+  for (const s of r.segments ?? []) {
+    const st = s.stress;
+    if (!st) continue;
+    out ??= { max: 0, safety: null };
+    out.max = Math.max(out.max, st.max);
+    if (st.safety_factor != null) out.safety = Math.min(out.safety ?? Infinity, st.safety_factor);
+  }
+  return out;
+}
+
+/** What the plots need of a result: tip, probe points and compliances, stability, stress. */
 function slim(r) {
   return {
     tip: r.tip,
     stable: r.stable,
     message: r.message ?? null,
     probes: (r.probes ?? []).map((p) => ({ position: p.position, ellipse: p.ellipse })),
+    stress: stressOf(r),
   };
 }
 

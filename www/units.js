@@ -22,6 +22,10 @@ export const SYSTEMS = {
     moment: { unit: 'EI/L', factor: 1, digits: 4 },
     compliance: { unit: 'L³/EI', factor: 1, digits: 4 },
     ei: { unit: 'EI', factor: 1, digits: 4 },
+    // bending stress and modulus in the solver's force/length² (EI/L⁴); curvature in 1/L
+    stress: { unit: 'EI/L⁴', factor: 1, digits: 4 },
+    modulus: { unit: 'EI/L⁴', factor: 1, digits: 4 },
+    curvature: { unit: '1/L', factor: 1, digits: 4 },
     axisUnit: 'L',
   },
   steel: {
@@ -36,6 +40,10 @@ export const SYSTEMS = {
     moment: { unit: 'N·mm', factor: ((193e9 * 1.6e-13) / 0.03) * 1000, digits: 2 },
     compliance: { unit: 'mm/N', factor: ((0.03 ** 3) / (193e9 * 1.6e-13)) * 1000, digits: 4 },
     ei: { unit: 'N·mm²', factor: 193e9 * 1.6e-13 * 1e6, digits: 1 },
+    // force/length² of the reference flexure, EI/L⁴ = 38 123 Pa
+    stress: { unit: 'MPa', factor: (193e9 * 1.6e-13) / 0.03 ** 4 / 1e6, digits: 2 },
+    modulus: { unit: 'GPa', factor: (193e9 * 1.6e-13) / 0.03 ** 4 / 1e9, digits: 2 },
+    curvature: { unit: '1/mm', factor: 1 / 30, digits: 4 },
     axisUnit: 'mm',
   },
 };
@@ -44,6 +52,8 @@ export const SYSTEMS = {
 function forceUnit(sys) { return sys.solverEI / (sys.solverLength * sys.solverLength); }
 function momentUnit(sys) { return sys.solverEI / sys.solverLength; }
 function complianceUnit(sys) { return sys.solverLength ** 3 / sys.solverEI; }
+/** Stress (and modulus) scale of the solver's units: EI/L^4 in solver units (Pa in SI). */
+export function stressUnit(sys) { return sys.solverEI / sys.solverLength ** 4; }
 
 const pt2 = (p, Ls) => ({ segment: p.segment, at: [p.at[0] * Ls, p.at[1] * Ls] });
 
@@ -51,15 +61,18 @@ const pt2 = (p, Ls) => ({ segment: p.segment, at: [p.at[0] * Ls, p.at[1] * Ls] }
  * A non-dimensional mechanism (see mechanism.js) -> a scenario in the solver's units for one
  * model. `extraProbes` (non-dimensional points) are appended after the mechanism's probes.
  */
-export function mechToSolver(sys, mech, model, options, extraProbes = []) {
+export function mechToSolver(sys, mech, model, options, extraProbes = [], stiffness = null) {
   const Ls = sys.solverLength;
   const Fu = forceUnit(sys);
+  const flex = (f) => (stiffness?.from === 'section'
+    ? { length: f.length * Ls, ...sectionToSolver(sys, stiffness) }
+    : { length: f.length * Ls, ei: f.ei * sys.solverEI });
   const sc = {
     model,
     base: { x: mech.base.x * Ls, y: mech.base.y * Ls, angle: mech.base.angle },
     segments: mech.segments.map((s) =>
       s.flexure
-        ? { flexure: { length: s.flexure.length * Ls, ei: s.flexure.ei * sys.solverEI } }
+        ? { flexure: flex(s.flexure) }
         : { rigid: { length: s.rigid.length * Ls, angle: s.rigid.angle ?? 0 } }),
     loads: mech.loads.map((l) => ({
       ...pt2(l, Ls),
@@ -73,6 +86,21 @@ export function mechToSolver(sys, mech, model, options, extraProbes = []) {
   return sc;
 }
 
+/**
+ * The page's section and material (non-dimensional: width, thickness in L; E, yield in EI/L⁴
+ * of the reference flexure; density as given) -> the solver's flexure fields, in its units.
+ * @param {any} sys @param {{ width: number, thickness: number, E: number, yield: number | null, density: number | null }} st
+ */
+export function sectionToSolver(sys, st) {
+  const Ls = sys.solverLength;
+  const su = stressUnit(sys);
+  /** @type {{ E: number, yield?: number, density?: number }} */
+  const material = { E: st.E * su };
+  if (st.yield != null) material.yield = st.yield * su;
+  if (st.density != null) material.density = st.density;
+  return { section: { width: st.width * Ls, thickness: st.thickness * Ls }, material };
+}
+
 const arr = (a) => (a == null ? [] : Array.from(a));
 const poseNd = (p, Ls) => (p ? { x: p.x / Ls, y: p.y / Ls, angle: p.angle } : null);
 
@@ -83,11 +111,23 @@ const poseNd = (p, Ls) => (p ? { x: p.x / Ls, y: p.y / Ls, angle: p.angle } : nu
 export function resultToNondim(sys, r) {
   const Ls = sys.solverLength;
   const cu = complianceUnit(sys);
+  const su = stressUnit(sys);
+  const mu = momentUnit(sys);
   const segments = (r.segments ?? []).map((s) => ({
     kind: s.kind ?? 'flexure',
     start: poseNd(s.start, Ls),
     end: poseNd(s.end, Ls),
     shape: { x: arr(s.shape?.x).map((v) => v / Ls), y: arr(s.shape?.y).map((v) => v / Ls) },
+    // bending along a flexure (stress only for a flexure given by section and material)
+    stress: s.stress ? { max: s.stress.max / su, at: s.stress.at / Ls, safety_factor: s.stress.safety_factor ?? null } : null,
+    profile: s.profile
+      ? {
+          s: arr(s.profile.s).map((v) => v / Ls),
+          curvature: arr(s.profile.curvature).map((v) => v * Ls),
+          moment: arr(s.profile.moment).map((v) => v / mu),
+          stress: s.profile.stress ? arr(s.profile.stress).map((v) => v / su) : null,
+        }
+      : null,
   }));
   const probes = (r.probes ?? []).map((p) => ({
     position: p.position ? [p.position[0] / Ls, p.position[1] / Ls] : null,

@@ -165,7 +165,7 @@ export function exportJsonData() {
     formatVersion: 1,
     ...meta,
     note: 'scenario and results are in the solver units of the chosen system (non-dimensional: L = EI = 1; steel: m, N, N·m); curves in the units shown',
-    scenario: mechToSolver(state.sys, mm, 'exact', undefined, []),
+    scenario: mechToSolver(state.sys, mm, 'exact', undefined, [], ui().stiffness),
     results,
     curves: cv ? { pad: cv.labels.pad, x: cv.labels.x, lengthUnit: state.sys.length.unit, complianceUnit: state.sys.compliance.unit, lambda: cv.lambdas, load: cv.curves.x, models: cv.curves.models } : null,
   };

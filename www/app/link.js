@@ -29,7 +29,7 @@ export function getUiState() {
 export function setUiState(u, seed = null) {
   const d = defaultUi();
   const { mech: mm } = M.normaliseMech(u.mech ?? d.mech);
-  const next = { ...d, ...u, mech: mm, visible: { ...d.visible, ...(u.visible ?? {}) }, plots: { ...d.plots, ...(u.plots ?? {}) } };
+  const next = { ...d, ...u, mech: mm, visible: { ...d.visible, ...(u.visible ?? {}) }, plots: { ...d.plots, ...(u.plots ?? {}) }, stiffness: { ...d.stiffness, ...(u.stiffness ?? {}) } };
   if (!SYSTEMS[next.units]) next.units = 'nondim';
   // a drag or a typed value in progress belongs to the old state
   state.drag = null;

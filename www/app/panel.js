@@ -11,6 +11,8 @@ import { padName, selectedLoadValues } from './pads.js';
 import { probeLabels, renderBadges } from './picture.js';
 import { renderPlots, requestSweep, sweep } from './plots.js';
 import { LOAD_KEYS, PANEL_DRAG_INTERVAL_MS, interacting, mech, rt, state, stats, ui } from './state.js';
+import { renderStiffness } from './materials.js';
+import { renderStressTable } from './stress.js';
 import * as M from '../mechanism.js';
 
 /**
@@ -144,10 +146,12 @@ export function renderPanel({ lazy = false, light = false } = {}) {
   const tIn = $('in-tension');
   setAttr(tIn, 'aria-invalid', tIn.dataset.parseError === '1' || errPath === 'tendon.tension' ? 'true' : 'false');
   renderNotes();
+  renderStiffness();
   if (!skipTables) {
     renderTipTable($('table-body'), { sys, models: state.models, visible: ui().visible });
     const mm = state.shownMech ?? mech();
     renderComplianceTable($('compliance-body'), { sys, models: state.models, visible: ui().visible, probeLabels: probeLabels(mm) });
+    renderStressTable();
   }
   renderBadges();
   if (!lazy) renderPresetsPressed(); // a drag changes no preset button

@@ -8,6 +8,7 @@ import { pictureSegments } from './frame.js';
 import { scheduleHash } from './link.js';
 import { isTip, padName, pointText } from './pads.js';
 import { mech, rt, state, ui } from './state.js';
+import { renderStress, yieldBadges } from './stress.js';
 import * as M from '../mechanism.js';
 
 // ---------------------------------------------------------------- rendering
@@ -68,6 +69,7 @@ export function render() {
     labelsDue: rt.labelsDue,
   });
   rt.labelsDue = false;
+  renderStress();
   scheduleHash();
 }
 
@@ -86,6 +88,7 @@ export function renderBadges() {
     else if (e.nd.stable === false) out.push(`<span class="badge bad">⚠ ${m.short}: unstable equilibrium</span>`);
     else if (m.id !== 'exact' && otherBranch(e.nd, state.models.exact?.nd)) out.push(`<span class="badge bad" data-testid="branch-${m.id}">≠ ${m.short}: on another branch than exact</span>`);
   }
+  if (!state.error?.whole) out.push(...yieldBadges());
   const ex = state.models.exact;
   if (ex?.nd && !ex.stale && ex.nd.stable !== false) out.unshift('<span class="badge good">exact: stable</span>');
   const html = out.join('');

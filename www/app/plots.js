@@ -1,12 +1,13 @@
 // @ts-check
 // The load sweep (a worker: sweep.js) and its three plots (sweep-plots.js), loaded after the
 // first picture.
-import { $ } from '../dom.js';
+import { $, setText } from '../dom.js';
 import { MODELS } from '../models.js';
 import { mechToSolver, toDisplay } from '../units.js';
 import { padName } from './pads.js';
 import { visibleNow } from './panel.js';
 import { PANEL_DRAG_INTERVAL_MS, PLOTS_DRAG_INTERVAL_MS, PLOTS_ON, interacting, rt, state, stats, ui } from './state.js';
+import { renderStressTable } from './stress.js';
 import * as M from '../mechanism.js';
 
 // ---------------------------------------------------------------- load sweep and its plots
@@ -96,13 +97,13 @@ export function requestSweep() {
   const pads = M.padList(mm).map((p) => ({ segment: p.point.segment, at: [...p.point.at] }));
   const models = MODELS.filter((m) => m.id === 'exact' || ui().visible[m.id]);
   const { lambdas, i0 } = lambdaGrid();
-  const key = JSON.stringify([sys.id, mm, lambdas.length, models.map((m) => m.id), ui().modelOptions]);
+  const key = JSON.stringify([sys.id, mm, lambdas.length, models.map((m) => m.id), ui().modelOptions, ui().stiffness]);
   const jobs = models.map((m) => {
     const e = state.models[m.id];
     const ok = e?.raw && !e.stale && !e.outdated;
     return {
       id: m.id,
-      scenario: mechToSolver(sys, { ...mm, probes: pads }, m.id, m.options),
+      scenario: mechToSolver(sys, { ...mm, probes: pads }, m.id, m.options, [], ui().stiffness),
       seed: ok ? { model: e.raw.model, state: e.raw.state } : undefined,
     };
   });
@@ -314,6 +315,8 @@ export function renderPlots() {
       visible: ui().visible,
       emptyText,
     });
+    setText($('stress-yield-unit'), cv?.labels ? `[${cv.labels.x}]` : '');
+    renderStressTable();
     const lm = ui().plots.lambdaMax;
     $('sweep-desc').textContent = `(the loads on screen${mm?.tendon ? ' and the tendon tension' : ''} × λ, λ from 0 to ${lm}; ◆● = now)`;
     const sel = $('sweep-max');

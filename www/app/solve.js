@@ -43,7 +43,7 @@ export function startSolve() {
     const warm = !cold && e?.raw && e.key === key && !e.outdated;
     return {
       id: m.id,
-      scenario: mechToSolver(sys, mm, m.id, m.options, extra),
+      scenario: mechToSolver(sys, mm, m.id, m.options, extra, ui().stiffness),
       previous: warm ? { model: e.raw.model, state: e.raw.state } : seed?.[m.id] ? { model: m.id, state: { q: seed[m.id] } } : undefined,
       critical: m.id === 'exact',
     };

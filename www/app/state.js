@@ -5,7 +5,7 @@
 import { MODELS } from '../models.js';
 import { DEFAULT_PRESET, presetById } from '../presets.js';
 import { storedTheme } from '../theme.js';
-import { SYSTEMS } from '../units.js';
+import { SYSTEMS, stressUnit } from '../units.js';
 import * as M from '../mechanism.js';
 
 /**
@@ -26,6 +26,19 @@ import * as M from '../mechanism.js';
  * @property {{ open: boolean, lambdaMax: number }} plots
  * @property {{ scm: { modes: number }, fem: { elements: number } }} modelOptions  SCM modes, FEM elements
  * @property {string} ellipses  'true' (true scale) | 'sqrt' (square-root scale) | 'off'
+ * @property {Stiffness} stiffness  every flexure's EI from the editor, or from a section and material
+ * @property {boolean} stressColour  colour the shapes by bending stress
+ * @property {number} profileFlexure  the flexure of the curvature / moment / stress plot
+ */
+/**
+ * @typedef {object} Stiffness  non-dimensional (lengths in L, stresses in EI/L⁴ of the reference)
+ * @property {'ei' | 'section'} from
+ * @property {number} width
+ * @property {number} thickness
+ * @property {string} material  a key of materials() or 'custom'
+ * @property {number} E
+ * @property {number | null} yield
+ * @property {number | null} density  kg/m³ (as given)
  */
 /**
  * @typedef {object} ModelEntry  one model's last result
@@ -72,6 +85,17 @@ export const MODEL_SETTINGS = {
 export const INPUT_QUANTITY = { fx: 'force', fy: 'force', m: 'moment' };
 export const SOLVE_TIMEOUT_MS = 5000;
 
+/** The Steel system's stress unit (EI/L⁴ of paper 002's flexure) in Pa: materials in SI -> the page's. */
+export const SI_STRESS = stressUnit(SYSTEMS.steel);
+/**
+ * The default section and material: paper 002's flexure (30 × 0.4 mm, stainless 301), which is
+ * the reference flexure of both unit systems (EI = 1, L = 1 non-dimensional).
+ * @returns {Stiffness}
+ */
+export const defaultStiffness = () => ({
+  from: 'ei', width: 1, thickness: 0.4 / 30, material: 'steel301', E: 193e9 / SI_STRESS, yield: 965e6 / SI_STRESS, density: 7880,
+});
+
 /**
  * The whole UI state, serialisable (JSON): what a URL hash would hold. Everything else in
  * `state` is derived or transient (results, drags, errors).
@@ -95,6 +119,9 @@ export function defaultUi() {
     plots: { open: true, lambdaMax: 1.5 }, // load sweep: λ ∈ [0, lambdaMax] times the current loads
     modelOptions: { scm: { modes: 3 }, fem: { elements: 16 } }, // the SCM and FEM variants solved
     ellipses: 'true', // compliance ellipses: 'true' scale | 'sqrt' scale | 'off'
+    stiffness: defaultStiffness(), // EI from the editor ('ei') or from a section and material
+    stressColour: false, // the shapes coloured by bending stress
+    profileFlexure: 0, // the flexure of the plot along s
   };
 }
 
