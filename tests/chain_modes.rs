@@ -113,8 +113,8 @@ fn unloaded_cantilever_converges_to_euler_bernoulli() {
         fem.push(e);
     }
     for w in fem.windows(2) {
-        for k in 0..2 {
-            let order = (w[0][k] / w[1][k]).log2();
+        for (k, (a, b)) in w[0].iter().zip(&w[1]).enumerate() {
+            let order = (a / b).log2();
             println!("FEM order (mode {}): {order:.3}", k + 1);
             assert!((order - 2.0).abs() < 0.15, "{fem:?}");
         }

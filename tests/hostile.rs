@@ -32,11 +32,14 @@ fn number() -> impl Strategy<Value = f64> {
 
 fn segment() -> impl Strategy<Value = Segment> {
     prop_oneof![
-        (number(), number()).prop_map(|(length, ei)| Segment::Flexure {
-            length,
-            ei: Some(ei),
-            section: None,
-            material: None,
+        (number(), number(), prop::option::of(number())).prop_map(|(length, ei, mass)| {
+            Segment::Flexure {
+                length,
+                ei: Some(ei),
+                section: None,
+                material: None,
+                mass_per_length: mass,
+            }
         }),
         (number(), number()).prop_map(|(length, angle)| Segment::Rigid { length, angle }),
     ]
@@ -99,6 +102,17 @@ proptest! {
                 prop_assert_eq!(r.segments.len(), s.segments.len());
                 if r.status == "converged" {
                     prop_assert!(r.tip.x.is_finite() && r.tip.y.is_finite() && r.tip.angle.is_finite(), "converged with {:?}", r.tip);
+                    // its modes (warm from the solve): finite, positive, ascending, or none
+                    // with a reason, or an error naming a segment's mass (exact model)
+                    let v = s.validate().unwrap();
+                    match v.modes(&Default::default(), Some(&r.state.q)) {
+                        Ok(m) => {
+                            prop_assert!(m.frequencies.iter().all(|f| f.is_finite() && *f > 0.0), "{:?}", m.frequencies);
+                            prop_assert!(m.frequencies.windows(2).all(|w| w[0] <= w[1]));
+                            prop_assert!(!m.frequencies.is_empty() || m.message.is_some());
+                        }
+                        Err(e) => prop_assert!(e.to_string().starts_with("segments["), "{}", e),
+                    }
                 }
             }
             Err(e) => {

@@ -71,15 +71,14 @@ pub fn mass_matrix(sol: &GraphSolution, inertia: &[BodyInertia]) -> DMatrix<f64>
     m
 }
 
+/// Frequencies with their vectors φ, and whether the stiffness has a negative direction.
+pub(crate) type Spectrum = (Vec<(f64, DVector<f64>)>, bool);
+
 /// The lowest modes of K φ = ω² M φ given the compliance C = K⁻¹ and the mass matrix M (both
 /// symmetric, same coordinates): frequencies (ascending) with their vectors φ, at most
 /// `count`, and whether C has a negative eigenvalue (negative stiffness). Directions with
 /// μ = 1/ω² ≤ 0 relative to the largest are left out. `None` when M is zero.
-pub(crate) fn spectrum(
-    c: &DMatrix<f64>,
-    m: &DMatrix<f64>,
-    count: usize,
-) -> Option<(Vec<(f64, DVector<f64>)>, bool)> {
+pub(crate) fn spectrum(c: &DMatrix<f64>, m: &DMatrix<f64>, count: usize) -> Option<Spectrum> {
     let me = m.clone().symmetric_eigen();
     let mmax = me.eigenvalues.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     if mmax == 0.0 {

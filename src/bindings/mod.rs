@@ -181,26 +181,31 @@ pub fn solve(scenario: JsValue, previous: JsValue) -> Result<JsValue, JsValue> {
         return solve_mechanism(scenario, previous);
     }
     let validated = validate(scenario)?;
-    let warm = if previous.is_undefined() || previous.is_null() {
-        None
-    } else {
-        let (model, q) = match codec::previous_fast(&previous) {
-            Some((model, q)) => (model.map(str::to_string), q),
-            None => {
-                let p: Previous = from_js(
-                    slim(&previous, &["model", "state"], "previous")?,
-                    "previous",
-                )?;
-                (p.model, p.state.map(|s| s.q))
-            }
-        };
-        q.filter(|_| {
-            model
-                .as_deref()
-                .is_none_or(|m| m == validated.model().name())
-        })
-    };
+    let warm = chain_previous(&previous, &validated)?;
     result_to_js(validated.solve(warm.as_deref())).map_err(JsValue::from)
+}
+
+/// A chain's warm start from `previous`: its `state.q` when it is a result of the same model.
+fn chain_previous(
+    previous: &JsValue,
+    validated: &crate::scenario::Validated,
+) -> Result<Option<Vec<f64>>, JsValue> {
+    if previous.is_undefined() || previous.is_null() {
+        return Ok(None);
+    }
+    let (model, q) = match codec::previous_fast(previous) {
+        Some((model, q)) => (model.map(str::to_string), q),
+        None => {
+            let p: Previous =
+                from_js(slim(previous, &["model", "state"], "previous")?, "previous")?;
+            (p.model, p.state.map(|s| s.q))
+        }
+    };
+    Ok(q.filter(|_| {
+        model
+            .as_deref()
+            .is_none_or(|m| m == validated.model().name())
+    }))
 }
 
 /// A mechanism scenario: an object with `flexures` and no `segments`.
@@ -287,27 +292,32 @@ pub fn equilibria(
     to_js(&r)
 }
 
-/// Natural frequencies and mode shapes of a mechanism (`bodies` with `mass`, `inertia`,
-/// `com`; massless flexures) about the equilibrium `solve` finds: `{status, message, stable,
-/// frequencies, modes: [{frequency, shape: {bodies: [{x, y, angle}]}}]}`. `options.count`
-/// (1…64, default 6); `previous` warm-starts the equilibrium as in `solve`.
+/// Natural frequencies and mode shapes about the equilibrium `solve` finds, of a mechanism
+/// (`bodies` with `mass`, `inertia`, `com`; massless flexures) or of a chain whose flexures
+/// carry their own mass (`mass_per_length`, or `material.density` with a `section`; models
+/// scm, cc, fem, prb, prb3r): `{status, message, stable, frequencies, modes: [{frequency,
+/// shape: {bodies: [{x, y, angle}], segments: [{x, y}]}}]}`. `options.count` (1…64, default
+/// 6); `previous` warm-starts the equilibrium as in `solve`.
 #[wasm_bindgen(unchecked_return_type = "ModesResult")]
 pub fn modes(
-    #[wasm_bindgen(unchecked_param_type = "MechanismScenario")] scenario: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Scenario | MechanismScenario")] scenario: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "ModesOptions | null")] options: JsValue,
     #[wasm_bindgen(
         unchecked_optional_param_type = "{ model?: string | null; state?: State | null } | null"
     )]
     previous: JsValue,
 ) -> Result<JsValue, JsValue> {
+    let opts: crate::scenario::modes::ModesOptions = self::options(options)?;
     if !is_mechanism(&scenario) {
-        return Err(field_error(
-            "scenario: modes takes a mechanism (bodies with mass, flexures); a chain of segments has no masses yet",
-        ));
+        let v = validate(scenario)?;
+        let warm = chain_previous(&previous, &v)?;
+        let r = v
+            .modes(&opts, warm.as_deref())
+            .map_err(|e| field_error(&e.to_string()))?;
+        return to_js(&r);
     }
     let s: crate::scenario::MechanismScenario = from_js(scenario, "")?;
     let v = s.validate().map_err(|e| field_error(&e.to_string()))?;
-    let opts: crate::scenario::modes::ModesOptions = self::options(options)?;
     let warm = mechanism_previous(&previous, &v)?.map(|(q, _)| q);
     let r = v
         .modes(&opts, warm.as_deref())
