@@ -28,6 +28,7 @@ import { wireHandles } from './app/handles.js';
 import { announce, edit, wireLoadInputs, wireTendon } from './app/inputs.js';
 import { copyLink, getUiState, restoreFromHash, scheduleHash, setUiState, writeHash } from './app/link.js';
 import { loadMaterials, wireStiffness } from './app/materials.js';
+import { wireProfile } from './app/profile-plot.js';
 import { wireStress } from './app/stress.js';
 import { observeVisibility, renderPanel } from './app/panel.js';
 import { render } from './app/picture.js';
@@ -72,6 +73,7 @@ async function main() {
   wirePresentation();
   wireStiffness();
   wireStress();
+  wireProfile();
   applyTheme(ui().theme, { remember: false });
   rt.themeSelect = wireThemeSelect($('theme'), (t) => {
     ui().theme = t;

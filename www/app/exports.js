@@ -7,6 +7,7 @@ import { mechToSolver, toDisplay } from '../units.js';
 import { copyLink, getUiState, linkMessage, restoreFromHash, scheduleHash, writeHash } from './link.js';
 import { panel, renderPanel } from './panel.js';
 import { plotCurves, renderPlots, requestSweep } from './plots.js';
+import { profileSections } from './profile-plot.js';
 import { mech, rt, state, ui } from './state.js';
 
 // ---------------------------------------------------------------- exports
@@ -134,6 +135,7 @@ export function exportTables() {
       rows,
     });
   }
+  sections.push(...profileSections());
   sections.push({ title: 'Shapes (points along each segment)', header: ['model', 'segment', 'kind', 'i', `x [${lu}]`, `y [${lu}]`], rows: shapes });
   return sections;
 }

@@ -12,6 +12,7 @@ import { probeLabels, renderBadges } from './picture.js';
 import { renderPlots, requestSweep, sweep } from './plots.js';
 import { LOAD_KEYS, PANEL_DRAG_INTERVAL_MS, interacting, mech, rt, state, stats, ui } from './state.js';
 import { renderStiffness } from './materials.js';
+import { renderProfile } from './profile-plot.js';
 import { renderStressTable } from './stress.js';
 import * as M from '../mechanism.js';
 
@@ -152,6 +153,7 @@ export function renderPanel({ lazy = false, light = false } = {}) {
     const mm = state.shownMech ?? mech();
     renderComplianceTable($('compliance-body'), { sys, models: state.models, visible: ui().visible, probeLabels: probeLabels(mm) });
     renderStressTable();
+    renderProfile();
   }
   renderBadges();
   if (!lazy) renderPresetsPressed(); // a drag changes no preset button

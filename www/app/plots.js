@@ -315,7 +315,7 @@ export function renderPlots() {
       visible: ui().visible,
       emptyText,
     });
-    setText($('stress-yield-unit'), cv?.labels ? `[${cv.labels.x}]` : '');
+    setText($('stress-yield-unit'), cv?.labels ? `(${cv.labels.x})` : '');
     renderStressTable();
     const lm = ui().plots.lambdaMax;
     $('sweep-desc').textContent = `(the loads on screen${mm?.tendon ? ' and the tendon tension' : ''} × λ, λ from 0 to ${lm}; ◆● = now)`;
