@@ -78,6 +78,11 @@ export type Segment = {
      * Material (with `section`, instead of `ei`).
      */
     material?: MaterialIn,
+    /**
+     * Mass per unit length (mass/length, e.g. kg/m), for `modes` with the discretised
+     * models; or give `material.density` with a `section` (μ = ρ w t).
+     */
+    mass_per_length?: number,
   }
 } | {
   "rigid": {
@@ -725,10 +730,15 @@ export type ModeResult = {
 
 export type ModeShape = {
   /**
-   * Each body's motion, scaled so the largest component (angles times the longest
-   * flexure's length) is 1.
+   * A mechanism's bodies' motion, scaled so the largest component (angles times the
+   * longest flexure's length) is 1 (empty for a chain).
    */
   bodies: Array<BodyMotion>,
+  /**
+   * A chain's segments' motion: δx, δy at the points of the solution's
+   * `segments[i].shape`, scaled so that the largest |δp| is 1 (empty for a mechanism).
+   */
+  segments: Array<Shape>,
 };
 
 export type BodyMotion = {

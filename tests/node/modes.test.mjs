@@ -11,7 +11,7 @@ const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '.
 const pkgDir = path.join(root, 'www', 'pkg');
 const flexlab = await import(pathToFileURL(path.join(pkgDir, 'flexlab.js')).href);
 flexlab.initSync({ module: fs.readFileSync(path.join(pkgDir, 'flexlab_bg.wasm')) });
-const { modes, rigModes, rigDefaults } = flexlab;
+const { modes, rigModes, rigDefaults, solve } = flexlab;
 
 const L = 2, EI = 3, m = 0.7, J = 0.05;
 /** A cantilever of length L leaving the ground at angle a, a tip body of mass m and inertia J. */
@@ -67,8 +67,53 @@ test('modes: errors name the field', () => {
   const bad = tipBody(0);
   bad.bodies[0].mass = -1;
   assert.equal(field(() => modes(bad)), 'bodies[0].mass');
-  assert.equal(field(() => modes({ segments: [{ flexure: { length: 1, ei: 1 } }] })), 'scenario');
+  // a chain: the exact model's flexures are massless, so a flexure mass is an error there
+  const massive = { segments: [{ flexure: { length: 1, ei: 1, mass_per_length: 1 } }] };
+  assert.equal(field(() => modes(massive)), 'segments[0].flexure.mass_per_length');
+  assert.equal(field(() => modes({ ...massive, model: 'scm', segments: [{ flexure: { length: 1, ei: 1, mass_per_length: -1 } }] })), 'segments[0].flexure.mass_per_length');
   assert.equal(field(() => modes(tipBody(0, { gravity: [0, NaN] }))), 'gravity[1]');
+});
+
+test('a chain with its flexures\' own mass: the Euler–Bernoulli cantilever (β₁L = 1.875104, β₂L = 4.694091), falling to zero frequency at buckling', () => {
+  const beta = [1.875104068711961, 4.694091132974174];
+  const eb = beta.map((b) => (b * b) / (2 * Math.PI));
+  const beam = (fx) => ({
+    model: 'scm',
+    options: { modes: 9 },
+    segments: [{ flexure: { length: 1, ei: 1, mass_per_length: 1 } }],
+    loads: [{ segment: 0, force: [fx, 0] }],
+  });
+  const s = beam(0);
+  const r = modes(s, { count: 2 }, solve(s));
+  assert.equal(r.status, 'converged', r.message);
+  assert.ok(r.stable);
+  for (let i = 0; i < 2; i++) assert.ok(Math.abs(r.frequencies[i] / eb[i] - 1) < 1e-8, `${r.frequencies[i]} vs ${eb[i]}`);
+  // the first mode's shape: at the points of solve's shape, the base fixed, the tip moving most
+  const shape = r.modes[0].shape.segments[0];
+  assert.equal(shape.x.length, solve(s).segments[0].shape.x.length);
+  assert.equal(shape.y[0], 0);
+  assert.ok(Math.abs(shape.y.at(-1) - 1) < 1e-9);
+  assert.deepEqual(r.modes[0].shape.bodies, []);
+  // FEM-32 is within its second-order error; compression softens, towards zero at π²/4
+  const fem = modes({ ...s, model: 'fem', options: { elements: 32 } }, { count: 1 });
+  assert.ok(Math.abs(fem.frequencies[0] / eb[0] - 1) < 3e-4, String(fem.frequencies));
+  const pcr = Math.PI ** 2 / 4;
+  const f = [0.5, 0.9, 0.99].map((k) => modes(beam(-k * pcr), { count: 1 }).frequencies[0]);
+  assert.ok(f[0] < eb[0] && f[1] < f[0] && f[2] < f[1] && f[2] < 0.11 * eb[0], String(f));
+  // a section and a density instead of mass_per_length: μ = ρ w t
+  const steel = {
+    model: 'fem',
+    options: { elements: 16 },
+    segments: [{ flexure: { length: 0.05, section: { width: 0.03, thickness: 4e-4 }, material: { E: 193e9, density: 7880 } } }],
+  };
+  const hz = modes(steel, { count: 1 }).frequencies[0];
+  const mu = 7880 * 0.03 * 4e-4, ei = (193e9 * 0.03 * 4e-4 ** 3) / 12;
+  const want = eb[0] * Math.sqrt(ei / (mu * 0.05 ** 4));
+  assert.ok(Math.abs(hz / want - 1) < 2e-3, `${hz} Hz vs ${want} Hz`);
+  // no mass at all: no frequencies and a reason
+  const none = modes({ model: 'fem', segments: [{ flexure: { length: 1, ei: 1 } }] });
+  assert.deepEqual(none.frequencies, []);
+  assert.match(none.message ?? '', /no flexure has mass/);
 });
 
 test('rigModes: the rig with its rods locked, the same frequencies as the native linearisation (paper 002 §6: 13–14 Hz measured)', () => {
