@@ -19,6 +19,7 @@ export let MATERIALS = [];
 /** The fields: key of ui.stiffness -> its display quantity (null: shown as given). */
 const FIELDS = { width: 'length', thickness: 'length', E: 'modulus', yield: 'stress', density: null };
 const OPTIONAL = new Set(['yield', 'density']);
+const NAMES = { width: 'width w', thickness: 'thickness t', E: 'modulus E', yield: 'yield stress σy', density: 'density ρ' };
 
 /** Load the presets (the package in the page, from the compiled module) and fill the select. */
 export async function loadMaterials() {
@@ -79,7 +80,12 @@ export function renderStiffness() {
     const bad = inp.dataset.parseError === '1';
     setAttr(inp, 'aria-invalid', bad || errKey === k ? 'true' : 'false');
     if (bad) msgs.push(`${inp.dataset.label ?? k} = “${inp.value.trim()}” is not a number; the last valid value is used.`);
-    else if (errKey === k) msgs.push(plainError(state.error.text).replace(/^segments\[\d+\]\.flexure\./, ''));
+    else if (errKey === k) {
+      // the solver's words, its number (solver units) replaced by the value as entered
+      const what = plainError(state.error.text).replace(/,?\s*got\s+\S+\s*$/, '');
+      const unit = FIELDS[k] ? sys[FIELDS[k]].unit : 'kg/m³';
+      msgs.push(`${NAMES[k]}: ${what} (entered ${fieldText(k)} ${unit}).`);
+    }
   }
   setText($('stiff-msg'), msgs.join(' '));
   setProp($('stiff-msg'), 'hidden', !msgs.length);
@@ -119,6 +125,8 @@ export function wireStiffness() {
   const sel = /** @type {HTMLSelectElement} */ ($('material'));
   sel.addEventListener('change', () => {
     const m = materialByKey(sel.value);
+    // (a preset replaces what is being typed)
+    for (const k of Object.keys(FIELDS)) delete $(`in-${k}`).dataset.editing;
     setStiffness(m ? { material: m.key, ...presetValues(m) } : { material: 'custom' });
   });
   for (const [k, q] of Object.entries(FIELDS)) {

@@ -60,15 +60,17 @@ export function renderProfile() {
   });
 }
 
+/** The flexure shown: the one chosen, or the last there is (the choice is kept for a link). @param {number} n */
+const shownFlexure = (n) => Math.max(0, Math.min(ui().profileFlexure, n - 1));
+
 function renderSelect(n) {
   const sel = /** @type {HTMLSelectElement} */ ($('profile-flexure'));
-  if (ui().profileFlexure >= n) ui().profileFlexure = Math.max(0, n - 1);
   const html = Array.from({ length: n }, (_, i) => `<option value="${i}">flexure ${i + 1}${i === 0 ? ' (at the base)' : ''}</option>`).join('');
   if (sel.dataset.html !== html) {
     sel.innerHTML = html;
     sel.dataset.html = html;
   }
-  setProp(sel, 'value', String(ui().profileFlexure));
+  setProp(sel, 'value', String(shownFlexure(n)));
   setProp($('profile-flexure-field'), 'hidden', n <= 1);
 }
 
@@ -77,7 +79,7 @@ function draw() {
   const mm = state.shownMech;
   const n = mm ? mm.segments.filter((s) => s.flexure).length : 0;
   renderSelect(n);
-  const k = ui().profileFlexure;
+  const k = shownFlexure(n);
   const data = profileData(k);
   const lu = sys.length.unit;
   const series = (key) =>

@@ -183,9 +183,12 @@ function renderLegend(scale) {
     `<span class="stress-legend-title">${label}</span>` +
     `<span class="stress-bar-wrap"><span class="stress-bar" style="background: ${grad}"></span>` +
     (yieldAt != null ? `<span class="stress-yield" style="left: ${yieldAt}%" title="yield"></span>` : '') +
-    `<span class="stress-ticks">${ticks.map((t, i) => `<span style="left: ${(t / scale.top) * 100}%">${sig(t, 3)}${scale.ratio && t === 1 ? ' = yield' : ''}</span>`).join('')}</span></span>`;
+    `<span class="stress-ticks">${ticks.map((t, i) => `<span style="left: ${(t / scale.top) * 100}%">${tickText(t)}${scale.ratio && t === 1 ? ' = yield' : ''}</span>`).join('')}</span></span>`;
   box.setAttribute('aria-label', `Stress colour scale: ${plainLabel(scale)} from 0 to ${sig(scale.top, 3)}, dark blue to yellow`);
 }
+
+/** @param {number} t */
+const tickText = (t) => (t !== 0 && (t >= 1e5 || t < 1e-3) ? t.toExponential(1).replace('e+', 'e') : String(Number(t.toPrecision(3))));
 
 const plainLabel = (scale) => (scale.ratio ? '|σ|/σy' : `|σ| in ${state.sys.stress.unit}`);
 
