@@ -13,4 +13,6 @@ command -v node >/dev/null 2>&1 || die "node not found; run scripts/setup.sh"
 
 export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner
 echo "test-wasm: toolchain $WASM_MODE ($(rustc --version)), runner $(wasm-bindgen-test-runner --version), node $(node --version)"
-exec cargo test --target wasm32-unknown-unknown "${WASM_CARGO_ARGS[@]}" --lib --tests "$@"
+# One binary for tests/ (tests/wasm.rs includes every file that runs here): each test binary
+# costs a full link and a wasm-bindgen pass.
+exec cargo test --target wasm32-unknown-unknown "${WASM_CARGO_ARGS[@]}" --lib --test wasm "$@"

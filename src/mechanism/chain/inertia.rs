@@ -13,10 +13,8 @@ use super::kinematics::identity_jet;
 use super::{Chain, Link};
 use crate::math::jet::PoseJet;
 use crate::math::pose::rotate;
+use crate::mechanism::mass::{gram, local_motion, mass_rows, smooth};
 use crate::models::generalised::Discretisation;
-
-/// Step of the central differences of a flexure's local shape, relative to 1 + |qᵢ|.
-const STEP: f64 = 1e-6;
 
 /// World points of every segment's centre line and their motion: for each segment, the
 /// points and a (2 × points) × (stacked coordinates) matrix ∂p/∂q (rows x, y per point).
@@ -56,27 +54,15 @@ impl Chain {
             let pose = crate::math::pose::Pose::new(sx, sy, sa);
             let (points, own) = match link {
                 Link::Flexure(f) => {
-                    let l = f.length();
                     let o = e * nd;
                     e += 1;
-                    let qe = &q[o..o + nd];
-                    let pts: Vec<[f64; 2]> = local(qe)
-                        .iter()
-                        .map(|p| pose.transform([p[0] * l, p[1] * l]))
-                        .collect();
-                    // own coordinates: R(start angle) · L · ∂(local)/∂q_e
+                    // own coordinates: R(start angle) · ∂(local)/∂q_e
+                    let (loc, dl) = local_motion(local, &q[o..o + nd], f.length());
+                    let pts: Vec<[f64; 2]> = loc.iter().map(|p| pose.transform(*p)).collect();
                     let mut own = DMatrix::zeros(2 * pts.len(), n);
-                    let mut qp = qe.to_vec();
-                    for j in 0..nd {
-                        let h = STEP * (1.0 + qe[j].abs());
-                        qp[j] = qe[j] + h;
-                        let plus = local(&qp);
-                        qp[j] = qe[j] - h;
-                        let minus = local(&qp);
-                        qp[j] = qe[j];
-                        for (k, (a, b)) in plus.iter().zip(&minus).enumerate().take(pts.len()) {
-                            let dl = [l * (a[0] - b[0]) / (2.0 * h), l * (a[1] - b[1]) / (2.0 * h)];
-                            let w = rotate(sa, dl);
+                    for k in 0..pts.len() {
+                        for j in 0..nd {
+                            let w = rotate(sa, [dl[(2 * k, j)], dl[(2 * k + 1, j)]]);
                             own[(2 * k, o + j)] = w[0];
                             own[(2 * k + 1, o + j)] = w[1];
                         }
@@ -104,57 +90,21 @@ impl Chain {
 
     /// The mass matrix M(q) of the flexures' distributed mass, `mass_per_length[i]` for
     /// segment i (0 for a massless one; rigid links' entries are ignored), integrated at the
-    /// model's [`Discretisation::mass_points`]: M = Aᵀ A with A's rows √w ∂p/∂q (Simpson) or,
-    /// per straight rigid link between points a and b of length ℓ, √ℓ (∂a + ∂b)/2 and
-    /// √(ℓ/12) (∂b − ∂a) — ∫|v|² ds = ℓ |v_mid|² + ℓ/12 |v_b − v_a|², exact for a rigid bar.
+    /// model's [`Discretisation::mass_points`] ([`mass_rows`]).
     pub fn mass_matrix(
         &self,
         d: &dyn Discretisation,
         q: &[f64],
         mass_per_length: &[f64],
     ) -> DMatrix<f64> {
-        let n = q.len();
-        let smooth = d.mass_points(&vec![0.0; d.dofs()]).1;
+        let smooth = smooth(d);
         let motion = self.point_motion(d, q, &|qe| d.mass_points(qe).0);
-        let mut rows: Vec<Vec<f64>> = Vec::new();
+        let mut rows = Vec::new();
         for ((link, (pts, jac)), mu) in self.links.iter().zip(&motion).zip(mass_per_length) {
-            let Link::Flexure(f) = link else { continue };
-            if *mu <= 0.0 || pts.len() < 2 {
-                continue;
-            }
-            let row = |k: usize, r: usize| jac.row(2 * k + r);
-            if smooth {
-                let m = pts.len() - 1;
-                let h = f.length() / m as f64;
-                for k in 0..=m {
-                    let w = h / 3.0
-                        * if k == 0 || k == m {
-                            1.0
-                        } else if k % 2 == 1 {
-                            4.0
-                        } else {
-                            2.0
-                        };
-                    let s = (mu * w).sqrt();
-                    for r in 0..2 {
-                        rows.push(row(k, r).iter().map(|v| s * v).collect());
-                    }
-                }
-            } else {
-                for k in 0..pts.len() - 1 {
-                    let l = ((pts[k + 1][0] - pts[k][0]).powi(2)
-                        + (pts[k + 1][1] - pts[k][1]).powi(2))
-                    .sqrt();
-                    let (sm, sd) = ((mu * l).sqrt(), (mu * l / 12.0).sqrt());
-                    for r in 0..2 {
-                        let (a, b) = (row(k, r), row(k + 1, r));
-                        rows.push((0..n).map(|c| sm * 0.5 * (a[c] + b[c])).collect());
-                        rows.push((0..n).map(|c| sd * (b[c] - a[c])).collect());
-                    }
-                }
+            if let Link::Flexure(f) = link {
+                mass_rows(pts, jac, smooth, *mu, f.length(), &mut rows);
             }
         }
-        let a = DMatrix::from_fn(rows.len(), n, |r, c| rows[r][c]);
-        a.tr_mul(&a)
+        gram(&rows, q.len())
     }
 }
