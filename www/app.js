@@ -30,6 +30,7 @@ import { copyLink, getUiState, restoreFromHash, scheduleHash, setUiState, writeH
 import { loadMaterials, wireStiffness } from './app/materials.js';
 import { wireProfile } from './app/profile-plot.js';
 import { wireStress } from './app/stress.js';
+import { wireVibration } from './app/vibration.js';
 import { observeVisibility, renderPanel } from './app/panel.js';
 import { render } from './app/picture.js';
 import { ramping, startRamp, stopRamp, wirePresentation } from './app/present.js';
@@ -74,6 +75,7 @@ async function main() {
   wireStiffness();
   wireStress();
   wireProfile();
+  wireVibration();
   applyTheme(ui().theme, { remember: false });
   rt.themeSelect = wireThemeSelect($('theme'), (t) => {
     ui().theme = t;

@@ -150,6 +150,7 @@ export function sanitiseUi(obj, defaults, known) {
   }
   if ('stiffness' in obj) ui.stiffness = checkStiffness(obj.stiffness, defaults.stiffness);
   if ('stressColour' in obj) ui.stressColour = obj.stressColour === true;
+  if ('vibration' in obj) ui.vibration = obj.vibration === true;
   if ('profileFlexure' in obj) {
     if (!Number.isInteger(obj.profileFlexure) || obj.profileFlexure < 0 || obj.profileFlexure >= MAX_ITEMS) throw new Error('profileFlexure: must be a small integer ≥ 0');
     ui.profileFlexure = obj.profileFlexure;

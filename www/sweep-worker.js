@@ -6,7 +6,7 @@
 // at the next model boundary. No mechanics here beyond scaling the loads: the wasm `solve`.
 // The first message is { type: 'init', module }: the page's compiled WebAssembly.Module (the
 // wasm is fetched and compiled once per page, see wasm.js) or null (then fetched here).
-import init, { solve } from './pkg/flexlab.js';
+import init, { modes, solve } from './pkg/flexlab.js';
 
 let latest = 0;
 let ready = null;
@@ -69,7 +69,22 @@ function one(sc, prev) {
 }
 
 /**
- * job = { id, scenario, seed: {model, state} | undefined }; lambdas sorted, lambdas[i0] = 1.
+ * The natural frequencies about a solved point (job.modes = how many; the vibration panel):
+ * `modes` warm-started from that point's solve, so it finds the same equilibrium.
+ * @returns {{ freqs: number[], modesMessage: string | null } | { modesError: string, modesField: string | null }}
+ */
+function freqsAt(sc, r, count) {
+  try {
+    const m = modes(sc, { count }, { model: r.model, state: r.state });
+    return { freqs: Array.from(m.frequencies ?? []), modesMessage: m.message ?? null };
+  } catch (e) {
+    return { modesError: e?.message ?? String(e), modesField: e?.field ?? null };
+  }
+}
+
+/**
+ * job = { id, scenario, seed: {model, state} | undefined, modes: count | undefined }; lambdas
+ * sorted, lambdas[i0] = 1.
  * -> points[i] = { ok, lambda, ...slim } | { ok: false, lambda, error }. A direction stops after
  * two failures in a row (past a fold or a limit the model cannot follow): the rest are gaps.
  */
@@ -83,9 +98,10 @@ function sweepModel(job, lambdas, i0) {
         pts[i] = { ok: false, lambda: lambdas[i], error: 'not followed past the last failure' };
         continue;
       }
-      const o = one(scaled(job.scenario, lambdas[i]), prev);
+      const sc = scaled(job.scenario, lambdas[i]);
+      const o = one(sc, prev);
       if (o.ok) {
-        pts[i] = { ok: true, lambda: lambdas[i], ...slim(o.r) };
+        pts[i] = { ok: true, lambda: lambdas[i], ...slim(o.r), ...(job.modes ? freqsAt(sc, o.r, job.modes) : {}) };
         prev = { model: o.r.model, state: o.r.state };
         fails = 0;
       } else {

@@ -15,6 +15,9 @@ import { SI_STRESS, state, ui } from './state.js';
 
 /** The package's material presets (SI), once loaded. @type {Material[]} */
 export let MATERIALS = [];
+let pkgOk = false;
+/** Is the package initialised in the page (materials(), modes())? */
+export const pkgReady = () => pkgOk;
 
 /** The fields: key of ui.stiffness -> its display quantity (null: shown as given). */
 const FIELDS = { width: 'length', thickness: 'length', E: 'modulus', yield: 'stress', density: null };
@@ -25,6 +28,7 @@ const NAMES = { width: 'width w', thickness: 'thickness t', E: 'modulus E', yiel
 export async function loadMaterials() {
   try {
     await init({ module_or_path: (await wasmModule()) ?? undefined });
+    pkgOk = true;
     MATERIALS = /** @type {Material[]} */ (materials());
   } catch {
     MATERIALS = [];
@@ -37,7 +41,7 @@ export async function loadMaterials() {
     o.textContent = m.name;
     sel.append(o);
   }
-  renderStiffness();
+  renderPanel();
 }
 
 export const materialByKey = (key) => MATERIALS.find((m) => m.key === key) ?? null;

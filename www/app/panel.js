@@ -14,6 +14,7 @@ import { LOAD_KEYS, PANEL_DRAG_INTERVAL_MS, interacting, mech, rt, state, stats,
 import { renderStiffness } from './materials.js';
 import { renderProfile } from './profile-plot.js';
 import { renderStressTable } from './stress.js';
+import { renderVibration } from './vibration.js';
 import * as M from '../mechanism.js';
 
 /**
@@ -154,6 +155,7 @@ export function renderPanel({ lazy = false, light = false } = {}) {
     renderComplianceTable($('compliance-body'), { sys, models: state.models, visible: ui().visible, probeLabels: probeLabels(mm) });
     renderStressTable();
     renderProfile();
+    if (!lazy) renderVibration();
   }
   renderBadges();
   if (!lazy) renderPresetsPressed(); // a drag changes no preset button

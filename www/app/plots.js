@@ -8,6 +8,7 @@ import { padName } from './pads.js';
 import { visibleNow } from './panel.js';
 import { PANEL_DRAG_INTERVAL_MS, PLOTS_DRAG_INTERVAL_MS, PLOTS_ON, interacting, rt, state, stats, ui } from './state.js';
 import { renderStressTable } from './stress.js';
+import { MODAL, MODE_COUNT, renderVibrationPlot, vibrationOn } from './vibration.js';
 import * as M from '../mechanism.js';
 
 // ---------------------------------------------------------------- load sweep and its plots
@@ -97,7 +98,7 @@ export function requestSweep() {
   const pads = M.padList(mm).map((p) => ({ segment: p.point.segment, at: [...p.point.at] }));
   const models = MODELS.filter((m) => m.id === 'exact' || ui().visible[m.id]);
   const { lambdas, i0 } = lambdaGrid();
-  const key = JSON.stringify([sys.id, mm, lambdas.length, models.map((m) => m.id), ui().modelOptions, ui().stiffness]);
+  const key = JSON.stringify([sys.id, mm, lambdas.length, models.map((m) => m.id), ui().modelOptions, ui().stiffness, vibrationOn()]);
   const jobs = models.map((m) => {
     const e = state.models[m.id];
     const ok = e?.raw && !e.stale && !e.outdated;
@@ -105,6 +106,8 @@ export function requestSweep() {
       id: m.id,
       scenario: mechToSolver(sys, { ...mm, probes: pads }, m.id, m.options, [], ui().stiffness),
       seed: ok ? { model: e.raw.model, state: e.raw.state } : undefined,
+      // the natural frequencies at every point (the vibration panel open)
+      modes: vibrationOn() && MODAL.includes(m.id) ? MODE_COUNT : undefined,
     };
   });
   if (rt.sweeper.request({ key, jobs, lambdas, i0, meta: { mm, sys, padsKey: JSON.stringify(pads) } })) sweep.lastStart = performance.now();
@@ -317,6 +320,7 @@ export function renderPlots() {
     });
     setText($('stress-yield-unit'), cv?.labels ? `(${cv.labels.x})` : '');
     renderStressTable();
+    renderVibrationPlot();
     const lm = ui().plots.lambdaMax;
     $('sweep-desc').textContent = `(the loads on screen${mm?.tendon ? ' and the tendon tension' : ''} × λ, λ from 0 to ${lm}; ◆● = now)`;
     const sel = $('sweep-max');

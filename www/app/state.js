@@ -29,6 +29,7 @@ import * as M from '../mechanism.js';
  * @property {Stiffness} stiffness  every flexure's EI from the editor, or from a section and material
  * @property {boolean} stressColour  colour the shapes by bending stress
  * @property {number} profileFlexure  the flexure of the curvature / moment / stress plot
+ * @property {boolean} vibration  the vibration panel is open
  */
 /**
  * @typedef {object} Stiffness  non-dimensional (lengths in L, stresses in EI/L⁴ of the reference)
@@ -122,6 +123,7 @@ export function defaultUi() {
     stiffness: defaultStiffness(), // EI from the editor ('ei') or from a section and material
     stressColour: false, // the shapes coloured by bending stress
     profileFlexure: 0, // the flexure of the plot along s
+    vibration: false, // the vibration panel open (its frequencies computed)
   };
 }
 
