@@ -154,9 +154,15 @@ export function onSweepState(busy) {
       if (interacting()) return;
       sec.setAttribute('aria-busy', 'true');
       $('sweep-status').textContent = 'updating…';
+      if (vibrationOn()) {
+        $('vibration').setAttribute('aria-busy', 'true');
+        $('vib-status').textContent = 'computing the frequencies along the load sweep…';
+      }
     }, 200);
   } else {
     if (sec.getAttribute('aria-busy') !== 'false') sec.setAttribute('aria-busy', 'false');
+    if ($('vibration').getAttribute('aria-busy') !== 'false') $('vibration').setAttribute('aria-busy', 'false');
+    if ($('vib-status').textContent) $('vib-status').textContent = '';
     const t = sweep.error ? `Load sweep failed: ${sweep.error}` : '';
     if ($('sweep-status').textContent !== t) $('sweep-status').textContent = t;
   }

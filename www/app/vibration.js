@@ -111,7 +111,7 @@ export function renderVibration() {
   renderVibrationPlot();
 }
 
-const sig4 = (v) => (Math.abs(v) >= 1e5 || (v !== 0 && Math.abs(v) < 1e-3) ? v.toExponential(3) : v.toPrecision(4));
+const sig4 = (v) => (Math.abs(v) >= 1e4 || (v !== 0 && Math.abs(v) < 1e-3) ? v.toExponential(3).replace('e+', 'e') : v.toPrecision(4));
 
 function renderModeControls() {
   const sel = /** @type {HTMLSelectElement} */ ($('vib-model'));
