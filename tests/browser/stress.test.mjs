@@ -139,6 +139,11 @@ test('stress colouring: viridis bins along every shape, a legend in σ/σy with 
   assert.match(lt, /1 = yield/);
   assert.equal(await page.locator('#stress-legend .stress-yield').count(), 1);
   await screenshot(page, 'stress-colouring', { fullPage: false });
+  // the exported SVG keeps the colouring (its masks carry their dashes as attributes) and its scale
+  const svg = await page.evaluate(() => window.flexlabDebug.exportSvgText());
+  assert.match(svg, /<mask id="stress-mask-scm"[^>]*><path[^>]*stroke="#fff"[^>]*stroke-dasharray="9 7"/);
+  assert.match(svg, /id="export-stress-scale"/);
+  assert.match(svg, /\|σ\|\/σy: 0 to 2\.5 \(yield = 1\)/);
   // without a yield stress: the legend is in MPa
   await page.fill('#in-yield', '');
   await settled(page);

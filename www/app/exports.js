@@ -8,6 +8,7 @@ import { copyLink, getUiState, linkMessage, restoreFromHash, scheduleHash, write
 import { panel, renderPanel } from './panel.js';
 import { plotCurves, renderPlots, requestSweep } from './plots.js';
 import { profileSections } from './profile-plot.js';
+import { VIRIDIS, stressColouring, stressScale } from './stress.js';
 import { mech, rt, state, ui } from './state.js';
 
 // ---------------------------------------------------------------- exports
@@ -69,6 +70,33 @@ export async function drawingSvg() {
         g.append(line, t);
       });
       clone.appendChild(g);
+      // the stress colour scale, above the models' legend
+      const sc = stressColouring() ? stressScale() : null;
+      if (sc) {
+        const defs = clone.querySelector('defs') ?? clone.insertBefore(document.createElementNS(NS, 'defs'), clone.firstChild);
+        const lg = document.createElementNS(NS, 'linearGradient');
+        lg.setAttribute('id', 'export-stress-scale');
+        VIRIDIS.forEach((c, i) => {
+          const st = document.createElementNS(NS, 'stop');
+          st.setAttribute('offset', String(i / (VIRIDIS.length - 1)));
+          st.setAttribute('stop-color', c);
+          lg.appendChild(st);
+        });
+        defs.appendChild(lg);
+        const y0 = top - 24;
+        const back = document.createElementNS(NS, 'rect');
+        Object.entries({ x: 40, y: y0 - 26, width: 262, height: 44, rx: 6 }).forEach(([k, v]) => back.setAttribute(k, String(v)));
+        back.setAttribute('style', `fill:${bg};fill-opacity:0.9;stroke:${fg};stroke-opacity:0.3`);
+        g.appendChild(back);
+        const bar = document.createElementNS(NS, 'rect');
+        Object.entries({ x: 46, y: y0, width: 250, height: 12, fill: 'url(#export-stress-scale)' }).forEach(([k, v]) => bar.setAttribute(k, String(v)));
+        const t = document.createElementNS(NS, 'text');
+        t.setAttribute('x', '46');
+        t.setAttribute('y', String(y0 - 6));
+        t.setAttribute('style', `fill:${fg};font:15px system-ui, sans-serif`);
+        t.textContent = `${sc.ratio ? '|σ|/σy' : `|σ| [${state.sys.stress.unit}]`}: 0 to ${Number(sc.top.toPrecision(3))}${sc.ratio ? ' (yield = 1)' : ''}`;
+        g.append(bar, t);
+      }
     },
   });
 }

@@ -86,7 +86,11 @@ function partsOf(m) {
   mask.setAttribute('width', '20000');
   mask.setAttribute('height', '20000');
   const maskPath = document.createElementNS(NS, 'path');
-  maskPath.setAttribute('class', `shape m-${m.id} stress-mask-path`);
+  // the model's own line (its dashes), white: as attributes, so that an exported SVG keeps them
+  const attrs = { class: 'stress-mask-path', fill: 'none', stroke: '#fff', 'stroke-linecap': 'round', 'stroke-linejoin': 'round', 'vector-effect': 'non-scaling-stroke', 'stroke-width': String(m.drawing.width + 2.5) };
+  if (m.drawing.dash) attrs['stroke-dasharray'] = m.drawing.dash;
+  if (m.drawing.dashOffset) attrs['stroke-dashoffset'] = String(m.drawing.dashOffset);
+  for (const [k, v] of Object.entries(attrs)) maskPath.setAttribute(k, v);
   mask.append(maskPath);
   rt.view.defs.append(mask);
   const group = document.createElementNS(NS, 'g');
@@ -103,7 +107,6 @@ function partsOf(m) {
     group.append(path);
     bins.push(path);
   }
-  maskPath.style.strokeWidth = `${m.drawing.width + 2.5}px`;
   p = { mask, maskPath, group, bins };
   masks.set(m.id, p);
   return p;
