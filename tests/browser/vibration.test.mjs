@@ -40,13 +40,19 @@ const apiModes = (sc) =>
     await m.default();
     return Array.from(m.modes(s, { count: 3 }).frequencies);
   }, sc);
+/** The load sweep and the modes worker done. */
+const idle = async () => {
+  await sweepSettled(page);
+  await page.waitForFunction(() => window.flexlabDebug.vibrationIdle());
+  await frames(page);
+};
 const f1Cell = (id) => page.getAttribute(`#vib-row-${id} td[data-col="f1"]`, 'data-value').then(Number);
 
 test('closed by default; with EI only there is no mass and the page says so', async () => {
   assert.equal(await page.evaluate(() => window.flexlabDebug.getUiState().vibration), false);
   assert.equal(await page.locator('#vib-table').isVisible(), false);
   await page.click('#vib-title');
-  await settled(page);
+  await idle();
   assert.equal(await page.evaluate(() => window.flexlabDebug.getUiState().vibration), true);
   assert.match(await page.innerText('#vib-message'), /No flexure mass/);
   assert.match(await page.innerText('#vib-note'), /exact elastica treats flexures as massless/);
@@ -58,7 +64,7 @@ test('an unloaded steel cantilever in Hz: the API\'s modes, and SCM-3 at Euler�
   await page.click('label:has(#units-steel)');
   await page.click('#stiff-section');
   await page.click('#preset-unloaded');
-  await sweepSettled(page);
+  await idle();
   assert.equal(await page.locator('#vib-message').isHidden(), true);
   assert.match(await page.innerText('#vib-unit'), /Hz/);
   for (const id of DISCRETISED) {
@@ -76,7 +82,7 @@ test('an unloaded steel cantilever in Hz: the API\'s modes, and SCM-3 at Euler�
 
 test('non-dimensional: the unloaded cantilever reads ω√(μL⁴/EI) = β₁² = 3.516', async () => {
   await page.click('label:has(#units-nondim)');
-  await sweepSettled(page);
+  await idle();
   const v = Number(await page.innerText('#vib-row-scm td[data-col="f1"]'));
   assert.ok(Math.abs(v - 3.516) < 0.002, `SCM-3 ${v}`);
   assert.match(await page.innerText('#vib-unit'), /ω√\(μL⁴\/EI\)/);
@@ -84,7 +90,7 @@ test('non-dimensional: the unloaded cantilever reads ω√(μL⁴/EI) = β₁² 
 
 test('the compressed cantilever: f₁ against λ falls towards zero at Euler\'s P_cr, rises past it', async () => {
   await page.click('#vib-buckling');
-  await sweepSettled(page);
+  await idle();
   assert.equal(await page.inputValue('#in-fx'), '-2');
   const euler = page.locator('[data-testid="plot-f1"] .euler-mark');
   assert.equal(await euler.count(), 1);
@@ -140,6 +146,7 @@ test('prefers-reduced-motion: the mode\'s two extremes, still', async () => {
   await p2.goto(`${h.url}#${hash}`);
   await ready(p2);
   await sweepSettled(p2);
+  await p2.waitForFunction(() => window.flexlabDebug.vibrationIdle());
   assert.equal(await p2.evaluate(() => window.flexlabDebug.getUiState().vibration), true, 'the link keeps the panel open');
   await p2.click('#vib-animate');
   assert.equal(await p2.locator('[data-testid="mode-static"]').count(), 2);

@@ -6,12 +6,11 @@
 // elastica treats flexures as massless: it has no frequencies here.
 import { $, setProp, setText } from '../dom.js';
 import { MODELS } from '../models.js';
-import { modes } from '../pkg/flexlab.js';
 import { linePlot } from '../plot.js';
 import { presetById } from '../presets.js';
 import { mechToSolver } from '../units.js';
 import { applyPreset } from './controls.js';
-import { pkgReady } from './materials.js';
+import { initWorker, wasmModule } from '../wasm.js';
 import { renderPanel } from './panel.js';
 import { setSelectedLoad } from './pads.js';
 import { requestSolve, syncLoadInputs } from './inputs.js';
@@ -26,8 +25,6 @@ const NS = 'http://www.w3.org/2000/svg';
 /** Is the panel open (the frequencies are computed only then)? */
 export const vibrationOn = () => !!ui().vibration;
 
-/** @type {WeakMap<object, any>} the modes of a model's result (its raw result object) */
-const cache = new WeakMap();
 let plot = null;
 const anim = { raf: 0, model: '', mode: 0, t0: 0, path: /** @type {SVGPathElement | null} */ (null), paths: /** @type {SVGPathElement[]} */ ([]) };
 
@@ -43,36 +40,88 @@ export function freqUnit() {
   return { label: 'ω √(μL⁴/EI)', head: 'ω√(μL⁴/EI)', k: 2 * Math.PI * Math.sqrt(mu / ei) };
 }
 
-/** The modes about the state on screen of one model (cached per solve result). @param {string} id */
-export function currentModes(id) {
-  const e = state.models[id];
-  const mm = state.shownMech;
-  if (!e?.raw || e.stale || !mm || !pkgReady()) return null;
-  const hit = cache.get(e.raw);
-  if (hit && hit.key === stiffKey()) return hit;
-  const m = MODELS.find((x) => x.id === id);
-  const sc = /** @type {any} */ (mechToSolver(state.sys, mm, id, m?.options, [], ui().stiffness));
-  const t0 = performance.now();
-  /** @type {any} */
-  let out;
+// ---------------------------------------------------------------- the modes worker
+
+const work = { worker: /** @type {Worker | null} */ (null), seq: 0, pendingKey: '', key: '', results: /** @type {Record<string, any>} */ ({}), error: '' };
+
+function startWorker() {
   try {
-    const r = modes(sc, { count: MODE_COUNT }, { model: e.raw.model, state: e.raw.state });
-    out = { freqs: Array.from(r.frequencies ?? []), modes: r.modes, message: r.message ?? null, stable: r.stable };
-  } catch (err) {
-    out = { freqs: [], modes: [], error: err?.message ?? String(err), field: err?.field ?? null };
+    const w = new Worker(new URL('../modes-worker.js', import.meta.url), { type: 'module' });
+    w.addEventListener('message', (ev) => {
+      const d = ev.data;
+      if (d?.type === 'error') work.error = `the vibration worker could not start: ${d.message}`;
+      if (d?.type !== 'modes' || d.seq !== work.seq) return;
+      // (only the latest request is answered: its key is the one pending)
+      const key = work.pendingKey;
+      work.pendingKey = '';
+      setBusy(false);
+      if (d.cancelled) return;
+      work.key = key;
+      work.results = d.results;
+      renderVibration();
+    });
+    w.addEventListener('error', (ev) => {
+      ev.preventDefault?.();
+      work.error = 'the vibration worker failed';
+      work.pendingKey = '';
+      setBusy(false);
+      renderVibration();
+    });
+    wasmModule().then((m) => initWorker(w, m));
+    work.worker = w;
+  } catch (e) {
+    work.error = `no worker for the vibration panel: ${e?.message ?? e}`;
   }
-  out.ms = performance.now() - t0;
-  out.key = stiffKey();
-  cache.set(e.raw, out);
-  return out;
 }
-const stiffKey = () => JSON.stringify([ui().stiffness, state.sys.id]);
+
+function setBusy(on) {
+  const sec = $('vibration');
+  const v = on ? 'true' : 'false';
+  if (sec.getAttribute('aria-busy') !== v) sec.setAttribute('aria-busy', v);
+  setText($('vib-status'), on ? 'computing the natural frequencies…' : '');
+}
+
+/** The jobs for the state on screen and their key (the equilibria and the section). */
+function currentJobs() {
+  const mm = state.shownMech;
+  if (!mm) return { key: '', jobs: [] };
+  const jobs = [];
+  for (const id of MODAL) {
+    const e = state.models[id];
+    if (!ui().visible[id] || !e?.raw || e.stale) continue;
+    const m = MODELS.find((x) => x.id === id);
+    jobs.push({ id, scenario: mechToSolver(state.sys, mm, id, m?.options, [], ui().stiffness), previous: { model: e.raw.model, state: e.raw.state } });
+  }
+  return { key: JSON.stringify(jobs.map((j) => [j.id, j.scenario, Array.from(j.previous.state?.q ?? [])])), jobs };
+}
+
+/** Ask the worker for the modes of the state on screen (unless it has them, or is at it). */
+function requestModes() {
+  const { key, jobs } = currentJobs();
+  if (!key || key === work.key || key === work.pendingKey) return;
+  if (!work.worker) startWorker();
+  if (!work.worker) return;
+  work.pendingKey = key;
+  work.seq++;
+  work.worker.postMessage({ type: 'modes', seq: work.seq, count: MODE_COUNT, jobs });
+  setBusy(true);
+}
+
+/** The modes about the state on screen of one model (null while they are computed). @param {string} id */
+export function currentModes(id) {
+  if (work.key !== currentJobs().key) return null;
+  return work.results[id] ?? null;
+}
+
+/** Nothing asked of the modes worker is outstanding (for the tests). */
+export const vibrationIdle = () => !vibrationOn() || !work.pendingKey;
 
 /** The panel (after a full panel render: not during a drag). */
 export function renderVibration() {
   const det = /** @type {HTMLDetailsElement} */ ($('vib-details'));
   if (det.open !== vibrationOn()) det.open = vibrationOn();
   if (!vibrationOn() || interacting()) return;
+  requestModes();
   const fu = freqUnit();
   setText($('vib-unit'), fu.head);
   const body = $('vib-body');
@@ -95,7 +144,7 @@ export function renderVibration() {
     const cm = currentModes(id);
     [...row.querySelectorAll('td')].forEach((td, i) => {
       const f = cm?.freqs?.[i];
-      setText(td, Number.isFinite(f) ? sig4(f * fu.k) : '—');
+      setText(td, Number.isFinite(f) ? sig4(f * fu.k) : cm ? '—' : '…');
       td.dataset.value = Number.isFinite(f) ? String(f) : '';
     });
     if (cm?.error) msgs.add(cm.error.replace(/^segments\[\d+\]\.flexure\.[\w.]+: /, ''));
@@ -104,7 +153,7 @@ export function renderVibration() {
   const noMass = ui().stiffness.from !== 'section' || ui().stiffness.density == null;
   const text = noMass
     ? 'No flexure mass: choose “section + material” under Section & material, with a density ρ.'
-    : [...msgs].join(' · ');
+    : [work.error, ...msgs].filter(Boolean).join(' · ');
   setText($('vib-message'), text);
   setProp($('vib-message'), 'hidden', !text);
   renderModeControls();
@@ -288,6 +337,7 @@ function compressedCantilever() {
 }
 
 export function wireVibration() {
+  Object.assign(window.flexlabDebug, { vibrationIdle });
   const det = /** @type {HTMLDetailsElement} */ ($('vib-details'));
   det.addEventListener('toggle', () => {
     if (ui().vibration === det.open) return;
