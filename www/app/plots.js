@@ -107,7 +107,8 @@ export function requestSweep() {
       scenario: mechToSolver(sys, { ...mm, probes: pads }, m.id, m.options, [], ui().stiffness),
       seed: ok ? { model: e.raw.model, state: e.raw.state } : undefined,
       // the natural frequencies at every point (the vibration panel open)
-      modes: vibrationOn() && MODAL.includes(m.id) ? MODE_COUNT : undefined,
+      // (FEM above 64 elements left out: its eigenproblem takes ~0.4 s a point at 256)
+      modes: vibrationOn() && MODAL.includes(m.id) && !(m.id === 'fem' && ui().modelOptions.fem.elements > 64) ? MODE_COUNT : undefined,
     };
   });
   if (rt.sweeper.request({ key, jobs, lambdas, i0, meta: { mm, sys, padsKey: JSON.stringify(pads) } })) sweep.lastStart = performance.now();
