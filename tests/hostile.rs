@@ -245,6 +245,7 @@ fn mechanism() -> impl Strategy<Value = flexlab::scenario::MechanismScenario> {
             ei: Some(ei),
             section: None,
             material: None,
+            mass_per_length: (u > 0.0).then_some(u.abs()),
             base: BaseIn {
                 body: b,
                 at: [u, 0.0],

@@ -1,7 +1,9 @@
 //! Small vibrations about a mechanism's equilibrium (rigid bodies, massless flexures) against
 //! closed forms: the cantilever with a rigid tip body (the 2-DOF problem of the tip stiffness
 //! EI/L³ [[12, −6L], [−6L, 4L²]] and the body's mass matrix) and the compressed cantilever
-//! with a tip mass (its lateral stiffness P α / (tan αL − αL) → 0 at the buckling load).
+//! with a tip mass (its lateral stiffness P α / (tan αL − αL) → 0 at the buckling load);
+//! flexures with their own mass in mechanisms against the beam frequency equations (free,
+//! clamped–clamped, with a tip mass), and the massless limit.
 //! Runs natively and under Node (wasm32).
 
 use flexlab::analysis::modes::{mass_matrix, modes, BodyInertia};
@@ -128,4 +130,158 @@ fn mass_matrix_about_the_origin_with_an_offset_centre_of_mass() {
     assert_eq!(mm[(1, 2)], 2.0 * 0.3);
     assert!((mm[(2, 2)] - 1.0).abs() < 1e-15);
     assert_eq!(mm, mm.transpose());
+}
+
+/// A mechanism scenario from JSON, its modes.
+fn mech_modes(json: &str, count: usize) -> flexlab::scenario::modes::ModesResult {
+    let s: flexlab::scenario::MechanismScenario = serde_json::from_str(json).unwrap();
+    s.validate()
+        .unwrap()
+        .modes(
+            &flexlab::scenario::modes::ModesOptions {
+                count: count as f64,
+            },
+            None,
+        )
+        .unwrap()
+}
+
+/// The least root above `lo` of `f` (scan, then bisection).
+fn root(f: impl Fn(f64) -> f64, lo: f64) -> f64 {
+    let (mut a, mut b) = (lo, lo * 1.001);
+    while f(a).signum() == f(b).signum() {
+        a = b;
+        b *= 1.001;
+    }
+    for _ in 0..200 {
+        let c = 0.5 * (a + b);
+        if f(c).signum() == f(a).signum() {
+            a = c;
+        } else {
+            b = c;
+        }
+    }
+    0.5 * (a + b)
+}
+
+/// Flexures with their own mass in mechanisms (the constrained formulation): a free
+/// cantilever (1 + cos βL cosh βL = 0), a clamped–clamped flexure welded to the ground at
+/// both ends (1 − cos βL cosh βL = 0) and a cantilever with a tip body of mass m
+/// (1 + cos cosh + (m/μL) βL (cos sinh − sin cosh) = 0), SCM-9 and FEM-64.
+#[test]
+fn massive_flexures_in_mechanisms_against_the_beam_frequency_equations() {
+    let (l, ei, mu) = (1.5f64, 2.0f64, 0.8f64);
+    let hz =
+        |beta: f64| beta * beta / (2.0 * std::f64::consts::PI) * (ei / (mu * l.powi(4))).sqrt();
+    let free = |b: f64| 1.0 + b.cos() * b.cosh();
+    let clamped = |b: f64| 1.0 - b.cos() * b.cosh();
+    let ratio = 0.6;
+    let tipped = |b: f64| free(b) + ratio * b * (b.cos() * b.sinh() - b.sin() * b.cosh());
+    let want = [
+        [root(free, 1.0), root(free, 4.0)],
+        [root(clamped, 4.0), root(clamped, 7.0)],
+        [root(tipped, 0.5), root(tipped, 3.5)],
+    ];
+    assert!((want[0][0] - 1.875104068711961).abs() < 1e-9);
+    assert!((want[1][0] - 4.730040744862704).abs() < 1e-9);
+    for (model, options, tol) in [
+        ("scm", r#"{"modes": 9}"#, 1e-6),
+        ("fem", r#"{"elements": 64}"#, 2e-3),
+    ] {
+        let flexure = |tip: &str| {
+            format!(
+                r#"{{"length": {l}, "ei": {ei}, "mass_per_length": {mu}, "base": {{"body": -1}} {tip}}}"#
+            )
+        };
+        let cases = [
+            format!(
+                r#"{{"model": "{model}", "options": {options}, "flexures": [{}]}}"#,
+                flexure("")
+            ),
+            format!(
+                r#"{{"model": "{model}", "options": {options}, "bodies": [{{"pose": {{"x": {l}, "y": 0}}}}],
+                    "flexures": [{}], "drives": [{{"body": 0, "x": {l}, "y": 0, "angle": 0}}]}}"#,
+                flexure(r#", "tip": {"body": 0}"#)
+            ),
+            format!(
+                r#"{{"model": "{model}", "options": {options}, "bodies": [{{"pose": {{"x": {l}, "y": 0}}, "mass": {}}}],
+                    "flexures": [{}]}}"#,
+                ratio * mu * l,
+                flexure(r#", "tip": {"body": 0}"#)
+            ),
+        ];
+        for (case, (json, w)) in cases.iter().zip(&want).enumerate() {
+            let r = mech_modes(json, 2);
+            assert_eq!(r.status, "converged", "{case}: {:?}", r.message);
+            for (k, beta) in w.iter().enumerate() {
+                let e = r.frequencies[k] / hz(*beta) - 1.0;
+                println!(
+                    "{model} case {case} mode {}: {:.9} vs {:.9} ({e:.1e})",
+                    k + 1,
+                    r.frequencies[k],
+                    hz(w[k])
+                );
+                assert!(e.abs() < tol, "{model} case {case} mode {k}: {e}");
+            }
+            // the flexure's pattern moves with the mode: base fixed, unit largest motion
+            let f = &r.modes[0].shape.flexures[0];
+            assert!(f.x[0].abs() < 1e-12 && f.y[0].abs() < 1e-12);
+            let big =
+                f.x.iter()
+                    .zip(&f.y)
+                    .fold(0.0f64, |a, (x, y)| a.max(x.hypot(*y)));
+            assert!(big <= 1.0 + 1e-9 && big > 0.1, "{big}");
+        }
+    }
+}
+
+/// With vanishing flexure mass the constrained formulation gives the massless one's
+/// frequencies (a parallelogram stage with mass and inertia, loaded and off centre).
+#[test]
+fn vanishing_flexure_mass_gives_the_massless_frequencies() {
+    let json = |mu: f64| {
+        let mass = if mu > 0.0 {
+            format!(r#", "mass_per_length": {mu}"#)
+        } else {
+            String::new()
+        };
+        format!(
+            r#"{{"model": "fem", "options": {{"elements": 32}},
+                "bodies": [{{"pose": {{"x": 1, "y": 0.5}}, "mass": 2, "inertia": 0.1, "com": [0.1, 0]}}],
+                "flexures": [
+                    {{"length": 1, "ei": 1, "base": {{"body": -1, "at": [0, 0]}}, "tip": {{"body": 0}} {mass}}},
+                    {{"length": 1, "ei": 1, "base": {{"body": -1, "at": [0, 1]}}, "tip": {{"body": 0}} {mass}}}],
+                "loads": [{{"body": 0, "at": [0, 0.2], "force": [-1.5, 0.8]}}]}}"#
+        )
+    };
+    let massless = mech_modes(&json(0.0), 3);
+    let light = mech_modes(&json(1e-7), 3);
+    assert!(massless.stable && light.stable);
+    assert!(light.frequencies.len() >= 2, "{:?}", light.frequencies);
+    for k in 0..massless.frequencies.len().min(2) {
+        let e = light.frequencies[k] / massless.frequencies[k] - 1.0;
+        println!(
+            "mode {}: massless {:.9}, μ = 1e-7 {:.9} ({e:.1e})",
+            k + 1,
+            massless.frequencies[k],
+            light.frequencies[k]
+        );
+        assert!(e.abs() < 1e-5, "{e}");
+    }
+    // the exact model takes no flexure mass: an error naming it
+    let s: flexlab::scenario::MechanismScenario = serde_json::from_str(&json(0.1).replace(
+        r#""model": "fem", "options": {"elements": 32},"#,
+        r#""model": "exact","#,
+    ))
+    .unwrap();
+    let e = s
+        .validate()
+        .unwrap()
+        .modes(&Default::default(), None)
+        .unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("flexures[0].mass_per_length: the exact model"),
+        "{e}"
+    );
 }

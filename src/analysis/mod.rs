@@ -2,6 +2,7 @@
 //! ([`crate::analysis::shapes`]) and load paths ([`crate::analysis::paths`]), in the JS API's result format.
 
 pub mod chain_modes;
+pub mod flexure_mass;
 pub mod mechanism;
 pub mod modes;
 pub mod paths;

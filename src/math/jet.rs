@@ -57,6 +57,27 @@ impl Jet {
         j
     }
 
+    /// A function of the k variables `offset..offset + k` of n, given its value v, gradient
+    /// (k entries) and Hessian (k × k, symmetric) in them.
+    pub fn embedded(
+        v: f64,
+        n: usize,
+        offset: usize,
+        grad: impl Fn(usize) -> f64,
+        hess: impl Fn(usize, usize) -> f64,
+        k: usize,
+    ) -> Self {
+        let mut j = Self::constant(v, n);
+        let d = j.data_mut();
+        for a in 0..k {
+            d[offset + a] = grad(a);
+            for b in 0..k {
+                d[n + (offset + a) * n + offset + b] = hess(a, b);
+            }
+        }
+        j
+    }
+
     /// Number of variables.
     pub fn dim(&self) -> usize {
         self.n

@@ -92,6 +92,11 @@ pub struct FlexureIn {
     #[serde(default)]
     #[cfg_attr(feature = "ts", ts(optional))]
     pub material: Option<MaterialIn>,
+    /// Mass per unit length, for `modes` with the discretised models; or give
+    /// `material.density` with a `section` (μ = ρ w t).
+    #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub mass_per_length: Option<f64>,
     /// Where the base is clamped.
     pub base: BaseIn,
     /// The tip body; omitted: a free tip.
@@ -272,6 +277,8 @@ pub struct ValidatedMechanism {
     probes: Vec<(usize, [f64; 2])>,
     /// Each flexure's strip (given by section and material).
     strips: Vec<Option<Strip>>,
+    /// Each flexure's mass per length (0: massless) and the input it came from.
+    masses: Vec<(f64, &'static str)>,
     /// Each body's inertia.
     pub(crate) inertia: Vec<BodyInertia>,
 }
@@ -362,6 +369,7 @@ impl MechanismScenario {
         }
         let mut flexures = Vec::with_capacity(self.flexures.len());
         let mut strips = Vec::with_capacity(self.flexures.len());
+        let mut masses = Vec::with_capacity(self.flexures.len());
         for (i, f) in self.flexures.iter().enumerate() {
             let named = |e: FlexlabError| match e {
                 FlexlabError::Invalid { field, reason } => {
@@ -372,6 +380,7 @@ impl MechanismScenario {
                 .resolve()
                 .map_err(named)?;
             let fl = Flexure::new(f.length, ei).map_err(named)?;
+            masses.push(super::flexure_mass(f.mass_per_length, strip.as_ref()).map_err(named)?);
             strips.push(strip);
             body_index(format!("flexures[{i}].base.body"), f.base.body, nb, true)?;
             let at = point(format!("flexures[{i}].base.at"), f.base.at)?;
@@ -467,6 +476,7 @@ impl MechanismScenario {
             mechanism,
             probes,
             strips,
+            masses,
             inertia,
         })
     }
@@ -483,12 +493,10 @@ impl ValidatedMechanism {
         &self.mechanism
     }
 
-    /// The first flexure whose material gives a density (a flexure mass `modes` does not
-    /// model yet), by index.
-    pub(crate) fn flexure_with_density(&self) -> Option<usize> {
-        self.strips
-            .iter()
-            .position(|s| s.as_ref().is_some_and(|s| s.material.density().is_some()))
+    /// Each flexure's mass per length (0: massless) and the input it came from
+    /// (`mass_per_length` or `material.density`).
+    pub(crate) fn masses(&self) -> &[(f64, &'static str)] {
+        &self.masses
     }
 
     /// Solve, warm-starting from `warm` (a previous result's `state.q`) when given.

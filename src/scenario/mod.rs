@@ -405,7 +405,7 @@ fn check_point(field: fmt::Arguments<'_>, p: [f64; 2]) -> Result<(), FlexlabErro
 
 /// A flexure's mass per length from `mass_per_length` or its strip's density × area, with
 /// the input's name relative to the flexure; (0, "") when neither is given. Both is an error.
-fn flexure_mass(
+pub(crate) fn flexure_mass(
     mass_per_length: Option<f64>,
     strip: Option<&Strip>,
 ) -> Result<(f64, &'static str), FlexlabError> {

@@ -1,13 +1,15 @@
 //! `modes(scenario, {count})` in the JS API's format: the natural frequencies and mode shapes
 //! about the equilibrium `solve` finds, of a mechanism ([`crate::analysis::modes`]: rigid
-//! bodies with `mass`, `inertia`, `com`; massless flexures) or of a chain with the flexures'
-//! own mass and a discretised model ([`crate::analysis::chain_modes`]).
+//! bodies with `mass`, `inertia`, `com`; with a discretised model also the flexures' own
+//! mass, [`crate::analysis::flexure_mass`]) or of a chain with the flexures' own mass and a
+//! discretised model ([`crate::analysis::chain_modes`]).
 
 use serde::{Deserialize, Serialize};
 
 use super::mechanism::ValidatedMechanism;
 use super::{Shape, Validated};
 use crate::analysis::chain_modes::chain_modes;
+use crate::analysis::flexure_mass::massive_modes;
 use crate::analysis::modes::modes;
 use crate::error::FlexlabError;
 use crate::mechanism::chain::ChainModel;
@@ -58,6 +60,9 @@ pub struct ModeShape {
     /// A chain's segments' motion: δx, δy at the points of the solution's
     /// `segments[i].shape`, scaled so that the largest |δp| is 1 (empty for a mechanism).
     pub segments: Vec<Shape>,
+    /// A mechanism's flexures' motion (discretised models with flexure mass): δx, δy at the
+    /// points of the solution's `flexures[i].shape`, on the bodies' scale (empty otherwise).
+    pub flexures: Vec<Shape>,
 }
 
 /// One mode.
@@ -88,7 +93,9 @@ pub struct ModesResult {
 
 impl ValidatedMechanism {
     /// The lowest `options.count` modes about the equilibrium that [`Self::solve`] finds
-    /// (warm-started from `warm`).
+    /// (warm-started from `warm`): the bodies' inertia, and with a discretised model the
+    /// flexures' own mass ([`massive_modes`]). The exact model treats flexures as massless:
+    /// with a flexure mass given, an error naming it.
     pub fn modes(
         &self,
         options: &ModesOptions,
@@ -96,25 +103,58 @@ impl ValidatedMechanism {
     ) -> Result<ModesResult, FlexlabError> {
         let c = count(options)?;
         let m = self.mechanism();
-        let sol = graph::solve(m, &self.model(), warm);
+        let massive = self.masses().iter().enumerate().find(|(_, w)| w.0 > 0.0);
+        let model = self.model();
+        let d = model.discretisation();
+        if let (Some((i, w)), None) = (massive, d) {
+            return Err(FlexlabError::invalid(
+                format!("flexures[{i}].{}", w.1),
+                MASSLESS_EXACT,
+            ));
+        }
+        let sol = graph::solve(m, &model, warm);
         let length = m
             .flexures
             .iter()
             .map(|f| f.flexure.length())
             .fold(0.0, f64::max);
-        let out = modes(&sol, &self.inertia, c, length);
-        let mut message = out.message;
+        let (results, mut message) = match (massive, d) {
+            (Some(_), Some(d)) if sol.converged => {
+                let mu: Vec<f64> = self.masses().iter().map(|w| w.0).collect();
+                let out = massive_modes(m, d, &sol, &self.inertia, &mu, c, length);
+                let r = out
+                    .modes
+                    .iter()
+                    .map(|k| ModeResult {
+                        frequency: k.frequency,
+                        shape: ModeShape {
+                            bodies: body_motion(&k.bodies),
+                            segments: Vec::new(),
+                            flexures: shapes(&k.flexures),
+                        },
+                    })
+                    .collect::<Vec<_>>();
+                (r, out.message)
+            }
+            _ => {
+                let out = modes(&sol, &self.inertia, c, length);
+                let r = out
+                    .modes
+                    .iter()
+                    .map(|k| ModeResult {
+                        frequency: k.frequency,
+                        shape: ModeShape {
+                            bodies: body_motion(&k.bodies),
+                            segments: Vec::new(),
+                            flexures: Vec::new(),
+                        },
+                    })
+                    .collect::<Vec<_>>();
+                (r, out.message)
+            }
+        };
         if let Some(s) = sol.message.as_deref().filter(|_| !sol.converged) {
             message = Some(s.to_string());
-        }
-        if let Some(i) = self.flexure_with_density() {
-            let note = format!(
-                "flexures[{i}].material.density: the flexures are massless here (quasi-static, as paper 002's rig); only the bodies' inertia vibrates"
-            );
-            message = Some(match message {
-                Some(m) => format!("{m}; {note}"),
-                None => note,
-            });
         }
         Ok(ModesResult {
             status: if sol.converged {
@@ -124,28 +164,35 @@ impl ValidatedMechanism {
             },
             message,
             stable: sol.converged && sol.stable,
-            frequencies: out.modes.iter().map(|m| m.frequency).collect(),
-            modes: out
-                .modes
-                .iter()
-                .map(|m| ModeResult {
-                    frequency: m.frequency,
-                    shape: ModeShape {
-                        bodies: m
-                            .bodies
-                            .iter()
-                            .map(|b| BodyMotion {
-                                x: b[0],
-                                y: b[1],
-                                angle: b[2],
-                            })
-                            .collect(),
-                        segments: Vec::new(),
-                    },
-                })
-                .collect(),
+            frequencies: results.iter().map(|m| m.frequency).collect(),
+            modes: results,
         })
     }
+}
+
+/// Why the exact model takes no flexure mass.
+const MASSLESS_EXACT: &str = "the exact model treats flexures as massless (quasi-static): use model \"scm\" or \"fem\" for a flexure's own mass";
+
+fn body_motion(bodies: &[[f64; 3]]) -> Vec<BodyMotion> {
+    bodies
+        .iter()
+        .map(|b| BodyMotion {
+            x: b[0],
+            y: b[1],
+            angle: b[2],
+        })
+        .collect()
+}
+
+/// Point displacements as shapes {x: δx, y: δy}.
+fn shapes(parts: &[Vec<[f64; 2]>]) -> Vec<Shape> {
+    parts
+        .iter()
+        .map(|pts| Shape {
+            x: pts.iter().map(|p| p[0]).collect(),
+            y: pts.iter().map(|p| p[1]).collect(),
+        })
+        .collect()
 }
 
 /// `options.count`, validated.
@@ -183,7 +230,7 @@ impl Validated {
             if let Some((i, m)) = self.masses.iter().enumerate().find(|(_, m)| m.0 > 0.0) {
                 return Err(FlexlabError::invalid(
                     format!("segments[{i}].flexure.{}", m.1),
-                    "the exact model treats flexures as massless (quasi-static): use model \"scm\" or \"fem\" for a flexure's own mass",
+                    MASSLESS_EXACT,
                 ));
             }
             return Ok(empty(
@@ -216,14 +263,8 @@ impl Validated {
                     frequency: m.frequency,
                     shape: ModeShape {
                         bodies: Vec::new(),
-                        segments: m
-                            .segments
-                            .iter()
-                            .map(|pts| Shape {
-                                x: pts.iter().map(|p| p[0]).collect(),
-                                y: pts.iter().map(|p| p[1]).collect(),
-                            })
-                            .collect(),
+                        segments: shapes(&m.segments),
+                        flexures: Vec::new(),
                     },
                 })
                 .collect(),
