@@ -433,6 +433,11 @@ export type FlexureIn = {
    */
   material?: MaterialIn,
   /**
+   * Mass per unit length, for `modes` with the discretised models; or give
+   * `material.density` with a `section` (μ = ρ w t).
+   */
+  mass_per_length?: number,
+  /**
    * Where the base is clamped.
    */
   base: BaseIn,
@@ -739,6 +744,11 @@ export type ModeShape = {
    * `segments[i].shape`, scaled so that the largest |δp| is 1 (empty for a mechanism).
    */
   segments: Array<Shape>,
+  /**
+   * A mechanism's flexures' motion (discretised models with flexure mass): δx, δy at the
+   * points of the solution's `flexures[i].shape`, on the bodies' scale (empty otherwise).
+   */
+  flexures: Array<Shape>,
 };
 
 export type BodyMotion = {

@@ -116,6 +116,34 @@ test('a chain with its flexures\' own mass: the Euler–Bernoulli cantilever (β
   assert.match(none.message ?? '', /no flexure has mass/);
 });
 
+test('a mechanism whose flexures carry their own mass: a clamped–clamped flexure (1 − cos βL cosh βL = 0, β₁L = 4.730041) with its pattern, and the exact model refusing the mass', () => {
+  const beta = 4.730040744862704;
+  const want = (beta * beta) / (2 * Math.PI); // L = EI = μ = 1
+  const m = {
+    model: 'scm',
+    options: { modes: 9 },
+    bodies: [{ pose: { x: 1, y: 0 } }],
+    flexures: [{ length: 1, ei: 1, mass_per_length: 1, base: { body: -1 }, tip: { body: 0 } }],
+    drives: [{ body: 0, x: 1, y: 0, angle: 0 }],
+  };
+  const r = modes(m, { count: 2 });
+  assert.equal(r.status, 'converged', r.message);
+  assert.ok(Math.abs(r.frequencies[0] / want - 1) < 1e-8, `${r.frequencies[0]} vs ${want}`);
+  const f = r.modes[0].shape.flexures[0];
+  assert.equal(f.y.length, solve(m).flexures[0].shape.x.length);
+  // symmetric first mode: both ends still, the middle moving most
+  assert.ok(Math.abs(f.y[0]) < 1e-12 && Math.abs(f.y.at(-1)) < 1e-9);
+  const mid = f.y[(f.y.length - 1) / 2];
+  assert.ok(Math.abs(Math.abs(mid) - 1) < 1e-6, String(mid));
+  let e;
+  try {
+    modes({ ...m, model: 'exact', options: undefined });
+  } catch (err) {
+    e = err;
+  }
+  assert.equal(e?.field, 'flexures[0].mass_per_length');
+});
+
 test('rigModes: the rig with its rods locked, the same frequencies as the native linearisation (paper 002 §6: 13–14 Hz measured)', () => {
   const { nominal_rods: nom } = rigDefaults();
   const bent = rigModes(null, [nom[0] + 0.01, nom[1] - 0.01]);
