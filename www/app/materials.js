@@ -38,7 +38,7 @@ export async function loadMaterials() {
   for (const m of [...MATERIALS, { key: 'custom', name: 'custom (E, σy, ρ below)' }]) {
     const o = document.createElement('option');
     o.value = m.key;
-    o.textContent = m.name;
+    o.textContent = m.name.replace(/paper (00[12])/g, '[$1]'); // (the page cites papers by author: lecture.test.mjs)
     sel.append(o);
   }
   renderPanel();
@@ -48,6 +48,9 @@ export const materialByKey = (key) => MATERIALS.find((m) => m.key === key) ?? nu
 
 /** A preset's values, non-dimensional (stresses in EI/L⁴ of the Steel system's reference). @param {Material} m */
 const presetValues = (m) => ({ E: m.E / SI_STRESS, yield: m.yield == null ? null : m.yield / SI_STRESS, density: m.density ?? null });
+
+/** @param {string} s */
+const escapeHtml = (s) => s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 
 /** The displayed text of one field. @param {string} k */
 function fieldText(k) {
@@ -102,7 +105,14 @@ export function renderStiffness() {
   if (mat) notes.push(`Source: ${mat.source}.`);
   if (mat && sys.id === 'nondim') notes.push('Non-dimensional units: E and σy are in EI/L⁴ of the Steel system’s reference flexure (L = 30 mm, EI = 0.0309 N·m²).');
   const note = $('material-note');
-  setText(note, notes.join(' '));
+  // (the sources cite the papers as the page does: author and year, linked to the references)
+  const html = notes.map(escapeHtml).join(' ')
+    .replace(/paper 001/g, '<a class="ref" href="#ref-001">Odhner &amp; Dollar 2010</a> [001]')
+    .replace(/paper 002/g, '<a class="ref" href="#ref-002">Bailey, Lusty &amp; Keogh 2018</a> [002]');
+  if (note.dataset.html !== html) {
+    note.innerHTML = html;
+    note.dataset.html = html;
+  }
   note.classList.toggle('polymer', !!mat?.polymer);
   const ei = (st.E * st.width * st.thickness ** 3) / 12;
   const eps = st.yield != null ? st.yield / st.E : null;

@@ -112,7 +112,7 @@ function draw() {
     stress: { ...common, title: 'Bending stress |σ| = |M| c/I', yLabel: `|σ| [${sys.stress.unit}]`, series: stressSeries, testId: 'plot-stress',
       yDomain: stressSeries.length ? [0, Math.max(...stressSeries.flatMap((s) => s.y).filter(Number.isFinite)) * 1.08 || 1] : undefined,
       ariaLabel: `Outer-fibre bending stress along ${which} against the arc length, one curve per model${st.yield != null ? '; the dashed line is the yield stress' : ''}`,
-      emptyText: st.from === 'section' ? 'no result' : 'EI only: no stress (choose section + material)' },
+      emptyText: st.from === 'section' ? 'no result' : 'EI only: no stress' },
   };
   for (const [key, spec] of Object.entries(specs)) {
     if (!plots[key]) plots[key] = linePlot($(`profile-${key}`), spec);

@@ -217,6 +217,7 @@ export function renderStressTable() {
   const on = ui().stiffness.from === 'section';
   setProp($('stress-empty'), 'hidden', on);
   setProp($('stress-table-wrap'), 'hidden', !on);
+  setProp($('stress-help'), 'hidden', !on);
   if (!on) return;
   const sys = state.sys;
   const curves = rt.plots?.last?.curves ?? null;
