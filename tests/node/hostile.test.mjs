@@ -151,36 +151,44 @@ function elastica() {
 test(`${CALLS} hostile calls never trap and errors name the field; the module stays right`, { timeout: 600_000 }, () => {
   const before = reference();
   const tip0 = elastica();
-  const g = makeGen(rng(SEED));
-  const counts = { converged: 0, result: 0, error: 0 };
-  let slowest = { ms: 0, what: '' };
-  let memMid = 0;
-  for (let i = 0; i < CALLS; i++) {
-    if (i === Math.floor(CALLS / 4)) memMid = wasm.memory.buffer.byteLength;
-    const which = g.random();
-    const t = performance.now();
-    let what;
-    if (which < 0.9) {
-      const s = g.scenario();
-      lastClean = g.clean();
-      const p = g.random() < 0.2 ? g.previous() : undefined;
-      what = `call ${i} solve`;
-      if (Number(process.env.FLEXLAB_FUZZ_DUMP) === i) console.log(`# ${what} input ${safe(s)} previous ${safe(p)}`);
-      counts[check(what, () => solve(s, p))]++;
-    } else if (which < 0.95) {
-      const s = g.scenario();
-      what = `call ${i} equilibria`;
-      counts[check(what, () => equilibria(s, g.random() < 0.5 ? { max_angle: g.pick([1, 6.3, NaN, -1, 1e9, 'x']) } : undefined))]++;
-    } else {
-      const s = g.scenario();
-      what = `call ${i} loadPath`;
-      if (Number(process.env.FLEXLAB_FUZZ_DUMP) === i) console.log(`# ${what} input ${safe(s)}`);
-      counts[check(what, () => loadPath(s, g.random() < 0.5 ? { max: g.pick([1, 2, NaN, 0, 1e9]), steps: g.pick([2, 60, 2000, 2001, 0.5, NaN]) } : undefined))]++;
+  // The whole sequence twice (same seed): the second pass sees only allocation sizes the
+  // first one saw, so any growth of the wasm memory in it is a leak, not the allocator
+  // reaching its working size; and it gives the same outcomes (determinism).
+  const pass = () => {
+    const g = makeGen(rng(SEED));
+    const counts = { converged: 0, result: 0, error: 0 };
+    let slowest = { ms: 0, what: '' };
+    for (let i = 0; i < CALLS; i++) {
+      const which = g.random();
+      const t = performance.now();
+      let what;
+      if (which < 0.9) {
+        const s = g.scenario();
+        lastClean = g.clean();
+        const p = g.random() < 0.2 ? g.previous() : undefined;
+        what = `call ${i} solve`;
+        if (Number(process.env.FLEXLAB_FUZZ_DUMP) === i) console.log(`# ${what} input ${safe(s)} previous ${safe(p)}`);
+        counts[check(what, () => solve(s, p))]++;
+      } else if (which < 0.95) {
+        const s = g.scenario();
+        what = `call ${i} equilibria`;
+        counts[check(what, () => equilibria(s, g.random() < 0.5 ? { max_angle: g.pick([1, 6.3, NaN, -1, 1e9, 'x']) } : undefined))]++;
+      } else {
+        const s = g.scenario();
+        what = `call ${i} loadPath`;
+        if (Number(process.env.FLEXLAB_FUZZ_DUMP) === i) console.log(`# ${what} input ${safe(s)}`);
+        counts[check(what, () => loadPath(s, g.random() < 0.5 ? { max: g.pick([1, 2, NaN, 0, 1e9]), steps: g.pick([2, 60, 2000, 2001, 0.5, NaN]) } : undefined))]++;
+      }
+      const ms = performance.now() - t;
+      if (process.env.FLEXLAB_FUZZ_TRACE) console.log(`# ${what}: ${ms.toFixed(1)} ms, heap ${(process.memoryUsage().heapUsed / 2 ** 20).toFixed(0)} MB`);
+      if (ms > slowest.ms) slowest = { ms, what };
     }
-    const ms = performance.now() - t;
-    if (process.env.FLEXLAB_FUZZ_TRACE) console.log(`# ${what}: ${ms.toFixed(1)} ms, heap ${(process.memoryUsage().heapUsed / 2 ** 20).toFixed(0)} MB`);
-    if (ms > slowest.ms) slowest = { ms, what };
-  }
+    return { counts, slowest };
+  };
+  const { counts, slowest } = pass();
+  const memMid = wasm.memory.buffer.byteLength;
+  const again = pass();
+  assert.deepEqual(again.counts, counts, 'the second pass gives the same outcomes');
   // Cycles and throwing getters: rejected with an error, the module survives.
   const cyc = { segments: [] };
   cyc.segments.push(cyc);
@@ -194,15 +202,14 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
   );
   check('proxy', () => solve(new Proxy({}, { get: () => 1 })));
 
-  // Memory: the README says the wasm memory stays flat: after the first quarter of the
-  // calls (warm-up: the allocator reaching its working size) it must not grow at all
-  // (measured: 2 424 832 bytes before and after, 10 000 calls).
+  // Memory: the README says the wasm memory stays flat: over the second pass it must not
+  // grow at all.
   const memEnd = wasm.memory.buffer.byteLength;
   assert.equal(memEnd, memMid, `wasm memory grew from ${memMid} to ${memEnd} bytes`);
   const after = reference();
   assert.deepEqual(after.tip, before.tip, 'reference case bit-identical after the hostile calls');
   assert.deepEqual(elastica(), tip0, 'rectangular elastica bit-identical after the hostile calls');
-  console.log(`# ${CALLS} calls: ${counts.converged} converged, ${counts.result} other results, ${counts.error} errors; slowest ${slowest.ms.toFixed(1)} ms (${slowest.what}); wasm memory ${memMid} -> ${memEnd} bytes, JS heap ${(process.memoryUsage().heapUsed / 2 ** 20).toFixed(0)} MB`);
+  console.log(`# ${CALLS} calls (twice): ${counts.converged} converged, ${counts.result} other results, ${counts.error} errors; slowest ${slowest.ms.toFixed(1)} ms (${slowest.what}); wasm memory ${memMid} -> ${memEnd} bytes, JS heap ${(process.memoryUsage().heapUsed / 2 ** 20).toFixed(0)} MB`);
   if (process.env.FLEXLAB_FUZZ_ERRORS) for (const [m, n] of [...errorTally].sort((a, b) => b[1] - a[1]).slice(0, 25)) console.log(`# ${n} × ${m}`);
   // about 15 % of the scenarios are clean (valid, finite): most of those must solve
   assert.ok(counts.converged > CALLS / 20, `the generator also produces solvable scenarios (${counts.converged} converged)`);
