@@ -209,3 +209,59 @@ fn load_path_reports_folds() {
     assert_eq!(natural.method, "natural");
     assert!(natural.folds.is_empty() && natural.bifurcations.is_empty());
 }
+
+/// A natural load path stops after three consecutive failed steps and says where: the finger
+/// with a tendon tension past its fold (no stable equilibrium beyond λ ≈ 0.60 at T = 10).
+#[test]
+fn natural_path_stops_after_consecutive_failures() {
+    let s: Scenario = serde_json::from_str(
+        r#"{ "model": "scm", "options": { "modes": 3 },
+  "segments": [ { "flexure": { "length": 1, "ei": 1 } }, { "rigid": { "length": 3 } },
+                { "flexure": { "length": 1, "ei": 1 } }, { "rigid": { "length": 2.5 } } ],
+  "loads":  [ { "segment": 3, "at": [-1.25, 0.3], "force": [0, -0.5] } ],
+  "tendon": { "tension": 10, "route": [ { "segment": -1, "at": [-0.2, 0.3] },
+              { "segment": 1, "at": [-2.9, 0.3] }, { "segment": 1, "at": [-0.1, 0.3] },
+              { "segment": 3, "at": [-2.4, 0.3] } ] } }"#,
+    )
+    .unwrap();
+    let v = s.validate().unwrap();
+    let p = load_path(
+        &v,
+        &PathOptions {
+            max: 1.0,
+            steps: 25.0,
+        },
+    )
+    .unwrap();
+    let pts = &p.branches[0].points;
+    let last = pts.last().unwrap().lambda;
+    assert!((0.55..0.65).contains(&last), "{last}");
+    // stopped three grid steps past the last converged point, not at λ = 1
+    let msg = p.message.as_deref().unwrap();
+    assert!(
+        msg.starts_with(
+            "stopped at λ = 0.7200: 3 steps in a row did not converge (last converged λ = 0.6000)"
+        ),
+        "{msg}"
+    );
+    // below the fold the path is complete and every point is stable
+    assert_eq!(pts.len(), 16);
+    assert!(pts.iter().all(|q| q.stable));
+    // a path that converges throughout has no message
+    let low: Scenario = serde_json::from_str(
+        &serde_json::to_string(&s)
+            .unwrap()
+            .replace("\"tension\":10.0", "\"tension\":2.0"),
+    )
+    .unwrap();
+    let q = load_path(
+        &low.validate().unwrap(),
+        &PathOptions {
+            max: 1.0,
+            steps: 10.0,
+        },
+    )
+    .unwrap();
+    assert_eq!(q.branches[0].points.len(), 11);
+    assert!(q.message.is_none());
+}

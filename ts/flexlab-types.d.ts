@@ -848,6 +848,10 @@ export type PathResult = {
    * Fold points.
    */
   folds: Array<PointResult>,
+  /**
+   * Where and why a natural path stopped early, when it did.
+   */
+  message: string | null,
 };
 
 export type BranchResult = {

@@ -189,7 +189,12 @@ pub struct PathResult {
     pub bifurcations: Vec<PointResult>,
     /// Fold points.
     pub folds: Vec<PointResult>,
+    /// Where and why a natural path stopped early, when it did.
+    pub message: Option<String>,
 }
+
+/// Consecutive failed steps after which a natural load path stops.
+pub const PATH_FAILURES: usize = 3;
 
 /// Trace the load path of a scenario: its loads (and tendon tension) times λ ∈ [0, max].
 pub fn load_path(v: &Validated, opts: &PathOptions) -> Result<PathResult, FlexlabError> {
@@ -232,14 +237,29 @@ pub fn load_path(v: &Validated, opts: &PathOptions) -> Result<PathResult, Flexla
                 .collect(),
             bifurcations: p.bifurcations.iter().map(conv).collect(),
             folds: p.folds.iter().map(conv).collect(),
+            message: None,
         });
     }
     let mut warm: Option<Vec<f64>> = None;
     let mut points = Vec::with_capacity(steps + 1);
+    let mut failures = 0;
+    let mut message = None;
     for i in 0..=steps {
         let lambda = opts.max * i as f64 / steps as f64;
         let r = v.scaled(lambda).solve(warm.as_deref());
-        if r.status == "converged" {
+        if r.status != "converged" {
+            failures += 1;
+            if failures == PATH_FAILURES && i < steps {
+                message = Some(format!(
+                    "stopped at λ = {lambda:.4}: {PATH_FAILURES} steps in a row did not converge (last converged λ = {})",
+                    points
+                        .last()
+                        .map_or("none".to_string(), |p: &PointResult| format!("{:.4}", p.lambda))
+                ));
+                break;
+            }
+        } else {
+            failures = 0;
             warm = Some(r.state.q.clone());
             points.push(PointResult {
                 lambda,
@@ -259,5 +279,6 @@ pub fn load_path(v: &Validated, opts: &PathOptions) -> Result<PathResult, Flexla
         }],
         bifurcations: Vec::new(),
         folds: Vec::new(),
+        message,
     })
 }
