@@ -45,25 +45,53 @@ export function axisDiff(a, b) {
 }
 
 /**
- * Is a model's equilibrium on another branch than the exact one's: tip angles more than π
- * apart (wound up differently)?
+ * Is a model's equilibrium on another branch than the exact one's? Two signs, either enough:
+ *  - the tip angles are more than π apart (wound up differently);
+ *  - the tips moved from rest in opposite directions (the displacements more than 90° apart), each
+ *    by more than 5 % of the chain's length: a mirror equilibrium (buckled up against down, the tip
+ *    swung the other way round the base) at a winding that can be under π apart.
+ * A tip merely far from the exact one is not enough: PRB's finger under a tendon is 0.76 of the
+ * chain's length off and 75° too little bent, on the same branch (its displacement points the same
+ * way), only too stiff.
  * @param {any} nd  a model's result (nondim) @param {any} ex  the exact model's
+ * @param {{ x: number, y: number, length: number } | null} [rest]  the unloaded tip and the chain's
+ *   length (without it only the winding is compared)
  */
-export function otherBranch(nd, ex) {
+export function otherBranch(nd, ex, rest = null) {
   const a = nd?.tip, b = ex?.tip;
   if (!a || !b || nd === ex) return false;
-  // (a tip far from the exact one is not enough: PRB's finger under a tendon is far off on the
-  // same branch, too stiff; a winding that differs by more than half a turn is another branch)
-  return Math.abs(a.angle - b.angle) > Math.PI;
+  if (Math.abs(a.angle - b.angle) > Math.PI) return true;
+  if (!rest || !(rest.length > 0)) return false;
+  const ex0 = b.x - rest.x, ey0 = b.y - rest.y, mx = a.x - rest.x, my = a.y - rest.y;
+  const ne = Math.hypot(ex0, ey0), nm = Math.hypot(mx, my);
+  if (!(ne > 0.05 * rest.length && nm > 0.05 * rest.length)) return false;
+  return ex0 * mx + ey0 * my < 0;
 }
 
-/** @param {any} entry @param {boolean} visible @param {any} [ex] the exact result (nondim) */
-export function stateCell(entry, visible, ex) {
+/**
+ * The unloaded tip of a mechanism and its length along the chain (for {@link otherBranch}).
+ * @param {any} mm  a mechanism (mechanism.js), non-dimensional
+ * @returns {{ x: number, y: number, length: number } | null}
+ */
+export function restTip(mm) {
+  let p = { ...(mm?.base ?? { x: 0, y: 0, angle: 0 }) };
+  let length = 0;
+  for (const s of mm?.segments ?? []) {
+    const L = s.flexure ? s.flexure.length : s.rigid ? s.rigid.length : 0;
+    const a = p.angle + (s.rigid ? s.rigid.angle ?? 0 : 0);
+    p = { x: p.x + L * Math.cos(a), y: p.y + L * Math.sin(a), angle: a };
+    length += Math.abs(L);
+  }
+  return mm?.segments?.length ? { x: p.x, y: p.y, length } : null;
+}
+
+/** @param {any} entry @param {boolean} visible @param {any} [ex] the exact result (nondim) @param {{ x: number, y: number, length: number } | null} [rest] */
+export function stateCell(entry, visible, ex, rest = null) {
   if (!visible && entry?.outdated) return { icon: '–', text: 'hidden, not solved', cls: 'muted' };
   if (!entry?.nd) return { icon: '⚠', text: visible ? 'no result' : 'hidden, not solved', cls: visible ? 'bad' : 'muted' };
   if (entry.stale) return { icon: '⚠', text: `${entry.staleReason ?? 'failed'}, last good shown`, cls: 'bad' };
   if (entry.nd.stable === false) return { icon: '⚠', text: 'UNSTABLE', cls: 'bad' };
-  const branch = otherBranch(entry.nd, ex) ? ' · ≠ other branch than exact' : '';
+  const branch = otherBranch(entry.nd, ex, rest) ? ' · ≠ other branch than exact' : '';
   const ms = Number.isFinite(entry.ms) ? ` · ${entry.ms < 0.01 ? '<0.01' : entry.ms < 1 ? entry.ms.toFixed(2) : entry.ms.toFixed(1)} ms` : '';
   return { icon: branch ? '≠' : '✓', text: `stable · ${entry.nd.iterations ?? '?'} it${ms}${branch}`, cls: branch ? 'bad' : 'good' };
 }
@@ -77,7 +105,7 @@ function setProp(e, k, v) {
   if (e[k] !== v) e[k] = v;
 }
 
-export function renderTipTable(body, { sys, models, visible }) {
+export function renderTipTable(body, { sys, models, visible, rest = null }) {
   const ex = models.exact?.nd;
   for (const m of MODELS) {
     let row = document.getElementById(`row-${m.id}`);
@@ -114,7 +142,7 @@ export function renderTipTable(body, { sys, models, visible }) {
       setText(cells.dr, '—');
       setText(cells.dtheta, '—');
     }
-    const st = stateCell(e, visible[m.id], m.id === 'exact' ? null : ex);
+    const st = stateCell(e, visible[m.id], m.id === 'exact' ? null : ex, rest);
     if (!cells.state.firstChild) cells.state.innerHTML = '<span class="st-icon" aria-hidden="true"></span> <span class="st-text"></span>';
     setText(cells.state.firstChild, st.icon);
     setText(cells.state.lastChild, st.text);

@@ -274,6 +274,78 @@ test('a model wound up differently from exact (tip angles > π apart) is flagged
   assert.deepEqual(problems, []);
 });
 
+test('different equilibria: the drag down-left of the issue flags CC; a mirror branch under π apart is flagged; PRB far off on the finger is not', async () => {
+  // issue 16.4: after a drag down-left the exact tip is at ≈ 116° and CC at ≈ −114° (on the mirror
+  // branch it was dragged along)
+  await page.click('#preset-vertical-load');
+  await settled(page);
+  const box = await page.locator('#view').boundingBox();
+  const c = await centre(page, '#tip-handle');
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 30; i++) await page.mouse.move(c.x - (0.6 * box.width * i) / 30, c.y + (0.133 * box.width * i) / 30);
+  await page.mouse.up();
+  await settled(page);
+  const tips = await page.evaluate(() => Object.fromEntries(Object.entries(window.flexlabDebug.state.models).map(([k, v]) => [k, v.nd?.tip])));
+  assert.ok(tips.exact.y > 0.3 && tips.cc.y < -0.3, `exact above, CC below the base line: ${JSON.stringify(tips)}`);
+  assert.match(await page.locator('#row-cc [data-col="state"]').innerText(), /other branch/, 'CC flagged in the table');
+  assert.equal(await page.locator('#badges [data-testid="branch-cc"]').count(), 1, 'and on the drawing');
+  for (const id of ['scm', 'fem']) {
+    if (Math.hypot(tips[id].x - tips.exact.x, tips[id].y - tips.exact.y) < 0.05) assert.doesNotMatch(await page.locator(`#row-${id} [data-col="state"]`).innerText(), /other branch/, `${id} next to exact: not flagged`);
+  }
+  // the rule itself on the solver's numbers: the exact cantilever buckled up under fx = −3 and its
+  // mirror image (tip angles 140° apart, under π: the old winding rule missed it)
+  await typeLoad('fy', 0);
+  await typeLoad('fx', -3);
+  const rule = await page.evaluate(async () => {
+    const { otherBranch, restTip } = await import(new URL('tables.js', document.baseURI).href);
+    const st = window.flexlabDebug.state;
+    const ex = st.models.exact.nd;
+    const rest = restTip(st.shownMech);
+    const mirror = { tip: { x: ex.tip.x, y: -ex.tip.y, angle: -ex.tip.angle } };
+    return { rest, ex: ex.tip, mirror: otherBranch(mirror, ex, rest), self: otherBranch({ tip: { ...ex.tip } }, ex, rest), noRest: otherBranch(mirror, ex) };
+  });
+  assert.deepEqual([rule.rest.x, rule.rest.y, rule.rest.length], [1, 0, 1]);
+  assert.ok(rule.ex.y > 0.3 && Math.abs(2 * rule.ex.angle) < Math.PI, `buckled, under π from its mirror: ${JSON.stringify(rule.ex)}`);
+  assert.equal(rule.mirror, true, 'the mirror branch is another branch');
+  assert.equal(rule.self, false, 'the same pose is not');
+  assert.equal(rule.noRest, false, 'without the rest pose only the winding counts (and it is under π)');
+  // PRB on the finger: 75° less bent and most of a chain length away, but the same branch
+  await page.click('#preset-finger-closing');
+  await settled(page);
+  const f = await page.evaluate(() => { const m = window.flexlabDebug.state.models; return { prb: m.prb.nd.tip, exact: m.exact.nd.tip }; });
+  assert.ok(Math.hypot(f.prb.x - f.exact.x, f.prb.y - f.exact.y) > 4, `PRB far off on the finger: ${JSON.stringify(f)}`);
+  for (const id of ['scm', 'cc', 'prb', 'prb3r', 'fem']) assert.doesNotMatch(await page.locator(`#row-${id} [data-col="state"]`).innerText(), /other branch/, `finger: ${id} not flagged`);
+  assert.equal(await page.locator('#badges [data-testid^="branch-"]').count(), 0);
+  assert.deepEqual(problems, []);
+});
+
+test('first screen: at 1280×800 the drawing, how to use it and the presentation buttons are in view without scrolling; on a phone the how-to is in the first screen under the drawing', async () => {
+  for (const [width, height] of [[1280, 800], [390, 844]]) {
+    const { context, page: o, problems: pr } = await h.newPage({ viewport: { width, height } });
+    await o.goto(h.url);
+    await ready(o);
+    const boxes = await o.evaluate(() => Object.fromEntries(['view', 'handle-help', 'how-more', 'play-ramp', 'help-open'].map((id) => {
+      const r = document.getElementById(id).getBoundingClientRect();
+      return [id, { top: r.top, bottom: r.bottom, left: r.left, right: r.right, width: r.width }];
+    })));
+    for (const [id, b] of Object.entries(boxes)) {
+      if (width < 900 && id !== 'view' && id !== 'handle-help') continue;
+      assert.ok(b.width > 0 && b.top >= 0 && b.bottom <= height && b.right <= width, `${width}×${height}: #${id} in the first screen: ${JSON.stringify(b)}`);
+    }
+    assert.match(await o.locator('#handle-help').innerText(), /Drag a round handle/);
+    if (width >= 1180) {
+      assert.ok(boxes['handle-help'].left > boxes.view.right, 'the how-to beside the drawing');
+      assert.ok(boxes.view.width > 500, `the drawing stays large: ${boxes.view.width} px`);
+    }
+    // the panels below the plots are still there (stress, along the arc length, vibration closed)
+    for (const id of ['stress-section', 'profile', 'vibration']) assert.equal(await o.locator(`#${id}`).count(), 1, id);
+    assert.equal(await o.locator('#vib-details').getAttribute('open'), null, 'vibration closed by default');
+    assert.deepEqual(pr, []);
+    await context.close();
+  }
+});
+
 test('presentation: the load ramp goes from zero to the load set and back, solved warm; shortcuts help on ?; full screen on F', async () => {
   await page.click('#preset-vertical-load');
   await sweepSettled(page);

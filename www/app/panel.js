@@ -3,7 +3,7 @@
 // frame updates: the panel throttled, parts off screen deferred until the drag ends.
 import { $, setAttr, setProp, setText } from '../dom.js';
 import { PRESETS } from '../presets.js';
-import { renderComplianceTable, renderTipTable } from '../tables.js';
+import { renderComplianceTable, renderTipTable, restTip } from '../tables.js';
 import { fmt, show, toDisplay } from '../units.js';
 import { schedule } from './frame.js';
 import { syncLoadInputs } from './inputs.js';
@@ -150,8 +150,8 @@ export function renderPanel({ lazy = false, light = false } = {}) {
   renderNotes();
   renderStiffness();
   if (!skipTables) {
-    renderTipTable($('table-body'), { sys, models: state.models, visible: ui().visible });
     const mm = state.shownMech ?? mech();
+    renderTipTable($('table-body'), { sys, models: state.models, visible: ui().visible, rest: restTip(mm) });
     renderComplianceTable($('compliance-body'), { sys, models: state.models, visible: ui().visible, probeLabels: probeLabels(mm) });
     renderStressTable();
     renderProfile();

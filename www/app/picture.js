@@ -2,7 +2,7 @@
 // The drawing's inputs from the state (pads, handle labels, routing points) and the badges.
 import { $ } from '../dom.js';
 import { MODELS } from '../models.js';
-import { otherBranch } from '../tables.js';
+import { otherBranch, restTip } from '../tables.js';
 import { fmt, show } from '../units.js';
 import { pictureSegments } from './frame.js';
 import { scheduleHash } from './link.js';
@@ -86,7 +86,7 @@ export function renderBadges() {
     if (!e?.nd || !ui().visible[m.id]) continue;
     if (e.stale) out.push(`<span class="badge bad">⚠ ${m.short}: ${e.staleReason ?? 'failed'}, last good shape</span>`);
     else if (e.nd.stable === false) out.push(`<span class="badge bad">⚠ ${m.short}: unstable equilibrium</span>`);
-    else if (m.id !== 'exact' && otherBranch(e.nd, state.models.exact?.nd)) out.push(`<span class="badge bad" data-testid="branch-${m.id}">≠ ${m.short}: on another branch than exact</span>`);
+    else if (m.id !== 'exact' && otherBranch(e.nd, state.models.exact?.nd, restTip(state.shownMech ?? mech()))) out.push(`<span class="badge bad" data-testid="branch-${m.id}">≠ ${m.short}: on another branch than exact</span>`);
   }
   if (!state.error?.whole) out.push(...yieldBadges());
   const ex = state.models.exact;
