@@ -63,7 +63,8 @@ export const PRESETS = [
     label: 'Finger, tendon pulled',
     title:
       'Two-link finger (flexure 1 L, phalanx 3 L, flexure 1 L, phalanx 2.5 L; EI = 1) closing under a tendon ' +
-      'tension of 2.5 EI/L² routed 0.3 L above the centre line; small pad loads (0, −0.05) EI/L².',
+      'tension of 2.5 EI/L² routed 0.3 L above the centre line; small pad loads (0, −0.05) EI/L². (The README\'s ' +
+      'Table-1 check is another load: tension 1.5, the distal pad load only.)',
     mech: () => twoLink(2.5, [[0, -0.05], [0, -0.05]]),
     view: { world: { x0: -2.4, x1: 8.6, y0: -3.6, y1: 6.96 }, forceScale: 20, ellipseScale: 0.03, tensionMax: 4 },
   },

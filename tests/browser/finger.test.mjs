@@ -3,8 +3,9 @@
 // Screenshots go to artifacts/browser/finger*.png. Run: npm test (here).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
 import path from 'node:path';
-import { openBrowser, watch, artifacts, frames, MODELS } from './harness.mjs';
+import { openBrowser, watch, artifacts, frames, MODELS, repo } from './harness.mjs';
 
 /** One animation frame of the page: it has handled the input so far (pointer moves are paced
  * by the page's frames, not by a fixed sleep). */
@@ -478,6 +479,39 @@ test('the whole UI state is one serialisable object: get, JSON round trip, set r
   assert.equal(JSON.stringify(await ui()), saved, 'same state');
   await page.check('#toggle-cc');
   await settled();
+});
+
+test("README's finger figures: the preset's 8.354 and, with the test's load typed (T = 1.5, middle pad unloaded), the Checks table's 6.1741 / 6.1831 / 6.1742", async () => {
+  const readme = fs.readFileSync(path.join(repo, 'README.md'), 'utf8');
+  const row = readme.split('\n').find((l) => l.startsWith('| finger, tendon pulled: SCM-3 / FEM-16 / exact, middle pad max compliance |'));
+  assert.ok(row, 'the Checks row of the finger');
+  const [scmR, femR, exactR] = row.split('|')[2].trim().split(' / ').slice(0, 3).map((t) => t.trim().split(' ')[0]);
+  const prose = readme.match(/exact middle pad's max compliance is ([\d.]+) L³\/EI\s+\(SCM-3 ([\d.]+)\)/);
+  assert.ok(prose, "the README says which load the preset is and quotes its figure");
+  const major = () => page.evaluate(() => Object.fromEntries(Object.entries(window.flexlabDebug.state.models).map(([k, v]) => [k, v.nd.probes[0].ellipse.major])));
+  // as shown at the README's digits
+  const at = (v, shown) => v.toFixed(shown.split('.')[1].length);
+  await loadPreset('finger-closing');
+  let c = await major();
+  assert.equal(at(c.exact, prose[1]), prose[1], `preset, exact middle pad: ${c.exact}`);
+  assert.equal(at(c.scm, prose[2]), prose[2], `preset, SCM-3 middle pad: ${c.scm}`);
+  assert.ok((await page.locator('#c-0-exact td').first().innerText()).startsWith(prose[1]), 'the table shows it');
+  // the test's load (tests/chain.rs finger: tension 1.5, one pad load (0, −0.05) at the distal pad)
+  await page.fill('#in-tension', '1.5');
+  await page.press('#in-tension', 'Enter');
+  await settled();
+  await page.selectOption('#load-target', '0');
+  await page.fill('#in-fy', '0');
+  await page.press('#in-fy', 'Enter');
+  await settled();
+  const mm = await page.evaluate(() => window.flexlabDebug.state.shownMech);
+  assert.equal(mm.tendon.tension, 1.5);
+  assert.deepEqual(mm.loads.map((l) => l.force), [[0, 0], [0, -0.05]]);
+  c = await major();
+  assert.equal(at(c.scm, scmR), scmR, `SCM-3: ${c.scm} vs README ${scmR}`);
+  assert.equal(at(c.fem, femR), femR, `FEM-16: ${c.fem} vs README ${femR}`);
+  assert.equal(at(c.exact, exactR), exactR, `exact: ${c.exact} vs README ${exactR}`);
+  assert.deepEqual(problems, []);
 });
 
 test('steel units on the finger; dark theme and 360 px screenshots; no horizontal scroll', async () => {
