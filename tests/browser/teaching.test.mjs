@@ -164,6 +164,39 @@ test('past what a model can follow: the message names it, the last good shape st
   assert.deepEqual(await exactTip(), tip0, 'last good numbers kept');
   assert.match(await page.locator('#row-exact').innerText(), /not converged, last good shown/);
   await screenshot(page, 'teaching-past-limit');
+  // dragging a pad handle past the limit (every load along the drag is one the exact chain cannot
+  // follow at T = 10): the same story during the drag, pointer down, solves done, and after it
+  const c = await centre(page, '#pad-handle-1');
+  const rounds = () => page.evaluate(() => window.flexlabDebug.stats.solveRounds);
+  const r0 = await rounds();
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 15; i++) {
+    await page.mouse.move(c.x - 4 * i, c.y + 3 * i);
+    await nextFrame(page);
+  }
+  await page.waitForFunction((n) => window.flexlabDebug.stats.solveRounds >= n + 3 && !window.flexlabDebug.state.inFlight, r0, { timeout: 30000 });
+  assert.ok(await page.evaluate(() => !!window.flexlabDebug.state.drag), 'the pointer is still down');
+  const fDrag = await page.evaluate(() => window.flexlabDebug.getUiState().mech.loads[1].force);
+  assert.ok(Math.hypot(fDrag[0], fDrag[1] + 0.05) > 1e-3, `the drag moved the distal pad load: ${fDrag}`);
+  assert.equal(await msg.isVisible(), true, 'message kept during the drag');
+  assert.match(await msg.innerText(), /Exact: /, 'still names the model');
+  assert.match(await page.locator('#row-exact').innerText(), /not converged, last good shown/, 'table during the drag');
+  assert.deepEqual(await page.locator('#shape-exact').getAttribute('d'), shapes0[0], 'last good exact shape during the drag');
+  await page.mouse.up();
+  await settled(page, 30000);
+  assert.ok((await rounds()) > r0 + 3, 'solved along the drag');
+  assert.equal(await msg.isVisible(), true, 'message after the drag');
+  assert.match(await page.locator('#row-exact').innerText(), /not converged, last good shown/);
+  assert.deepEqual(await page.locator('#shape-exact').getAttribute('d'), shapes0[0], 'last good exact shape after the drag');
+  assert.deepEqual(await exactTip(), tip0, 'last good numbers after the drag');
+  // the pad load back to the preset's, then the tension
+  await page.selectOption('#load-target', '1');
+  await page.fill('#in-fx', '0');
+  await page.press('#in-fx', 'Enter');
+  await page.fill('#in-fy', '-0.05');
+  await page.press('#in-fy', 'Enter');
+  await settled(page, 30000);
   // it recovers when the load comes back: the preset's own tension 2.5 typed again is a
   // cold solve, the same one the preset made, so the numbers and shapes are those of before
   await page.fill('#in-tension', '2.5');
