@@ -73,7 +73,8 @@ test('the wasm is fetched once per page (solver worker, sweep worker); first sha
 });
 
 test('a drag rebuilds no element: the drawing follows, tables/editor at ≤ 10 Hz, plots off screen wait for its end', async () => {
-  const { context, page, problems } = await h.newPage({ viewport: { width: 1280, height: 900 } });
+  // 1280×800: the first screen holds the drawing and its how-to, the plots start below it
+  const { context, page, problems } = await h.newPage({ viewport: { width: 1280, height: 800 } });
   await page.goto(h.url);
   await ready(page);
   await page.click('#preset-finger-closing');
