@@ -6,6 +6,7 @@
 // dotted, the force or reaction arrow, the compliance ellipses at the probe, the handle.
 import { strokeAttrs } from '../models.js';
 import { worldPoint } from './presets.js';
+import { viridis } from '../stress-colours.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 const PX = 360; // pixels per L
@@ -54,10 +55,43 @@ export function nice(/** @type {number} */ x) {
   return (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * e;
 }
 
+const BINS = 32;
+
+/**
+ * @param {SVGSVGElement} svg @param {Element} defs @param {ReturnType<typeof viewOf>} V @param {any[]} models
+ * @param {{toValue: (v: number) => number, top: number}} scale  |σ| (solver units) -> the scale's value; its top
+ */
+function drawStress(svg, defs, V, models, scale) {
+  const gs = el('g', { class: 'stress-colour' }, svg);
+  for (const m of models) {
+    const fl = m.result?.flexures ?? [];
+    if (!fl.some((/** @type {any} */ f) => f.profile?.stress)) continue;
+    const a = strokeAttrs(m.def, 'drawing');
+    const w = Number(a['stroke-width']) + 2.5;
+    const mask = el('mask', { id: `stress-mask-${m.def.id}`, maskUnits: 'userSpaceOnUse', x: 0, y: 0, width: f1(V.w), height: f1(V.h) }, defs);
+    const ds = Array.from({ length: BINS }, () => '');
+    let line = '';
+    for (const f of fl) {
+      const st = f.profile?.stress, xs = f.shape.x, ys = f.shape.y;
+      for (let j = 0; j < xs.length; j++) line += `${j ? 'L' : 'M'}${f1(V.X(xs[j]))},${f1(V.Y(ys[j]))}`;
+      if (!st) continue;
+      for (let j = 0; j + 1 < xs.length && j + 1 < st.length; j++) {
+        const v = scale.toValue((st[j] + st[j + 1]) / 2);
+        const b = Math.min(BINS - 1, Math.max(0, Math.floor((v / scale.top) * BINS)));
+        ds[b] += `M${f1(V.X(xs[j]))},${f1(V.Y(ys[j]))}L${f1(V.X(xs[j + 1]))},${f1(V.Y(ys[j + 1]))}`;
+      }
+    }
+    el('path', { d: line, fill: 'none', stroke: '#fff', 'stroke-width': w, 'stroke-linecap': 'round', 'stroke-dasharray': a['stroke-dasharray'], 'stroke-dashoffset': a['stroke-dashoffset'] }, mask);
+    const g = el('g', { class: `stress-shape m-${m.def.id}${m.stale ? ' stale' : ''}`, mask: `url(#${mask.id})`, 'data-testid': `stress-${m.def.id}` }, gs);
+    ds.forEach((d, b) => { if (d) el('path', { d, class: 'stress-bin', stroke: viridis((b + 0.5) / BINS), 'stroke-width': w, 'stroke-linecap': 'round', fill: 'none' }, g); });
+  }
+}
+
 /**
  * Draw the picture into `svg` (its content replaced).
  * scene = { preset, models: [{def, result, stale, ellipse, probeAt}], mode, arrow: {at, v, label} | null,
- *           handle: [x, y], ellipseScale, box: {width, height} (the SVG's size, px) }
+ *           handle: [x, y], ellipseScale, box: {width, height} (the SVG's size, px),
+ *           stress: {toValue, top} | null (colour the flexures by |σ|) }
  * result: the model's last good result (exact first), stale when its latest solve failed;
  * ellipse: {major, minor, angle} or null, drawn at probeAt.
  */
@@ -117,6 +151,10 @@ export function drawScene(/** @type {SVGSVGElement} */ svg, /** @type {any} */ s
       el('path', { d, ...attrs, fill: 'none', 'stroke-linecap': 'round', class: `shape m-${m.def.id}${m.stale ? ' stale' : ''}`, 'data-model': m.def.id, 'data-flexure': i }, gf);
     });
   }
+
+  // stress colouring: each model's flexures in 32 colour bins of |σ| (viridis), seen through a
+  // mask of the model's own line (its dashes), so that the models stay apart
+  if (scene.stress) drawStress(svg, defs, V, scene.models, scene.stress);
 
   // compliance ellipses at the probe (scaled)
   const ge = el('g', { class: 'ellipses' }, svg);

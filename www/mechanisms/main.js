@@ -21,6 +21,12 @@ import { toCSV, download } from '../export.js';
 import { formatJSON } from '../mechanism.js';
 import { toEditable, parseEditable, customPreset, FieldError } from './editor.js';
 import { displayUnits } from './units.js';
+import { defaultStiffness, effective, defaultMasses, massNote, presetFields, sectionEI, SU, HZ, LS } from './physics.js';
+import { createVibration } from './vibration.js';
+import { legendHTML, legendLabel, niceCeil } from '../stress-colours.js';
+import { parseNumber } from '../units.js';
+import { wasmModule } from '../wasm.js';
+import init, { materials } from '../pkg/flexlab.js';
 
 installModelCss();
 initPageTheme();
@@ -38,7 +44,18 @@ const state = {
   s: { d: [...PRESETS[1].start], mode: 'force' },
   /** @type {Record<string, boolean>} */
   on: Object.fromEntries(MODELS.map((m) => [m.id, !ONE_COORDINATE.has(m.id) && m.id !== 'fem'])),
+  /** the flexures' stiffness: EI (the presets') or one section and material (physics.js) */
+  stiff: defaultStiffness(),
+  /** the bodies' masses (kg, kg·m²), or null: the preset's defaults */
+  /** @type {import('./physics.js').BodyMass[] | null} */
+  masses: null,
+  /** colour the flexures by stress */
+  colour: false,
 };
+/** The preset as solved (a section: physics.js effective). */
+const eff = () => effective(state.preset, state.stiff);
+/** The bodies' masses now. */
+const masses = () => (state.masses && state.masses.length === state.preset.bodies.length ? state.masses : defaultMasses(state.preset));
 /** per model: { result, released, readout, error } of the current preset */
 /** @type {Record<string, any>} */
 let results = {};
@@ -69,11 +86,29 @@ function fdNote() {
     : 'Stable equilibria solid, unstable or negative-stiffness parts dashed. Drive mode: the drive\u2019s reaction along the drag against the handle\u2019s displacement along it; force mode: the dead load.';
 }
 
+// the vibration panel: about each model's equilibrium on screen (drive mode: the released one)
+const vib = createVibration(() => {
+  const e = eff();
+  const entries = [];
+  for (const m of active()) {
+    const r = results[m.id];
+    if (!r?.result || r.error) continue;
+    const released = r.s.mode === 'drive';
+    const res = released ? r.released : r.result;
+    if (!res) continue;
+    const scenario = released ? releasedScenario(e, r.s, m.id, m.options, r.result) : scenarioFor(e, r.s, m.id, m.options);
+    if (!scenario) continue;
+    entries.push({ id: m.id, scenario, previous: { model: res.model, state: res.state }, result: res });
+  }
+  return entries.length ? { p: state.preset, st: state.stiff, masses: masses(), entries } : null;
+}, () => /** @type {SVGSVGElement} */ (/** @type {unknown} */ ($('svg'))));
+
 let wanted = 0, done = 0, busy = false;
 let sweepTimer = 0;
 
 function request() {
   wanted++;
+  vib?.stop(); // (a mode belongs to the equilibrium it was started on)
   sweep.cancel();
   clearTimeout(sweepTimer);
   pump();
@@ -86,7 +121,7 @@ async function pump() {
   // ("Solving…" only for a slow round: a quick one would make it flicker under a drag)
   const slow = window.setTimeout(() => $('busy').classList.add('on'), 400);
   try {
-    await round({ preset: state.preset, s: structuredClone(state.s), models: active() });
+    await round({ preset: eff(), s: structuredClone(state.s), models: active() });
   } catch (e) {
     lastError = e instanceof TimeoutError ? 'The solve took longer than 8 s and was stopped; the picture is the last one solved.' : `The solver failed: ${e?.message ?? e}`;
   } finally {
@@ -99,7 +134,8 @@ async function pump() {
   else {
     frame();
     writeHash();
-    sweepTimer = window.setTimeout(() => sweep.start(state.preset, structuredClone(state.s)), 250);
+    sweepTimer = window.setTimeout(() => sweep.start(eff(), structuredClone(state.s)), 250);
+    vib.update();
   }
 }
 
@@ -122,18 +158,18 @@ async function round(/** @type {{preset: any, s: any, models: any[]}} */ snap) {
       if (jobs[i].previous && from) {
         w = await approach(solver, (t) => scenarioFor(p, { ...s, d: [from.d[0] + (s.d[0] - from.d[0]) * t, from.d[1] + (s.d[1] - from.d[1]) * t] }, m.id, m.options), jobs[i].previous, 8);
       }
-      if (!w && p === state.preset) w = await prepare(solver, jobs[i].scenario);
+      if (!w && p === eff()) w = await prepare(solver, jobs[i].scenario);
       outs.push(w ? { id: m.id, ok: true, result: w.result } : { id: m.id, ok: false, reason: 'not converged', error: 'no equilibrium reached from the last one or from the prepared pre-compressed beam' });
     }
   } else {
     outs = await solver.run(jobs);
     for (let i = 0; i < outs.length; i++) {
-      if (outs[i].ok || p !== state.preset) continue;
+      if (outs[i].ok || p !== eff()) continue;
       const m = models[i];
       outs[i] = await solveRobust(solver, m.id, (f) => scenarioFor(p, s, m.id, m.options, f), jobs[i].previous, outs[i]);
     }
   }
-  if (p !== state.preset) return;
+  if (p !== eff()) return;
   const errors = [];
   for (const o of outs) {
     const r = (results[o.id] ??= {});
@@ -158,7 +194,7 @@ async function round(/** @type {{preset: any, s: any, models: any[]}} */ snap) {
       return { id: o.id, scenario, previous: relWarm(o, scenario) };
     });
     const routs = rel.length ? await solver.run(rel) : [];
-    if (p !== state.preset) return;
+    if (p !== eff()) return;
     for (const o of routs) {
       results[o.id].released = o.ok ? o.result : null;
       if (o.ok) warm[keyOf(o.id, 'released')] = { model: o.result.model, state: o.result.state };
@@ -190,7 +226,7 @@ function frame() {
 }
 
 function draw() {
-  const p = state.preset, s = state.s;
+  const p = eff(), s = state.s;
   const rest = restHandle(p);
   const models = active().filter((m) => results[m.id]?.result).map((m) => {
     const r = results[m.id];
@@ -208,17 +244,21 @@ function draw() {
   if (f) arrow = { at: stageAt, v: [f[0] / p.gain, f[1] / p.gain], label: U.show('force', Math.hypot(f[0], f[1]), 3) };
   const major = models.find((m) => m.ellipse)?.ellipse?.major ?? 0;
   const ellipseScale = major > 0 ? nice(0.22 / major) : 1;
-  drawScene($('svg'), { preset: p, models, mode: s.mode, arrow, handle, ellipseScale, box: svgBox });
+  const scale = stressScale(models, U);
+  drawScene($('svg'), { preset: p, models, mode: s.mode, arrow, handle, ellipseScale, box: svgBox, stress: scale });
+  vib?.reattach();
+  renderLegend(scale, U);
   setText($('ellipse-note'), major > 0
     ? `Compliance ellipses at the handle (stage free, drive released): 1 L³/EI drawn as ${fmt(ellipseScale, 3)} L.`
     : '');
   const kL = U.k.length, kF = U.k.force;
   setText($('offset'), `Δ = (${fmt(s.d[0] * kL, 3)}, ${fmt(s.d[1] * kL, 3)}) ${U.u.length}` + (s.mode === 'force' ? `, force (${fmt(p.gain * s.d[0] * kF, 3)}, ${fmt(p.gain * s.d[1] * kF, 3)}) ${U.u.force}` : ''));
   // (the table only when a solve or the model choice changed it)
-  const tableKey = `${done}|${active().map((m) => m.id).join()}|${state.preset.id}|${state.units}`;
+  const tableKey = `${done}|${active().map((m) => m.id).join()}|${state.preset.id}|${state.units}|${JSON.stringify(state.stiff)}`;
   if (tableKey !== lastTable) {
     lastTable = tableKey;
     renderTable($('tbody'), active(), results, s, p, U);
+    renderStressWarning();
     setText($('table-units'), state.units === 'nondim'
       ? '(EI = L = 1: lengths in L, forces in EI/L², stiffness in EI/L³, energy in EI/L)'
       : `(steel flexures, each preset's L = 30 mm, EI = 0.03088 N·m²: lengths in ${U.u.length}, forces in ${U.u.force}, stiffness in ${U.u.stiffness}, energy in ${U.u.moment})`);
@@ -231,6 +271,217 @@ function draw() {
   $('view').dataset.mode = s.mode;
   $('view').dataset.solved = String(done);
 }
+
+// ------------------------------------------------------------------ stress
+
+/**
+ * The colour scale of the flexures (null: colouring off or no stresses): |σ|/σy from 0 to
+ * max(1, the largest) with a yield stress, else |σ| in the units shown.
+ * @param {any[]} models @param {import('./units.js').DisplayUnits} U
+ */
+function stressScale(models, U) {
+  if (!state.colour || state.stiff.from !== 'section') return null;
+  let hi = 0;
+  for (const m of models) for (const f of m.result.flexures ?? []) if (f.stress && Number.isFinite(f.stress.max)) hi = Math.max(hi, f.stress.max);
+  if (!(hi > 0)) return null;
+  const y = state.stiff.yield;
+  if (y != null && y > 0) return { ratio: true, top: Math.max(1, niceCeil(hi / y)), unit: '', toValue: (/** @type {number} */ v) => v / y };
+  const k = U.k.stress;
+  return { ratio: false, top: niceCeil(hi * k) || 1, unit: U.u.stress, toValue: (/** @type {number} */ v) => v * k };
+}
+
+function renderLegend(/** @type {any} */ scale, /** @type {import('./units.js').DisplayUnits} */ U) {
+  const box = $('stress-legend');
+  box.hidden = !scale;
+  const help = state.colour && state.stiff.from !== 'section'
+    ? 'Stress needs a section and a material: choose “Section + material” above.'
+    : state.colour ? 'Each model’s flexures coloured by the bending stress |σ| = |M| c/I along them (viridis: dark = low, yellow = high); the dash patterns still tell the models apart.' : '';
+  setText($('stress-colour-help'), help);
+  if (!scale) return;
+  const key = JSON.stringify([scale.ratio, scale.top, scale.unit, U.id]);
+  if (box.dataset.key === key) return;
+  box.dataset.key = key;
+  box.innerHTML = legendHTML(scale);
+  box.setAttribute('aria-label', legendLabel(scale));
+}
+
+/** The warning under the table: every model and flexure with a safety factor below 1. */
+function renderStressWarning() {
+  const low = [];
+  for (const m of active()) {
+    const o = results[m.id]?.readout;
+    if (!o || results[m.id].error) continue;
+    (o.stress ?? []).forEach((/** @type {any} */ x, /** @type {number} */ i) => {
+      if (x?.sf != null && x.sf < 1) low.push(`${m.short}${o.stress.length > 1 ? ` flexure ${i + 1}` : ''} (${fmt(x.sf, 2)})`);
+    });
+  }
+  const w = $('stress-warning');
+  w.hidden = !low.length;
+  setText(w, low.length ? `⚠ Yielded: safety factor below 1 — ${low.join(', ')}. The bending stress exceeds the yield stress; the linear-elastic results are no longer valid there.` : '');
+}
+
+// the section and material panel: values kept non-dimensionally (physics.js), shown in the units
+/** @type {{key: string, name: string, E: number, yield: number | null, density: number | null, polymer: boolean, source: string}[]} */
+let MATERIALS = [];
+const FIELDS = /** @type {const} */ ({ width: 'length', thickness: 'length', E: 'modulus', yield: 'stress', density: null });
+const OPTIONAL = new Set(['yield', 'density']);
+const factor = (/** @type {'length' | 'modulus' | 'stress' | null} */ q) => (q ? displayUnits(state.units).k[q] : 1);
+const escapeHtml = (/** @type {string} */ t) => t.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
+const cite = (/** @type {string} */ html) => html
+  .replace(/paper 001/g, '<a class="ref" href="index.html#ref-001">Odhner &amp; Dollar 2010</a> [001]')
+  .replace(/paper 002/g, '<a class="ref" href="index.html#ref-002">Bailey, Lusty &amp; Keogh 2018</a> [002]');
+
+async function loadMaterials() {
+  try {
+    await init({ module_or_path: (await wasmModule()) ?? undefined });
+    MATERIALS = materials();
+  } catch {
+    MATERIALS = [];
+  }
+  const sel = /** @type {HTMLSelectElement} */ ($('material'));
+  sel.replaceChildren();
+  for (const m of [...MATERIALS, { key: 'custom', name: 'custom (E, σy, ρ below)' }]) {
+    const o = document.createElement('option');
+    o.value = m.key;
+    o.textContent = m.name.replace(/paper (00[12])/g, '[$1]');
+    sel.append(o);
+  }
+  renderStiff();
+}
+
+function renderStiff() {
+  const st = state.stiff, U = displayUnits(state.units);
+  const on = st.from === 'section';
+  /** @type {HTMLInputElement} */ ($('stiff-ei')).checked = !on;
+  /** @type {HTMLInputElement} */ ($('stiff-section')).checked = on;
+  $('stiff-fields').hidden = !on;
+  for (const u of /** @type {NodeListOf<HTMLElement>} */ (document.querySelectorAll('#stiff-fields .u[data-q]'))) {
+    setText(u, `(${U.u[/** @type {'length' | 'modulus' | 'stress'} */ (u.dataset.q)]})`);
+  }
+  for (const [k, q] of Object.entries(FIELDS)) {
+    const inp = /** @type {HTMLInputElement} */ ($(`in-${k}`));
+    if (document.activeElement === inp && inp.dataset.editing === '1') continue;
+    const v = /** @type {any} */ (st)[k];
+    inp.value = v == null ? '' : String(Number((v * factor(q)).toPrecision(6)));
+    inp.removeAttribute('aria-invalid');
+  }
+  const sel = /** @type {HTMLSelectElement} */ ($('material'));
+  const mat = MATERIALS.find((m) => m.key === st.material) ?? null;
+  if (sel.options.length) sel.value = mat ? mat.key : 'custom';
+  const notes = [];
+  if (mat?.polymer) notes.push('⚠ A polymer: the linear-elastic model is a first estimate (creep, strain rate, temperature and the anisotropy of printed parts are not modelled).');
+  if (mat) notes.push(`Source: ${mat.source}.`);
+  if (state.units === 'nondim') notes.push('Non-dimensional units: w, t in L, E and σy in EI/L⁴ of the steel reference flexure (L = 30 mm, EI = 0.0309 N·m²).');
+  const html = cite(escapeHtml(notes.join(' ')));
+  const note = $('material-note');
+  if (note.dataset.html !== html) { note.innerHTML = html; note.dataset.html = html; }
+  note.classList.toggle('polymer', !!mat?.polymer);
+  const ei = sectionEI(st);
+  setText($('stiff-derived'), on
+    ? `EI = E w t³/12 = ${fmt(ei, 4)} × the preset's (${fmt(ei * 0.03088e6, 4)} N·mm² at the steel scale)` + (st.yield != null ? `; yield strain σy/E = ${(st.yield / st.E).toPrecision(3)}.` : '; no yield stress: no safety factor.')
+    : '');
+  /** @type {HTMLInputElement} */ ($('stress-colour')).checked = state.colour;
+}
+
+/** @param {Partial<import('./physics.js').Stiffness>} patch */
+function setStiff(patch) {
+  Object.assign(state.stiff, patch);
+  renderStiff();
+  lastTable = '';
+  frame();
+  request();
+}
+
+for (const r of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('input[name="stiff-from"]'))) {
+  r.addEventListener('change', () => { if (r.checked) setStiff({ from: r.value === 'section' ? 'section' : 'ei' }); });
+}
+$('material').addEventListener('change', () => {
+  const m = MATERIALS.find((x) => x.key === /** @type {HTMLSelectElement} */ ($('material')).value);
+  for (const k of Object.keys(FIELDS)) delete $(`in-${k}`).dataset.editing;
+  setStiff(m ? { material: m.key, ...presetFields(m) } : { material: 'custom' });
+});
+for (const [k, q] of Object.entries(FIELDS)) {
+  const inp = /** @type {HTMLInputElement} */ ($(`in-${k}`));
+  inp.addEventListener('input', () => {
+    inp.dataset.editing = '1';
+    const text = inp.value.trim();
+    const custom = k === 'E' || k === 'yield' || k === 'density' ? { material: 'custom' } : {};
+    let bad = '';
+    if (text === '' && OPTIONAL.has(k)) { setStiffMsg(inp, ''); setStiff({ [k]: null, ...custom }); return; }
+    const p = parseNumber(text);
+    if (!p.ok || !Number.isFinite(p.value)) bad = `“${text}” is not a number`;
+    else if (!(p.value > 0)) bad = 'must be > 0';
+    setStiffMsg(inp, bad ? `${inp.labels?.[0]?.textContent?.trim() ?? k}: ${bad}; the last valid value is used.` : '');
+    if (bad) return;
+    setStiff({ [k]: p.value / factor(q), ...custom });
+  });
+  const doneEdit = () => { if (inp.getAttribute('aria-invalid') !== 'true') { delete inp.dataset.editing; renderStiff(); } };
+  inp.addEventListener('change', doneEdit);
+  inp.addEventListener('blur', doneEdit);
+}
+function setStiffMsg(/** @type {HTMLInputElement} */ inp, /** @type {string} */ text) {
+  if (text) inp.setAttribute('aria-invalid', 'true'); else inp.removeAttribute('aria-invalid');
+  const box = $('stiff-msg');
+  box.hidden = !text;
+  setText(box, text);
+}
+$('stress-colour').addEventListener('change', () => {
+  state.colour = /** @type {HTMLInputElement} */ ($('stress-colour')).checked;
+  renderStiff();
+  frame();
+  writeHash();
+});
+
+// ------------------------------------------------------------------ masses (the vibration panel)
+
+function renderMasses() {
+  const p = state.preset, ms = masses();
+  setText($('vib-mass-note'), massNote(p));
+  const rows = p.bodies.map((_, i) => {
+    const tr = document.createElement('tr');
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.textContent = i === p.stage ? `Stage (body ${i})` : `Body ${i}`;
+    tr.append(th);
+    for (const [k, scale, label] of /** @type {[ 'm' | 'J', number, string][]} */ ([['m', 1000, 'mass (g)'], ['J', 1e9, 'inertia (g·mm²)']])) {
+      const td = document.createElement('td');
+      const inp = document.createElement('input');
+      inp.id = `mass-${k}-${i}`;
+      inp.dataset.testid = `mass-${k}-${i}`;
+      inp.inputMode = 'decimal';
+      inp.autocomplete = 'off';
+      inp.className = 'mass-in';
+      inp.setAttribute('aria-label', `${th.textContent}: ${label}`);
+      inp.value = String(Number((ms[i][k] * scale).toPrecision(4)));
+      inp.addEventListener('input', () => {
+        const v = parseNumber(inp.value);
+        const bad = !v.ok || !Number.isFinite(v.value) || v.value < 0;
+        if (bad) inp.setAttribute('aria-invalid', 'true'); else inp.removeAttribute('aria-invalid');
+        const box = $('mass-msg');
+        box.hidden = !bad;
+        setText(box, bad ? `${th.textContent}, ${label}: “${inp.value.trim()}” must be a number ≥ 0; the last valid value is used.` : '');
+        if (bad) return;
+        const next = masses().map((b) => ({ ...b }));
+        next[i][k] = v.value / scale;
+        state.masses = next;
+        vib.stop();
+        vib.update();
+        writeHash();
+      });
+      td.append(inp);
+      tr.append(td);
+    }
+    return tr;
+  });
+  $('mass-body').replaceChildren(...rows);
+}
+$('mass-reset').addEventListener('click', () => {
+  state.masses = null;
+  renderMasses();
+  vib.stop();
+  vib.update();
+  writeHash();
+});
 
 // ------------------------------------------------------------------ controls
 
@@ -254,6 +505,7 @@ function choosePreset(/** @type {string} */ id, /** @type {[number, number] | nu
     editorError(null);
   }
   state.preset = p;
+  if (state.masses && state.masses.length !== p.bodies.length) state.masses = null;
   results = {};
   lastError = '';
   state.s.d = d ? [d[0], d[1]] : [...p.start];
@@ -264,6 +516,7 @@ function choosePreset(/** @type {string} */ id, /** @type {[number, number] | nu
     : 'Force–displacement (exact, drag from rest to now in 25 steps)');
   setText($('fd-note'), fdNote());
   modeHint();
+  renderMasses();
   sweep.clear();
   request();
 }
@@ -275,7 +528,7 @@ for (const p of PRESETS) {
   b.dataset.preset = p.id;
   b.dataset.testid = `preset-${p.id}`;
   b.setAttribute('aria-pressed', 'false');
-  b.addEventListener('click', () => choosePreset(p.id));
+  b.addEventListener('click', () => { state.masses = null; choosePreset(p.id); });
   $('presets').appendChild(b);
 }
 
@@ -358,7 +611,7 @@ view.addEventListener('keydown', (/** @type {KeyboardEvent} */ e) => {
 
 // for the browser tests and the curious: the page's state and last results
 /** @type {any} */ (window).flexlabMechanisms = {
-  state, setDrag, request, get results() { return results; }, get solved() { return done === wanted && !busy; },
+  state, setDrag, request, get results() { return results; }, get solved() { return done === wanted && !busy; }, vibration: vib, HZ,
 };
 
 // ------------------------------------------------------------------ units
@@ -366,6 +619,7 @@ view.addEventListener('keydown', (/** @type {KeyboardEvent} */ e) => {
 function setUnits(/** @type {string} */ id) {
   state.units = id === 'steel' ? 'steel' : 'nondim';
   for (const r of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('input[name="units"]'))) r.checked = r.value === state.units;
+  renderStiff();
   frame();
 }
 for (const r of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('input[name="units"]'))) {
@@ -428,6 +682,9 @@ const linkState = () => ({
   units: state.units,
   preset: state.preset.id, mode: state.s.mode, d: state.s.d, on: Object.fromEntries(KNOWN.models.map((id) => [id, !!state.on[id]])),
   ...(state.preset.id === 'custom' ? { custom: toEditable(state.preset) } : {}),
+  ...(state.stiff.from === 'section' ? { mat: { material: state.stiff.material, width: state.stiff.width, thickness: state.stiff.thickness, E: state.stiff.E, yield: state.stiff.yield, density: state.stiff.density } } : {}),
+  ...(state.masses ? { mass: state.masses.map((b) => /** @type {[number, number]} */ ([b.m, b.J])) } : {}),
+  ...(state.colour ? { sc: true } : {}),
 });
 
 /** The hash follows the state (history.replaceState: no new history entries). */
@@ -468,6 +725,10 @@ function restoreFromHash() {
     const inp = /** @type {HTMLInputElement | null} */ (document.getElementById(`model-${id}`));
     if (inp) inp.checked = state.on[id];
   }
+  Object.assign(state.stiff, ls.mat ? { from: 'section', ...ls.mat } : { from: 'ei' });
+  state.colour = !!ls.sc;
+  state.masses = ls.mass ? ls.mass.map((b) => ({ m: b[0], J: b[1] })) : null;
+  renderStiff();
   linkMessage(notes.length ? `Link opened; ${notes.join('; ')}.` : '');
   if (ls.custom) {
     // an edited scenario: through the editor (its trial solve), then the drag
@@ -479,6 +740,7 @@ function restoreFromHash() {
       choosePreset(PRESETS[1].id);
     });
   } else choosePreset(ls.preset, ls.d);
+  if (ls.mass && ls.mass.length !== state.preset.bodies.length && ls.preset !== 'custom') linkMessage(`Link opened; its ${ls.mass.length} body masses do not fit the preset's ${state.preset.bodies.length} bodies: the preset's masses are used.`);
   modeHint();
   return true;
 }
@@ -511,9 +773,24 @@ function readoutRows() {
       m.id, r?.error ? 'not converged' : o ? 'converged' : 'solving', o ? String(o.stable) : '',
       o?.x, o?.y, o?.dx, o?.dy, o?.angle, f?.[0], f?.[1], o?.reaction ? 'reaction' : o ? 'load' : '',
       o?.stiffness, o?.u?.[0], o?.u?.[1], o?.parasitic ?? '', o?.axial, o?.energy, r?.error || o?.message || '',
+      ...worstStress(o?.stress ?? []),
     ];
   });
 }
+
+/** [σmax (Pa at the steel scale), its flexure (1-based), s there (L), the lowest safety factor] over the flexures. */
+function worstStress(/** @type {any[]} */ st) {
+  let k = -1;
+  st.forEach((x, i) => { if (x && (k < 0 || x.max > st[k].max)) k = i; });
+  if (k < 0) return ['', '', '', ''];
+  const sfs = st.map((x) => x?.sf).filter((v) => v != null);
+  return [st[k].max * SU, k + 1, st[k].at, sfs.length ? Math.min(...sfs) : ''];
+}
+
+/** The section and material as SI at the steel scale (L = 30 mm). */
+const stiffSI = () => (state.stiff.from === 'section'
+  ? { from: 'section', material: state.stiff.material, width_m: state.stiff.width * LS, thickness_m: state.stiff.thickness * LS, E_Pa: state.stiff.E * SU, yield_Pa: state.stiff.yield == null ? null : state.stiff.yield * SU, density_kg_m3: state.stiff.density, EI_relative: sectionEI(state.stiff) }
+  : { from: 'ei' });
 
 function curveData() {
   const c = $('fd-plot').dataset.curve;
@@ -524,9 +801,24 @@ $('export-csv').addEventListener('click', () => {
   const p = state.preset, s = state.s;
   const sections = [{
     title: 'Readouts (one row per model)',
-    header: ['model', 'status', 'stable', 'handle_x_L', 'handle_y_L', 'dx_L', 'dy_L', 'rotation_rad', 'fx_EI/L2', 'fy_EI/L2', 'force_kind', 'stiffness_EI/L3', 'ux', 'uy', 'parasitic', 'axial_force_EI/L2', 'energy_EI/L', 'message'],
+    header: ['model', 'status', 'stable', 'handle_x_L', 'handle_y_L', 'dx_L', 'dy_L', 'rotation_rad', 'fx_EI/L2', 'fy_EI/L2', 'force_kind', 'stiffness_EI/L3', 'ux', 'uy', 'parasitic', 'axial_force_EI/L2', 'energy_EI/L', 'message', 'stress_max_Pa', 'stress_max_flexure', 'stress_max_at_L', 'safety_factor_min'],
     rows: readoutRows(),
   }];
+  if (state.stiff.from === 'section') {
+    sections.push({
+      title: 'Bending stress per flexure (Pa at the steel scale, L = 30 mm; s from the flexure base in L)',
+      header: ['model', 'flexure', 'stress_max_Pa', 'at_s_L', 'safety_factor'],
+      rows: active().flatMap((m) => (results[m.id]?.readout?.stress ?? []).map((/** @type {any} */ x, /** @type {number} */ i) => [m.id, i + 1, x ? x.max * SU : '', x?.at ?? '', x?.sf ?? ''])),
+    });
+  }
+  const fq = vib.frequencies();
+  if (Object.keys(fq).length) {
+    sections.push({
+      title: 'Natural frequencies (Hz at the steel scale; the exact model with massless flexures)',
+      header: ['model', 'f1_Hz', 'f2_Hz', 'f3_Hz', 'flexure_mass', 'note'],
+      rows: Object.entries(fq).map(([id, f]) => [id, f?.hz?.[0] ?? '', f?.hz?.[1] ?? '', f?.hz?.[2] ?? '', f ? String(f.flexureMass) : '', f?.error ?? f?.message ?? (f ? '' : 'not computed (the vibration panel is closed or busy)')]),
+    });
+  }
   const c = curveData();
   if (c) {
     const curves = c.x ? { exact: c } : c;
@@ -540,7 +832,10 @@ $('export-csv').addEventListener('click', () => {
   }
   const text = toCSV([
     'Flexlab stages & pivots (mechanisms.html)', `preset ${p.id}: ${p.label}`, `mode ${s.mode}, drag offset (${s.d[0]}, ${s.d[1]}) L`,
-    'units: EI = L = 1 (lengths in L, forces in EI/L², stiffness in EI/L³, energy in EI/L)', `link #${encodeLink(linkState())}`,
+    'units: EI = L = 1 (lengths in L, forces in EI/L², stiffness in EI/L³, energy in EI/L)',
+    `flexures: ${state.stiff.from === 'section' ? `section ${state.stiff.width * LS * 1000} × ${state.stiff.thickness * LS * 1000} mm, ${state.stiff.material}, E ${state.stiff.E * SU} Pa, yield ${state.stiff.yield == null ? 'none' : `${state.stiff.yield * SU} Pa`}, density ${state.stiff.density ?? 'none'} kg/m³ (EI = ${sectionEI(state.stiff)} × the preset's)` : 'EI from the preset'}`,
+    `body masses (kg; inertia kg·m² about the centre of mass): ${masses().map((b, i) => `body ${i} ${b.m} / ${b.J}`).join(', ')}${state.masses ? '' : ' (the preset\u2019s defaults)'}`,
+    `link #${encodeLink(linkState())}`,
   ], sections);
   download(new Blob([text], { type: 'text/csv' }), `flexlab-${p.id}.csv`);
   setText($('share-status'), 'CSV written.');
@@ -550,12 +845,18 @@ $('export-json').addEventListener('click', () => {
   const p = state.preset, s = state.s;
   const models = Object.fromEntries(active().map((m) => {
     const r = results[m.id];
-    return [m.id, { scenario: scenarioFor(p, s, m.id, m.options), result: r?.result ?? null, released: r?.released ?? null, readout: r?.readout ?? null, error: r?.error || null }];
+    return [m.id, { scenario: scenarioFor(eff(), s, m.id, m.options), result: r?.result ?? null, released: r?.released ?? null, readout: r?.readout ?? null, error: r?.error || null }];
   }));
-  const out = { flexlab: 'mechanisms.html', version: solver.version, link: `#${encodeLink(linkState())}`, state: linkState(), preset: p, models, curve: curveData() };
+  const out = {
+    flexlab: 'mechanisms.html', version: solver.version, link: `#${encodeLink(linkState())}`, state: linkState(), preset: p, models, curve: curveData(),
+    stiffness: stiffSI(), masses: masses(),
+    vibration: { hz_per_unit: HZ, note: 'modes(scenario): masses in kg, lengths in L = 30 mm, forces in EI/L²; frequency × hz_per_unit = Hz', jobs: vib.jobs(), frequencies_hz: vib.frequencies() },
+  };
   download(new Blob([JSON.stringify(out, null, 1)], { type: 'application/json' }), `flexlab-${p.id}.json`);
   setText($('share-status'), 'JSON written.');
 });
 
 modeHint();
+loadMaterials();
+renderStiff();
 if (!restoreFromHash()) choosePreset(state.preset.id);

@@ -29,7 +29,8 @@
 /**
  * @typedef {{x: number, y: number, angle: number}} Pose
  * @typedef {{x0: number, y0: number, x1: number, y1: number}} Box
- * @typedef {{length: number, ei: number, base: {body: number, at: [number, number], angle: number}, tip?: {body: number}}} Flexure
+ * @typedef {{length: number, ei: number, base: {body: number, at: [number, number], angle: number}, tip?: {body: number},
+ *   section?: {width: number, thickness: number}, material?: {E: number, yield?: number}}} Flexure  (section, material: physics.js effective())
  * @typedef {object} Preset
  * @property {string} id
  * @property {string} label

@@ -42,7 +42,11 @@ export function scenarioFor(/** @type {Preset} */ p, /** @type {DragState} */ s,
     model,
     ...(options ? { options: { ...options } } : {}),
     bodies: p.bodies.map((b) => ({ pose: { ...b.pose } })),
-    flexures: p.flexures.map((f) => ({ length: f.length, ei: f.ei, base: { ...f.base, at: [...f.base.at] }, ...(f.tip ? { tip: { ...f.tip } } : {}) })),
+    // (a section and material instead of EI: physics.js effective())
+    flexures: p.flexures.map((f) => ({
+      length: f.length, ...(f.section ? { section: { ...f.section }, material: { ...f.material } } : { ei: f.ei }),
+      base: { ...f.base, at: [...f.base.at] }, ...(f.tip ? { tip: { ...f.tip } } : {}),
+    })),
     loads,
     drives,
     probes: [{ body: p.stage, at: [...p.handle] }],
@@ -107,6 +111,8 @@ export function readouts(/** @type {Preset} */ p, /** @type {DragState} */ s, /*
     rotational: NaN,
     shift: NaN,
     energy: r.energy, stable: !!r.stable, status: r.status, message: r.message ?? '',
+    /** per flexure: the largest bending stress {max, at, sf} (a section given), else null */
+    stress: (r.flexures ?? []).map((/** @type {any} */ f) => (f.stress ? { max: f.stress.max, at: f.stress.at, sf: f.stress.safety_factor } : null)),
   };
   if (p.parasitic === 'bistable') {
     const pre = r.reactions?.[r.reactions.length - 1];

@@ -38,7 +38,7 @@ export function renderTable(tbody, models, results, s, p = undefined, U = undefi
     tr.appendChild(name);
     const o = r?.readout;
     if (!o) {
-      tr.append(td(r?.error ? '–' : 'solving…'), td(''), td(''), td(''), td(''), td(''), td(r?.error ? 'not converged' : '', 'bad'), td(r?.error ?? '', 'msg'));
+      tr.append(td(r?.error ? '–' : 'solving…'), td(''), td(''), td(''), td(''), td(''), td(''), td(''), td(r?.error ? 'not converged' : '', 'bad'), td(r?.error ?? '', 'msg'));
       rows.push(tr);
       continue;
     }
@@ -51,6 +51,7 @@ export function renderTable(tbody, models, results, s, p = undefined, U = undefi
       td(Number.isFinite(o.stiffness) ? `${U ? U.show('stiffness', o.stiffness) : fmt(o.stiffness)} along (${fmt(o.u[0], 2)}, ${fmt(o.u[1], 2)})` : '–'),
       td(p ? parasiticText(p, o, U ?? null) : o.parasitic),
       td(U ? U.show('moment', o.energy) : fmt(o.energy)),
+      ...stressCells(o.stress ?? [], U),
     );
     const status = r.error ? 'not converged' : o.stable ? 'converged, stable' : 'converged, unstable';
     tr.append(td(status, r.error || !o.stable ? 'bad' : 'good'), td(r.error ? `${r.error} (showing the last equilibrium found)` : o.message, 'msg'));
@@ -58,9 +59,46 @@ export function renderTable(tbody, models, results, s, p = undefined, U = undefi
       x: String(o.x), y: String(o.y), dx: String(o.dx), dy: String(o.dy), angle: String(o.angle),
       fx: String(o.reaction?.[0] ?? ''), fy: String(o.reaction?.[1] ?? ''), stiffness: String(o.stiffness),
       energy: String(o.energy), stable: String(o.stable), error: r.error ? 'true' : 'false',
+      stressMax: JSON.stringify((o.stress ?? []).map((/** @type {any} */ x) => x?.max ?? null)),
+      sf: JSON.stringify((o.stress ?? []).map((/** @type {any} */ x) => (x?.sf == null ? null : Number.isFinite(x.sf) ? x.sf : 'Infinity'))),
       mode: r.s.mode, stale: String(r.s !== s && (r.s.d[0] !== s.d[0] || r.s.d[1] !== s.d[1] || r.s.mode !== s.mode)),
     });
     rows.push(tr);
   }
   tbody.replaceChildren(...rows);
+}
+
+/**
+ * The stress cells of a row: the largest bending stress (over the flexures, where: which
+ * flexure and the arc length from its base) and the smallest safety factor σy/σmax, each
+ * flexure's below in small print. '–' with flexures given by EI (no section: no stress).
+ * @param {({max: number, at: number, sf: number | null} | null)[]} st
+ * @param {import('./units.js').DisplayUnits} [U]
+ */
+function stressCells(st, U = undefined) {
+  const has = st.filter(Boolean);
+  if (!has.length) return [td('–'), td('–')];
+  const S = (/** @type {number} */ v) => (U ? U.show('stress', v) : `${fmt(v)} EI/L\u2074`);
+  const SF = (/** @type {number | null} */ v) => (v == null ? 'no σy' : Number.isFinite(v) ? fmt(v, 3) : '∞');
+  let k = 0;
+  st.forEach((x, i) => { if (x && x.max > (st[k]?.max ?? -1)) k = i; });
+  const top = /** @type {{max: number, at: number, sf: number | null}} */ (st[k]);
+  const many = st.length > 1;
+  const cMax = td(`${S(top.max)}${many ? ` (flexure ${k + 1}` : ' ('}${many ? ', ' : ''}s = ${U ? U.show('length', top.at, 3) : `${fmt(top.at, 3)} L`})`);
+  const sfs = st.map((x) => x?.sf ?? null);
+  const known = sfs.filter((v) => v != null);
+  const low = known.length ? Math.min(.../** @type {number[]} */ (known)) : null;
+  const bad = low != null && low < 1;
+  const cSf = td(`${bad ? '⚠ ' : ''}${SF(low)}${bad ? ' yielded' : ''}`, bad ? 'bad sf' : 'sf');
+  if (many) {
+    const list = (/** @type {(x: any, i: number) => string} */ f) => {
+      const sm = document.createElement('small');
+      sm.className = 'per-flexure';
+      sm.textContent = st.map(f).join(' · ');
+      return sm;
+    };
+    cMax.append(document.createElement('br'), list((x, i) => `${i + 1}: ${x ? S(x.max) : '–'}`));
+    cSf.append(document.createElement('br'), list((x, i) => `${i + 1}: ${x ? SF(x.sf) : '–'}`));
+  }
+  return [cMax, cSf];
 }

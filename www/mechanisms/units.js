@@ -11,15 +11,16 @@ export function displayUnits(id) {
   const s = SYSTEMS[/** @type {keyof typeof SYSTEMS} */ (id)] ?? SYSTEMS.nondim;
   const k = {
     length: s.length.factor, force: s.force.factor, moment: s.moment.factor,
-    stiffness: s.force.factor / s.length.factor,
+    stiffness: s.force.factor / s.length.factor, stress: s.stress.factor, modulus: s.modulus.factor,
   };
   const u = {
     length: s.length.unit, force: s.force.unit, moment: s.moment.unit,
     stiffness: s.id === 'nondim' ? 'EI/L³' : `${s.force.unit}/${s.length.unit}`,
     rotational: s.id === 'nondim' ? 'EI/L' : `${s.moment.unit}/rad`,
+    stress: s.stress.unit, modulus: s.modulus.unit,
   };
   /** value (non-dimensional) of quantity q -> "1.234 unit" */
-  const show = (/** @type {'length' | 'force' | 'moment' | 'stiffness'} */ q, /** @type {number} */ v, digits = 4) => `${fmt(v * k[q], digits)} ${u[q]}`;
+  const show = (/** @type {'length' | 'force' | 'moment' | 'stiffness' | 'stress' | 'modulus'} */ q, /** @type {number} */ v, digits = 4) => `${fmt(v * k[q], digits)} ${u[q]}`;
   return { id: s.id, name: s.name, description: s.description, k, u, show };
 }
 
