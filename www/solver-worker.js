@@ -25,6 +25,14 @@ self.onmessage = async (ev) => {
   ready ??= start(null); // a client that sends no init
   const { seq, jobs } = ev.data;
   await ready;
-  const outcomes = runJobs(solve, jobs);
+  // test hook (tests/browser/page.test.mjs, the watchdog): a job { hangMs } keeps this worker busy
+  // that long without answering, as a solve that hangs would; the page's watchdog (solver.js)
+  // terminates the worker and starts a new one
+  const hang = jobs.find((j) => Number(j?.hangMs) > 0);
+  if (hang) {
+    const t = performance.now();
+    while (performance.now() - t < hang.hangMs);
+  }
+  const outcomes = runJobs(solve, hang ? jobs.filter((j) => j !== hang) : jobs);
   self.postMessage({ type: 'result', seq, outcomes });
 };

@@ -205,6 +205,62 @@ test('a huge load never freezes the page: message (not converged / timed out) or
   assert.ok(Math.abs(row[2] - 90) < 0.05, `solving again after the huge load (tip angle ${row[2]})`);
 });
 
+test('watchdog: a solver worker that hangs is terminated and restarted; the page says so, keeps its picture and solves again', async () => {
+  await page.click('#preset-vertical-load');
+  await settled();
+  const ds0 = await Promise.all(MODELS.map(shapeD));
+  const t0 = await tablePoses();
+  // the next round the page sends carries a job that keeps the worker busy for 60 s without an
+  // answer (the test hook of solver-worker.js), as a solve that hangs would
+  const before = await page.evaluate(() => {
+    const s = window.flexlabDebug.solver;
+    const run = s.run.bind(s);
+    window.__hangOnce = true;
+    s.run = (jobs, o) => {
+      if (!window.__hangOnce) return run(jobs, o);
+      window.__hangOnce = false;
+      return run([{ id: 'hang', hangMs: 60000 }, ...jobs], { ...o, inPage: false });
+    };
+    return { restarts: s.restarts, inWorker: s.inWorker };
+  });
+  assert.equal(before.inWorker, true, 'solving in a worker');
+  const t = Date.now();
+  await page.fill('#in-fy', '2.5');
+  await page.press('#in-fy', 'Enter');
+  // the page stays responsive while its worker hangs
+  const frames = await page.evaluate(async () => {
+    let n = 0;
+    const t1 = performance.now();
+    while (performance.now() - t1 < 600) {
+      await new Promise((r) => requestAnimationFrame(r));
+      n++;
+    }
+    return n;
+  });
+  assert.ok(frames >= 10, `main thread responsive while the worker hangs (${frames} frames in 600 ms)`);
+  await page.waitForFunction((r) => window.flexlabDebug.solver.restarts === r + 1 && !window.flexlabDebug.state.inFlight, before.restarts, { timeout: 20000 });
+  const waited = Date.now() - t;
+  assert.ok(waited < 30000, `cut off by the watchdog, not by the hang's end (${waited} ms)`);
+  const msg = page.locator('#message');
+  await msg.waitFor({ state: 'visible' });
+  assert.match(await msg.innerText(), /did not answer within 5 s/);
+  assert.match(await text('#badges'), /solver timed out: last good picture shown/);
+  assert.deepEqual(await Promise.all(MODELS.map(shapeD)), ds0, 'the last good shapes kept');
+  assert.deepEqual(await tablePoses(), t0, 'and the numbers');
+  assert.match(await text('#row-exact'), /timed out, last good shown/);
+  // the new worker solves the next input
+  await page.fill('#in-fy', '3');
+  await page.press('#in-fy', 'Enter');
+  await settled();
+  assert.equal(await msg.isVisible(), false, 'message cleared');
+  assert.equal(await page.evaluate(() => window.flexlabDebug.solver.restarts), before.restarts + 1, 'one restart');
+  assert.equal(await page.evaluate(() => window.flexlabDebug.solver.inWorker), true, 'still in a worker');
+  assert.notDeepEqual(await tablePoses(), t0, 'a new picture');
+  assert.match(await text('#row-exact'), /stable/);
+  const alpha = Number(await text('#alpha'));
+  assert.equal(alpha, 3, 'at the load typed');
+});
+
 test('rectangular elastica preset: tip at 90°, note about leaving the unstable straight state', async () => {
   await page.click('#preset-rect-elastica');
   await settled();
