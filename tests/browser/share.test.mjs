@@ -116,6 +116,54 @@ test('the hash follows the state; a fresh tab on the copied link shows exactly t
   assert.deepEqual(problems, []);
 });
 
+test('same branch past a fold: a link of a state two equilibria share lands on the one shown (its seed); without the seed a fresh solve lands elsewhere', async () => {
+  // drag the tip load down-left, round the clamp: the exact elastica follows it over the top and
+  // stays above the base line (tip ≈ 116°) under a load that points down and left, where a solve
+  // from rest bends it down (issue 16.4's drag)
+  await page.click('#preset-vertical-load');
+  await settled(page);
+  const box = await page.locator('#view').boundingBox();
+  const c = await centre(page, '#tip-handle');
+  await drag(page, c, { x: c.x - 0.6 * box.width, y: c.y + 0.133 * box.width }, 30);
+  await settled(page);
+  const tips = (p) => p.evaluate(() => Object.fromEntries(Object.entries(window.flexlabDebug.state.models).map(([k, v]) => [k, v.nd?.tip])));
+  const t0 = await tips(page);
+  const load = await page.evaluate(() => window.flexlabDebug.state.shownMech.loads[0].force);
+  assert.ok(load[1] < 0 && load[0] < 0, `the load points down and left: ${load}`);
+  assert.ok(t0.exact.y > 0.3, `exact above the base line: ${JSON.stringify(t0.exact)}`);
+  await page.click('#copy-link');
+  await page.locator('#link-box').waitFor({ state: 'visible' });
+  const url = await page.inputValue('#link-field');
+  const before = { nums: await tableNumbers(page), shapes: await shapes(page) };
+  const open = async (u) => {
+    const fresh = await h.newPage();
+    await fresh.page.goto(u);
+    await ready(fresh.page);
+    await settled(fresh.page);
+    return fresh;
+  };
+  const f1 = await open(url);
+  const t1 = await tips(f1.page);
+  assert.equal(await f1.page.locator('#link-message').isVisible(), false, 'no message for a good link');
+  assert.deepEqual(await tableNumbers(f1.page), before.nums, 'same numbers, digit for digit');
+  assert.deepEqual(await shapes(f1.page), before.shapes, 'same shapes');
+  for (const m of MODELS) assert.equal(Math.sign(t1[m].y), Math.sign(t0[m].y), `${m} on the same side: ${t1[m].y} vs ${t0[m].y}`);
+  assert.deepEqual(f1.problems, []);
+  await f1.context.close();
+  // the same link without its seed: the load alone, solved from rest, gives the other branch
+  const hash = url.split('#s1=')[1];
+  const state = JSON.parse(Buffer.from(hash.replace(/-/g, '+').replace(/_/g, '/'), 'base64').toString('utf8'));
+  assert.ok(state.seed && state.seed.exact?.length > 0, 'the link carries the equilibria');
+  delete state.seed;
+  const f2 = await open(`${url.split('#')[0]}#s1=${b64url(JSON.stringify(state))}`);
+  const t2 = await tips(f2.page);
+  assert.deepEqual(await f2.page.evaluate(() => window.flexlabDebug.state.shownMech.loads[0].force), load, 'the same load');
+  assert.ok(t2.exact.y < -0.3, `from rest the exact elastica bends down: ${JSON.stringify(t2.exact)} (the link's ${JSON.stringify(t0.exact)})`);
+  assert.deepEqual(f2.problems, []);
+  await f2.context.close();
+  assert.deepEqual(problems, []);
+});
+
 test('a hash pasted into the address bar (hashchange) restores that state', async () => {
   await page.click('#preset-pure-moment');
   await sweepSettled(page);
