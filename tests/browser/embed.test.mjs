@@ -177,6 +177,73 @@ test('attributes are live; bad ones show a message inside the element, not an ex
   assert.ok(Math.abs(out.viaProperty.angle - 1) < 1e-6, 'm L / EI = 0.5 × 2 = 1 rad');
 });
 
+test('units, width and height attributes; the solve and flexlab-error events; the page palette (--c-*) and --flexlab-* over it', async () => {
+  const out = await page.evaluate(async () => {
+    const host = document.createElement('div');
+    host.style.cssText = '--c-exact: rgb(21, 22, 23); --c-force: rgb(31, 32, 33); font-size: 16px';
+    const el = document.createElement('flexlab-view');
+    const ev = { solve: [], error: [] };
+    el.addEventListener('solve', (e) => ev.solve.push(Object.keys(e.detail.results)));
+    el.addEventListener('flexlab-error', (e) => ev.error.push(e.detail.message));
+    el.setAttribute('preset', 'vertical-load');
+    el.setAttribute('models', 'exact cc');
+    el.setAttribute('width', '420');
+    el.setAttribute('height', '15em');
+    host.append(el);
+    document.querySelector('main').append(host);
+    await el.settled();
+    await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+    const q = (s) => el.shadowRoot.querySelector(s);
+    const box = () => { const r = el.getBoundingClientRect(); return [Math.round(r.width), Math.round(r.height)]; };
+    const msg = () => (q('.msg').hidden ? null : q('.msg').textContent);
+    const r = { fontPx: parseFloat(getComputedStyle(el).fontSize), size: box(), solves: ev.solve.slice(), nondim: el.result.tip, readoutNondim: q('.readout').textContent };
+    r.colours = { exact: getComputedStyle(q('path.shape[data-model="exact"]')).stroke, force: getComputedStyle(q('.force')).stroke };
+    el.style.setProperty('--flexlab-exact', 'rgb(41, 42, 43)');
+    r.override = getComputedStyle(q('path.shape[data-model="exact"]')).stroke;
+    el.setAttribute('width', '300px');
+    el.setAttribute('height', '200');
+    await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+    r.resized = box();
+    const n0 = ev.solve.length;
+    el.setAttribute('units', 'steel');
+    await el.settled();
+    await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+    r.steel = el.result.tip;
+    r.steelScenario = el.scenario;
+    r.readoutSteel = q('.readout').textContent;
+    r.solvedAgain = ev.solve.length > n0;
+    el.setAttribute('units', 'imperial');
+    r.badUnits = msg();
+    r.errors = ev.error.slice();
+    el.setAttribute('units', 'nondim');
+    await el.settled();
+    r.back = { msg: msg(), tip: el.result.tip };
+    el.setAttribute('scenario', '{"segments": [');
+    r.errors2 = ev.error.slice();
+    host.remove();
+    return r;
+  });
+  assert.deepEqual(out.size, [420, Math.round(15 * out.fontPx)], `width="420" is 420 px, height="15em" 15 × the element's ${out.fontPx} px font`);
+  assert.deepEqual(out.resized, [300, 200], 'and follows the attributes live');
+  assert.ok(out.solves.length >= 1 && out.solves.at(-1).includes('exact') && out.solves.at(-1).includes('cc'), `solve event with every model's result: ${JSON.stringify(out.solves)}`);
+  assert.deepEqual(out.colours, { exact: 'rgb(21, 22, 23)', force: 'rgb(31, 32, 33)' }, 'the host page palette (--c-exact, --c-force)');
+  assert.equal(out.override, 'rgb(41, 42, 43)', '--flexlab-exact wins over --c-exact');
+  // steel: paper 002's flexure, L = 30 mm: the same shape, in metres
+  assert.ok(Math.abs(out.steel.x - 0.030 * out.nondim.x) < 1e-9 && Math.abs(out.steel.y - 0.030 * out.nondim.y) < 1e-9, `steel tip ${JSON.stringify(out.steel)} = 30 mm × ${JSON.stringify(out.nondim)}`);
+  assert.ok(Math.abs(out.steel.angle - out.nondim.angle) < 1e-9, 'same angle');
+  assert.equal(out.steelScenario.segments[0].flexure.length, 0.03, 'the scenario in m');
+  assert.ok(out.solvedAgain, 'a solve event after the units change');
+  assert.match(out.readoutSteel, /mm/, `the readout in mm: ${out.readoutSteel}`);
+  assert.doesNotMatch(out.readoutNondim, /mm/);
+  assert.match(out.badUnits, /^units: unknown unit system "imperial"/);
+  assert.equal(out.errors.length, 1, `one flexlab-error event: ${JSON.stringify(out.errors)}`);
+  assert.equal(out.errors[0], out.badUnits, 'its detail.message is the message shown');
+  assert.equal(out.back.msg, null, 'recovered');
+  assert.deepEqual(out.back.tip, out.nondim, 'the same non-dimensional tip again');
+  assert.equal(out.errors2.length, 2, 'bad JSON fires flexlab-error too');
+  assert.match(out.errors2[1], /^scenario: not valid JSON/);
+});
+
 test('no console errors; screenshot', async () => {
   await page.locator('#view-1').scrollIntoViewIfNeeded();
   await page.screenshot({ path: path.join(artifacts, 'embed.png'), fullPage: true });
