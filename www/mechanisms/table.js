@@ -49,9 +49,9 @@ export function renderTable(tbody, models, results, s, p = undefined, U = undefi
       td(fmt(o.angle)),
       td(force),
       td(Number.isFinite(o.stiffness) ? `${U ? U.show('stiffness', o.stiffness) : fmt(o.stiffness)} along (${fmt(o.u[0], 2)}, ${fmt(o.u[1], 2)})` : '–'),
+      ...stressCells(o.stress ?? [], U),
       td(p ? parasiticText(p, o, U ?? null) : o.parasitic),
       td(U ? U.show('moment', o.energy) : fmt(o.energy)),
-      ...stressCells(o.stress ?? [], U),
     );
     const status = r.error ? 'not converged' : o.stable ? 'converged, stable' : 'converged, unstable';
     tr.append(td(status, r.error || !o.stable ? 'bad' : 'good'), td(r.error ? `${r.error} (showing the last equilibrium found)` : o.message, 'msg'));
