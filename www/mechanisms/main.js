@@ -620,6 +620,7 @@ function setUnits(/** @type {string} */ id) {
   state.units = id === 'steel' ? 'steel' : 'nondim';
   for (const r of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('input[name="units"]'))) r.checked = r.value === state.units;
   renderStiff();
+  vib.stop();
   frame();
 }
 for (const r of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('input[name="units"]'))) {
