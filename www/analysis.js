@@ -257,6 +257,8 @@ function sendPaths() {
   $('paths-busy').hidden = false;
   worker.postMessage({ id, channel: 'paths', type: 'loadPaths', jobs, meta: { vmax, amax, models } });
   pendingMeta.set(id, { vmax, amax, models });
+  // the last request sent and the last answered (an older one included): states a test can await
+  document.body.dataset.pathsSent = String(id);
 }
 const pendingMeta = new Map();
 
@@ -405,7 +407,10 @@ worker.onmessage = (ev) => {
     return;
   }
   if (msg.channel === 'eq') showEquilibria(msg);
-  else if (msg.channel === 'paths') showPaths(msg);
+  else if (msg.channel === 'paths') {
+    showPaths(msg);
+    document.body.dataset.pathsAnswered = String(msg.id);
+  }
   if ($('eq-busy').hidden && $('paths-busy').hidden) document.body.dataset.ready = 'true';
 };
 worker.onerror = (e) => {

@@ -39,8 +39,16 @@ test('drag and hold: tables, fields, editor, handle label and plots follow befor
   await page.mouse.move(c.x, c.y);
   await page.mouse.down();
   for (let i = 1; i <= 20; i++) await page.mouse.move(c.x + 4 * i, c.y - 3 * i);
-  // the pointer rests (not released)
-  await page.waitForTimeout(2000);
+  // the pointer rests (not released) until the page is at rest under it: no solve pending, the
+  // sweep of the load on screen done, its marker at that load, the table showing that solve
+  await page.waitForFunction(() => {
+    const d = window.flexlabDebug, s = d.state;
+    if (!s.drag || s.inFlight || s.dirty || d.sweepIdle?.() === false) return false;
+    const f = s.shownMech.loads[0].force;
+    const mk = document.querySelector('#plot-defl .fl-point.now[data-model="exact"]');
+    const x = Number(document.querySelector('#row-exact td[data-col="x"]')?.textContent);
+    return !!mk && Math.abs(Number(mk.dataset.x) - Math.hypot(f[0], f[1])) < 1e-9 && Math.abs(x - s.models.exact.nd.tip.x) < 5.1e-5;
+  }, null, { timeout: 20000 });
   const s1 = await snapshot();
   const stillDragging = await page.evaluate(() => !!window.flexlabDebug.state.drag);
   assert.ok(stillDragging, 'the pointer is still down');
@@ -385,16 +393,27 @@ test('presentation: the load ramp goes from zero to the load set and back, solve
   assert.match(await page.locator('#help').innerText(), /P[\s\S]*load ramp[\s\S]*F[\s\S]*full screen/i);
   await page.keyboard.press('Escape');
   assert.equal(await page.locator('#help').isVisible(), false, 'Escape closes it');
-  // F: the drawing full screen (where the browser allows it)
+  // F: the drawing full screen (where the browser allows it): the browser's answer awaited, a
+  // fullscreenchange or a fullscreenerror
+  const fsAnswer = () => page.evaluate(() => {
+    window.__fs = new Promise((resolve) => {
+      document.addEventListener('fullscreenchange', () => resolve('change'), { once: true });
+      document.addEventListener('fullscreenerror', () => resolve('error'), { once: true });
+    });
+  });
+  await fsAnswer();
   await page.keyboard.press('f');
-  await page.waitForTimeout(300);
+  const answer = await page.evaluate(() => window.__fs);
   const fs = await page.evaluate(() => document.fullscreenElement?.id ?? null);
-  if (fs) {
+  if (answer === 'change') {
     assert.equal(fs, 'figure', 'the drawing is full screen');
-    assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'true');
+    await page.waitForFunction(() => document.querySelector('#fullscreen').getAttribute('aria-pressed') === 'true', null, { timeout: 5000 });
+    await fsAnswer();
     await page.keyboard.press('f');
-    await page.waitForTimeout(300);
+    assert.equal(await page.evaluate(() => window.__fs), 'change');
     assert.equal(await page.evaluate(() => document.fullscreenElement), null);
+  } else {
+    assert.equal(fs, null, 'refused: not full screen');
   }
   assert.deepEqual(problems, []);
 });
@@ -440,14 +459,27 @@ test('analysis: an out-of-range input says so in plain words and keeps saying it
   assert.equal(await o.locator('#eq-plot path.fl-annotation').count(), 1, 'the load arrows on the shapes plot');
   assert.match(await o.locator('#si-load').innerText(), /\bm = /);
   assert.doesNotMatch(await o.locator('body').innerText(), /Fθ/);
-  // a valid change (a request in flight), then an out-of-range SCM modes value
-  await o.fill('#steps', '40');
+  // a valid change (its request sent, in flight), then an out-of-range SCM modes value
+  const sent0 = Number(await o.evaluate(() => document.body.dataset.pathsSent ?? 0));
+  // (FEM-256 along 400 steps: its answer takes longer than the message)
+  const fem0 = await o.inputValue('#fem-elements');
+  const steps0 = await o.inputValue('#steps');
+  await o.fill('#fem-elements', '256');
+  await o.fill('#steps', '400');
+  await o.waitForFunction((n) => Number(document.body.dataset.pathsSent) > n, sent0, { timeout: 10000 });
+  const sent = Number(await o.evaluate(() => document.body.dataset.pathsSent));
   await o.fill('#scm-modes', '99');
-  await o.waitForTimeout(2500); // the older request's answer arrives meanwhile
+  await o.locator('#paths-error').waitFor({ state: 'visible' });
+  const answered = Number(await o.evaluate(() => document.body.dataset.pathsAnswered ?? 0));
+  assert.ok(answered < sent, `the valid request (${sent}) still in flight when the message shows (answered: ${answered})`);
+  // the older request's answer arrives after the message
+  await o.waitForFunction((n) => Number(document.body.dataset.pathsAnswered) >= n, sent, { timeout: 30000 });
   const msg = await o.locator('#paths-error').innerText();
   assert.match(msg, /SCM modes must be a whole number from 1 to 12 \(got “99”\)/);
   assert.match(msg, /still those of the last valid inputs/);
   assert.equal(await o.locator('#paths-section.stale').count(), 1, 'the plots marked stale');
+  await o.fill('#fem-elements', fem0);
+  await o.fill('#steps', steps0);
   await o.fill('#scm-modes', '3');
   await o.waitForFunction(() => !document.querySelector('#paths-section').classList.contains('stale'), null, { timeout: 30000 });
   // the equilibria: an input error marks the list stale

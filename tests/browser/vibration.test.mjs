@@ -126,8 +126,8 @@ test('a mode animated about the equilibrium; any input stops it', async () => {
   const path = page.locator('[data-testid="mode-moving"]');
   assert.equal(await path.count(), 1);
   const d1 = await path.getAttribute('d');
-  await page.waitForTimeout(250);
-  await frames(page);
+  // the next animation frames move it (awaited; a path that stands still times out)
+  await page.waitForFunction((d) => document.querySelector('[data-testid="mode-moving"]')?.getAttribute('d') !== d, d1, { timeout: 5000 });
   const d2 = await path.getAttribute('d');
   assert.notEqual(d1, d2, 'the path moves');
   assert.match(await page.innerText('#vib-anim-status'), /FEM-16, mode 1/);
