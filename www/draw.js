@@ -277,7 +277,10 @@ export function createView(svg) {
     const fx = F ? F.force[0] : 0, fy = F ? F.force[1] : 0, m = F ? F.moment : 0;
     const s = frame.forceScale;
     const rawHead = { x: a[0] + s * fx, y: a[1] + s * fy };
-    const head = clampToWorld(world, rawHead);
+    // the head, its handle's ring (14 px) and the ring's stroke stay inside the window (issue 16.13:
+    // at the top edge the head was drawn on the border, half cut off)
+    const W = world.x1 - world.x0;
+    const head = clampToWorld(world, rawHead, Math.max(0.008, (18 * k) / (S * W)));
     const ax = sx(a[0]), ay = sy(a[1]), hx = sx(head.x), hy = sy(head.y);
     const len = Math.hypot(hx - ax, hy - ay);
     lp.gForce.classList.toggle('clipped', head.x !== rawHead.x || head.y !== rawHead.y);
@@ -363,7 +366,7 @@ export function createView(svg) {
 
     const nProbes = frame.mech.probes.length;
     const mode = frame.ellipseMode ?? 'true';
-    /** @type {{ x: number, y: number, anchor: string, text: string }[]} */
+    /** @type {{ cx: number, cy: number, x: number, y: number, anchor: string, text: string }[]} */
     const ratioLabels = [];
     for (const m of MODELS) {
       const p = parts[m.id];
@@ -404,6 +407,8 @@ export function createView(svg) {
           const sgn = sa > 1e-9 || (Math.abs(sa) <= 1e-9 && ca > 0) ? 1 : -1;
           const r = Math.min(rx, 40 * VB_W) + 10 * k;
           ratioLabels.push({
+            cx,
+            cy,
             x: cx + sgn * ca * r,
             y: cy - sgn * sa * r - 6 * k,
             anchor: sgn * ca < -0.2 ? 'end' : sgn * ca > 0.2 ? 'start' : 'middle',
@@ -421,13 +426,6 @@ export function createView(svg) {
       });
     }
 
-    syncList(ellLabels, ratioLabels.length, () => el('text', { class: 'ellipse-label' }, gEllLabels));
-    ellLabels.forEach((t, j) => {
-      const q = ratioLabels[j];
-      // (kept inside the window, above the x tick labels)
-      set(t, { x: n2(Math.max(4, Math.min(VB_W - 4, q.x))), y: n2(Math.max(14 * k, Math.min(VB_H - 30 * k, q.y))), 'text-anchor': q.anchor, 'dominant-baseline': 'central' });
-      if (t.textContent !== q.text) t.textContent = q.text;
-    });
 
     // tendon of the exact model
     const td = ex?.nd?.tendon;
@@ -450,8 +448,11 @@ export function createView(svg) {
     // loads and their handles
     syncList(loadParts, frame.pads.length, makeLoad);
     syncList(padHandles, frame.pads.length, (i) => makeHandle('pad', i, 'pad-handle', 'force handle'));
+    /** @type {number[][]} */
+    const heads = [];
     frame.pads.forEach((pad, i) => {
       const [hx, hy] = drawLoad(loadParts[i], pad, frame);
+      heads[i] = [hx, hy];
       const h = padHandles[i];
       if (h.id !== pad.id) {
         h.id = pad.id;
@@ -464,6 +465,58 @@ export function createView(svg) {
       h.classList.toggle('dragging', frame.drag?.kind === 'pad' && frame.drag.index === i);
       h.classList.toggle('selected', !!pad.selected);
       show(h, !frame.editPoints);
+    });
+
+    // the ellipse ratio labels, clear of the load labels (α, m) and the handles (issue 16.13): the
+    // first of a few places beyond either end of the major axis, or above / below it, that
+    // touches none of them (text boxes estimated from the character count: no layout read)
+    /** @type {{ x0: number, x1: number, y0: number, y1: number }[]} */
+    const avoid = [];
+    const textBox = (x, y, anchor, n, size) => {
+      const w = n * 0.6 * size, h = 1.25 * size;
+      const x0 = anchor === 'end' ? x - w : anchor === 'middle' ? x - w / 2 : x;
+      return { x0, x1: x0 + w, y0: y - h / 2, y1: y + h / 2 };
+    };
+    const hits = (b) => avoid.some((a) => b.x0 < a.x1 && b.x1 > a.x0 && b.y0 < a.y1 && b.y1 > a.y0);
+    frame.pads.forEach((pad, i) => {
+      const lp = loadParts[i];
+      for (const t of [lp.label, lp.mlabel]) {
+        if (!t.textContent || /** @type {SVGElement} */ (t.parentNode)?.style.display === 'none') continue;
+        const x = Number(t.getAttribute('x')), y = Number(t.getAttribute('y'));
+        if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+        const b = textBox(x, y, t.getAttribute('text-anchor') ?? 'start', t.textContent.length, 13 * k);
+        const base = t.getAttribute('dominant-baseline');
+        const dy = base === 'text-after-edge' ? -b.y1 + y : base === 'text-before-edge' ? y - b.y0 : 0;
+        avoid.push({ x0: b.x0 - 3 * k, x1: b.x1 + 3 * k, y0: b.y0 + dy - 3 * k, y1: b.y1 + dy + 3 * k });
+      }
+      const [hx, hy] = heads[i] ?? [NaN, NaN];
+      if (Number.isFinite(hx) && Number.isFinite(hy)) avoid.push({ x0: hx - 16 * k, x1: hx + 16 * k, y0: hy - 16 * k, y1: hy + 16 * k });
+    });
+    syncList(ellLabels, ratioLabels.length, () => el('text', { class: 'ellipse-label' }, gEllLabels));
+    ellLabels.forEach((t, j) => {
+      const q = ratioLabels[j];
+      // (kept inside the window with its whole text, above the x tick labels)
+      const w = q.text.length * 0.6 * 12 * k;
+      const keep = (c) => {
+        const lo = 4 + (c.anchor === 'end' ? w : c.anchor === 'middle' ? w / 2 : 0);
+        const hi = VB_W - 4 - (c.anchor === 'start' ? w : c.anchor === 'middle' ? w / 2 : 0);
+        return { ...c, x: Math.max(lo, Math.min(hi, c.x)), y: Math.max(14 * k, Math.min(VB_H - 30 * k, c.y)) };
+      };
+      const flip = { start: 'end', end: 'start', middle: 'middle' };
+      const line = 16 * k;
+      const cands = [
+        q,
+        { x: q.x, y: q.y - line, anchor: q.anchor },
+        { x: q.x, y: q.y - 2 * line, anchor: q.anchor },
+        { x: q.x, y: q.y + 1.6 * line, anchor: q.anchor },
+        { x: 2 * q.cx - q.x, y: 2 * q.cy - q.y + 12 * k, anchor: flip[q.anchor] },
+        { x: 2 * q.cx - q.x, y: 2 * q.cy - q.y + 12 * k + 1.6 * line, anchor: flip[q.anchor] },
+      ].map(keep);
+      const boxOf = (c) => textBox(c.x, c.y, c.anchor, q.text.length, 12 * k);
+      const at = cands.find((c) => !hits(boxOf(c))) ?? cands[0];
+      avoid.push(boxOf(at));
+      set(t, { x: n2(at.x), y: n2(at.y), 'text-anchor': at.anchor, 'dominant-baseline': 'central' });
+      if (t.textContent !== q.text) t.textContent = q.text;
     });
 
     // editable points (routing points, probes)

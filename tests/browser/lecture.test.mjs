@@ -354,6 +354,45 @@ test('first screen: at 1280×800 the drawing, how to use it and the presentation
   }
 });
 
+test('labels clear of each other: the ellipse ratio label never touches the α label or a handle; an arrow head at the top edge is drawn whole', async () => {
+  const boxes = () => page.evaluate(() => {
+    const r = (e) => { const b = e.getBoundingClientRect(); return { x0: b.left, x1: b.right, y0: b.top, y1: b.bottom }; };
+    return {
+      ratio: [...document.querySelectorAll('#view .ellipse-label')].map(r),
+      labels: [...document.querySelectorAll('#view .force-label, #view .moment-label')].filter((e) => e.textContent && e.getClientRects().length).map(r),
+      handles: [...document.querySelectorAll('#view .handle')].filter((e) => e.getClientRects().length).map((e) => r(e.querySelector('.handle-ring'))),
+      view: r(document.querySelector('#view')),
+    };
+  });
+  const overlap = (a, b) => a.x0 < b.x1 && a.x1 > b.x0 && a.y0 < b.y1 && a.y1 > b.y0;
+  await page.click('#preset-vertical-load');
+  await settled(page);
+  // the default preset (the α label right by the ratio label before), with a moment, √ scale, a
+  // load to the left
+  for (const [k, v, mode] of [[null, null, 'true'], ['m', 1, 'true'], [null, null, 'sqrt'], ['fx', -1.5, 'sqrt']]) {
+    if (k) await typeLoad(k, v);
+    await page.selectOption('#ellipse-mode', mode);
+    await settled(page);
+    const b = await boxes();
+    assert.ok(b.ratio.length >= 1 && b.labels.length >= 1, `labels drawn: ${JSON.stringify(b)}`);
+    for (const q of b.ratio) {
+      for (const l of b.labels) assert.ok(!overlap(q, l), `${k}=${v} ${mode}: ratio label ${JSON.stringify(q)} clear of load label ${JSON.stringify(l)}`);
+      for (const hd of b.handles) assert.ok(!overlap(q, hd), `${k}=${v} ${mode}: ratio label clear of a handle ${JSON.stringify(hd)}`);
+      assert.ok(q.x0 >= b.view.x0 && q.x1 <= b.view.x1, `${k}=${v} ${mode}: ratio label inside the drawing`);
+    }
+  }
+  await page.selectOption('#ellipse-mode', 'true');
+  // a load past the top of the window: the head and its handle's ring stay inside the drawing
+  await typeLoad('fx', 0);
+  await typeLoad('m', 0);
+  await typeLoad('fy', 40);
+  const b = await boxes();
+  assert.equal(await page.locator('#view .force.clipped').count(), 1, 'the arrow marked as cut at the edge');
+  for (const hd of b.handles) assert.ok(hd.y0 >= b.view.y0 && hd.x1 <= b.view.x1 && hd.x0 >= b.view.x0, `handle ring ${JSON.stringify(hd)} inside the drawing ${JSON.stringify(b.view)}`);
+  await typeLoad('fy', 2);
+  assert.deepEqual(problems, []);
+});
+
 test('presentation: the load ramp goes from zero to the load set and back, solved warm; shortcuts help on ?; full screen on F', async () => {
   await page.click('#preset-vertical-load');
   await sweepSettled(page);
