@@ -296,3 +296,61 @@ fn mass_inputs_and_the_massless_exact_model() {
         .to_string()
         .starts_with("options.count"));
 }
+
+/// A cantilever under its own weight (`gravity` with the flexures' mass): at small weight the
+/// tip sags by μ g L⁴ / (8 EI) (SCM and FEM-64); a standing column buckles under its own
+/// weight at Greenhill's μ g L³ / EI = (9/4) j², j = 1.8663509 the first zero of J₋₁/₃
+/// (7.837347), where its first frequency falls to zero.
+#[test]
+fn own_weight_sag_and_greenhills_column() {
+    let column = |model: &str, option: &str, angle: f64, g: f64| -> Scenario {
+        serde_json::from_str(&format!(
+            r#"{{"model": "{model}", "options": {option}, "base": {{"x": 0, "y": 0, "angle": {angle}}},
+                "segments": [{{"flexure": {{"length": 1, "ei": 1, "mass_per_length": 1}}}}], "gravity": [0, {g}]}}"#
+        ))
+        .unwrap()
+    };
+    let w = 0.01;
+    for (model, option, tol) in [
+        ("scm", r#"{"modes": 8}"#, 1e-4),
+        ("fem", r#"{"elements": 64}"#, 2e-3),
+    ] {
+        let r = flexlab::solve(&column(model, option, 0.0, -w), None).unwrap();
+        assert_eq!(r.status, "converged");
+        let sag = -w / 8.0;
+        println!("{model}: tip y {:.9} vs μgL⁴/8EI {sag:.9}", r.tip.y);
+        assert!((r.tip.y / sag - 1.0).abs() < tol, "{model}: {}", r.tip.y);
+    }
+    let j = 1.866_350_858_873_895_f64;
+    let pcr = 2.25 * j * j;
+    let f1 = |ratio: f64| {
+        let r = modes(
+            &column(
+                "scm",
+                r#"{"modes": 10}"#,
+                std::f64::consts::FRAC_PI_2,
+                -ratio * pcr,
+            ),
+            1,
+        );
+        assert!(r.stable, "{ratio}");
+        r.frequencies[0]
+    };
+    let (a, b) = (f1(0.98), f1(0.99));
+    // f₁² is linear in the load near the critical one: extrapolate its zero
+    let zero = 0.98 + (0.99 - 0.98) * a * a / (a * a - b * b);
+    println!("Greenhill: f1 {a:.6} at 0.98, {b:.6} at 0.99 Pcr; f1² vanishes at {zero:.6} Pcr");
+    assert!((zero - 1.0).abs() < 1e-3, "{zero}");
+    assert!(f1(0.5) > a && a > b && b < 0.15 * f1(0.0));
+    // hanging down, the weight stiffens it
+    let hanging = modes(
+        &column(
+            "scm",
+            r#"{"modes": 10}"#,
+            -std::f64::consts::FRAC_PI_2,
+            -pcr,
+        ),
+        1,
+    );
+    assert!(hanging.frequencies[0] > f1(0.0));
+}

@@ -68,8 +68,9 @@ fn scenario() -> impl Strategy<Value = Scenario> {
         prop::option::of((number(), prop::collection::vec(point(), 0..4))),
         prop::collection::vec(point(), 0..3),
         prop::option::of(number()),
+        prop::option::of((number(), number())),
     )
-        .prop_map(|(model, segments, loads, tendon, probes, modes)| Scenario {
+        .prop_map(|(model, segments, loads, tendon, probes, modes, gravity)| Scenario {
             model: Some(model.to_string()),
             options: modes.map(|m| ModelOptions {
                 modes: Some(m),
@@ -88,6 +89,7 @@ fn scenario() -> impl Strategy<Value = Scenario> {
                 .collect(),
             probes,
             tendon: tendon.map(|(tension, route)| TendonIn { tension, route }),
+            gravity: gravity.map(|(gx, gy)| [gx, gy]),
         })
 }
 
@@ -119,7 +121,7 @@ proptest! {
                 let msg = e.to_string();
                 let field = msg.split(':').next().unwrap_or("");
                 prop_assert!(
-                    ["model", "options", "base", "segments", "loads", "probes", "tendon"].iter().any(|f| field.starts_with(f)),
+                    ["model", "options", "base", "segments", "loads", "probes", "tendon", "gravity"].iter().any(|f| field.starts_with(f)),
                     "message does not name a field: {}", msg
                 );
             }

@@ -272,5 +272,6 @@ fn decode(v: &[f64]) -> Option<Scenario> {
         loads,
         probes,
         tendon,
+        gravity: None,
     })
 }

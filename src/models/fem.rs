@@ -38,6 +38,46 @@ impl ManyElement {
         self.elements
     }
 
+    /// x₀ + Σ ℓ_k f(k) (cos φ_k, sin φ_k) over the links after each hinge (φ_k = Σ_{i≤k} qᵢ),
+    /// with its Jacobian and Hessians: the tip for f = 1 (angle Σ qᵢ), other weightings (the
+    /// centroid) alike.
+    fn weighted(&self, q: &[f64], x0: f64, factor: impl Fn(usize) -> f64) -> Kinematics {
+        let n = self.elements;
+        let mut phi = 0.0;
+        let mut ws = vec![0.0; n];
+        let mut wc = vec![0.0; n];
+        let (mut x, mut y) = (x0, 0.0);
+        for k in 0..n {
+            phi += q[k];
+            let (s, c) = phi.sin_cos();
+            let w = self.weight(k) * factor(k);
+
+            ws[k] = w * s;
+            wc[k] = w * c;
+            x += wc[k];
+            y += ws[k];
+        }
+        // Suffix sums S_j = Σ_{k≥j} w sin φ_k, C_j likewise.
+        for k in (0..n.saturating_sub(1)).rev() {
+            ws[k] += ws[k + 1];
+            wc[k] += wc[k + 1];
+        }
+        let mut jac = Matrix3xX::zeros(n);
+        for j in 0..n {
+            jac[(0, j)] = -ws[j];
+            jac[(1, j)] = wc[j];
+            jac[(2, j)] = 1.0;
+        }
+        let hess_x = DMatrix::from_fn(n, n, |i, j| -wc[i.max(j)]);
+        let hess_y = DMatrix::from_fn(n, n, |i, j| -ws[i.max(j)]);
+        Kinematics {
+            tip: [x, y, phi],
+            jac,
+            hess_x,
+            hess_y,
+        }
+    }
+
     /// Weight (length) of the link after hinge k.
     fn weight(&self, k: usize) -> f64 {
         let h = 1.0 / self.elements as f64;
@@ -63,40 +103,17 @@ impl Discretisation for ManyElement {
     }
 
     fn kinematics(&self, q: &[f64]) -> Kinematics {
-        let n = self.elements;
-        let h = 1.0 / n as f64;
-        let mut phi = 0.0;
-        let mut ws = vec![0.0; n];
-        let mut wc = vec![0.0; n];
-        let (mut x, mut y) = (0.5 * h, 0.0);
-        for k in 0..n {
-            phi += q[k];
-            let (s, c) = phi.sin_cos();
-            let w = self.weight(k);
-            ws[k] = w * s;
-            wc[k] = w * c;
-            x += wc[k];
-            y += ws[k];
-        }
-        // Suffix sums S_j = Σ_{k≥j} w sin φ_k, C_j likewise.
-        for k in (0..n.saturating_sub(1)).rev() {
-            ws[k] += ws[k + 1];
-            wc[k] += wc[k + 1];
-        }
-        let mut jac = Matrix3xX::zeros(n);
-        for j in 0..n {
-            jac[(0, j)] = -ws[j];
-            jac[(1, j)] = wc[j];
-            jac[(2, j)] = 1.0;
-        }
-        let hess_x = DMatrix::from_fn(n, n, |i, j| -wc[i.max(j)]);
-        let hess_y = DMatrix::from_fn(n, n, |i, j| -ws[i.max(j)]);
-        Kinematics {
-            tip: [x, y, phi],
-            jac,
-            hess_x,
-            hess_y,
-        }
+        let h = 1.0 / self.elements as f64;
+        self.weighted(q, 0.5 * h, |_| 1.0)
+    }
+
+    /// The centroid: link k (from s_k, length ℓ_k, direction φ_k) adds ℓ_k (1 − s_k − ℓ_k/2)
+    /// (cos φ_k, sin φ_k); the fixed first half-link (h/2)(1 − h/4) along x.
+    fn centroid(&self, q: &[f64]) -> Kinematics {
+        let h = 1.0 / self.elements as f64;
+        self.weighted(q, 0.5 * h * (1.0 - 0.25 * h), |k| {
+            1.0 - (k as f64 + 0.5) * h - 0.5 * self.weight(k)
+        })
     }
 
     /// Under-resolved where a hinge turns by more than 0.35 rad (20°): the midpoint rule's

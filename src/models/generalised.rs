@@ -50,6 +50,10 @@ pub trait Discretisation {
     fn curvature(&self, _q: &[f64], _s: f64) -> Option<f64> {
         None
     }
+    /// The centroid of the centre line, ĉ(q) = ∫₀¹ p(s) ds (units of L: where a uniform
+    /// flexure's weight acts, V = −μ L g·ĉ), with its Jacobian and Hessians in the position
+    /// rows of a [`Kinematics`] (the angle row unused).
+    fn centroid(&self, q: &[f64]) -> Kinematics;
     /// Points along the centre line (units of L, base to tip) at which the flexure's own
     /// distributed mass is integrated, and how the velocity varies between them: `true`
     /// smoothly (equally spaced points, an even number of intervals: Simpson's rule), `false`
@@ -448,4 +452,93 @@ pub fn stationary<D: Discretisation + ?Sized>(
     Some(assemble(
         d, flexure, &nd, &q, true, stable, None, iterations,
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Discretisation;
+    use crate::models::{
+        fem::ManyElement, prb::PseudoRigidBody, prb3r::PseudoRigidBody3R, scm::SmoothCurvature,
+    };
+
+    /// ∫₀¹ p(s) ds of a polyline of links (each straight), by the trapezoid rule per link.
+    fn polyline_centroid(pts: &[[f64; 2]]) -> [f64; 2] {
+        let mut c = [0.0; 2];
+        for w in pts.windows(2) {
+            let l = (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
+            c[0] += 0.5 * l * (w[0][0] + w[1][0]);
+            c[1] += 0.5 * l * (w[0][1] + w[1][1]);
+        }
+        c
+    }
+
+    /// Every model's centroid against an integration of its own centre line, and its
+    /// Jacobian and Hessians against central differences.
+    #[test]
+    fn centroids_against_the_centre_line() {
+        let scm = SmoothCurvature::new(5).unwrap();
+        let fem = ManyElement::new(7).unwrap();
+        let models: [(&dyn Discretisation, bool); 4] = [
+            (&scm, true),
+            (&fem, false),
+            (&PseudoRigidBody, false),
+            (&PseudoRigidBody3R, false),
+        ];
+        for (d, smooth) in models {
+            let q: Vec<f64> = (0..d.dofs()).map(|i| 0.7 - 0.45 * i as f64).collect();
+            let k = d.centroid(&q);
+            let want = if smooth {
+                // Simpson on the model's 256 mass intervals
+                let (pts, _) = d.mass_points(&q);
+                let m = pts.len() - 1;
+                let mut c = [0.0; 2];
+                for (i, p) in pts.iter().enumerate() {
+                    let w = if i == 0 || i == m {
+                        1.0
+                    } else if i % 2 == 1 {
+                        4.0
+                    } else {
+                        2.0
+                    } / (3.0 * m as f64);
+                    c[0] += w * p[0];
+                    c[1] += w * p[1];
+                }
+                c
+            } else {
+                polyline_centroid(&d.shape(&q))
+            };
+            assert!(
+                (k.tip[0] - want[0]).abs() < 1e-9 && (k.tip[1] - want[1]).abs() < 1e-9,
+                "{}: {:?} vs {want:?}",
+                d.name(),
+                k.tip
+            );
+            let h = 1e-5;
+            for j in 0..q.len() {
+                let mut qp = q.clone();
+                qp[j] += h;
+                let kp = d.centroid(&qp);
+                qp[j] -= 2.0 * h;
+                let km = d.centroid(&qp);
+                for r in 0..2 {
+                    let fd = (kp.tip[r] - km.tip[r]) / (2.0 * h);
+                    assert!(
+                        (k.jac[(r, j)] - fd).abs() < 1e-8,
+                        "{} jac {r} {j}",
+                        d.name()
+                    );
+                }
+                for i in 0..q.len() {
+                    let fx = (kp.jac[(0, i)] - km.jac[(0, i)]) / (2.0 * h);
+                    let fy = (kp.jac[(1, i)] - km.jac[(1, i)]) / (2.0 * h);
+                    assert!(
+                        (k.hess_x[(i, j)] - fx).abs() < 1e-7
+                            && (k.hess_y[(i, j)] - fy).abs() < 1e-7,
+                        "{} hess {i} {j}",
+                        d.name()
+                    );
+                }
+            }
+        }
+    }
 }

@@ -20,6 +20,20 @@ pub const K_THETA: f64 = 2.65;
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct PseudoRigidBody;
 
+/// x₀ x̂ + r (cos Θ, sin Θ) with its Jacobian and Hessians (angle row empty).
+fn link(theta: f64, x0: f64, r: f64) -> Kinematics {
+    let (s, c) = theta.sin_cos();
+    let mut jac = Matrix3xX::zeros(1);
+    jac[(0, 0)] = -r * s;
+    jac[(1, 0)] = r * c;
+    Kinematics {
+        tip: [x0 + r * c, r * s, 0.0],
+        jac,
+        hess_x: DMatrix::from_element(1, 1, -r * c),
+        hess_y: DMatrix::from_element(1, 1, -r * s),
+    }
+}
+
 impl Discretisation for PseudoRigidBody {
     fn name(&self) -> &'static str {
         "prb"
@@ -35,17 +49,15 @@ impl Discretisation for PseudoRigidBody {
     }
 
     fn kinematics(&self, q: &[f64]) -> Kinematics {
-        let (s, c) = q[0].sin_cos();
-        let mut jac = Matrix3xX::zeros(1);
-        jac[(0, 0)] = -GAMMA * s;
-        jac[(1, 0)] = GAMMA * c;
-        jac[(2, 0)] = 1.0;
-        Kinematics {
-            tip: [1.0 - GAMMA + GAMMA * c, GAMMA * s, q[0]],
-            jac,
-            hess_x: DMatrix::from_element(1, 1, -GAMMA * c),
-            hess_y: DMatrix::from_element(1, 1, -GAMMA * s),
-        }
+        let mut k = link(q[0], 1.0 - GAMMA, GAMMA);
+        k.tip[2] = q[0];
+        k.jac[(2, 0)] = 1.0;
+        k
+    }
+
+    /// The fixed part adds (1 − γ)(1 + γ)/2 along x, the link γ · γ/2 (cos Θ, sin Θ).
+    fn centroid(&self, q: &[f64]) -> Kinematics {
+        link(q[0], 0.5 * (1.0 - GAMMA * GAMMA), 0.5 * GAMMA * GAMMA)
     }
 
     fn shape(&self, q: &[f64]) -> Vec<[f64; 2]> {

@@ -50,39 +50,21 @@ impl Discretisation for PseudoRigidBody3R {
     /// Tip = γ₀ x̂ + Σ γᵢ (cos φᵢ, sin φᵢ); joint j moves links j..3, so
     /// ∂p/∂Θⱼ = Σ_{i≥j} γᵢ (−sin φᵢ, cos φᵢ) and ∂²p/∂Θⱼ∂Θₖ = −Σ_{i≥max(j,k)} γᵢ (cos φᵢ, sin φᵢ).
     fn kinematics(&self, q: &[f64]) -> Kinematics {
-        let phi = Self::angles(q);
-        let cs: Vec<(f64, f64)> = phi.iter().map(|p| (p.cos(), p.sin())).collect();
-        let mut tip = [GAMMA[0], 0.0, phi[2]];
+        weighted(q, GAMMA[0], [GAMMA[1], GAMMA[2], GAMMA[3]])
+    }
+
+    /// Link i (from s_i, length γᵢ) adds γᵢ (1 − s_i − γᵢ/2) (cos φᵢ, sin φᵢ); the fixed
+    /// first one γ₀ (1 − γ₀/2) along x.
+    fn centroid(&self, q: &[f64]) -> Kinematics {
+        let mut w = [0.0; 3];
+        let mut start = GAMMA[0];
         for i in 0..3 {
-            tip[0] += GAMMA[i + 1] * cs[i].0;
-            tip[1] += GAMMA[i + 1] * cs[i].1;
+            w[i] = GAMMA[i + 1] * (1.0 - start - 0.5 * GAMMA[i + 1]);
+            start += GAMMA[i + 1];
         }
-        // Tail sums from link i outward.
-        let tail = |i: usize| -> (f64, f64) {
-            (i..3).fold((0.0, 0.0), |(c, s), k| {
-                (c + GAMMA[k + 1] * cs[k].0, s + GAMMA[k + 1] * cs[k].1)
-            })
-        };
-        let mut jac = Matrix3xX::zeros(3);
-        let mut hess_x = DMatrix::zeros(3, 3);
-        let mut hess_y = DMatrix::zeros(3, 3);
-        for j in 0..3 {
-            let (c, s) = tail(j);
-            jac[(0, j)] = -s;
-            jac[(1, j)] = c;
-            jac[(2, j)] = 1.0;
-            for k in 0..3 {
-                let (c, s) = tail(j.max(k));
-                hess_x[(j, k)] = -c;
-                hess_y[(j, k)] = -s;
-            }
-        }
-        Kinematics {
-            tip,
-            jac,
-            hess_x,
-            hess_y,
-        }
+        let mut k = weighted(q, GAMMA[0] * (1.0 - 0.5 * GAMMA[0]), w);
+        k.jac.row_mut(2).fill(0.0);
+        k
     }
 
     /// The clamp, the three joints and the tip.
@@ -115,6 +97,45 @@ impl Discretisation for PseudoRigidBody3R {
     /// The moment in the first spring, K₁ Θ₁ (at 0.10 L from the clamp).
     fn base_moment(&self, q: &[f64]) -> f64 {
         K_THETA[0] * q[0]
+    }
+}
+
+/// x₀ x̂ + Σ wᵢ (cos φᵢ, sin φᵢ) with its Jacobian and Hessians (the tip for wᵢ = γᵢ, angle
+/// φ₂). Joint j moves links j..3, so ∂/∂Θⱼ = Σ_{i≥j} wᵢ (−sin φᵢ, cos φᵢ) and
+/// ∂²/∂Θⱼ∂Θₖ = −Σ_{i≥max(j,k)} wᵢ (cos φᵢ, sin φᵢ).
+fn weighted(q: &[f64], x0: f64, w: [f64; 3]) -> Kinematics {
+    let phi = PseudoRigidBody3R::angles(q);
+    let cs: Vec<(f64, f64)> = phi.iter().map(|p| (p.cos(), p.sin())).collect();
+    let mut tip = [x0, 0.0, phi[2]];
+    for i in 0..3 {
+        tip[0] += w[i] * cs[i].0;
+        tip[1] += w[i] * cs[i].1;
+    }
+    // Tail sums from link i outward.
+    let tail = |i: usize| -> (f64, f64) {
+        (i..3).fold((0.0, 0.0), |(c, s), k| {
+            (c + w[k] * cs[k].0, s + w[k] * cs[k].1)
+        })
+    };
+    let mut jac = Matrix3xX::zeros(3);
+    let mut hess_x = DMatrix::zeros(3, 3);
+    let mut hess_y = DMatrix::zeros(3, 3);
+    for j in 0..3 {
+        let (c, s) = tail(j);
+        jac[(0, j)] = -s;
+        jac[(1, j)] = c;
+        jac[(2, j)] = 1.0;
+        for k in 0..3 {
+            let (c, s) = tail(j.max(k));
+            hess_x[(j, k)] = -c;
+            hess_y[(j, k)] = -s;
+        }
+    }
+    Kinematics {
+        tip,
+        jac,
+        hess_x,
+        hess_y,
     }
 }
 

@@ -66,6 +66,15 @@ impl SmoothCurvature {
 
     /// Tip pose, Jacobian and Hessians at q (non-dimensional).
     pub fn kinematics(&self, q: &[f64]) -> Kinematics {
+        let mut k = self.weighted(q, |_| 1.0);
+        k.tip[2] = q[0];
+        k.jac[(2, 0)] = 1.0;
+        k
+    }
+
+    /// ∫₀¹ w(s) (cos φ, sin φ) ds with its Jacobian and Hessians (the angle row empty): the
+    /// tip position for w = 1, the centre line's centroid for w = 1 − s.
+    fn weighted(&self, q: &[f64], weight: impl Fn(f64) -> f64) -> Kinematics {
         let n = self.modes;
         let rule = Self::rule(q);
         let mut phi_basis = [0.0; MAX_MODES];
@@ -74,6 +83,7 @@ impl SmoothCurvature {
         let mut hx = DMatrix::zeros(n, n);
         let mut hy = DMatrix::zeros(n, n);
         for (&t, &w) in rule.nodes.iter().zip(&rule.weights) {
+            let w = w * weight(t);
             legendre::integrated(t, n, &mut phi_basis);
             let phi: f64 = (0..n).map(|i| q[i] * phi_basis[i]).sum();
             let (s, c) = phi.sin_cos();
@@ -96,9 +106,8 @@ impl SmoothCurvature {
                 hy[(j, i)] = hy[(i, j)];
             }
         }
-        jac[(2, 0)] = 1.0;
         Kinematics {
-            tip: [x, y, q[0]],
+            tip: [x, y, 0.0],
             jac,
             hess_x: hx,
             hess_y: hy,
@@ -154,6 +163,11 @@ impl Discretisation for SmoothCurvature {
 
     fn shape(&self, q: &[f64]) -> Vec<[f64; 2]> {
         SmoothCurvature::shape(self, q, 64)
+    }
+
+    /// ∫₀¹ (1 − s)(cos φ, sin φ) ds, on the tip's quadrature rule.
+    fn centroid(&self, q: &[f64]) -> Kinematics {
+        self.weighted(q, |t| 1.0 - t)
     }
 
     /// 256 equal intervals (Simpson's rule: the velocity field is smooth).

@@ -103,6 +103,7 @@ impl Rig {
                 .collect(),
             tendon: None,
             probes: Vec::new(),
+            weight: None,
         };
         Ok(Self {
             params: p,

@@ -112,6 +112,7 @@ impl Linkage {
             loads: Vec::new(),
             tendon: None,
             probes: Vec::new(),
+            weight: None,
         };
         Ok(Self { p, flexure, chain })
     }

@@ -57,6 +57,12 @@ pub struct Scenario {
     /// A frictionless tendon at constant tension.
     #[serde(default)]
     pub tendon: Option<TendonIn>,
+    /// Gravitational acceleration [gx, gy]: the flexures' own weight (their
+    /// `mass_per_length`, or `material.density` × section) as a distributed dead load, for
+    /// the discretised models (the exact model's flexures are massless).
+    #[serde(default)]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub gravity: Option<[f64; 2]>,
 }
 
 /// A tendon as given by the user: constant `tension` ≥ 0, routed through `route` in order
@@ -578,6 +584,24 @@ impl Scenario {
                 })
             }
         };
+        let weight = match self.gravity {
+            None => None,
+            Some(g) => {
+                let gravity = [finite("gravity[0]", g[0])?, finite("gravity[1]", g[1])?];
+                if let (ModelKind::Exact, Some((i, m))) =
+                    (model, masses.iter().enumerate().find(|(_, m)| m.0 > 0.0))
+                {
+                    return Err(FlexlabError::invalid(
+                        "gravity",
+                        format!("the exact model treats flexures as massless, so segments[{i}].flexure.{} has no weight: use model \"scm\" or \"fem\"", m.1),
+                    ));
+                }
+                Some(crate::mechanism::chain::Weight {
+                    gravity,
+                    mass_per_length: masses.iter().map(|m| m.0).collect(),
+                })
+            }
+        };
         let chain = Chain {
             base,
             links,
@@ -594,6 +618,7 @@ impl Scenario {
                 })
                 .collect(),
             tendon,
+            weight,
             probes: self
                 .probes
                 .iter()
@@ -748,7 +773,9 @@ impl Validated {
 
     /// One flexure and no tendon: the single-flexure solvers apply.
     pub fn is_single(&self) -> bool {
-        self.chain.tendon.is_none() && self.chain.flexures().len() == 1
+        self.chain.tendon.is_none()
+            && self.chain.weight.is_none()
+            && self.chain.flexures().len() == 1
     }
 
     /// The flexure, the world pose of its base, and the loads distal to it as tip-frame

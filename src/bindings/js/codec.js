@@ -127,6 +127,8 @@ export function flexlab_flatten(s, maxItems) {
     if (b === undefined || b === null) out.push(0);
     else { if (!isObj(b)) throw 0; out.push(1); def(b.x); def(b.y); def(b.angle); }
     if (s.segments === undefined) throw 0;
+    // Gravity (the flexures' weight): the generic path.
+    if (s.gravity !== undefined && s.gravity !== null) throw 0;
     list(s.segments, (g) => {
       const keys = Object.keys(g);
       if (keys.length !== 1) throw 0;

@@ -11,6 +11,15 @@ use crate::math::jet::PoseJet;
 use crate::math::minimize::Evaluation;
 use crate::models::generalised::{continuation, energy, Discretisation, Kinematics};
 
+/// One massive flexure's weight (see [`Chain::weight_terms`]).
+struct WeightTerm {
+    flexure: usize,
+    jet: crate::math::jet::Jet,
+    dq: DVector<f64>,
+    dqq: DMatrix<f64>,
+    dgq: DMatrix<f64>,
+}
+
 impl Chain {
     /// Local tip poses of every flexure of a discretised chain, their Jacobians stacked
     /// block-diagonally (3 per flexure × N per flexure) and the flexures' kinematics.
@@ -61,10 +70,30 @@ impl Chain {
             .map(|(e, g)| identity_jet(*g, 3 * e, ng))
             .collect();
         let frames = self.frames(&locals, ng);
-        let phi = self.load_potential(&frames, lambda, ng);
+        let mut phi = self.load_potential(&frames, lambda, ng);
+        // The flexures' weight: its dependence on the tip poses g (start frames) joins Φ; its
+        // dependence on each flexure's own q (the centroid) is added below.
+        let weights = self.weight_terms(d, q, &frames, lambda, ng);
+        for w in &weights {
+            phi = phi.add(&w.jet);
+        }
         let mut grad = jq.transpose() * phi.g();
         let mut hess = jq.transpose() * phi.h() * &jq;
         let mut value = phi.v;
+        for w in &weights {
+            let o = w.flexure * nd;
+            for i in 0..nd {
+                grad[o + i] += w.dq[i];
+            }
+            let mut block = hess.view_mut((o, o), (nd, nd));
+            block += &w.dqq;
+            // mixed ∂²/∂g∂q_e, carried to q: Jᵀ M and its transpose
+            let mixed = jq.transpose() * &w.dgq;
+            let mut cols = hess.view_mut((0, o), (q.len(), nd));
+            cols += &mixed;
+            let mut rows = hess.view_mut((o, 0), (nd, q.len()));
+            rows += &mixed.transpose();
+        }
         for (e, (_, f)) in fl.iter().enumerate() {
             let ms = f.moment_scale();
             let o = e * nd;
@@ -79,6 +108,63 @@ impl Chain {
             }
         }
         (Evaluation { value, grad, hess }, frames, jq)
+    }
+
+    /// The weight of every massive flexure as a function of the tip poses g (through its start
+    /// frame, a jet with the centroid held) and of its own coordinates: V_w = −W g·(S_xy +
+    /// L R(θ_S) ĉ(q)), W = λ μ L, with ∂V_w/∂q_e, ∂²V_w/∂q_e², ∂²V_w/∂g∂q_e.
+    fn weight_terms(
+        &self,
+        d: &dyn Discretisation,
+        q: &[f64],
+        frames: &[PoseJet],
+        lambda: f64,
+        ng: usize,
+    ) -> Vec<WeightTerm> {
+        let Some(weight) = &self.weight else {
+            return Vec::new();
+        };
+        let nd = d.dofs();
+        let g = weight.gravity;
+        let base = PoseJet::constant(self.base.x, self.base.y, self.base.angle, ng);
+        let mut out = Vec::new();
+        for (e, (i, f)) in self.flexures().into_iter().enumerate() {
+            let mu = weight.mass_per_length[i];
+            if mu <= 0.0 || (g[0] == 0.0 && g[1] == 0.0) {
+                continue;
+            }
+            let l = f.length();
+            let w = lambda * mu * l;
+            let start = if i == 0 { &base } else { &frames[i - 1] };
+            let (s, c) = start.angle.sin_cos();
+            // gravity in the start frame: a = R(θ)ᵀ g
+            let ax = c.scale(g[0]).add(&s.scale(g[1]));
+            let ay = c.scale(g[1]).sub(&s.scale(g[0]));
+            let k = d.centroid(&q[e * nd..(e + 1) * nd]);
+            let (cx, cy) = (l * k.tip[0], l * k.tip[1]);
+            let jet = start
+                .x
+                .scale(g[0])
+                .add(&start.y.scale(g[1]))
+                .add(&ax.scale(cx))
+                .add(&ay.scale(cy))
+                .scale(-w);
+            let dq = DVector::from_fn(nd, |j, _| {
+                -w * l * (ax.v * k.jac[(0, j)] + ay.v * k.jac[(1, j)])
+            });
+            let dqq = (&k.hess_x * ax.v + &k.hess_y * ay.v) * (-w * l);
+            let dgq = DMatrix::from_fn(ng, nd, |r, j| {
+                -w * l * (ax.grad()[r] * k.jac[(0, j)] + ay.grad()[r] * k.jac[(1, j)])
+            });
+            out.push(WeightTerm {
+                flexure: e,
+                jet,
+                dq,
+                dqq,
+                dgq,
+            });
+        }
+        out
     }
 
     pub(super) fn solve_discretised(
@@ -189,5 +275,78 @@ impl Chain {
         (0..self.flexures().len())
             .flat_map(|e| d.kinematics(&q[e * nd..(e + 1) * nd]).tip)
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{Chain, ChainLoad, Link, PointRef, Weight};
+    use crate::flexure::Flexure;
+    use crate::math::pose::Pose;
+    use crate::models::fem::ManyElement;
+    use crate::models::generalised::Discretisation;
+    use crate::models::scm::SmoothCurvature;
+
+    /// The gradient and Hessian of V with the flexures' weight against central differences
+    /// of its value: two flexures, a rigid link between, a tip load, gravity off the axes.
+    #[test]
+    fn weight_derivatives_against_differences() {
+        let f = Flexure::new(1.3, 0.8).unwrap();
+        let chain = Chain {
+            base: Pose::new(0.1, -0.2, 0.4),
+            links: vec![
+                Link::Flexure(f),
+                Link::Rigid {
+                    length: 0.7,
+                    angle: 0.3,
+                },
+                Link::Flexure(Flexure::new(0.9, 1.1).unwrap()),
+            ],
+            loads: vec![ChainLoad {
+                point: PointRef {
+                    segment: 2,
+                    at: [0.1, 0.0],
+                },
+                force: [0.2, -0.5],
+                moment: 0.1,
+            }],
+            tendon: None,
+            probes: vec![],
+            weight: Some(Weight {
+                gravity: [0.6, -1.7],
+                mass_per_length: vec![0.9, 0.0, 1.4],
+            }),
+        };
+        let scm = SmoothCurvature::new(3).unwrap();
+        let fem = ManyElement::new(4).unwrap();
+        for d in [&scm as &dyn Discretisation, &fem] {
+            let n = 2 * d.dofs();
+            let q: Vec<f64> = (0..n).map(|i| 0.3 - 0.17 * i as f64).collect();
+            let (ev, _, _) = chain.discretised_potential(d, 0.8, &q);
+            let v = |q: &[f64]| chain.discretised_potential(d, 0.8, q).0;
+            let h = 1e-5;
+            for j in 0..n {
+                let (mut qp, mut qm) = (q.clone(), q.clone());
+                qp[j] += h;
+                qm[j] -= h;
+                let (ep, em) = (v(&qp), v(&qm));
+                let g = (ep.value - em.value) / (2.0 * h);
+                assert!(
+                    (ev.grad[j] - g).abs() < 1e-7,
+                    "{} grad {j}: {} vs {g}",
+                    d.name(),
+                    ev.grad[j]
+                );
+                for i in 0..n {
+                    let hh = (ep.grad[i] - em.grad[i]) / (2.0 * h);
+                    assert!(
+                        (ev.hess[(i, j)] - hh).abs() < 1e-6,
+                        "{} hess {i} {j}: {} vs {hh}",
+                        d.name(),
+                        ev.hess[(i, j)]
+                    );
+                }
+            }
+        }
     }
 }

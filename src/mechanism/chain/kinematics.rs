@@ -149,6 +149,12 @@ impl Chain {
         if let Some(t) = &self.tendon {
             s += t.tension / fs * t.route.len() as f64;
         }
+        if let Some(w) = &self.weight {
+            let g = w.gravity[0].hypot(w.gravity[1]);
+            for (i, f) in self.flexures() {
+                s += g * w.mass_per_length[i] * f.length() / fs;
+            }
+        }
         s
     }
 
@@ -161,6 +167,9 @@ impl Chain {
         }
         if let Some(t) = &mut c.tendon {
             t.tension *= s;
+        }
+        if let Some(w) = &mut c.weight {
+            w.gravity = [w.gravity[0] * s, w.gravity[1] * s];
         }
         c
     }

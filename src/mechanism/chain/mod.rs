@@ -105,6 +105,20 @@ pub struct Chain {
     pub tendon: Option<Tendon>,
     /// Compliance probes.
     pub probes: Vec<PointRef>,
+    /// The flexures' own weight (discretised models), when gravity is given.
+    pub weight: Option<Weight>,
+}
+
+/// The flexures' own weight: a uniform gravity acting on each flexure's distributed mass,
+/// V = −Σ μ_e L_e g·c_e with c_e the centroid of its centre line
+/// ([`crate::models::generalised::Discretisation::centroid`]). A dead load like the others
+/// (scaled by λ along a load path).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Weight {
+    /// Gravitational acceleration (world).
+    pub gravity: [f64; 2],
+    /// Mass per length of every segment (0 for rigid links and massless flexures).
+    pub mass_per_length: Vec<f64>,
 }
 
 /// Which model every flexure of the chain uses.
