@@ -32,6 +32,12 @@ export type Scenario = {
    * A frictionless tendon at constant tension.
    */
   tendon?: TendonIn | null,
+  /**
+   * Gravitational acceleration [gx, gy]: the flexures' own weight (their
+   * `mass_per_length`, or `material.density` × section) as a distributed dead load, for
+   * the discretised models (the exact model's flexures are massless).
+   */
+  gravity?: [number, number],
 };
 
 export type ModelOptions = {
