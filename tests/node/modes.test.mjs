@@ -144,6 +144,31 @@ test('a mechanism whose flexures carry their own mass: a clamped–clamped flexu
   assert.equal(e?.field, 'flexures[0].mass_per_length');
 });
 
+test('a chain under its own weight: the sag μgL⁴/8EI, Greenhill\'s standing column (f₁ → 0 at 7.837 EI/μgL³), gravity refused by the exact model', () => {
+  const column = (angle, g, model = 'scm') => ({
+    model,
+    options: { modes: 10 },
+    base: { x: 0, y: 0, angle },
+    segments: [{ flexure: { length: 1, ei: 1, mass_per_length: 1 } }],
+    gravity: [0, g],
+  });
+  const sag = solve(column(0, -0.01));
+  assert.equal(sag.status, 'converged');
+  assert.ok(Math.abs(sag.tip.y / (-0.01 / 8) - 1) < 1e-5, String(sag.tip.y));
+  const pcr = 2.25 * 1.866350858873895 ** 2;
+  const f = (k) => modes(column(Math.PI / 2, -k * pcr), { count: 1 }).frequencies[0];
+  const [a, b] = [f(0.98), f(0.99)];
+  const zero = 0.98 + (0.01 * a * a) / (a * a - b * b);
+  assert.ok(Math.abs(zero - 1) < 1e-3, `f₁² vanishes at ${zero} P_cr`);
+  let e;
+  try {
+    solve(column(0, -1, 'exact'));
+  } catch (err) {
+    e = err;
+  }
+  assert.equal(e?.field, 'gravity');
+});
+
 test('rigModes: the rig with its rods locked, the same frequencies as the native linearisation (paper 002 §6: 13–14 Hz measured)', () => {
   const { nominal_rods: nom } = rigDefaults();
   const bent = rigModes(null, [nom[0] + 0.01, nom[1] - 0.01]);
