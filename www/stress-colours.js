@@ -2,8 +2,8 @@
 // The stress colour map shared by the pages that colour flexures by their bending stress:
 // viridis (matplotlib's, colour-blind safe), a "nice" top of the scale and the colour bar's
 // markup (the main page's legend classes: .stress-legend-title, .stress-bar-wrap, .stress-bar,
-// .stress-yield, .stress-ticks). No DOM access, no page state. (The main page's app/stress.js
-// has its own copy of the same map; this module is what other pages import.)
+// .stress-yield, .stress-ticks). No DOM access, no page state; the main page (app/stress.js) and
+// the mechanisms page import it.
 
 /** viridis (matplotlib), nine stops */
 export const VIRIDIS = ['#440154', '#472d7b', '#3b528b', '#2c728e', '#21918c', '#28ae80', '#5ec962', '#addc30', '#fde725'];

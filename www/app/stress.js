@@ -9,21 +9,12 @@ import { sig } from '../tables.js';
 import { fmt, show, toDisplay } from '../units.js';
 import { render } from './picture.js';
 import { rt, state, ui } from './state.js';
+import { VIRIDIS, legendHTML, legendLabel, niceCeil, viridis } from '../stress-colours.js';
+
+export { VIRIDIS };
 
 const NS = 'http://www.w3.org/2000/svg';
-/** viridis (matplotlib), nine stops */
-export const VIRIDIS = ['#440154', '#472d7b', '#3b528b', '#2c728e', '#21918c', '#28ae80', '#5ec962', '#addc30', '#fde725'];
 const BINS = 32;
-
-/** @param {number} t in [0, 1] @returns {string} */
-export function viridis(t) {
-  const u = Math.min(1, Math.max(0, t)) * (VIRIDIS.length - 1);
-  const i = Math.min(VIRIDIS.length - 2, Math.floor(u));
-  const f = u - i;
-  const a = VIRIDIS[i], b = VIRIDIS[i + 1];
-  const c = (k) => Math.round(parseInt(a.slice(k, k + 2), 16) * (1 - f) + parseInt(b.slice(k, k + 2), 16) * f);
-  return `rgb(${c(1)}, ${c(3)}, ${c(5)})`;
-}
 
 /**
  * A model's stress over its flexures (non-dimensional): the largest, on which flexure and
@@ -63,14 +54,6 @@ export function stressScale() {
   }
   const top = niceCeil(toDisplay(state.sys, 'stress', hi)) || 1;
   return { ratio: false, yieldNd: null, top, label: `|σ| [${state.sys.stress.unit}]`, toValue: (v) => toDisplay(state.sys, 'stress', v) };
-}
-
-/** @param {number} v @returns {number} 1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8 × 10ⁿ at or above v */
-function niceCeil(v) {
-  if (!(v > 0) || !Number.isFinite(v)) return 0;
-  const e = 10 ** Math.floor(Math.log10(v));
-  for (const f of [1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10]) if (f * e >= v * (1 - 1e-12)) return f * e;
-  return 10 * e;
 }
 
 const masks = new Map(); // model id -> { mask, maskPath, group, bins: path[] }
@@ -175,25 +158,13 @@ function renderLegend(scale) {
   if (help.textContent !== helpText) help.textContent = helpText;
   setProp(box, 'hidden', !scale);
   if (!scale) return;
-  const ticks = scale.ratio && scale.top > 1 ? [0, 1, scale.top] : [0, scale.top / 2, scale.top];
   const key = JSON.stringify([scale.label, scale.top, scale.ratio]);
   if (box.dataset.key === key) return;
   box.dataset.key = key;
-  const grad = `linear-gradient(to right, ${VIRIDIS.join(', ')})`;
-  const yieldAt = scale.ratio ? (1 / scale.top) * 100 : null;
-  const label = scale.ratio ? '|σ| / σ<sub>y</sub>' : `|σ| [${state.sys.stress.unit}]`;
-  box.innerHTML =
-    `<span class="stress-legend-title">${label}</span>` +
-    `<span class="stress-bar-wrap"><span class="stress-bar" style="background: ${grad}"></span>` +
-    (yieldAt != null ? `<span class="stress-yield" style="left: ${yieldAt}%" title="yield"></span>` : '') +
-    `<span class="stress-ticks">${ticks.map((t, i) => `<span style="left: ${(t / scale.top) * 100}%">${tickText(t)}${scale.ratio && t === 1 ? ' = yield' : ''}</span>`).join('')}</span></span>`;
-  box.setAttribute('aria-label', `Stress colour scale: ${plainLabel(scale)} from 0 to ${sig(scale.top, 3)}, dark blue to yellow`);
+  const shared = { ratio: scale.ratio, top: scale.top, unit: state.sys.stress.unit };
+  box.innerHTML = legendHTML(shared);
+  box.setAttribute('aria-label', legendLabel(shared));
 }
-
-/** @param {number} t */
-const tickText = (t) => (t !== 0 && (t >= 1e5 || t < 1e-3) ? t.toExponential(1).replace('e+', 'e') : String(Number(t.toPrecision(3))));
-
-const plainLabel = (scale) => (scale.ratio ? '|σ|/σy' : `|σ| in ${state.sys.stress.unit}`);
 
 /** The badges' yield warning: one badge, the exact model's safety factor (or the lowest) and how many models yield. */
 export function yieldBadges() {
