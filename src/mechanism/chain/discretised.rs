@@ -49,6 +49,23 @@ impl Chain {
         (poses, jq, kins)
     }
 
+    /// The segment end frames (jets in the flexures' tip poses g) at stacked coordinates q,
+    /// J = ∂g/∂q and the flexures' kinematics.
+    pub(super) fn discretised_frames(
+        &self,
+        d: &dyn Discretisation,
+        q: &[f64],
+    ) -> (Vec<PoseJet>, DMatrix<f64>, Vec<Kinematics>) {
+        let ng = 3 * self.flexures().len();
+        let (poses, jq, kins) = self.reduce(d, q);
+        let locals: Vec<PoseJet> = poses
+            .iter()
+            .enumerate()
+            .map(|(e, g)| identity_jet(*g, 3 * e, ng))
+            .collect();
+        (self.frames(&locals, ng), jq, kins)
+    }
+
     /// Total potential V = Σ U + λΦ of a discretised chain at stacked coordinates q, with
     /// gradient and Hessian. Φ is differentiated in jets of the flexures' tip poses g (three
     /// per flexure) and carried to q by the chain rule, ∇²V = Jᵀ∇²Φ J + Σ ∂Φ/∂g H + ∇²U,
@@ -63,13 +80,7 @@ impl Chain {
         let nd = d.dofs();
         let fl = self.flexures();
         let ng = 3 * fl.len();
-        let (poses, jq, kins) = self.reduce(d, q);
-        let locals: Vec<PoseJet> = poses
-            .iter()
-            .enumerate()
-            .map(|(e, g)| identity_jet(*g, 3 * e, ng))
-            .collect();
-        let frames = self.frames(&locals, ng);
+        let (frames, jq, kins) = self.discretised_frames(d, q);
         let mut phi = self.load_potential(&frames, lambda, ng);
         // The flexures' weight: its dependence on the tip poses g (start frames) joins Φ; its
         // dependence on each flexure's own q (the centroid) is added below.
@@ -194,13 +205,7 @@ impl Chain {
         let eval =
             |lambda: f64, q: &DVector<f64>| self.discretised_potential(d, lambda, q.as_slice()).0;
         let side = |_lambda: f64, q: &DVector<f64>, v: &DVector<f64>| {
-            let (poses, jq, _) = self.reduce(d, q.as_slice());
-            let locals: Vec<PoseJet> = poses
-                .iter()
-                .enumerate()
-                .map(|(e, g)| identity_jet(*g, 3 * e, ng))
-                .collect();
-            let frames = self.frames(&locals, ng);
+            let (frames, jq, _) = self.discretised_frames(d, q.as_slice());
             let dg = &jq * v;
             let mut score = 0.0;
             for l in &self.loads {

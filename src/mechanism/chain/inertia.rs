@@ -9,7 +9,6 @@
 
 use nalgebra::DMatrix;
 
-use super::kinematics::identity_jet;
 use super::{Chain, Link};
 use crate::math::jet::PoseJet;
 use crate::math::pose::rotate;
@@ -33,13 +32,7 @@ impl Chain {
         let nd = d.dofs();
         let n = q.len();
         let ng = 3 * self.flexures().len();
-        let (poses, jq, _) = self.reduce(d, q);
-        let locals: Vec<PoseJet> = poses
-            .iter()
-            .enumerate()
-            .map(|(e, g)| identity_jet(*g, 3 * e, ng))
-            .collect();
-        let frames = self.frames(&locals, ng);
+        let (frames, jq, _) = self.discretised_frames(d, q);
         let base = PoseJet::constant(self.base.x, self.base.y, self.base.angle, ng);
         let mut out = Vec::with_capacity(self.links.len());
         let mut e = 0;
