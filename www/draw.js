@@ -33,6 +33,35 @@ const show = (e, on) => {
   if (e.style.display !== d) e.style.display = d;
 };
 
+/** The box of a one-line label at (x, y) (central baseline), from its character count. */
+function labelBox(x, y, anchor, n, size) {
+  const w = n * 0.62 * size, h = 1.2 * size;
+  const x0 = anchor === 'end' ? x - w : anchor === 'middle' ? x - w / 2 : x;
+  return { x0, x1: x0 + w, y0: y - h / 2, y1: y + h / 2 };
+}
+
+/** Does the segment (x0, y0)–(x1, y1) cross the box b (Liang–Barsky clipping)? */
+function segHitsBox(b, x0, y0, x1, y1) {
+  let t0 = 0, t1 = 1;
+  const dx = x1 - x0, dy = y1 - y0;
+  for (const [p, q] of [[-dx, x0 - b.x0], [dx, b.x1 - x0], [-dy, y0 - b.y0], [dy, b.y1 - y0]]) {
+    if (p === 0) {
+      if (q < 0) return false;
+    } else {
+      const r = q / p;
+      if (p < 0) { if (r > t1) return false; if (r > t0) t0 = r; } else { if (r < t0) return false; if (r < t1) t1 = r; }
+    }
+  }
+  return true;
+}
+
+/** How many segments of the polylines (flat [x, y, x, y, …] arrays) cross the box. */
+function crossings(b, polylines) {
+  let n = 0;
+  for (const p of polylines) for (let i = 2; i < p.length; i += 2) if (segHitsBox(b, p[i - 2], p[i - 1], p[i], p[i + 1])) n++;
+  return n;
+}
+
 /** Keep a point inside a world window (with a margin as a fraction of its width). */
 export function clampToWorld(win, p, margin = 0.008) {
   const m = margin * (win.x1 - win.x0);
@@ -271,7 +300,7 @@ export function createView(svg) {
     set(clampWall, { x1: 0, y1: n2(-h), x2: 0, y2: n2(h) });
   }
 
-  function drawLoad(lp, pad, frame) {
+  function drawLoad(lp, pad, frame, obstacles = []) {
     const F = pad.load;
     const a = pad.anchor;
     const fx = F ? F.force[0] : 0, fy = F ? F.force[1] : 0, m = F ? F.moment : 0;
@@ -291,9 +320,28 @@ export function createView(svg) {
       show(lp.gForce, true);
       set(lp.line, { x1: n2(ax), y1: n2(ay), x2: n2(hx - ux * hl * 0.8), y2: n2(hy - uy * hl * 0.8) });
       set(lp.head, { d: arrowHeadPath(hx, hy, ux, uy, hl, hl * 0.42) });
-      const ox2 = uy * 14 * k, oy2 = -ux * 14 * k;
-      set(lp.label, { x: n2((ax + hx) / 2 + ox2), y: n2((ay + hy) / 2 + oy2), 'text-anchor': ox2 >= 0 ? 'start' : 'end', 'dominant-baseline': 'central' });
-      if (lp.label.textContent !== pad.forceLabel) lp.label.textContent = pad.forceLabel;
+      // the pad's label beside the arrow, on the side (or beyond its handle) where it crosses the
+      // fewest shape and ellipse strokes (issue 16.13: pad labels ran across the ellipses)
+      const text = pad.forceLabel ?? '';
+      const mx = (ax + hx) / 2, my = (ay + hy) / 2, px = uy, py = -ux;
+      const side = (f) => (px * f >= 0 ? 'start' : 'end');
+      const cands = [
+        { x: mx + px * 14 * k, y: my + py * 14 * k, anchor: side(1) },
+        { x: mx - px * 14 * k, y: my - py * 14 * k, anchor: side(-1) },
+        { x: hx + ux * 24 * k, y: hy + uy * 24 * k, anchor: Math.abs(ux) < 0.3 ? 'middle' : ux > 0 ? 'start' : 'end' },
+        { x: mx + px * 34 * k, y: my + py * 34 * k, anchor: side(1) },
+        { x: mx - px * 34 * k, y: my - py * 34 * k, anchor: side(-1) },
+      ];
+      let best = cands[0], bestN = Infinity;
+      for (const c of cands) {
+        const b = labelBox(c.x, c.y, c.anchor, text.length, 13 * k);
+        const out = b.x0 < 0 || b.y0 < 0 || b.x1 > VB_W || b.y1 > VB_H ? 1e6 : 0;
+        const n = out + crossings(b, obstacles);
+        if (n < bestN) [best, bestN] = [c, n];
+        if (n === 0) break;
+      }
+      set(lp.label, { x: n2(best.x), y: n2(best.y), 'text-anchor': best.anchor, 'dominant-baseline': 'central' });
+      if (lp.label.textContent !== text) lp.label.textContent = text;
     } else {
       show(lp.gForce, false);
     }
@@ -366,6 +414,8 @@ export function createView(svg) {
 
     const nProbes = frame.mech.probes.length;
     const mode = frame.ellipseMode ?? 'true';
+    /** the strokes a pad label should not cross: shapes and ellipses, viewBox coordinates @type {number[][]} */
+    const obstacles = [];
     /** @type {{ cx: number, cy: number, x: number, y: number, anchor: string, text: string }[]} */
     const ratioLabels = [];
     for (const m of MODELS) {
@@ -381,10 +431,16 @@ export function createView(svg) {
       if (!visible) continue;
       const nd = entry.nd;
       let d = '';
+      /** @type {number[]} */
+      const poly = [];
       for (const sh of nd.segments) {
         const xs = sh.shape.x, ys = sh.shape.y;
-        for (let i = 0; i < xs.length; i++) d += `${d === '' ? 'M' : 'L'}${n2(sx(xs[i]))} ${n2(sy(ys[i]))}`;
+        for (let i = 0; i < xs.length; i++) {
+          d += `${d === '' ? 'M' : 'L'}${n2(sx(xs[i]))} ${n2(sy(ys[i]))}`;
+          poly.push(sx(xs[i]), sy(ys[i]));
+        }
       }
+      obstacles.push(poly);
       set(p.path, { d });
       if (nd.tip) set(p.tip, { cx: n2(sx(nd.tip.x)), cy: n2(sy(nd.tip.y)) });
       p.ellipses.forEach((e, j) => {
@@ -416,9 +472,20 @@ export function createView(svg) {
           });
         }
         // keep degenerate (rank-1: minor = 0) ellipses visible as a thin line
+        const erx = Math.min(Math.max(rx, 0.6 * k), 40 * VB_W), ery = Math.min(Math.max(ry, 0.6 * k), 40 * VB_W);
+        if (mode !== 'off') {
+          const ecx = sx(pr.position[0]), ecy = sy(pr.position[1]), c = Math.cos(ell.angle), sn = Math.sin(ell.angle);
+          /** @type {number[]} */
+          const ring = [];
+          for (let i = 0; i <= 24; i++) {
+            const t = (i / 24) * 2 * Math.PI, u = erx * Math.cos(t), v = ery * Math.sin(t);
+            ring.push(ecx + u * c - v * sn, ecy - (u * sn + v * c));
+          }
+          obstacles.push(ring);
+        }
         set(e, {
-          rx: n2(Math.min(Math.max(rx, 0.6 * k), 40 * VB_W)),
-          ry: n2(Math.min(Math.max(ry, 0.6 * k), 40 * VB_W)),
+          rx: n2(erx),
+          ry: n2(ery),
           transform: `translate(${n2(sx(pr.position[0]))} ${n2(sy(pr.position[1]))}) rotate(${n2((-ell.angle * 180) / Math.PI)})`,
         });
         e.classList.toggle('indefinite', ell.minor < 0 && Math.abs(ell.minor) > 1e-9 * Math.abs(ell.major));
@@ -451,7 +518,7 @@ export function createView(svg) {
     /** @type {number[][]} */
     const heads = [];
     frame.pads.forEach((pad, i) => {
-      const [hx, hy] = drawLoad(loadParts[i], pad, frame);
+      const [hx, hy] = drawLoad(loadParts[i], pad, frame, obstacles);
       heads[i] = [hx, hy];
       const h = padHandles[i];
       if (h.id !== pad.id) {

@@ -393,6 +393,34 @@ test('labels clear of each other: the ellipse ratio label never touches the α l
   assert.deepEqual(problems, []);
 });
 
+test('pad labels clear of the strokes: on the finger presets no shape or ellipse stroke runs through a pad label', async () => {
+  for (const id of ['finger-closing', 'finger-slack', 'finger-three']) {
+    await page.click(`#preset-${id}`);
+    await settled(page);
+    const r = await page.evaluate(() => {
+      const labels = [...document.querySelectorAll('#view .force-label')].filter((e) => e.textContent && e.getClientRects().length).map((e) => {
+        const b = e.getBoundingClientRect();
+        // (the glyphs' box, 1 px in from the text box's edges)
+        return { text: e.textContent, x0: b.left + 1, x1: b.right - 1, y0: b.top + 2, y1: b.bottom - 2 };
+      });
+      const strokes = [...document.querySelectorAll('#view path.shape, #view ellipse.ellipse')].filter((e) => e.getClientRects().length);
+      const hits = [];
+      for (const g of strokes) {
+        const m = g.getScreenCTM();
+        const n = g.getTotalLength();
+        for (let i = 0; i <= 600; i++) {
+          const p = new DOMPoint(g.getPointAtLength((i / 600) * n).x, g.getPointAtLength((i / 600) * n).y).matrixTransform(m);
+          for (const l of labels) if (p.x > l.x0 && p.x < l.x1 && p.y > l.y0 && p.y < l.y1) hits.push(`${g.id} through “${l.text}”`);
+        }
+      }
+      return { labels: labels.length, hits: [...new Set(hits)] };
+    });
+    assert.ok(r.labels >= 2, `${id}: pad labels drawn`);
+    assert.deepEqual(r.hits, [], `${id}: strokes through pad labels`);
+  }
+  assert.deepEqual(problems, []);
+});
+
 test('presentation: the load ramp goes from zero to the load set and back, solved warm; shortcuts help on ?; full screen on F', async () => {
   await page.click('#preset-vertical-load');
   await sweepSettled(page);
