@@ -4,14 +4,13 @@
 // non-dimensionally in ui.stiffness (units.js sectionToSolver turns it into the solver's
 // section and material); shown in the units of the page.
 import { $, setAttr, setProp, setText } from '../dom.js';
-import init, { materials } from '../pkg/flexlab.js';
-import { wasmModule } from '../wasm.js';
+import { citeSources, fillMaterialSelect, loadPresets } from '../materials.js';
 import { parseNumber, show, toDisplay, fromDisplay } from '../units.js';
 import { requestSolve } from './inputs.js';
 import { plainError, renderPanel } from './panel.js';
 import { SI_STRESS, state, ui } from './state.js';
 
-/** @typedef {{ key: string, name: string, E: number, yield: number | null, density: number | null, polymer: boolean, source: string }} Material */
+/** @typedef {import('../materials.js').Material} Material */
 
 /** The package's material presets (SI), once loaded. @type {Material[]} */
 export let MATERIALS = [];
@@ -26,21 +25,9 @@ const NAMES = { width: 'width w', thickness: 'thickness t', E: 'modulus E', yiel
 
 /** Load the presets (the package in the page, from the compiled module) and fill the select. */
 export async function loadMaterials() {
-  try {
-    await init({ module_or_path: (await wasmModule()) ?? undefined });
-    pkgOk = true;
-    MATERIALS = /** @type {Material[]} */ (materials());
-  } catch {
-    MATERIALS = [];
-  }
-  const sel = /** @type {HTMLSelectElement} */ ($('material'));
-  sel.replaceChildren();
-  for (const m of [...MATERIALS, { key: 'custom', name: 'custom (E, σy, ρ below)' }]) {
-    const o = document.createElement('option');
-    o.value = m.key;
-    o.textContent = m.name.replace(/paper (00[12])/g, '[$1]'); // (the page cites papers by author: lecture.test.mjs)
-    sel.append(o);
-  }
+  MATERIALS = await loadPresets();
+  pkgOk = MATERIALS.length > 0;
+  fillMaterialSelect(/** @type {HTMLSelectElement} */ ($('material')), MATERIALS);
   renderPanel();
 }
 
@@ -50,7 +37,6 @@ export const materialByKey = (key) => MATERIALS.find((m) => m.key === key) ?? nu
 const presetValues = (m) => ({ E: m.E / SI_STRESS, yield: m.yield == null ? null : m.yield / SI_STRESS, density: m.density ?? null });
 
 /** @param {string} s */
-const escapeHtml = (s) => s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 
 /** The displayed text of one field. @param {string} k */
 function fieldText(k) {
@@ -106,9 +92,7 @@ export function renderStiffness() {
   if (mat && sys.id === 'nondim') notes.push('Non-dimensional units: E and σy are in EI/L⁴ of the Steel system’s reference flexure (L = 30 mm, EI = 0.0309 N·m²).');
   const note = $('material-note');
   // (the sources cite the papers as the page does: author and year, linked to the references)
-  const html = notes.map(escapeHtml).join(' ')
-    .replace(/paper 001/g, '<a class="ref" href="#ref-001">Odhner &amp; Dollar 2010</a> [001]')
-    .replace(/paper 002/g, '<a class="ref" href="#ref-002">Bailey, Lusty &amp; Keogh 2018</a> [002]');
+  const html = citeSources(notes.join(' '));
   if (note.dataset.html !== html) {
     note.innerHTML = html;
     note.dataset.html = html;

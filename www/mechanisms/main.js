@@ -25,8 +25,7 @@ import { defaultStiffness, effective, defaultMasses, massNote, presetFields, sec
 import { createVibration } from './vibration.js';
 import { legendHTML, legendLabel, niceCeil } from '../stress-colours.js';
 import { parseNumber } from '../units.js';
-import { wasmModule } from '../wasm.js';
-import init, { materials } from '../pkg/flexlab.js';
+import { citeSources, fillMaterialSelect, loadPresets } from '../materials.js';
 
 installModelCss();
 initPageTheme();
@@ -321,31 +320,15 @@ function renderStressWarning() {
 }
 
 // the section and material panel: values kept non-dimensionally (physics.js), shown in the units
-/** @type {{key: string, name: string, E: number, yield: number | null, density: number | null, polymer: boolean, source: string}[]} */
+/** @type {import('../materials.js').Material[]} */
 let MATERIALS = [];
 const FIELDS = /** @type {const} */ ({ width: 'length', thickness: 'length', E: 'modulus', yield: 'stress', density: null });
 const OPTIONAL = new Set(['yield', 'density']);
 const factor = (/** @type {'length' | 'modulus' | 'stress' | null} */ q) => (q ? displayUnits(state.units).k[q] : 1);
-const escapeHtml = (/** @type {string} */ t) => t.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
-const cite = (/** @type {string} */ html) => html
-  .replace(/paper 001/g, '<a class="ref" href="index.html#ref-001">Odhner &amp; Dollar 2010</a> [001]')
-  .replace(/paper 002/g, '<a class="ref" href="index.html#ref-002">Bailey, Lusty &amp; Keogh 2018</a> [002]');
 
 async function loadMaterials() {
-  try {
-    await init({ module_or_path: (await wasmModule()) ?? undefined });
-    MATERIALS = materials();
-  } catch {
-    MATERIALS = [];
-  }
-  const sel = /** @type {HTMLSelectElement} */ ($('material'));
-  sel.replaceChildren();
-  for (const m of [...MATERIALS, { key: 'custom', name: 'custom (E, σy, ρ below)' }]) {
-    const o = document.createElement('option');
-    o.value = m.key;
-    o.textContent = m.name.replace(/paper (00[12])/g, '[$1]');
-    sel.append(o);
-  }
+  MATERIALS = await loadPresets();
+  fillMaterialSelect(/** @type {HTMLSelectElement} */ ($('material')), MATERIALS);
   renderStiff();
 }
 
@@ -372,7 +355,7 @@ function renderStiff() {
   if (mat?.polymer) notes.push('⚠ A polymer: the linear-elastic model is a first estimate (creep, strain rate, temperature and the anisotropy of printed parts are not modelled).');
   if (mat) notes.push(`Source: ${mat.source}.`);
   if (state.units === 'nondim') notes.push('Non-dimensional units: w, t in L, E and σy in EI/L⁴ of the steel reference flexure (L = 30 mm, EI = 0.0309 N·m²).');
-  const html = cite(escapeHtml(notes.join(' ')));
+  const html = citeSources(notes.join(' '), 'index.html');
   const note = $('material-note');
   if (note.dataset.html !== html) { note.innerHTML = html; note.dataset.html = html; }
   note.classList.toggle('polymer', !!mat?.polymer);
