@@ -70,27 +70,29 @@ fn scenario() -> impl Strategy<Value = Scenario> {
         prop::option::of(number()),
         prop::option::of((number(), number())),
     )
-        .prop_map(|(model, segments, loads, tendon, probes, modes, gravity)| Scenario {
-            model: Some(model.to_string()),
-            options: modes.map(|m| ModelOptions {
-                modes: Some(m),
-                elements: Some(m),
-            }),
-            base: None,
-            segments,
-            loads: loads
-                .into_iter()
-                .map(|(p, fx, fy, m)| Load {
-                    segment: p.segment,
-                    at: p.at,
-                    force: [fx, fy],
-                    moment: m,
-                })
-                .collect(),
-            probes,
-            tendon: tendon.map(|(tension, route)| TendonIn { tension, route }),
-            gravity: gravity.map(|(gx, gy)| [gx, gy]),
-        })
+        .prop_map(
+            |(model, segments, loads, tendon, probes, modes, gravity)| Scenario {
+                model: Some(model.to_string()),
+                options: modes.map(|m| ModelOptions {
+                    modes: Some(m),
+                    elements: Some(m),
+                }),
+                base: None,
+                segments,
+                loads: loads
+                    .into_iter()
+                    .map(|(p, fx, fy, m)| Load {
+                        segment: p.segment,
+                        at: p.at,
+                        force: [fx, fy],
+                        moment: m,
+                    })
+                    .collect(),
+                probes,
+                tendon: tendon.map(|(tension, route)| TendonIn { tension, route }),
+                gravity: gravity.map(|(gx, gy)| [gx, gy]),
+            },
+        )
 }
 
 proptest! {
