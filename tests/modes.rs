@@ -285,3 +285,74 @@ fn vanishing_flexure_mass_gives_the_massless_frequencies() {
         "{e}"
     );
 }
+
+/// Under gravity (a tip body with mass, inertia and an offset centre of mass on a cantilever,
+/// its weight shaping the equilibrium), the frequencies of `modes` equal those from a
+/// stiffness found by finite differences of the equilibrium: small extra forces and a moment
+/// on the body, solved again, give the compliance C column by column, and C M φ = φ/ω².
+#[test]
+fn gravity_modes_against_finite_differences_of_the_equilibrium() {
+    let (m, j, g) = (0.9, 0.04, 1.3);
+    let json = |extra: [f64; 3]| {
+        format!(
+            r#"{{"model": "scm", "options": {{"modes": 8}},
+                "bodies": [{{"pose": {{"x": 1, "y": 0}}, "mass": {m}, "inertia": {j}, "com": [0.2, 0.1]}}],
+                "flexures": [{{"length": 1, "ei": 1, "base": {{"body": -1}}, "tip": {{"body": 0}}}}],
+                "loads": [{{"body": 0, "at": [0, 0], "force": [{}, {}], "moment": {}}}],
+                "gravity": [0, -{g}]}}"#,
+            extra[0], extra[1], extra[2]
+        )
+    };
+    let pose = |extra: [f64; 3]| {
+        let s: flexlab::scenario::MechanismScenario = serde_json::from_str(&json(extra)).unwrap();
+        let r = s.validate().unwrap().solve(None);
+        assert_eq!(r.status, "converged");
+        let p = r.bodies[0].pose;
+        [p.x, p.y, p.angle]
+    };
+    let at = pose([0.0; 3]);
+    assert!(at[1] < -0.1, "the weight bends it: {at:?}");
+    let h = 1e-5;
+    let mut c = nalgebra::Matrix3::zeros();
+    for k in 0..3 {
+        let (mut up, mut down) = ([0.0; 3], [0.0; 3]);
+        up[k] = h;
+        down[k] = -h;
+        let (a, b) = (pose(up), pose(down));
+        for r in 0..3 {
+            c[(r, k)] = (a[r] - b[r]) / (2.0 * h);
+        }
+    }
+    // the body's mass matrix about its origin, com at R(θ)(0.2, 0.1)
+    let (s, co) = at[2].sin_cos();
+    let rc = [0.2 * co - 0.1 * s, 0.2 * s + 0.1 * co];
+    let mm = nalgebra::Matrix3::new(
+        m,
+        0.0,
+        -m * rc[1],
+        0.0,
+        m,
+        m * rc[0],
+        -m * rc[1],
+        m * rc[0],
+        j + m * (rc[0] * rc[0] + rc[1] * rc[1]),
+    );
+    let mut mu: Vec<f64> = (c * mm)
+        .eigenvalues()
+        .unwrap()
+        .iter()
+        .copied()
+        .filter(|v| *v > 1e-9)
+        .collect();
+    mu.sort_by(|a, b| b.total_cmp(a));
+    let fd: Vec<f64> = mu
+        .iter()
+        .map(|v| 1.0 / (2.0 * std::f64::consts::PI * v.sqrt()))
+        .collect();
+    let r = mech_modes(&json([0.0; 3]), 3);
+    println!("modes {:?}, from differences {fd:?}", r.frequencies);
+    assert_eq!(r.frequencies.len(), fd.len());
+    for (a, b) in r.frequencies.iter().zip(&fd) {
+        assert!((a / b - 1.0).abs() < 1e-5, "{a} vs {b}");
+    }
+}
