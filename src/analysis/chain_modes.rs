@@ -2,7 +2,7 @@
 //! equilibrium. K = ∇²V, the full second variation of the total potential in the stacked
 //! generalised coordinates (elastic, dead-load and tendon terms, so a compressed flexure
 //! softens it and the first frequency falls to zero at buckling); M the flexures' mass
-//! matrix (`Chain::mass_matrix`); K φ = ω² M φ ([`super::modes::spectrum`]). A mode's shape
+//! matrix (`Chain::mass_matrix`); K φ = ω² M φ (`modes::spectrum`). A mode's shape
 //! is the motion of every segment's centre-line points, δp = (∂p/∂q) φ, at the points of the
 //! solution's shapes, scaled so that the largest |δp| is 1 (its larger component positive).
 

@@ -9,7 +9,7 @@
 //! an orthonormal basis of ker J: elastic, load and constraint-curvature terms, all in
 //! second-order jets. The mass is the bodies' ([`super::modes::mass_matrix`]) plus each
 //! flexure's (`mechanism::mass`: its points move with its base body and with q_f),
-//! M = Nᵀ M_x N. Modes: K φ = ω² M φ ([`super::modes::spectrum`]); each mode moves the
+//! M = Nᵀ M_x N. Modes: K φ = ω² M φ (`modes::spectrum`); each mode moves the
 //! bodies and every flexure's centre line.
 //!
 //! Gravity acts on the bodies (it is among the mechanism's loads); a flexure's own weight is

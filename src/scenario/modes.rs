@@ -94,7 +94,7 @@ pub struct ModesResult {
 impl ValidatedMechanism {
     /// The lowest `options.count` modes about the equilibrium that [`Self::solve`] finds
     /// (warm-started from `warm`): the bodies' inertia, and with a discretised model the
-    /// flexures' own mass ([`massive_modes`]). The exact model treats flexures as massless:
+    /// flexures' own mass ([`crate::analysis::flexure_mass`]). The exact model treats flexures as massless:
     /// with a flexure mass given, an error naming it.
     pub fn modes(
         &self,
