@@ -356,3 +356,30 @@ fn gravity_modes_against_finite_differences_of_the_equilibrium() {
         assert!((a / b - 1.0).abs() < 1e-5, "{a} vs {b}");
     }
 }
+
+/// A mechanism flexure's own weight is not a load: with gravity and a flexure mass, `solve`
+/// says so (naming the flexure), and the equilibrium is the one with the bodies' weight only.
+#[test]
+fn mechanism_flexure_weight_is_named_as_not_a_load() {
+    let json = |mass: &str| {
+        format!(
+            r#"{{"model": "fem", "options": {{"elements": 16}},
+                "bodies": [{{"pose": {{"x": 1, "y": 0}}, "mass": 0.5}}],
+                "flexures": [{{"length": 1, "ei": 1, "base": {{"body": -1}}, "tip": {{"body": 0}} {mass}}}],
+                "gravity": [0, -1]}}"#
+        )
+    };
+    let solve = |j: &str| {
+        let s: flexlab::scenario::MechanismScenario = serde_json::from_str(j).unwrap();
+        s.validate().unwrap().solve(None)
+    };
+    let with = solve(&json(r#", "mass_per_length": 2"#));
+    let without = solve(&json(""));
+    assert!(with
+        .message
+        .as_deref()
+        .unwrap()
+        .contains("flexures[0]: a mechanism flexure's own weight is not a load"));
+    assert!(without.message.is_none());
+    assert_eq!(with.bodies[0].pose.y, without.bodies[0].pose.y);
+}

@@ -279,6 +279,8 @@ pub struct ValidatedMechanism {
     strips: Vec<Option<Strip>>,
     /// Each flexure's mass per length (0: massless) and the input it came from.
     masses: Vec<(f64, &'static str)>,
+    /// The first massive flexure when `gravity` is given: its own weight is not a load here.
+    unweighed: Option<usize>,
     /// Each body's inertia.
     pub(crate) inertia: Vec<BodyInertia>,
 }
@@ -476,6 +478,9 @@ impl MechanismScenario {
             mechanism,
             probes,
             strips,
+            unweighed: self
+                .gravity
+                .and_then(|_| masses.iter().position(|m| m.0 > 0.0)),
             masses,
             inertia,
         })
@@ -520,7 +525,13 @@ impl ValidatedMechanism {
             } else {
                 "not_converged"
             },
-            message: s.message.clone(),
+            message: match (s.message.clone(), self.unweighed) {
+                (m, None) => m,
+                (m, Some(i)) => {
+                    let note = format!("flexures[{i}]: a mechanism flexure's own weight is not a load (gravity acts on the bodies); its mass counts in modes");
+                    Some(m.map_or(note.clone(), |m| format!("{m}; {note}")))
+                }
+            },
             model: self.model.name(),
             stable: s.converged && s.stable,
             energy: s.energy,
