@@ -81,6 +81,17 @@ export async function ready(page, timeout = 20000) {
 /** Next two animation frames (whatever was just computed is drawn). */
 export const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
+/** mechanisms.html: wait until the page has solved its current drag (every readout row fresh or
+ * an error) and drawn it. */
+export async function mechanismsSolved(page, timeout = 30000) {
+  await page.waitForFunction(() => {
+    const m = /** @type {any} */ (window).flexlabMechanisms;
+    const rows = [...document.querySelectorAll('#tbody tr')];
+    return m?.solved && rows.length > 0 && rows.every((r) => r.dataset.stale === 'false' || r.dataset.error === 'true');
+  }, null, { timeout });
+  await frames(page);
+}
+
 /** Wait until the main page has no pending solve, drag tracking or drag; then one more frame. */
 export async function settled(page, timeout = 15000) {
   await page.waitForFunction(

@@ -6,20 +6,14 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { openBrowser, frames } from './harness.mjs';
+import { openBrowser, mechanismsSolved } from './harness.mjs';
 
 let h;
 let page;
 const problems = [];
 
-async function solved(p = page, timeout = 30000) {
-  await p.waitForFunction(() => {
-    const m = /** @type {any} */ (window).flexlabMechanisms;
-    const rows = [...document.querySelectorAll('#tbody tr')];
-    return m?.solved && rows.length > 0 && rows.every((r) => r.dataset.stale === 'false' || r.dataset.error === 'true');
-  }, null, { timeout });
-  await frames(p);
-}
+/** Wait until the page has solved its current drag and drawn it. */
+const solved = (p = page, timeout = 30000) => mechanismsSolved(p, timeout);
 
 const rowOf = (p, model) => p.evaluate((id) => ({ ...(/** @type {HTMLElement} */ (document.querySelector(`#tbody tr[data-model="${id}"]`)).dataset) }), model);
 const b64 = (obj) => Buffer.from(JSON.stringify(obj)).toString('base64url');

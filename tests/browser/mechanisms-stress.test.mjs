@@ -9,21 +9,14 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { openBrowser, frames } from './harness.mjs';
+import { openBrowser, frames, mechanismsSolved } from './harness.mjs';
 
 let h; // harness.mjs: the static server and chromium
 let page;
 const problems = [];
 
 /** Wait until the page has solved its current drag and drawn it. */
-async function solved(p = page, timeout = 30000) {
-  await p.waitForFunction(() => {
-    const m = /** @type {any} */ (window).flexlabMechanisms;
-    const rows = [...document.querySelectorAll('#tbody tr')];
-    return m?.solved && rows.length > 0 && rows.every((r) => r.dataset.stale === 'false' || r.dataset.error === 'true');
-  }, null, { timeout });
-  await frames(p);
-}
+const solved = (p = page, timeout = 30000) => mechanismsSolved(p, timeout);
 
 /** Wait until the vibration panel has the frequencies of the equilibrium now. */
 async function vibrated(p = page, timeout = 30000) {
