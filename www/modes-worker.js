@@ -6,30 +6,22 @@
 // Messages: { type: 'init', module } (the page's compiled WebAssembly.Module, or null), then
 // { type: 'modes', seq, count, jobs: [{ id, scenario, previous }] } ->
 // { type: 'modes', seq, results: { id: { freqs, modes, message, stable } | { freqs: [], error, field } }, ms }
-import init, { modes } from './pkg/flexlab.js';
+import { modes } from './pkg/flexlab.js';
+import { startPackage, yieldNow } from './worker-start.js';
 
 let latest = 0;
 /** @type {Promise<void> | null} */
 let ready = null;
 
-function start(module) {
-  const go = module ? init({ module_or_path: module }).catch(() => init()) : init();
-  return go.then(
-    () => self.postMessage({ type: 'ready' }),
-    (e) => self.postMessage({ type: 'error', message: e?.message ?? String(e) }),
-  );
-}
-
-const yieldNow = () => new Promise((r) => setTimeout(r, 0));
 
 self.onmessage = async (ev) => {
   const d = ev.data;
   if (d?.type === 'init') {
-    ready ??= start(d.module);
+    ready ??= startPackage(d.module);
     return;
   }
   if (d?.type !== 'modes') return;
-  ready ??= start(null);
+  ready ??= startPackage(null);
   latest = d.seq;
   await ready;
   const t0 = performance.now();

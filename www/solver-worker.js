@@ -4,18 +4,13 @@
 // The page's first message is { type: 'init', module }: the compiled WebAssembly.Module of the
 // package (compiled once by the page, see wasm.js) or null (then the package is fetched here).
 // Jobs posted before the package is ready wait for it.
-import init, { solve, version } from './pkg/flexlab.js';
+import { solve, version } from './pkg/flexlab.js';
+import { startPackage } from './worker-start.js';
 import { runJobs } from './solve-jobs.js';
 
 let ready = null;
 
-function start(module) {
-  const go = module ? init({ module_or_path: module }).catch(() => init()) : init();
-  return go.then(
-    () => self.postMessage({ type: 'ready', version: version() }),
-    (e) => self.postMessage({ type: 'error', message: e?.message ?? String(e) }),
-  );
-}
+const start = (module) => startPackage(module, () => ({ version: version() }));
 
 self.onmessage = async (ev) => {
   if (ev.data?.type === 'init') {

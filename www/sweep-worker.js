@@ -6,19 +6,11 @@
 // at the next model boundary. No mechanics here beyond scaling the loads: the wasm `solve`.
 // The first message is { type: 'init', module }: the page's compiled WebAssembly.Module (the
 // wasm is fetched and compiled once per page, see wasm.js) or null (then fetched here).
-import init, { modes, solve } from './pkg/flexlab.js';
+import { modes, solve } from './pkg/flexlab.js';
+import { startPackage, yieldNow } from './worker-start.js';
 
 let latest = 0;
 let ready = null;
-function start(module) {
-  const go = module ? init({ module_or_path: module }).catch(() => init()) : init();
-  return go.then(
-    () => self.postMessage({ type: 'ready' }),
-    (e) => self.postMessage({ type: 'error', message: e?.message ?? String(e) }),
-  );
-}
-
-const yieldNow = () => new Promise((r) => setTimeout(r, 0));
 
 function scaled(sc, lambda) {
   const s = structuredClone(sc);
@@ -121,10 +113,10 @@ function sweepModel(job, lambdas, i0) {
 
 self.onmessage = async (ev) => {
   if (ev.data?.type === 'init') {
-    ready ??= start(ev.data.module);
+    ready ??= startPackage(ev.data.module);
     return;
   }
-  ready ??= start(null);
+  ready ??= startPackage(null);
   const { seq, jobs, lambdas, i0 } = ev.data;
   latest = seq;
   await ready;
