@@ -596,10 +596,14 @@ impl Scenario {
                         format!("the exact model treats flexures as massless, so segments[{i}].flexure.{} has no weight: use model \"scm\" or \"fem\"", m.1),
                     ));
                 }
-                Some(crate::mechanism::chain::Weight {
-                    gravity,
-                    mass_per_length: masses.iter().map(|m| m.0).collect(),
-                })
+                // no flexure mass, no weight (and a single flexure keeps its own solvers)
+                masses
+                    .iter()
+                    .any(|m| m.0 > 0.0)
+                    .then(|| crate::mechanism::chain::Weight {
+                        gravity,
+                        mass_per_length: masses.iter().map(|m| m.0).collect(),
+                    })
             }
         };
         let chain = Chain {
