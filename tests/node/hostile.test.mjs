@@ -5,6 +5,9 @@
 // hang. After FLEXLAB_FUZZ_CALLS (default 10 000) such calls, the same module instance still
 // gives the right answer on the reference cases.
 //
+// It prints the slowest call (kind, scenario, ms: the slowest 5 re-timed, least of 3 runs);
+// FLEXLAB_HOSTILE_JSON=FILE also writes them (make bench: target/bench/hostile.json).
+//
 // Run: node --test tests/node/  (make test-node). A longer run: FLEXLAB_FUZZ_CALLS=200000.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -102,6 +105,20 @@ function safe(v) {
   }
 }
 
+/** A short description of a scenario for the slowest-call line: model, options, sizes. */
+function describe(s) {
+  if (!s || typeof s !== 'object') return `not an object (${typeof s})`;
+  try {
+    const n = (v) => (Array.isArray(v) ? v.length : v === undefined ? 'no' : 'bad');
+    const flex = Array.isArray(s.segments) ? s.segments.filter((g) => g && g.flexure).length : 0;
+    const opts = s.options && typeof s.options === 'object' ? ` ${safe(s.options)}` : '';
+    const tendon = s.tendon ? `, tendon ${typeof s.tendon.tension === 'number' ? s.tendon.tension.toPrecision(3) : safe(s.tendon.tension)}` : '';
+    return `model ${safe(s.model)}${opts}, ${n(s.segments)} segments (${flex} flexures), ${n(s.loads)} loads, ${n(s.probes)} probes${tendon}`;
+  } catch (e) {
+    return `(${e.message})`;
+  }
+}
+
 const FIELDS = /^(scenario|previous|options|model|base|segments|loads|probes|tendon)\b/;
 
 // FLEXLAB_FUZZ_ERRORS=1: print the most frequent error messages (to tune the generator).
@@ -157,35 +174,48 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
   const pass = () => {
     const g = makeGen(rng(SEED));
     const counts = { converged: 0, result: 0, error: 0 };
-    let slowest = { ms: 0, what: '' };
+    // the 5 slowest calls, kept to re-time them (a single slow call can be the machine's doing)
+    let slow = [];
     for (let i = 0; i < CALLS; i++) {
       const which = g.random();
-      const t = performance.now();
       let what;
+      let kind;
+      let call;
+      let s;
       if (which < 0.9) {
-        const s = g.scenario();
+        s = g.scenario();
         lastClean = g.clean();
         const p = g.random() < 0.2 ? g.previous() : undefined;
         what = `call ${i} solve`;
+        kind = p === undefined ? 'solve' : 'solve (with a previous)';
         if (Number(process.env.FLEXLAB_FUZZ_DUMP) === i) console.log(`# ${what} input ${safe(s)} previous ${safe(p)}`);
-        counts[check(what, () => solve(s, p))]++;
+        call = () => solve(s, p);
       } else if (which < 0.95) {
-        const s = g.scenario();
+        s = g.scenario();
         what = `call ${i} equilibria`;
-        counts[check(what, () => equilibria(s, g.random() < 0.5 ? { max_angle: g.pick([1, 6.3, NaN, -1, 1e9, 'x']) } : undefined))]++;
+        const o = g.random() < 0.5 ? { max_angle: g.pick([1, 6.3, NaN, -1, 1e9, 'x']) } : undefined;
+        kind = `equilibria ${safe(o)}`;
+        call = () => equilibria(s, o);
       } else {
-        const s = g.scenario();
+        s = g.scenario();
         what = `call ${i} loadPath`;
         if (Number(process.env.FLEXLAB_FUZZ_DUMP) === i) console.log(`# ${what} input ${safe(s)}`);
-        counts[check(what, () => loadPath(s, g.random() < 0.5 ? { max: g.pick([1, 2, NaN, 0, 1e9]), steps: g.pick([2, 60, 2000, 2001, 0.5, NaN]) } : undefined))]++;
+        const o = g.random() < 0.5 ? { max: g.pick([1, 2, NaN, 0, 1e9]), steps: g.pick([2, 60, 2000, 2001, 0.5, NaN]) } : undefined;
+        kind = `loadPath ${safe(o)}`;
+        call = () => loadPath(s, o);
       }
+      const t = performance.now();
+      counts[check(what, call)]++;
       const ms = performance.now() - t;
       if (process.env.FLEXLAB_FUZZ_TRACE) console.log(`# ${what}: ${ms.toFixed(1)} ms, heap ${(process.memoryUsage().heapUsed / 2 ** 20).toFixed(0)} MB`);
-      if (ms > slowest.ms) slowest = { ms, what };
+      if (slow.length < 5 || ms > slow[slow.length - 1].ms) {
+        slow.push({ ms, what, kind, scenario: describe(s), input: safe(s).slice(0, 600), call });
+        slow = slow.sort((a, b) => b.ms - a.ms).slice(0, 5);
+      }
     }
-    return { counts, slowest };
+    return { counts, slow };
   };
-  const { counts, slowest } = pass();
+  const { counts, slow } = pass();
   const memMid = wasm.memory.buffer.byteLength;
   const again = pass();
   assert.deepEqual(again.counts, counts, 'the second pass gives the same outcomes');
@@ -206,10 +236,30 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
   // grow at all.
   const memEnd = wasm.memory.buffer.byteLength;
   assert.equal(memEnd, memMid, `wasm memory grew from ${memMid} to ${memEnd} bytes`);
+  // The slowest calls of the first pass, each re-timed 3 times (the least of the 3: a call's
+  // own cost, without the machine's pauses); the slowest of those is the slowest call.
+  const retimed = slow.map((c) => {
+    let best = Infinity;
+    for (let k = 0; k < 3; k++) {
+      const t = performance.now();
+      try {
+        c.call();
+      } catch {
+        /* checked above */
+      }
+      best = Math.min(best, performance.now() - t);
+    }
+    return { what: c.what, kind: c.kind, scenario: c.scenario, input: c.input, first_ms: c.ms, ms: best };
+  });
+  const slowest = retimed.reduce((a, b) => (b.ms > a.ms ? b : a), retimed[0] ?? { ms: 0, what: '', kind: '', scenario: '', first_ms: 0 });
+  if (process.env.FLEXLAB_HOSTILE_JSON) {
+    fs.mkdirSync(path.dirname(path.resolve(process.env.FLEXLAB_HOSTILE_JSON)), { recursive: true });
+    fs.writeFileSync(process.env.FLEXLAB_HOSTILE_JSON, JSON.stringify({ calls: CALLS, seed: SEED, slowest, slowest5: retimed }, null, 1));
+  }
   const after = reference();
   assert.deepEqual(after.tip, before.tip, 'reference case bit-identical after the hostile calls');
   assert.deepEqual(elastica(), tip0, 'rectangular elastica bit-identical after the hostile calls');
-  console.log(`# ${CALLS} calls (twice): ${counts.converged} converged, ${counts.result} other results, ${counts.error} errors; slowest ${slowest.ms.toFixed(1)} ms (${slowest.what}); wasm memory ${memMid} -> ${memEnd} bytes, JS heap ${(process.memoryUsage().heapUsed / 2 ** 20).toFixed(0)} MB`);
+  console.log(`# ${CALLS} calls (twice): ${counts.converged} converged, ${counts.result} other results, ${counts.error} errors; slowest call ${slowest.ms.toFixed(1)} ms re-timed (${slowest.first_ms.toFixed(1)} ms in the run): ${slowest.what}, ${slowest.kind}, ${slowest.scenario}; wasm memory ${memMid} -> ${memEnd} bytes, JS heap ${(process.memoryUsage().heapUsed / 2 ** 20).toFixed(0)} MB`);
   if (process.env.FLEXLAB_FUZZ_ERRORS) for (const [m, n] of [...errorTally].sort((a, b) => b[1] - a[1]).slice(0, 25)) console.log(`# ${n} × ${m}`);
   // about 15 % of the scenarios are clean (valid, finite): most of those must solve
   assert.ok(counts.converged > CALLS / 20, `the generator also produces solvable scenarios (${counts.converged} converged)`);

@@ -83,7 +83,7 @@ export function measure(fn, budgetMs, now) {
   }
   times.sort((a, b) => a - b);
   const q = (p) => times[Math.min(times.length - 1, Math.floor(p * times.length))];
-  return { calls: times.length, median_us: q(0.5), p90_us: q(0.9), min_us: times[0] };
+  return { calls: times.length, median_us: q(0.5), p90_us: q(0.9), min_us: times[0], max_us: times[times.length - 1] };
 }
 
 const errText = (e) => String(e && e.message ? e.message : e);
@@ -145,4 +145,93 @@ export function runElasticaCases(solve, spec, budgetMs, now) {
     rows.push(row);
   }
   return rows;
+}
+
+/**
+ * The page's load sweep (www/sweep-worker.js, www/app/plots.js) on the finger preset
+ * 'finger-closing' (www/presets.js: tendon 2.5, pad loads (0, −0.05) on both pads, probes at
+ * the pads): λ = i/16, i = 0…24 (25 points, lambdaMax 1.5), for the 5 models exact, SCM-3, CC,
+ * PRB, FEM-16 (www/models.js options); per model from the shown equilibrium at λ = 1 (solved
+ * before the timing, as the page has it), then up, then down from λ = 1, each point warm from
+ * the last. One sweep = all 5 models. -> { points, models, median_ms, max_ms, runs, perModel_ms, failed }.
+ */
+export function runSweep(solve, budgetMs, now) {
+  const MODELS = [['exact'], ['scm', { modes: 3 }], ['cc'], ['prb'], ['fem', { elements: 16 }]];
+  const lambdas = Array.from({ length: 25 }, (_, i) => i / 16);
+  const i0 = 16;
+  const make = (model, options, lambda) => ({
+    model,
+    ...(options ? { options } : {}),
+    base: { x: 0, y: 0, angle: 0 },
+    segments: [{ flexure: { length: 1, ei: 1 } }, { rigid: { length: 3, angle: 0 } }, { flexure: { length: 1, ei: 1 } }, { rigid: { length: 2.5, angle: 0 } }],
+    loads: [
+      { segment: 1, at: [-1.5, 0.3], force: [0, -0.05 * lambda], moment: 0 },
+      { segment: 3, at: [-1.25, 0.3], force: [0, -0.05 * lambda], moment: 0 },
+    ],
+    probes: [{ segment: 1, at: [-1.5, 0.3] }, { segment: 3, at: [-1.25, 0.3] }],
+    tendon: { tension: 2.5 * lambda, route: [{ segment: -1, at: [-0.2, 0.3] }, { segment: 1, at: [-2.9, 0.3] }, { segment: 1, at: [-0.1, 0.3] }, { segment: 3, at: [-2.4, 0.3] }] },
+  });
+  const scen = MODELS.map(([m, o]) => lambdas.map((l) => make(m, o, l)));
+  const seeds = MODELS.map(([m, o]) => solve(make(m, o, 1)));
+  let failed = 0;
+  const one = (sc, prev) => {
+    try {
+      const r = solve(sc, prev);
+      if (r.status === 'converged') return r;
+    } catch {
+      /* a gap, as the page */
+    }
+    failed++;
+    return null;
+  };
+  const sweepModel = (k) => {
+    const at1 = one(scen[k][i0], seeds[k]) ?? seeds[k];
+    let prev = at1;
+    for (let i = i0 + 1; i < lambdas.length; i++) prev = one(scen[k][i], prev) ?? prev;
+    prev = at1;
+    for (let i = i0 - 1; i >= 0; i--) prev = one(scen[k][i], prev) ?? prev;
+  };
+  const perModel = MODELS.map(() => []);
+  const totals = [];
+  sweepModel(0); // warm-up
+  const start = now();
+  while (totals.length < 3 || (now() - start < budgetMs && totals.length < 200)) {
+    failed = 0;
+    const t0 = now();
+    MODELS.forEach((_, k) => {
+      const t = now();
+      sweepModel(k);
+      perModel[k].push(now() - t);
+    });
+    totals.push(now() - t0);
+  }
+  const med = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+  return {
+    points: lambdas.length,
+    models: MODELS.map(([m, o]) => (o ? `${m} ${JSON.stringify(o)}` : m)),
+    runs: totals.length,
+    median_ms: med(totals),
+    max_ms: Math.max(...totals),
+    perModel_ms: Object.fromEntries(MODELS.map(([m], k) => [m, med(perModel[k])])),
+    failed_points: failed,
+  };
+}
+
+/**
+ * A 100-point `loadPath` of one unit flexure (exact, tip force (0, 2), λ ∈ [0, 1]): the
+ * fewest `steps` (from 100 up) whose path has at least 100 points (the arclength path places
+ * its own points); median ms, points returned.
+ */
+export function runLoadPath(loadPath, budgetMs, now) {
+  const s = { model: 'exact', segments: [{ flexure: { length: 1, ei: 1 } }], loads: [{ segment: 0, at: [0, 0], force: [0, 2], moment: 0 }] };
+  const count = (r) => (r.branches ?? []).reduce((n, b) => n + (b.points?.length ?? 0), 0);
+  let opts;
+  let r;
+  for (let steps = 100; steps <= 2000; steps = Math.ceil(steps * 1.1)) {
+    opts = { max: 1, steps };
+    r = loadPath(s, opts);
+    if (count(r) >= 100) break;
+  }
+  const m = measure(() => loadPath(s, opts), budgetMs, now);
+  return { case: `exact, fy=2, max 1, steps ${opts.steps}`, method: r.method, points: count(r), median_ms: m.median_us / 1000, max_ms: m.max_us / 1000, calls: m.calls };
 }

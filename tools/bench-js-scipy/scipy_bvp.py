@@ -14,6 +14,10 @@ straight guess leads solve_bvp to another equilibrium) and warm (from the
 solution at warm_factor x the load). Analytic Jacobians are passed (SciPy's fastest path).
 Median of time.perf_counter over repeats. Prints JSON (stdout, or --json FILE).
 
+Cases marked work_precision are also solved at every tol in 1e-3 ... 1e-12 (time, tip, error)
+for the work-precision figure. Each reference is checked by solving again at 45 digits
+(reference_check: the largest difference). The sweep caps the mesh at WP_MAX_NODES.
+
 Run by `make bench` through tools/bench-js-scipy/scipy.sh (which makes the venv). Environment:
 BENCH_SECONDS (time budget per timing, default 0.5).
 """
@@ -81,11 +85,14 @@ def cold_guess(bent):
     return s, np.vstack((th, 2 - 2 * s, x, y))
 
 
-def solve(case, scale, tol, guess):
+WP_MAX_NODES = 10000  # the work-precision sweep's mesh cap (Flexlab's collocation: the same)
+
+
+def solve(case, scale, tol, guess, max_nodes=200000):
     fx, fy, m = (scale * case[k] for k in ("fx", "fy", "m"))
     fun, fun_jac, bc, bc_jac = problem(fx, fy, m)
     s, y = guess
-    return solve_bvp(fun, bc, s, y, fun_jac=fun_jac, bc_jac=bc_jac, tol=tol, bc_tol=1e-12, max_nodes=200000)
+    return solve_bvp(fun, bc, s, y, fun_jac=fun_jac, bc_jac=bc_jac, tol=tol, bc_tol=1e-12, max_nodes=max_nodes)
 
 
 def tip(res):
@@ -98,11 +105,15 @@ def error(t, ref):
     return max(abs(t[k] - ref[k]) for k in ("x", "y", "angle"))
 
 
-def reference(case, angle_guess):
-    """Tip pose from the first integral, monotone theta (true for every case here)."""
+def reference(case, angle_guess, check=None):
+    """Tip pose from the first integral, monotone theta (true for every case here).
+
+    check = (dps, method): instead, re-solve from the tip angle angle_guess at dps digits with
+    that quadrature rule (the accuracy check of the reference)."""
     if mp is None:
         return None
-    mp.mp.dps = 30
+    mp.mp.dps = check[0] if check else 30
+    quad_method = check[1] if check else "gauss-legendre"
     fx, fy, m = (mp.mpf(case[k]) for k in ("fx", "fy", "m"))
 
     def kappa(t, t1):
@@ -110,7 +121,7 @@ def reference(case, angle_guess):
 
     def integral(g, t1):
         # theta = t1 (1 - u^2) removes the 1/sqrt singularity of 1/kappa at the tip (m = 0)
-        return mp.quad(lambda u: 2 * t1 * u * g(t1 * (1 - u * u)) / kappa(t1 * (1 - u * u), t1), [0, 1], method="gauss-legendre")
+        return mp.quad(lambda u: 2 * t1 * u * g(t1 * (1 - u * u)) / kappa(t1 * (1 - u * u), t1), [0, 1], method=quad_method)
 
     def length(t1):
         return integral(lambda t: 1, t1) - 1
@@ -119,6 +130,12 @@ def reference(case, angle_guess):
         return all(m * m + 2 * (fx * (mp.cos(t1) - mp.cos(t)) + fy * (mp.sin(t1) - mp.sin(t))) >= 0
                    for t in mp.linspace(0, t1, 65))
 
+    if check:
+        # bracketed (Illinois) around the 30-digit root: Newton steps can leave the admissible
+        # range (kappa^2 < 0) near a tip angle of pi/2
+        t0 = mp.mpf(angle_guess)
+        t1 = mp.findroot(length, (t0 * (1 - mp.mpf(10) ** -12), t0 * (1 + mp.mpf(10) ** -13)), solver="illinois", tol=mp.mpf(10) ** (-check[0] + 4))
+        return {"x": float(integral(mp.cos, t1)), "y": float(integral(mp.sin, t1)), "angle": float(t1)}
     # bracket the tip angle on (0, pi) independently of any solver, then refine
     mp.mp.dps = 15
     grid = [mp.pi * k / 96 for k in range(1, 96)]
@@ -166,7 +183,13 @@ def run_case(case, warm_factor, target, budget):
     if chosen is None:
         ok = [p for p in sweep if p["status"] == 0 and p["error"] is not None]
         chosen = min(ok, key=lambda p: p["error"])["tol"] if ok else 1e-8
-    out = {"name": case["name"], "fx": case["fx"], "fy": case["fy"], "m": case["m"], "reference": ref, "tol": chosen, "guess": "bent" if (bent or note) else "straight", "note": note, "sweep": sweep}
+    ref_check = None
+    if ref is not None:
+        # the reference again at 45 digits (Gauss-Legendre to a 45-digit error estimate; tanh-sinh
+        # samples u so close to 0 that kappa rounds to 0 at the tip)
+        again = reference(case, ref["angle"], check=(45, "gauss-legendre"))
+        ref_check = max(abs(again[k] - ref[k]) for k in ("x", "y", "angle"))
+    out = {"name": case["name"], "fx": case["fx"], "fy": case["fy"], "m": case["m"], "reference": ref, "reference_check": ref_check, "tol": chosen, "guess": "bent" if (bent or note) else "straight", "note": note, "sweep": sweep}
     res = solve(case, 1.0, chosen, guess)
     ms, runs = timed(lambda: solve(case, 1.0, chosen, guess), budget)
     out["cold"] = {"median_ms": ms, "runs": runs, "nodes": int(res.x.size), "status": int(res.status), "tip": tip(res), "error": error(tip(res), ref)}
@@ -175,6 +198,18 @@ def run_case(case, warm_factor, target, budget):
     res = solve(case, 1.0, chosen, wguess)
     ms, runs = timed(lambda: solve(case, 1.0, chosen, wguess), budget)
     out["warm"] = {"median_ms": ms, "runs": runs, "nodes": int(res.x.size), "status": int(res.status), "tip": tip(res), "error": error(tip(res), ref)}
+    if case.get("work_precision"):
+        # work-precision: every tol 1e-3 ... 1e-12 from the cold guess (a solve over 0.2 s timed once)
+        wp = []
+        for k in range(3, 13):
+            tol = 10.0 ** -k
+            t = time.perf_counter()
+            r = solve(case, 1.0, tol, guess, WP_MAX_NODES)
+            once = 1e3 * (time.perf_counter() - t)
+            ms = once if once > 200 else timed(lambda: solve(case, 1.0, tol, guess, WP_MAX_NODES), min(budget, 0.2))[0]
+            wp.append({"tol": tol, "ms": ms, "status": int(r.status), "nodes": int(r.x.size), "tip": tip(r), "error": error(tip(r), ref)})
+            print(f"scipy work-precision {case['name']:<20} tol {tol:.0e}: {ms:9.2f} ms, {r.x.size} nodes, status {r.status}, err {wp[-1]['error']}", file=sys.stderr)
+        out["work_precision"] = wp
     return out
 
 
@@ -193,6 +228,8 @@ def main():
         except Exception as e:  # one bad case does not hide the others
             rows.append({"name": case["name"], "error_message": f"{type(e).__name__}: {e}"})
         r = rows[-1]
+        if r.get("reference_check") is not None:
+            print(f"scipy {r['name']:<20} reference: 30 vs 45 digits differ by {r['reference_check']:.1e}", file=sys.stderr)
         if "cold" in r:
             print(f"scipy {r['name']:<20} tol {r['tol']:.0e}  cold {r['cold']['median_ms']:8.2f} ms ({r['cold']['nodes']} nodes, err {r['cold']['error']})"
                   f"  warm {r['warm']['median_ms']:8.2f} ms (err {r['warm']['error']})", file=sys.stderr)
