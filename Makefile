@@ -5,7 +5,7 @@
 #   make test    setup, fmt + clippy, native tests, wasm32 tests under Node, build,
 #                Node smoke test of www/pkg, browser tests (tests/browser), docs recipes
 #   make build   wasm-pack --target web -> www/pkg/flexlab.js, www/pkg/flexlab_bg.wasm
-#   make bench   native/SciPy/Node/Chromium benchmarks: table with targets (target/bench/)
+#   make bench   native/SciPy/Node/Chromium benchmarks: table with targets, work-precision SVG (target/bench/)
 #   make fuzz    the long form of the hostile-input and differential tests
 #   make package the npm package: target/npm/flexlab/ and target/npm/flexlab-<version>.tgz
 #   make embed-dist  the <flexlab-view> files a docs site needs -> target/embed/flexlab/
@@ -129,17 +129,27 @@ test-docs: setup $(PKG)
 	@bash tests/docs/setup.sh
 	cd tests/docs && node --test --test-concurrency=1 vitepress.test.mjs mkdocs.test.mjs
 
-# Every part fails soft (its table row then says why); the table is target/bench/table.md.
-BENCH_PARTS := native.json bvp.json scipy.json node.json browser.json
+# Every part fails soft (its table row then says why); the table is target/bench/table.md, the
+# work-precision figure target/bench/work-precision.svg; each part's duration goes to
+# target/bench/durations.tsv (the table prints them). BENCH_HOSTILE_CALLS: the hostile Node run.
+BENCH_PARTS := native.json bvp.json scaling.json scipy.json node.json hostile.json browser.json wasm-size.json work-precision.svg durations.tsv
+BENCH_HOSTILE_CALLS ?= 2000
+# $(call bench_part,name,command): run it, record its seconds, say FAILED (and go on) on failure
+bench_part = t0=$$(date +%s); echo '--- $(1)'; { $(2); } || echo '--- $(1) FAILED (its rows say not available)'; \
+  printf '%s\t%s\n' '$(1)' "$$(( $$(date +%s) - t0 ))" >> target/bench/durations.tsv; echo "--- $(1): $$(( $$(date +%s) - t0 )) s"
 bench: SETUP_FLAGS += --browser
 bench: build
 	$(call header,benchmarks: native + SciPy + Node wasm + headless Chromium -> table with the targets)
 	@mkdir -p target/bench && cd target/bench && rm -f $(BENCH_PARTS) table.md
-	@echo '--- cargo bench --bench solve (native)'; BENCH_JSON=target/bench/native.json cargo bench --bench solve || echo '--- native bench FAILED (its rows say not available)'
-	@echo '--- cargo bench --bench bvp (collocation vs shooting, native)'; BENCH_JSON=target/bench/bvp.json cargo bench --bench bvp || echo '--- bvp bench FAILED'
-	@echo '--- tools/bench-js-scipy/scipy.sh (SciPy solve_bvp, venv in target/bench/venv)'; bash tools/bench-js-scipy/scipy.sh target/bench/scipy.json || echo '--- SciPy bench FAILED'
-	@echo '--- node tools/bench-js-scipy/node-bench.mjs (wasm in Node)'; node tools/bench-js-scipy/node-bench.mjs --json target/bench/node.json || echo '--- Node bench FAILED'
-	@echo '--- node tools/bench-js-scipy/browser-bench.mjs (headless Chromium: solves, start-up, drag)'; node tools/bench-js-scipy/browser-bench.mjs --json target/bench/browser.json || echo '--- Chromium bench FAILED'
+	@$(call bench_part,native (cargo bench --bench solve),BENCH_JSON=target/bench/native.json cargo bench --bench solve)
+	@$(call bench_part,bvp: collocation vs shooting + work-precision (cargo bench --bench bvp),BENCH_JSON=target/bench/bvp.json cargo bench --bench bvp)
+	@$(call bench_part,scaling: chain length / modes / elements (cargo bench --bench scaling),BENCH_JSON=target/bench/scaling.json cargo bench --bench scaling)
+	@$(call bench_part,SciPy solve_bvp (tools/bench-js-scipy/scipy.sh; venv in target/bench/venv),bash tools/bench-js-scipy/scipy.sh target/bench/scipy.json)
+	@$(call bench_part,Node wasm (tools/bench-js-scipy/node-bench.mjs),node tools/bench-js-scipy/node-bench.mjs --json target/bench/node.json)
+	@$(call bench_part,Node hostile calls: the slowest (tests/node/hostile.test.mjs x $(BENCH_HOSTILE_CALLS)),FLEXLAB_FUZZ_CALLS=$(BENCH_HOSTILE_CALLS) FLEXLAB_HOSTILE_JSON=target/bench/hostile.json node --test tests/node/hostile.test.mjs | grep -E '^# .*slowest|^# (pass|fail)')
+	@$(call bench_part,headless Chromium (tools/bench-js-scipy/browser-bench.mjs),node tools/bench-js-scipy/browser-bench.mjs --json target/bench/browser.json)
+	@$(call bench_part,wasm size by feature (tools/bench-js-scipy/wasm-size.mjs),if [ -f tools/bench-js-scipy/wasm-size.mjs ]; then node tools/bench-js-scipy/wasm-size.mjs target/bench/wasm-size.json; else echo 'no tools/bench-js-scipy/wasm-size.mjs: the table keeps its plain size row'; fi)
+	@$(call bench_part,work-precision figure (tools/bench-js-scipy/work-precision.mjs),node tools/bench-js-scipy/work-precision.mjs target/bench)
 	@echo '--- node tools/bench-js-scipy/table.mjs'; node tools/bench-js-scipy/table.mjs target/bench
 
 # The long (nightly-style) form of the hostile-input tests that `make test` runs short:

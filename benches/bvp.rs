@@ -10,6 +10,12 @@
 //! and wherever the straight guess leads to another equilibrium), and warm from the solution
 //! at `warm_factor` × the load.
 //!
+//! Work–precision (SciML format, `tools/bench-js-scipy/work-precision.mjs` draws it): for the
+//! cases marked `work_precision` in that file, collocation at every tol in 1e-3 … 1e-12
+//! (time, tip, nodes; meshes capped at 10 000 nodes, as SciPy's side), and the shooting solver at its own fixed settings (Dormand–Prince
+//! 5(4) at 1e-12, Newton to 1e-11 × the load scale: no tolerance parameter) by both of its
+//! methods (single shooting as `solve` takes it, and multiple shooting), time and tip.
+//!
 //! `cargo bench --bench bvp` (needs `[[bench]] name = "bvp" harness = false`).
 
 use std::time::Instant;
@@ -176,6 +182,84 @@ fn main() {
         bc_tol: 1e-11,
         ..BvpOptions::default()
     };
+    // Work–precision: collocation over tol 1e-3 … 1e-12, shooting at its settings.
+    let mut wp = Vec::new();
+    let wp_budget = budget.min(0.2);
+    for c in spec["cases"].as_array().expect("cases") {
+        if !c["work_precision"].as_bool().unwrap_or(false) {
+            continue;
+        }
+        let name = c["name"].as_str().unwrap_or("?");
+        let (fx, fy, m) = (
+            c["fx"].as_f64().unwrap_or(0.0),
+            c["fy"].as_f64().unwrap_or(0.0),
+            c["m"].as_f64().unwrap_or(0.0),
+        );
+        let loads = [TipLoad::at_tip(fx, fy, m)];
+        let single = ExactElastica.equilibrium(&unit, &loads, None);
+        let t_single = median_us(20, wp_budget, || {
+            std::hint::black_box(ExactElastica.equilibrium(&unit, &loads, None));
+        });
+        let multi = ExactElastica.multiple_shooting(&unit, &loads, None);
+        let t_multi = median_us(20, wp_budget, || {
+            std::hint::black_box(ExactElastica.multiple_shooting(&unit, &loads, None));
+        });
+        let bent = c["bent_guess"].as_bool().unwrap_or(false);
+        let (s0, y0) = if bent {
+            shape_guess(11, |s| 2.0 * s - s * s, |s| 2.0 - 2.0 * s)
+        } else {
+            shape_guess(11, |_| 0.0, |_| 0.0)
+        };
+        let problem = TipLoadElastica { fx, fy, m };
+        let mut pts = Vec::new();
+        for k in 3..=12 {
+            let tol = 10f64.powi(-k);
+            let o = BvpOptions {
+                tol,
+                bc_tol: 1e-13,
+                // the mesh cap of the sweep (SciPy's side: WP_MAX_NODES, the same)
+                max_nodes: 10_000,
+                ..BvpOptions::default()
+            };
+            let t0 = Instant::now();
+            let sol = solve_bvp(&problem, &s0, &y0, &[], &o);
+            let once = t0.elapsed().as_secs_f64() * 1e6;
+            // (a solve over 0.2 s is timed once: the sweep stays bounded)
+            let t = if once > 2e5 {
+                once
+            } else {
+                median_us(3, wp_budget, || {
+                    std::hint::black_box(solve_bvp(&problem, &s0, &y0, &[], &o));
+                })
+            };
+            println!(
+                "work-precision {name:<20} collocation tol {tol:>6.0e}: {t:>9.1} µs, {} nodes, err vs shooting {:.1e}{}",
+                sol.nodes(),
+                err(&tip_pose(&sol), &single.tip),
+                if sol.converged() { "" } else { " (not converged)" }
+            );
+            pts.push(format!(
+                r#"{{"tol":{tol},"us":{t},"nodes":{},"converged":{},"tip":{}}}"#,
+                sol.nodes(),
+                sol.converged(),
+                pose_json(&tip_pose(&sol))
+            ));
+        }
+        println!(
+            "work-precision {name:<20} shooting {t_single:.1} µs ({:?}), multiple shooting {t_multi:.1} µs ({:?}), tips differ {:.1e}",
+            single.status,
+            multi.status,
+            err(&single.tip, &multi.tip)
+        );
+        wp.push(format!(
+            r#"{{"case":"{name}","shooting":{{"us":{t_single},"tip":{},"status":"{:?}"}},"multiple_shooting":{{"us":{t_multi},"tip":{},"status":"{:?}"}},"collocation":[{}]}}"#,
+            pose_json(&single.tip),
+            single.status,
+            pose_json(&multi.tip),
+            multi.status,
+            pts.join(",")
+        ));
+    }
     let sol = solve_rectangular(std::f64::consts::FRAC_PI_2, &o);
     let t = median_us(20, budget, || {
         std::hint::black_box(solve_rectangular(std::f64::consts::FRAC_PI_2, &o));
@@ -189,7 +273,15 @@ fn main() {
         if let Some(dir) = std::path::Path::new(&path).parent() {
             std::fs::create_dir_all(dir).ok();
         }
-        std::fs::write(&path, format!(r#"{{"rows":[{}]}}"#, json.join(","))).unwrap();
+        std::fs::write(
+            &path,
+            format!(
+                r#"{{"rows":[{}],"work_precision":[{}]}}"#,
+                json.join(","),
+                wp.join(",")
+            ),
+        )
+        .unwrap();
         println!("wrote {path}");
     }
 }

@@ -1,7 +1,10 @@
 // The table of `make bench`: merges what the parts wrote into target/bench/ (native.json from
 // benches/solve.rs, bvp.json from benches/bvp.rs, scipy.json from tools/bench-js-scipy/scipy.sh, node.json
-// from tools/bench-js-scipy/node-bench.mjs, browser.json from tools/bench-js-scipy/browser-bench.mjs) with the issue-6
-// targets beside the figures, prints it (Markdown) and writes target/bench/table.md.
+// from tools/bench-js-scipy/node-bench.mjs, browser.json from tools/bench-js-scipy/browser-bench.mjs, scaling.json
+// from benches/scaling.rs, hostile.json from tests/node/hostile.test.mjs, wasm-size.json from
+// tools/bench-js-scipy/wasm-size.mjs, durations.tsv from the Makefile) with the issue-15 targets
+// beside the figures (the earlier issue-6 ones after them), prints it (Markdown) and writes
+// target/bench/table.md.
 // A part that failed or did not run shows as "not available" with its reason.
 // Usage: node tools/bench-js-scipy/table.mjs [DIR] (default target/bench).
 import fs from 'node:fs';
@@ -24,6 +27,16 @@ const node = read('node.json');
 const bvp = read('bvp.json');
 const scipy = read('scipy.json');
 const browser = read('browser.json');
+const scaling = read('scaling.json');
+const hostile = read('hostile.json');
+const wasmSize = read('wasm-size.json');
+const durations = (() => {
+  try {
+    return fs.readFileSync(path.join(dir, 'durations.tsv'), 'utf8').trim().split('\n').map((l) => l.split('\t'));
+  } catch {
+    return [];
+  }
+})();
 const chromiumSolve = browser.error ? browser : browser.solve ?? { error: 'no solve part' };
 const drag = browser.error ? browser : browser.drag ?? { error: 'no drag part' };
 const startup = browser.error ? browser : browser.startup ?? { error: 'no startup part' };
@@ -86,7 +99,12 @@ const versions = [
   scipy.available ? `SciPy ${scipy.scipy}, NumPy ${scipy.numpy}, Python ${scipy.python}` : null,
 ].filter(Boolean).join(', ');
 const out = [];
-out.push(`Measured ${date} on ${cpu}, ${cores} cores (${os.arch()}, load average ${os.loadavg()[0].toFixed(1)} at the end); ${versions}. Figures are medians; ratios are from this one run.`);
+const load = os.loadavg()[0];
+out.push(
+  `Measured ${date} on ${cpu}, ${cores} cores (${os.arch()}, load average ${load.toFixed(1)} at the end); ${versions}. Figures are medians; ratios are from this one run, side by side.` +
+    (load > 0.5 * cores ? ' **Absolute times are from a loaded machine** (other jobs shared the cores during the run): compare ratios, and read absolute figures as upper bounds.' : ''),
+);
+if (durations.length) out.push(`\nParts' durations: ${durations.map(([n, t]) => `${n} ${t} s`).join(', ')}.`);
 out.push('');
 
 // ---------------------------------------------------------------- summary rows
@@ -99,6 +117,37 @@ for (const r of scipy.rows ?? []) if (r.reference) refs[r.name] = r.reference;
 const refFor = (name) => refs[name] ?? byCase(native.elastica, name)?.tip ?? null;
 const refKind = Object.keys(refs).length ? 'first-integral quadrature (mpmath, 30 digits)' : "Flexlab's native exact solve";
 
+// 0. issue 15
+const summary15 = [];
+const exactRows = [...['exact, fy=1', 'exact, fy=5'].map((n) => ({ n: byCase(native.rows, n), w: byCase(node.rows, n), name: n })), ...elasticaSpec.cases.map((c) => ({ n: byCase(native.elastica, c.name), w: byCase(node.elastica, c.name), name: c.name }))].filter((r) => r.n);
+{
+  const d = byCase(native.rows, 'exact, fy=1');
+  summary15.push([
+    'Exact single flexure, warm (a drag: tip force (0, 0.9…1.0), previous passed), native',
+    d ? `${us(d.warm.median_us)} µs (p90 ${us(d.warm.p90_us)})` : na('native', native),
+    '≈ 3 µs',
+    d ? atMost(d.warm.median_us, 3) : 'not measured',
+  ]);
+  const rs = exactRows.filter((r) => r.w).flatMap((r) => ['cold', 'warm'].map((k) => ({ name: `${r.name}, ${k}`, x: r.w[k].median_us / r.n[k].median_us })));
+  const worst = rs.reduce((a, b) => (b.x > a.x ? b : a), rs[0]);
+  summary15.push([
+    `Exact single flexure: Node / native, ${exactRows.length} cases cold and warm`,
+    worst ? `median ${ratio(median(rs.map((r) => r.x)))}; worst ${ratio(worst.x)} (${worst.name})` : na('Node', node),
+    '≤ 1.3×',
+    worst ? atMost(worst.x, 1.3) : 'not measured',
+  ]);
+  const cw = exactRows
+    .filter((r) => r.name !== 'axial post-buckled')
+    .map((r) => ({ name: r.name, x: r.n.cold.median_us / r.n.warm.median_us }));
+  const w2 = cw.reduce((a, b) => (b.x > a.x ? b : a), cw[0]);
+  summary15.push([
+    `Exact single flexure: cold / warm time, native, ${cw.length} cases (not the axial post-buckled one: past a bifurcation)`,
+    w2 ? `median ${ratio(median(cw.map((r) => r.x)))}; worst ${ratio(w2.x)} (${w2.name})` : na('native', native),
+    '≤ 2×',
+    w2 ? atMost(w2.x, 2) : 'not measured',
+  ]);
+}
+
 // 1. exact vs SciPy
 const ex = [];
 for (const c of elasticaSpec.cases) {
@@ -109,6 +158,8 @@ for (const c of elasticaSpec.cases) {
     node: n,
     scipy: s,
     flexErr: n ? Math.max(errOf(n.tip, refFor(c.name)) ?? NaN, errOf(n.warm_tip, refFor(c.name)) ?? NaN) : null,
+    nativeCold: s && byCase(native.elastica, c.name) ? (1000 * s.cold.median_ms) / byCase(native.elastica, c.name).cold.median_us : NaN,
+    nativeWarm: s && byCase(native.elastica, c.name) ? (1000 * s.warm.median_ms) / byCase(native.elastica, c.name).warm.median_us : NaN,
     cold: n && s ? (1000 * s.cold.median_ms) / n.cold.median_us : NaN,
     warm: n && s ? (1000 * s.warm.median_ms) / n.warm.median_us : NaN,
   });
@@ -127,6 +178,17 @@ if (!scipy.available) {
       worst ? `${ratio(worst[kind])} (worst, ${worst.name}) … ${ratio(best[kind])}; median ${ratio(median(rs.map((e) => e[kind])))}` : '–',
       '≥ 1000×',
       worst ? atLeast(worst[kind], 1000) : 'not measured',
+    ]);
+  }
+  {
+    const nc = ex.map((e) => e.nativeCold).filter(Number.isFinite);
+    const nw = ex.map((e) => e.nativeWarm).filter(Number.isFinite);
+    const tols = [...new Set(ex.filter((e) => e.scipy).map((e) => sci(e.scipy.tol)))].join(', ');
+    summary15.push([
+      `Exact single flexure vs SciPy solve_bvp at matched accuracy (SciPy at the largest tol reaching ${sci(elasticaSpec.target_error)}: ${tols}), SciPy time / Flexlab native time, ${nc.length} cases`,
+      nc.length ? `cold median ${ratio(median(nc))} (${ratio(Math.min(...nc))} … ${ratio(Math.max(...nc))}); warm median ${ratio(median(nw))}` : 'not measured',
+      '> 1000× (was 418× median cold)',
+      nc.length ? atLeast(median(nc), 1000) : 'not measured',
     ]);
   }
   const fe = Math.max(...ex.map((e) => e.flexErr).filter(Number.isFinite));
@@ -195,6 +257,62 @@ if (drag.error) {
   ]);
 }
 
+// 3b. issue 15: sweeps, scaling, slowest call, work-precision
+if (node.error || !node.sweep) summary15.push(['Page load sweep, finger preset (25 λ × 5 models: exact, SCM-3, CC, PRB, FEM-16), Node', na('Node', node.error ? node : { error: 'no sweep in node.json' }), '≤ 50 ms', 'not measured']);
+else if (node.sweep.error) summary15.push(['Page load sweep, finger preset, Node', `error: ${node.sweep.error}`, '≤ 50 ms', 'not measured']);
+else {
+  const sw = node.sweep;
+  summary15.push([
+    `Page load sweep, finger preset (${sw.points} λ × ${sw.models.length} models, warm along the sweep), Node`,
+    `${ms(sw.median_ms)} ms (${Object.entries(sw.perModel_ms).map(([m, t]) => `${m} ${ms(t)}`).join(', ')})${sw.failed_points ? `, ${sw.failed_points} points failed` : ''}`,
+    '≤ 50 ms',
+    atMost(sw.median_ms, 50),
+  ]);
+}
+const lp = node.loadPath;
+summary15.push([
+  `loadPath of one flexure, ${lp && !lp.error ? `${lp.points} points (${lp.case})` : '100 points'}, Node`,
+  lp && !lp.error ? `${ms(lp.median_ms)} ms` : `not available (${lp?.error ?? node.error ?? 'no loadPath in node.json'})`,
+  '≤ 1 ms',
+  lp && !lp.error ? atMost(lp.median_ms, 1) : 'not measured',
+]);
+const chainOf = (label) => (scaling.chains ?? []).find((c) => c.series === label);
+const at64 = (label) => chainOf(label)?.points.find((p) => p.n === 64);
+for (const [label, target] of [['SCM-3', 1], ['exact', 5]]) {
+  const p = at64(label);
+  const shown = !p ? na('scaling', scaling.error ? scaling : { error: 'no N = 64 point' }) : p.refused ? 'refused (cap)' : p.skipped ? 'skipped (> 2 s a solve)' : `${ms(p.warm_us / 1000)} ms warm (cold ${ms(p.cold_us / 1000)} ms, ${p.status})`;
+  summary15.push([`64-flexure chain (each 1/64 long, tip force (0, −3)), ${label}, warm, native`, shown, `≤ ${target} ms`, p && Number.isFinite(p.warm_us) ? atMost(p.warm_us / 1000, target) : 'not measured']);
+}
+if (!scaling.error) {
+  const fmtE = (c) => `${c.series} ${c.exponent_cold ?? '–'}/${c.exponent_warm ?? '–'}`;
+  summary15.push([
+    'Scaling: fitted exponent p of t ∝ Nᵖ (least squares of log t on log N, cold/warm), chain N = 1…64; one flexure vs SCM modes, FEM elements',
+    `${(scaling.chains ?? []).map(fmtE).join('; ')}; ${scaling.scm_modes ? fmtE(scaling.scm_modes) : ''}; ${scaling.fem_elements ? fmtE(scaling.fem_elements) : ''}`,
+    '–',
+    'info (table below)',
+  ]);
+}
+if (hostile.error) summary15.push(['Slowest single call, hostile Node run (tests/node/hostile.test.mjs)', na('hostile', hostile), '≤ 100 ms', 'not measured']);
+else {
+  const h = hostile.slowest;
+  summary15.push([
+    `Slowest single call over ${hostile.calls} hostile Node calls (seed ${hostile.seed}; the 5 slowest re-timed, least of 3)`,
+    `${ms(h.ms)} ms: ${h.what}, ${h.kind}, ${h.scenario}`,
+    '≤ 100 ms',
+    atMost(h.ms, 100),
+  ]);
+}
+if (node.slowest) summary15.push([`Slowest single timed call of the Node bench (one run, machine pauses included)`, `${ms(node.slowest.ms)} ms: ${node.slowest.what}`, '≤ 100 ms', atMost(node.slowest.ms, 100)]);
+{
+  const wp = (bvp.work_precision ?? []).map((w) => w.case);
+  summary15.push([
+    'Work–precision (time per solve vs tip error; collocation and SciPy over tol 1e−3…1e−12, shooting at its settings)',
+    wp.length ? `figure: work-precision.svg (${wp.join(', ')}); table below` : na('bvp', bvp.error ? bvp : { error: 'no work_precision in bvp.json' }),
+    '–',
+    'info',
+  ]);
+}
+
 // 4. size and start-up
 const wasmPath = path.join(root, 'www', 'pkg', 'flexlab_bg.wasm');
 let wasmRaw = NaN;
@@ -204,9 +322,19 @@ if (fs.existsSync(wasmPath)) {
   wasmRaw = buf.length;
   wasmGz = zlib.gzipSync(buf, { level: 9 }).length;
 }
-summary.push(['wasm size, raw / gzip −9', `${kb(wasmRaw)} / ${kb(wasmGz)}`, 'gzip ≤ 200 KB', atMost(wasmGz / 1024, 200)]);
+if (!wasmSize.error && Number.isFinite(wasmSize.gzip)) {
+  const top = [...(wasmSize.features ?? [])].sort((a, b) => b.bytes - a.bytes);
+  summary15.push([
+    'wasm size, raw / gzip (tools/bench-js-scipy/wasm-size.mjs), each feature\'s cost below',
+    `${kb(wasmSize.raw)} / ${kb(wasmSize.gzip)}; largest: ${top.slice(0, 3).map((f) => `${f.name} ${(100 * f.share).toFixed(0)} %`).join(', ')}`,
+    'gzip ≤ 200 KB',
+    atMost(wasmSize.gzip / 1024, 200),
+  ]);
+} else {
+  summary15.push(['wasm size, raw / gzip −9 (www/pkg/flexlab_bg.wasm)', `${kb(wasmRaw)} / ${kb(wasmGz)}`, 'gzip ≤ 200 KB', atMost(wasmGz / 1024, 200)]);
+}
 if (startup.error) {
-  summary.push(['First drawn shape (localhost)', `not available (${startup.error})`, '≤ 300 ms', 'not measured']);
+  summary.push(['First drawn shape (localhost)', `not available (${startup.error})`, '≤ 250 ms', 'not measured']);
 } else {
   summary.push([
     `Page transfer on first load (www/index.html, ${startup.requests} requests, uncompressed / gzip −9)`,
@@ -217,8 +345,8 @@ if (startup.error) {
   summary.push([
     `Time to first drawn shape (navigation start → end of the frame that draws the exact shape), median of ${startup.runs.length} cold loads`,
     `${startup.firstShapeMs.median.toFixed(0)} ms`,
-    '≤ 300 ms',
-    atMost(startup.firstShapeMs.median, 300),
+    '≤ 250 ms',
+    atMost(startup.firstShapeMs.median, 250),
   ]);
 }
 
@@ -251,7 +379,16 @@ else {
   }
 }
 
-out.push(table(['measurement', 'measured', 'target', 'met?'], summary));
+// the page rows of issue 15 (drag frame, dropped frames, first shape) move up beside the others
+const PAGE15 = [/^Drag: frame/, /^Drag: dropped/, /^Time to first drawn shape/, /^First drawn shape/];
+const page15 = summary.filter((r) => PAGE15.some((re) => re.test(r[0])));
+out.push('**Issue 15 targets**');
+out.push('');
+out.push(table(['measurement', 'measured', 'target', 'met?'], [...summary15, ...page15]));
+out.push('');
+out.push('**Earlier targets (issue 6) and other figures**');
+out.push('');
+out.push(table(['measurement', 'measured', 'target', 'met?'], summary.filter((r) => !page15.includes(r))));
 
 // ---------------------------------------------------------------- detail tables
 
@@ -319,6 +456,41 @@ else {
   );
 }
 
+if (!scaling.error) {
+  out.push('');
+  out.push('**Scaling** (native; chain of N flexures each 1/N long, EI 1, tip force (0, −3); warm = a drag over 0.9…1.0 × the load; µs, cold / warm; p = fitted exponent of t ∝ Nᵖ).');
+  out.push('');
+  const cell = (p) => (!p ? '–' : p.refused ? 'refused (cap)' : p.skipped ? 'skipped' : p.error ? 'error' : `${us(p.cold_us)} / ${us(p.warm_us)}${p.status === 'converged' ? '' : ' (' + p.status + ')'}`);
+  const sizes = [...new Set((scaling.chains ?? []).flatMap((c) => c.points.map((p) => p.n)))];
+  out.push(table(['model', ...sizes.map((n) => `N = ${n}`), 'p cold', 'p warm'], (scaling.chains ?? []).map((c) => [c.series, ...sizes.map((n) => cell(c.points.find((p) => p.n === n))), String(c.exponent_cold ?? '–'), String(c.exponent_warm ?? '–')])));
+  for (const c of [scaling.scm_modes, scaling.fem_elements].filter(Boolean)) {
+    out.push('');
+    out.push(`One unit flexure, ${c.series} (µs cold / warm): ${c.points.map((p) => `${p.n}: ${p.error && !p.refused ? 'refused (' + p.error + ')' : cell(p)}`).join('; ')}; p = ${c.exponent_cold ?? '–'} / ${c.exponent_warm ?? '–'}.`);
+  }
+}
+if ((bvp.work_precision ?? []).length) {
+  out.push('');
+  out.push(`**Work–precision** (native Flexlab, SciPy in Python; tip error vs the ${refKind}, time per solve in µs; figure: work-precision.svg).`);
+  out.push('');
+  const rows = [];
+  for (const w of bvp.work_precision) {
+    const ref = refs[w.case] ?? w.multiple_shooting.tip;
+    const s = (scipy.rows ?? []).find((r) => r.name === w.case);
+    rows.push([w.case, 'shooting (fixed settings)', '–', sci(errOf(w.shooting.tip, ref)), us(w.shooting.us)]);
+    rows.push([w.case, 'multiple shooting (fixed settings)', '–', sci(errOf(w.multiple_shooting.tip, ref)), us(w.multiple_shooting.us)]);
+    for (const p of w.collocation) rows.push([w.case, 'Flexlab collocation', sci(p.tol), sci(errOf(p.tip, ref)) + (p.converged ? '' : ' (not converged)'), us(p.us)]);
+    for (const p of s?.work_precision ?? []) rows.push([w.case, 'SciPy solve_bvp', sci(p.tol), sci(errOf(p.tip, ref)) + (p.status === 0 ? '' : ' (not converged)'), us(1000 * p.ms)]);
+  }
+  out.push(table(['case', 'solver', 'tol', 'tip error', 'µs'], rows));
+  const checks = (scipy.rows ?? []).map((r) => r.reference_check).filter(Number.isFinite);
+  if (checks.length) out.push(`\nReferences: the 30-digit mpmath tip poses agree with a 45-digit re-solve to ${sci(Math.max(...checks))} (in double precision) on all ${checks.length} cases.`);
+}
+if (!wasmSize.error && Array.isArray(wasmSize.features)) {
+  out.push('');
+  out.push(`**wasm size by feature** (raw ${kb(wasmSize.raw)}, gzip ${kb(wasmSize.gzip)}; tools/bench-js-scipy/wasm-size.mjs):`);
+  out.push('');
+  out.push(table(['feature', 'bytes', 'share'], [...wasmSize.features].sort((a, b) => b.bytes - a.bytes).map((f) => [f.name, kb(f.bytes), `${(100 * f.share).toFixed(1)} %`])));
+}
 if (!drag.error) {
   out.push('');
   out.push(
