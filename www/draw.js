@@ -21,15 +21,30 @@ function el(name, attrs = {}, parent = null) {
   return e;
 }
 
+// The values this module last wrote, per element: a redraw compares with them instead of
+// reading the DOM back (getAttribute / style reads were a fifth of a drag frame's script). Only
+// draw.js writes these attributes and the display of these elements.
+/** @type {WeakMap<Element, Record<string, string>>} */
+const written = new WeakMap();
+/** @type {WeakMap<Element, string>} */
+const displayed = new WeakMap();
+
 function set(e, attrs) {
-  for (const [k, v] of Object.entries(attrs)) {
-    const s = String(v);
-    if (e.getAttribute(k) !== s) e.setAttribute(k, s);
+  let w = written.get(e);
+  if (!w) written.set(e, (w = {}));
+  for (const k in attrs) {
+    const s = String(attrs[k]);
+    if (w[k] !== s) {
+      w[k] = s;
+      e.setAttribute(k, s);
+    }
   }
 }
 
 const show = (e, on) => {
   const d = on ? '' : 'none';
+  if (displayed.get(e) === d) return;
+  displayed.set(e, d);
   if (e.style.display !== d) e.style.display = d;
 };
 
@@ -548,11 +563,12 @@ export function createView(svg) {
     frame.pads.forEach((pad, i) => {
       const lp = loadParts[i];
       for (const t of [lp.label, lp.mlabel]) {
-        if (!t.textContent || /** @type {SVGElement} */ (t.parentNode)?.style.display === 'none') continue;
-        const x = Number(t.getAttribute('x')), y = Number(t.getAttribute('y'));
+        const a = written.get(t);
+        if (!a || !t.textContent || displayed.get(/** @type {Element} */ (t.parentNode)) === 'none') continue;
+        const x = Number(a.x), y = Number(a.y);
         if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
-        const b = textBox(x, y, t.getAttribute('text-anchor') ?? 'start', t.textContent.length, 13 * k);
-        const base = t.getAttribute('dominant-baseline');
+        const b = textBox(x, y, a['text-anchor'] ?? 'start', t.textContent.length, 13 * k);
+        const base = a['dominant-baseline'];
         const dy = base === 'text-after-edge' ? -b.y1 + y : base === 'text-before-edge' ? y - b.y0 : 0;
         avoid.push({ x0: b.x0 - 3 * k, x1: b.x1 + 3 * k, y0: b.y0 + dy - 3 * k, y1: b.y1 + dy + 3 * k });
       }

@@ -4,7 +4,7 @@
 import { padLoad } from './pads.js';
 import { rampStep } from './present.js';
 import { flushDeferred } from './panel.js';
-import { render } from './picture.js';
+import { renderIfChanged } from './picture.js';
 import { startSolve } from './solve.js';
 import { interacting, mech, rt, state, stats, ui } from './state.js';
 import * as M from '../mechanism.js';
@@ -29,7 +29,7 @@ export function frame() {
     }
   }
   const t0 = performance.now();
-  render();
+  renderIfChanged();
   const rec = rt.undrawn;
   rt.undrawn = null;
   if (rec) rec.drawMs = performance.now() - t0;

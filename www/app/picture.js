@@ -41,6 +41,43 @@ export function padsForView(mm, segs) {
   });
 }
 
+/** The picture's inputs at the last render (identities and values), for renderIfChanged. @type {any[] | null} */
+let drawnKey = null;
+
+/**
+ * What the picture depends on, flat: the mechanism drawn and each model's entry (identity: a
+ * new solve replaces them; `stale` and `outdated` are set in place), the view settings, the
+ * drag and the handle-label refresh. Null before the first picture (it draws mech(), which
+ * edits change in place).
+ * @returns {any[] | null}
+ */
+function pictureKey() {
+  if (!state.shownMech) return null;
+  const u = ui();
+  const key = [state.shownMech, state.sys, u, u.ellipseScale, u.ellipses, u.forceScale, u.forceStep, u.editPoints, u.selected, u.stressColour, JSON.stringify(u.stiffness), state.drag?.kind, state.drag?.index, rt.labelsDue, state.error];
+  for (const m of MODELS) {
+    const e = state.models[m.id];
+    key.push(u.visible[m.id], e, e?.nd, e?.stale, e?.staleReason, e?.outdated);
+  }
+  return key;
+}
+
+/**
+ * The frame loop's drawing: render() unless nothing the picture depends on changed since the
+ * last one (a drag's frames that only post the next solve redraw the same picture: its JS,
+ * style, layout and paint for nothing). Returns whether it drew.
+ * @returns {boolean}
+ */
+export function renderIfChanged() {
+  const key = pictureKey();
+  if (key && drawnKey && key.length === drawnKey.length && key.every((v, i) => v === drawnKey[i])) {
+    scheduleHash();
+    return false;
+  }
+  render();
+  return true;
+}
+
 export function render() {
   const mm = state.shownMech ?? mech();
   const segs = pictureSegments(mm);
@@ -71,6 +108,7 @@ export function render() {
   rt.labelsDue = false;
   renderStress();
   scheduleHash();
+  drawnKey = pictureKey();
 }
 
 export function renderBadges() {
