@@ -25,6 +25,13 @@
 // per-round log (flexlabDebug.stats.log: per-model solve ms, handling ms, draw JS ms) as
 // `pageLog` in the JSON.
 //
+// DRAG_TRACE=1 also records a Chrome trace of the drag (it slows the page a little: its wall
+// times are then not comparable with untraced runs) and adds `drag.trace`: per page frame the
+// main thread's CPU time (trace `tdur`, not wall time, so other processes on the machine
+// matter less) by phase — script (rAF callbacks), style, layout, paint (pre-paint + paint),
+// composite (layerize + commit) — median / p90 / p99, and each thread's CPU per pointer move
+// (result messages, raster, the display compositor, the workers).
+//
 // Usage: node tools/bench-js-scipy/browser-bench.mjs [--json FILE]. Environment: BENCH_SECONDS (solve
 // budget per case, default 0.5), CHROMIUM (default /usr/bin/chromium), DRAG_FRAMES (300),
 // STARTUP_RUNS (5), BROWSER_PARTS (e.g. "drag,startup"; default all), PAGE_QUERY (appended to
@@ -171,6 +178,51 @@ async function newPage(browser, height = 900) {
   return { context, page, problems };
 }
 
+/**
+ * A drag's Chrome trace -> CPU time (ms, `tdur`) per page frame by phase on the renderer's main
+ * thread (inside each BeginMainFrame), and every thread's CPU per pointer move.
+ */
+function traceSummary(tr, moves) {
+  const all = tr.traceEvents ?? tr;
+  const names = {};
+  for (const e of all) if (e.ph === 'M' && e.name === 'thread_name') names[`${e.pid}:${e.tid}`] = e.args.name;
+  const thread = (e) => (names[`${e.pid}:${e.tid}`] ?? '?').replace(/\d+$/, '');
+  const cpu = (e) => (e.tdur ?? e.dur ?? 0) / 1000;
+  const main = all.filter((e) => e.ph === 'X' && thread(e) === 'CrRendererMain');
+  const frames = main.filter((e) => e.name === 'ProxyMain::BeginMainFrame').sort((a, b) => a.ts - b.ts);
+  const phases = {
+    script: ['FireAnimationFrame'], style: ['UpdateLayoutTree'], layout: ['Layout'],
+    paint: ['PrePaint', 'Paint'], composite: ['Layerize', 'Commit'],
+  };
+  // events of a phase inside a frame, sorted by start: a two-pointer walk per phase
+  const per = frames.map((f) => ({ total: cpu(f) }));
+  for (const [k, evNames] of Object.entries(phases)) {
+    const evs = main.filter((e) => evNames.includes(e.name)).sort((a, b) => a.ts - b.ts);
+    let j = 0;
+    frames.forEach((f, i) => {
+      let t = 0;
+      while (j < evs.length && evs[j].ts < f.ts) j++;
+      for (let m = j; m < evs.length && evs[m].ts <= f.ts + f.dur; m++) t += cpu(evs[m]);
+      per[i][k] = t;
+    });
+  }
+  const out = { frames: frames.length, moves };
+  for (const k of ['total', ...Object.keys(phases)]) {
+    const xs = per.map((r) => r[k]);
+    out[k] = { median: quantile(xs, 0.5), p90: quantile(xs, 0.9), p99: quantile(xs, 0.99), max: xs.length ? Math.max(...xs) : null };
+  }
+  const msgs = main.filter((e) => e.name === 'HandlePostMessage').map(cpu);
+  out.messages = { n: msgs.length, median: quantile(msgs, 0.5), p99: quantile(msgs, 0.99) };
+  const threads = {};
+  for (const e of all) {
+    if (e.ph !== 'X' || (e.name !== 'ThreadControllerImpl::RunTask' && e.name !== 'ThreadPool_RunTask')) continue;
+    const t = thread(e);
+    threads[t] = (threads[t] ?? 0) + cpu(e) / moves;
+  }
+  out.cpuPerMove = Object.fromEntries(Object.entries(threads).filter(([, v]) => v >= 0.05).sort((a, b) => b[1] - a[1]).map(([k, v]) => [k, Math.round(v * 100) / 100]));
+  return out;
+}
+
 // ---------------------------------------------------------------- parts
 
 async function solvePart(browser, server) {
@@ -266,6 +318,11 @@ async function dragPart(browser, server) {
       B.recording = true;
       return window.flexlabDebug.stats.solveRounds ?? 0;
     });
+    const traceFile = process.env.DRAG_TRACE ? path.join(root, 'target', 'bench', `drag-trace-${process.pid}.json`) : null;
+    if (traceFile) {
+      fs.mkdirSync(path.dirname(traceFile), { recursive: true });
+      await browser.startTracing(page, { path: traceFile, categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'toplevel', 'cc'] });
+    }
     await page.mouse.down();
     const t0 = Date.now();
     const R = 70; // px: a closed loop through the start point
@@ -282,6 +339,12 @@ async function dragPart(browser, server) {
     });
     await page.mouse.up();
     const seconds = (Date.now() - t0) / 1000;
+    let trace;
+    if (traceFile) {
+      await browser.stopTracing();
+      trace = traceSummary(JSON.parse(fs.readFileSync(traceFile, 'utf8')), DRAG_FRAMES);
+      fs.unlinkSync(traceFile);
+    }
     await settled().catch(() => {});
     const after = await page.evaluate(() => ({ error: window.flexlabDebug.state.error?.text ?? null, stats: { ...window.flexlabDebug.stats, roundMs: undefined, log: undefined } }));
     // the page's own per-round log (if it keeps one): the rounds of the drag
@@ -360,6 +423,7 @@ async function dragPart(browser, server) {
       interval: stats(intervals),
       dropped: intervals.filter((x) => x > 1.5 * FRAME_MS).length,
       intervals: intervals.length,
+      trace,
       after,
       pageLog,
       problems,
@@ -406,11 +470,18 @@ try {
 }
 const d = out.drag;
 if (d && !d.error) {
-  const f = (s) => `median ${s.median?.toFixed(2)} p99 ${s.p99?.toFixed(2)} ms`;
-  console.log(`drag: ${d.rounds} rounds in ${d.frames} frames; solve ${f(d.solve)}; main ${f(d.main)}; frame ${f(d.frame)}; dropped ${d.dropped}/${d.intervals}`);
+  const f = (s) => `median ${s.median?.toFixed(2)} p99 ${s.p99?.toFixed(2)} max ${s.max?.toFixed(2)} ms`;
+  console.log(`drag: ${d.rounds} rounds in ${d.frames} frames (${d.moves} moves, ${d.seconds.toFixed(1)} s); solve ${f(d.solve)}; handling ${f(d.handling)}; draw ${f(d.draw)} (script ${f(d.drawApp)}, style/layout/paint ${f(d.drawRender)})`);
+  console.log(`drag: frame ${f(d.frame)}; main ${f(d.main)}; dropped ${d.dropped} of ${d.intervals} frame intervals`);
+  const t = d.trace;
+  if (t) {
+    const g = (s) => `${s.median?.toFixed(2)}/${s.p90?.toFixed(2)}/${s.p99?.toFixed(2)}`;
+    console.log(`drag trace (CPU ms per frame, median/p90/p99, ${t.frames} frames): total ${g(t.total)}; script ${g(t.script)}; style ${g(t.style)}; layout ${g(t.layout)}; paint ${g(t.paint)}; composite ${g(t.composite)}`);
+    console.log(`drag trace: CPU ms per move by thread ${JSON.stringify(t.cpuPerMove)}`);
+  }
 }
 const s = out.startup;
-if (s && !s.error) console.log(`startup: first shape median ${s.firstShapeMs.median.toFixed(0)} ms, ${s.bytes} bytes in ${s.requests} requests`);
+if (s && !s.error) console.log(`startup: first shape median ${s.firstShapeMs.median.toFixed(0)} ms (p99 ${s.firstShapeMs.p99.toFixed(0)}, max ${s.firstShapeMs.max.toFixed(0)}; ${s.runs.map((r) => r.firstShapeMs.toFixed(0)).join(', ')}), ${s.bytes} bytes in ${s.requests} requests`);
 if (jsonOut) {
   fs.mkdirSync(path.dirname(path.resolve(jsonOut)), { recursive: true });
   fs.writeFileSync(jsonOut, JSON.stringify(out, null, 1));
