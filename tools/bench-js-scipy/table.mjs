@@ -186,8 +186,10 @@ if (!scipy.available) {
     const tols = [...new Set(ex.filter((e) => e.scipy).map((e) => sci(e.scipy.tol)))].join(', ');
     summary15.push([
       `Exact single flexure vs SciPy solve_bvp at matched accuracy (SciPy at the largest tol reaching ${sci(elasticaSpec.target_error)}: ${tols}), SciPy time / Flexlab native time, ${nc.length} cases`,
-      nc.length ? `cold median ${ratio(median(nc))} (${ratio(Math.min(...nc))} … ${ratio(Math.max(...nc))}); warm median ${ratio(median(nw))}` : 'not measured',
-      '> 1000× (was 418× median cold)',
+      nc.length
+        ? `cold median ${ratio(median(nc))} (${ratio(Math.min(...nc))} … ${ratio(Math.max(...nc))}); warm median ${ratio(median(nw))}; against Node: cold median ${ratio(median(ex.map((e) => e.cold)))}, warm ${ratio(median(ex.map((e) => e.warm)))}`
+        : 'not measured',
+      '> 1000× (was 418× median cold, Node)',
       nc.length ? atLeast(median(nc), 1000) : 'not measured',
     ]);
   }
