@@ -182,7 +182,7 @@ async function newPage(browser, height = 900) {
  * A drag's Chrome trace -> CPU time (ms, `tdur`) per page frame by phase on the renderer's main
  * thread (inside each BeginMainFrame), and every thread's CPU per pointer move.
  */
-function traceSummary(tr, moves) {
+function traceSummary(tr, moves, rounds) {
   const all = tr.traceEvents ?? tr;
   const names = {};
   for (const e of all) if (e.ph === 'M' && e.name === 'thread_name') names[`${e.pid}:${e.tid}`] = e.args.name;
@@ -220,6 +220,13 @@ function traceSummary(tr, moves) {
     threads[t] = (threads[t] ?? 0) + cpu(e) / moves;
   }
   out.cpuPerMove = Object.fromEntries(Object.entries(threads).filter(([, v]) => v >= 0.05).sort((a, b) => b[1] - a[1]).map(([k, v]) => [k, Math.round(v * 100) / 100]));
+  // per solve round (a loaded machine makes fewer rounds and more frames per move): the main
+  // thread's CPU and the page's rAF script
+  const scriptSum = per.reduce((a, r) => a + r.script, 0);
+  out.rounds = rounds;
+  out.mainCpuPerRound = rounds ? ((threads.CrRendererMain ?? 0) * moves) / rounds : null;
+  out.scriptPerRound = rounds ? scriptSum / rounds : null;
+  out.scriptPerFrame = frames.length ? scriptSum / frames.length : null;
   return out;
 }
 
@@ -342,7 +349,7 @@ async function dragPart(browser, server) {
     let trace;
     if (traceFile) {
       await browser.stopTracing();
-      trace = traceSummary(JSON.parse(fs.readFileSync(traceFile, 'utf8')), DRAG_FRAMES);
+      trace = traceSummary(JSON.parse(fs.readFileSync(traceFile, 'utf8')), DRAG_FRAMES, B.rounds.length);
       fs.unlinkSync(traceFile);
     }
     await settled().catch(() => {});
@@ -477,7 +484,7 @@ if (d && !d.error) {
   if (t) {
     const g = (s) => `${s.median?.toFixed(2)}/${s.p90?.toFixed(2)}/${s.p99?.toFixed(2)}`;
     console.log(`drag trace (CPU ms per frame, median/p90/p99, ${t.frames} frames): total ${g(t.total)}; script ${g(t.script)}; style ${g(t.style)}; layout ${g(t.layout)}; paint ${g(t.paint)}; composite ${g(t.composite)}`);
-    console.log(`drag trace: CPU ms per move by thread ${JSON.stringify(t.cpuPerMove)}`);
+    console.log(`drag trace: main thread CPU ${t.mainCpuPerRound?.toFixed(2)} ms per round, page script ${t.scriptPerRound?.toFixed(2)} ms per round, ${t.scriptPerFrame?.toFixed(2)} ms per frame; CPU ms per move by thread ${JSON.stringify(t.cpuPerMove)}`);
   }
 }
 const s = out.startup;
