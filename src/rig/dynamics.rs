@@ -172,6 +172,9 @@ impl Simulator {
     }
 
     /// Advance one step driven by rod extensions `rods`; `None` when the step's solve fails.
+    /// Solved from the previous state directly or by continuation in the rods and inertial
+    /// target, and failing that (e.g. a step from rest) from the statics at `rods` by
+    /// continuation in the inertia's weight.
     pub fn step(&mut self, rods: [f64; 2]) -> Option<Sample> {
         let inertia = self.inertia();
         let from = self.last.rods;
@@ -187,6 +190,17 @@ impl Simulator {
                 gravity_scale: 1.0,
                 inertia: Some(blend(&inertia, &t0, s)),
             })
+        })
+        .or_else(|| {
+            let seed = rig.statics(rods, Some(&self.last.unknowns))?;
+            stiffen(&seed.unknowns, &inertia, |inr| {
+                Box::new(Static {
+                    rig,
+                    rods,
+                    gravity_scale: 1.0,
+                    inertia: Some(inr),
+                })
+            })
         })?;
         let state = self.rig.state(&sol, rods, [sol.y[6], sol.y[7]]);
         Some(self.advance(state, &inertia))
@@ -194,7 +208,8 @@ impl Simulator {
 
     /// Advance one step with the end point held at `target`, solving for the rod extensions
     /// (dynamic flexure-model feedforward). The state's unknowns must be an inverse
-    /// problem's (see [`Rig::inverse_guess`]).
+    /// problem's (see [`Rig::inverse_guess`]). Solved as [`Simulator::step`], the fallback
+    /// starting from the quasi-static inverse at `target`.
     pub fn step_inverse(&mut self, target: [f64; 2]) -> Option<Sample> {
         let inertia = self.inertia();
         let from = self.last.end;
@@ -209,12 +224,46 @@ impl Simulator {
                 target: t,
                 inertia: Some(blend(&inertia, &t0, s)),
             })
+        })
+        .or_else(|| {
+            let seed = rig.inverse(target, &self.last.unknowns)?;
+            stiffen(&seed.unknowns, &inertia, |inr| {
+                Box::new(Inverse {
+                    rig,
+                    target,
+                    inertia: Some(inr),
+                })
+            })
         })?;
         let state = self
             .rig
             .state(&sol, [sol.y[6], sol.y[7]], [sol.y[8], sol.y[9]]);
         Some(self.advance(state, &inertia))
     }
+}
+
+/// Solve a step problem `at(inertia)` by continuation in the inertia's weight, from `seed`,
+/// the solution without inertia (the static problem with the step's rods or end point), to
+/// the step's full weight c/Δt².
+///
+/// The fallback of a step that [`ramp`] cannot take: from rest (or any state whose inertial
+/// target is inconsistent with the new rods) the step's inertial stiffness, up to
+/// m/Δt² ≈ 3·10⁴ N/m and I/Δt² ≈ 2·10³ N m/rad at Δt = 10 ms against the flexures'
+/// EI/L ≈ 1 N m/rad, makes Newton in the flexures' shooting parameters so nonlinear that
+/// its basin around the previous state shrinks below a micrometre of rod motion (near the
+/// straight arm even a 10 µm rod step failed); the static solution at the new rods is well
+/// posed, and raising the weight from zero moves it continuously to the step's solution.
+fn stiffen<'p>(
+    seed: &[f64],
+    inertia: &Inertia,
+    at: impl Fn(Inertia) -> Box<dyn Problem + 'p>,
+) -> Option<Solution> {
+    ramp(seed, |s| {
+        at(Inertia {
+            c: inertia.c * s,
+            ..inertia.clone()
+        })
+    })
 }
 
 /// The inertial potential with its target moved a fraction s from `from` to the step's.

@@ -130,29 +130,38 @@ impl Tracker {
             )
         })?;
         let goal = opts.trajectory.at(0.0);
-        let mut guess = rig.inverse_guess(&start);
-        let mut ff = None;
-        let n = 20;
-        for i in 1..=n {
-            let w = i as f64 / n as f64;
-            let target = [
-                start.end[0] + w * (goal[0] - start.end[0]),
-                start.end[1] + w * (goal[1] - start.end[1]),
-            ];
-            match rig.inverse(target, &guess) {
-                Some(s) => {
-                    guess = s.unknowns.clone();
-                    ff = Some(s);
-                }
-                None => {
-                    return Err(FlexlabError::invalid(
-                        "options.trajectory",
-                        format!("the demanded start point ({:.4}, {:.4}) m cannot be reached from the rig's rest position", goal[0], goal[1]),
-                    ))
-                }
+        // Walk the inverse from a static state's end point to the goal in small steps.
+        let walk = |from: &RigState| {
+            let mut guess = rig.inverse_guess(from);
+            let mut ff = None;
+            let n = 20;
+            for i in 1..=n {
+                let w = i as f64 / n as f64;
+                let target = [
+                    from.end[0] + w * (goal[0] - from.end[0]),
+                    from.end[1] + w * (goal[1] - from.end[1]),
+                ];
+                let s = rig.inverse(target, &guess)?;
+                guess = s.unknowns.clone();
+                ff = Some(s);
             }
-        }
-        let ff = ff.expect("n > 0");
+            ff
+        };
+        // The rest pose at nominal rods is the straight arm, a kinematic singularity of the
+        // inverse (the end point's reach is stationary there): when the walk from it fails,
+        // step off it in rod space, to the statics at the idealised-hinge model's rods for
+        // the goal (the branch nearest the rest pose), and walk from there.
+        let ff = walk(&start).or_else(|| {
+            let near = [start.flexure_tips[0][2], start.flexure_tips[1][2]];
+            let (rods, _) = HingeModel::new(&rig).rods(goal, near)?;
+            walk(&rig.statics(rods, Some(&start.unknowns))?)
+        });
+        let Some(ff) = ff else {
+            return Err(FlexlabError::invalid(
+                "options.trajectory",
+                format!("the demanded start point ({:.4}, {:.4}) m cannot be reached from the rig's rest position", goal[0], goal[1]),
+            ));
+        };
         let near = [ff.flexure_tips[0][2], ff.flexure_tips[1][2]];
         Ok(Self {
             rig,
