@@ -133,11 +133,13 @@ fn main() {
         }
     }
 
-    // 3. Tracking through the straight end point.
+    // 3. Tracking through the straight end point. The straight arm is at full reach, so
+    // paths that cross its end point (rather than touch it from inside) leave the workspace
+    // and must fail; the circles tangent inside it and the hold are reachable.
     let e = base.end;
     let trajs = [
         (
-            "circle starting at straight",
+            "circle from straight, outward (beyond reach: fails)",
             Trajectory::Circle {
                 centre: [e[0], e[1] + 0.01],
                 radius: 0.01,
@@ -145,7 +147,7 @@ fn main() {
             },
         ),
         (
-            "circle through straight at T/2",
+            "circle through straight at T/2, outside (beyond reach: fails)",
             Trajectory::Circle {
                 centre: [e[0], e[1] - 0.01],
                 radius: 0.01,
@@ -153,7 +155,7 @@ fn main() {
             },
         ),
         (
-            "line through straight",
+            "line x = straight (beyond reach: fails)",
             Trajectory::Line {
                 x: e[0],
                 amplitude: 0.02,
