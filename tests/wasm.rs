@@ -30,6 +30,8 @@ mod modes;
 mod prb3r;
 #[path = "rig.rs"]
 mod rig;
+#[path = "rig_straight.rs"]
+mod rig_straight;
 #[path = "scenario.rs"]
 mod scenario;
 #[path = "shapes.rs"]
