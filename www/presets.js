@@ -66,7 +66,7 @@ export const PRESETS = [
       'tension of 2.5 EI/L² routed 0.3 L above the centre line; small pad loads (0, −0.05) EI/L². (The README\'s ' +
       'Table-1 check is another load: tension 1.5, the distal pad load only.)',
     mech: () => twoLink(2.5, [[0, -0.05], [0, -0.05]]),
-    view: { world: { x0: -2.4, x1: 8.6, y0: -3.6, y1: 6.96 }, forceScale: 20, ellipseScale: 0.03, tensionMax: 4 },
+    view: { world: { x0: -2.4, x1: 8.6, y0: -3.6, y1: 6.96 }, forceScale: 20, ellipseScale: 0.03, tensionMax: 10 },
   },
   {
     id: 'finger-slack',
@@ -76,7 +76,7 @@ export const PRESETS = [
       'The same two-link finger with a slack tendon (tension 0) hanging under pad loads (0, −0.1) at the middle ' +
       'pad and (0, −0.2) EI/L² at the distal pad.',
     mech: () => twoLink(0, [[0, -0.1], [0, -0.2]]),
-    view: { world: { x0: -1.6, x1: 8.6, y0: -7.3, y1: 2.5 }, forceScale: 10, ellipseScale: 0.1, tensionMax: 4 },
+    view: { world: { x0: -1.6, x1: 8.6, y0: -7.3, y1: 2.5 }, forceScale: 10, ellipseScale: 0.1, tensionMax: 10 },
   },
   {
     id: 'finger-three',

@@ -160,8 +160,10 @@ pub type SideRule<'a> = &'a dyn Fn(f64, &DVector<f64>, &DVector<f64>) -> f64;
 /// else the cold-solve rule of [`crate::models::follow`] from q = 0 at λ = 0 — each step minimised
 /// from the last state, accepted when stable, reached without a step-off and continuous in
 /// `gauge(q)` (flexure tips); where the stable branch ends, descent from there.
-/// `side(λ, q, v)` scores step-off directions. Returns the outcome at λ = 1 (or the last
-/// reached), total iterations and a message worth showing.
+/// `side(λ, q, v)` scores step-off directions. `stop()` ends the work at once when it turns
+/// true (the caller saw a state its potential does not model, e.g. a tendon route segment
+/// closing; its evaluations then return NaN so that Newton stops too). Returns the outcome
+/// at λ = 1 (or the last reached), total iterations and a message worth showing.
 pub fn continuation(
     n: usize,
     eval: &dyn Fn(f64, &DVector<f64>) -> Evaluation,
@@ -169,6 +171,7 @@ pub fn continuation(
     gauge: &dyn Fn(&DVector<f64>) -> Vec<f64>,
     size: f64,
     warm: Option<&[f64]>,
+    stop: &dyn Fn() -> bool,
 ) -> (minimize::Outcome, usize, Option<String>) {
     let opts = Options {
         gtol: 1e-12 * (1.0 + size),
@@ -191,10 +194,16 @@ pub fn continuation(
             let msg = (out.step_offs > 0 || far(&out.q, &w)).then(|| SNAP_THROUGH.to_string());
             return (out, total, msg);
         }
+        if stop() {
+            return (out, total, None);
+        }
         restarted = Some(w);
     }
     let rest = at(0.0, DVector::zeros(n), &opts);
     total += rest.iterations;
+    if stop() {
+        return (rest, total, None);
+    }
     // A corrector step is short: one that needs many iterations has left the branch.
     let step_opts = Options {
         max_iter: 30,
@@ -204,6 +213,7 @@ pub fn continuation(
     let mut path = Descent {
         at: &at,
         gauge,
+        stop,
         opts,
         step_opts,
         total,
@@ -275,6 +285,7 @@ pub fn descend(
 struct Descent<'a> {
     at: &'a dyn Fn(f64, DVector<f64>, &Options) -> minimize::Outcome,
     gauge: &'a dyn Fn(&DVector<f64>) -> Vec<f64>,
+    stop: &'a dyn Fn() -> bool,
     opts: Options,
     step_opts: Options,
     total: usize,
@@ -304,7 +315,7 @@ impl follow::Path for Descent<'_> {
         out.converged.then_some((out, past))
     }
     fn exhausted(&self) -> bool {
-        self.total > ITERATION_BUDGET
+        self.total > ITERATION_BUDGET || (self.stop)()
     }
 }
 
@@ -335,7 +346,15 @@ pub fn solve_nd<D: Discretisation + ?Sized>(
         step_off_score([disp[0], disp[1]], &scaled)
     };
     let gauge = |q: &DVector<f64>| d.kinematics(q.as_slice()).tip.to_vec();
-    continuation(d.dofs(), &eval, &side, &gauge, load_size(loads), warm)
+    continuation(
+        d.dofs(),
+        &eval,
+        &side,
+        &gauge,
+        load_size(loads),
+        warm,
+        &|| false,
+    )
 }
 
 /// Equilibrium of `flexure` under `loads` (user units) for a discretised model.

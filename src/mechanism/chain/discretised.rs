@@ -2,13 +2,15 @@
 //! coordinates with its gradient and Hessian through the chain, and its minimisation with
 //! load continuation and step-off (see [`crate::models::generalised`]).
 
+use std::cell::RefCell;
+
 use nalgebra::{DMatrix, DVector, Matrix3};
 
 use super::kinematics::identity_jet;
 use super::output::value;
 use super::{Chain, ChainSolution};
 use crate::math::jet::PoseJet;
-use crate::math::minimize::Evaluation;
+use crate::math::minimize::{minimize, Evaluation, Options};
 use crate::models::generalised::{continuation, energy, Discretisation, Kinematics};
 
 /// One massive flexure's weight (see [`Chain::weight_terms`]).
@@ -77,11 +79,29 @@ impl Chain {
         lambda: f64,
         q: &[f64],
     ) -> (Evaluation, Vec<PoseJet>, DMatrix<f64>) {
+        self.lagrangian(d, lambda, q, &[])
+    }
+
+    /// The Lagrangian L = V_open + Σ F_k·(p_{k+1} − p_k) of the chain with the tendon route
+    /// segments k of `closed` held shut by the forces F_k (world): V without those segments'
+    /// tension terms, plus the constraint forces' work. With nothing closed, V itself.
+    fn lagrangian(
+        &self,
+        d: &dyn Discretisation,
+        lambda: f64,
+        q: &[f64],
+        closed: &[(usize, [f64; 2])],
+    ) -> (Evaluation, Vec<PoseJet>, DMatrix<f64>) {
         let nd = d.dofs();
         let fl = self.flexures();
         let ng = 3 * fl.len();
         let (frames, jq, kins) = self.discretised_frames(d, q);
-        let mut phi = self.load_potential(&frames, lambda, ng);
+        let segments: Vec<usize> = closed.iter().map(|c| c.0).collect();
+        let mut phi = self.load_potential_without(&frames, lambda, ng, &segments);
+        for (k, f) in closed {
+            let (cx, cy) = self.route_gap(&frames, *k, ng);
+            phi = phi.add(&cx.scale(f[0]).add(&cy.scale(f[1])));
+        }
         // The flexures' weight: its dependence on the tip poses g (start frames) joins Φ; its
         // dependence on each flexure's own q (the centroid) is added below.
         let weights = self.weight_terms(d, q, &frames, lambda, ng);
@@ -202,8 +222,44 @@ impl Chain {
         let fl = self.flexures();
         let n = nd * fl.len();
         let ng = 3 * fl.len();
-        let eval =
-            |lambda: f64, q: &DVector<f64>| self.discretised_potential(d, lambda, q.as_slice()).0;
+        // A route segment closes when its length falls below CLOSED_FRACTION of its length at
+        // rest (module docs of `chain`): the evaluations record where and then return NaN, so
+        // that Newton and the continuation stop at once.
+        let eps: Vec<f64> = match &self.tendon {
+            Some(t) if t.tension > 0.0 => {
+                let (rest, _, _) = self.discretised_frames(d, &vec![0.0; n]);
+                self.route_gaps(&rest)
+                    .iter()
+                    .map(|g| CLOSED_FRACTION * g)
+                    .collect()
+            }
+            _ => Vec::new(),
+        };
+        let closing: RefCell<Option<Closing>> = RefCell::new(None);
+        let nan = || Evaluation {
+            value: f64::NAN,
+            grad: DVector::zeros(n),
+            hess: DMatrix::zeros(n, n),
+        };
+        let eval = |lambda: f64, q: &DVector<f64>| {
+            if closing.borrow().is_some() {
+                return nan();
+            }
+            let (ev, frames, _) = self.discretised_potential(d, lambda, q.as_slice());
+            if lambda > 0.0 && !eps.is_empty() {
+                let gaps = self.route_gaps(&frames);
+                if let Some(k) = gaps.iter().zip(&eps).position(|(g, e)| g < e) {
+                    *closing.borrow_mut() = Some(Closing {
+                        segment: k,
+                        lambda,
+                        q: q.as_slice().to_vec(),
+                    });
+                    return nan();
+                }
+            }
+            ev
+        };
+        let stop = || closing.borrow().is_some();
         let side = |_lambda: f64, q: &DVector<f64>, v: &DVector<f64>| {
             let (frames, jq, _) = self.discretised_frames(d, q.as_slice());
             let dg = &jq * v;
@@ -226,23 +282,102 @@ impl Chain {
                 .flat_map(|e| d.kinematics(&q.as_slice()[e * nd..(e + 1) * nd]).tip)
                 .collect::<Vec<f64>>()
         };
-        let (out, iterations, message) = match warm.filter(|_| descend_only) {
+        let (mut out, mut iterations, mut message) = match warm.filter(|_| descend_only) {
             Some(q0) => {
                 let out =
                     crate::models::generalised::descend(n, &eval, &side, self.load_size(), q0);
                 let iterations = out.iterations;
                 (out, iterations, None)
             }
-            None => continuation(n, &eval, &side, &gauge, self.load_size(), warm),
+            None => continuation(n, &eval, &side, &gauge, self.load_size(), warm, &stop),
         };
+        let mut closed: Vec<(usize, [f64; 2])> = Vec::new();
+        if let Some(c) = closing.take() {
+            let (k, t) = (c.segment, self.tendon.as_ref().map_or(0.0, |t| t.tension));
+            let meet = if c.lambda < 1.0 {
+                format!(
+                    "tendon.route[{k}] and tendon.route[{}] meet at λ ≈ {:.4} (tension {:.4})",
+                    k + 1,
+                    c.lambda,
+                    c.lambda * t
+                )
+            } else {
+                format!("tendon.route[{k}] and tendon.route[{}] meet", k + 1)
+            };
+            match self.hold(d, k, c.lambda, &c.q, &eps) {
+                Ok(h) => {
+                    iterations += h.iterations;
+                    let held: Vec<String> = h
+                        .closed
+                        .iter()
+                        .map(|(j, f)| {
+                            format!("tendon.route[{j}]–[{}] with {:.4}", j + 1, f[0].hypot(f[1]))
+                        })
+                        .collect();
+                    message = Some(format!(
+                        "closed: {meet}; from there the eyelets touch and the tendon holds them \
+                         together ({} of the tension {t})",
+                        held.join(", ")
+                    ));
+                    out.q = DVector::from_vec(h.q);
+                    out.converged = true;
+                    out.stable = h.stable;
+                    closed = h.closed;
+                }
+                Err(_) if warm.is_some() && !descend_only => {
+                    // The warm start may lie past a closure the path from rest handles.
+                    let mut sol = self.discretised(d, None, false);
+                    sol.iterations += iterations;
+                    return sol;
+                }
+                Err(why) => {
+                    // A segment shorter than its eps whose eyelets do not touch yet (within a
+                    // hair of closing): the open equilibrium, by descent from there.
+                    // Short (a hair from its solution) and refused if the eyelets crossed.
+                    let plain =
+                        |q: &DVector<f64>| self.discretised_potential(d, 1.0, q.as_slice()).0;
+                    let opts = Options {
+                        gtol: 1e-12 * (1.0 + self.load_size()),
+                        max_iter: 4 * HOLD_ITERATIONS,
+                        max_step_offs: 0,
+                        ..Options::default()
+                    };
+                    let q0 = DVector::from_column_slice(&c.q);
+                    let open = minimize(&plain, q0, &|_, _| 1.0, &opts);
+                    iterations += open.iterations;
+                    let kept = |q: &[f64]| {
+                        let g = self.route_vectors(&self.discretised_frames(d, q).0)[k];
+                        let g0 = self.route_vectors(&self.discretised_frames(d, &c.q).0)[k];
+                        g[0] * g0[0] + g[1] * g0[1] > 0.0
+                    };
+                    if open.converged && open.stable && c.lambda >= 1.0 && kept(open.q.as_slice()) {
+                        out = open;
+                    } else {
+                        out.q = DVector::from_vec(c.q);
+                        out.converged = false;
+                        out.stable = false;
+                        message = Some(format!(
+                            "the finger closes: {meet}, past which the tendon would pull them \
+                             through each other; {why}"
+                        ));
+                    }
+                }
+            }
+        }
         let q = out.q.as_slice();
-        let (ev, frames, jq) = self.discretised_potential(d, 1.0, q);
-        let lu = ev.hess.clone().lu();
+        let (ev, frames, jq) = self.lagrangian(d, 1.0, q, &closed);
+        // With a segment held closed the stiffness is the constrained one: the bordered
+        // system [K Jcᵀ; Jc 0] (the eyelets stay together under a small probe load).
+        let segs: Vec<usize> = closed.iter().map(|c| c.0).collect();
+        let jc = self.gaps(&frames, &jq, &segs, ng).1;
+        let lu = bordered(&ev.hess, &jc).lu();
         let compliance = |rows: &[&[f64]]| -> DMatrix<f64> {
             let jg = DMatrix::from_fn(rows.len(), ng, |r, c| rows[r][c]);
             let j = jg * &jq;
-            match lu.solve(&j.transpose()) {
-                Some(x) => &j * x,
+            let mut rhs = DMatrix::zeros(n + jc.nrows(), rows.len());
+            rhs.rows_mut(0, n).copy_from(&j.transpose());
+            match lu.solve(&rhs) {
+                Some(x) => &j * x.rows(0, n),
                 None => DMatrix::from_element(rows.len(), rows.len(), f64::NAN),
             }
         };
@@ -274,6 +409,207 @@ impl Chain {
         }
     }
 
+    /// The gaps c_k = p_{k+1} − p_k (world) of the route segments `segs`, stacked, at the
+    /// frames, and their Jacobian ∂c/∂q (2m × N), from the gaps' jets in g and J = ∂g/∂q.
+    fn gaps(
+        &self,
+        frames: &[PoseJet],
+        jq: &DMatrix<f64>,
+        segs: &[usize],
+        ng: usize,
+    ) -> (DVector<f64>, DMatrix<f64>) {
+        let mut c = DVector::zeros(2 * segs.len());
+        let mut jg = DMatrix::zeros(2 * segs.len(), ng);
+        for (i, k) in segs.iter().enumerate() {
+            let (cx, cy) = self.route_gap(frames, *k, ng);
+            c[2 * i] = cx.v;
+            c[2 * i + 1] = cy.v;
+            jg.row_mut(2 * i).copy_from(&cx.g().transpose());
+            jg.row_mut(2 * i + 1).copy_from(&cy.g().transpose());
+        }
+        (c, jg * jq)
+    }
+
+    /// The least-squares forces on ∇V_open + Jcᵀ F = 0 for the segments `segs` at (λ, q).
+    fn holding_forces(
+        &self,
+        d: &dyn Discretisation,
+        lambda: f64,
+        q: &[f64],
+        segs: &[usize],
+    ) -> Option<Vec<[f64; 2]>> {
+        let ng = 3 * self.flexures().len();
+        let open: Vec<(usize, [f64; 2])> = segs.iter().map(|k| (*k, [0.0; 2])).collect();
+        let (ev, frames, jq) = self.lagrangian(d, lambda, q, &open);
+        let jc = self.gaps(&frames, &jq, segs, ng).1;
+        let f = (&jc * jc.transpose()).lu().solve(&(-(&jc * &ev.grad)))?;
+        Some((0..segs.len()).map(|i| [f[2 * i], f[2 * i + 1]]).collect())
+    }
+
+    /// The equilibrium with route segment k (and any that close after it) held closed
+    /// (module docs of `chain`): Newton on the optimality conditions ∇V_open + Jcᵀ F = 0,
+    /// c = 0 (c the gaps, F the forces that hold the eyelets together), continued in λ from
+    /// `lambda0` (where the segment closed, at coordinates `q0`) to 1. Valid while every
+    /// |F_k| ≤ λT (a tendon pulls with its tension at most: more and the eyelets part).
+    fn hold(
+        &self,
+        d: &dyn Discretisation,
+        k: usize,
+        lambda0: f64,
+        q0: &[f64],
+        eps: &[f64],
+    ) -> Result<Held, String> {
+        let t = self.tendon.as_ref().map_or(0.0, |t| t.tension);
+        let ng = 3 * self.flexures().len();
+        let gtol = 1e-12 * (1.0 + self.load_size());
+        let ctol = 1e-12 * (1.0 + eps.iter().fold(0.0, |a: f64, e| a.max(*e)) / CLOSED_FRACTION);
+        let degenerate = "the contact is degenerate (the eyelets cannot be held together)";
+        let mut segs = vec![k];
+        let mut x = (
+            q0.to_vec(),
+            self.holding_forces(d, lambda0, q0, &segs)
+                .ok_or(degenerate)?,
+        );
+        let (mut lambda, mut dl, mut iterations) = (lambda0, 1.0 - lambda0, 0);
+        let mut done = false;
+        for _ in 0..64 {
+            let target = (lambda + dl).min(1.0);
+            let start = (segs.clone(), x.clone());
+            let reached = loop {
+                match self.hold_at(d, &segs, target, &x, (gtol, ctol), eps, &mut iterations) {
+                    Hold::Closes(j, q) => {
+                        segs.push(j);
+                        let f = self
+                            .holding_forces(d, target, &q, &segs)
+                            .ok_or(degenerate)?;
+                        x = (q, f);
+                    }
+                    Hold::Reached(next) => break Some(next),
+                    Hold::Failed => break None,
+                }
+            };
+            match reached {
+                Some(next) => {
+                    let over = next
+                        .1
+                        .iter()
+                        .map(|f| f[0].hypot(f[1]))
+                        .enumerate()
+                        .find(|(_, f)| *f > target * t * (1.0 + 1e-9));
+                    match over {
+                        // A segment seen closing in this step that would not stay closed:
+                        // seen just before the load at which its eyelets really touch (step
+                        // past that load), or a Newton iterate crossed it on the way to an
+                        // open state (a shorter step).
+                        Some((i, _)) if i >= start.0.len() && dl > 1e-3 => {
+                            (segs, x) = start;
+                            dl = if target < 1.0 { 1.0 - lambda } else { 0.5 * dl };
+                        }
+                        Some((_, f)) => {
+                            return Err(format!(
+                                "held together they would need a force {f:.4} above the tension {:.4} (the eyelets part)",
+                                target * t
+                            ))
+                        }
+                        None => {
+                            x = next;
+                            lambda = target;
+                            if lambda >= 1.0 {
+                                done = true;
+                                break;
+                            }
+                            dl *= 2.0;
+                        }
+                    }
+                }
+                None => {
+                    (segs, x) = start;
+                    if dl > 1e-3 {
+                        dl *= 0.5;
+                    } else {
+                        break;
+                    }
+                }
+            }
+        }
+        if !done {
+            return Err(format!(
+                "no equilibrium with them held together found past λ = {lambda:.4}"
+            ));
+        }
+        let closed: Vec<(usize, [f64; 2])> =
+            segs.iter().copied().zip(x.1.iter().copied()).collect();
+        let (ev, frames, jq) = self.lagrangian(d, 1.0, &x.0, &closed);
+        let jc = self.gaps(&frames, &jq, &segs, ng).1;
+        Ok(Held {
+            q: x.0,
+            stable: reduced_positive_definite(&ev.hess, &jc),
+            closed,
+            iterations,
+        })
+    }
+
+    /// Newton on [∇L = 0, c = 0] at `lambda` from (q, F) = `x` for the closed segments `segs`,
+    /// at most [`HOLD_ITERATIONS`] steps; stops when another segment closes (shorter than its
+    /// `eps`, or its eyelets crossed between two iterates).
+    #[allow(clippy::too_many_arguments)]
+    fn hold_at(
+        &self,
+        d: &dyn Discretisation,
+        segs: &[usize],
+        lambda: f64,
+        x: &(Vec<f64>, Vec<[f64; 2]>),
+        (gtol, ctol): (f64, f64),
+        eps: &[f64],
+        iterations: &mut usize,
+    ) -> Hold {
+        let ng = 3 * self.flexures().len();
+        let (mut q, mut f) = x.clone();
+        let (n, m) = (q.len(), 2 * segs.len());
+        let mut before: Option<Vec<[f64; 2]>> = None;
+        for _ in 0..HOLD_ITERATIONS {
+            let closed: Vec<(usize, [f64; 2])> =
+                segs.iter().copied().zip(f.iter().copied()).collect();
+            let (ev, frames, jq) = self.lagrangian(d, lambda, &q, &closed);
+            // An open segment closes when it gets shorter than its eps or when its eyelets
+            // pass through each other between two Newton iterates (the gap reverses).
+            let vecs = self.route_vectors(&frames);
+            let crossed = |j: usize| {
+                before
+                    .as_ref()
+                    .is_some_and(|b| b[j][0] * vecs[j][0] + b[j][1] * vecs[j][1] < 0.0)
+            };
+            if let Some(j) = (0..vecs.len()).find(|&j| {
+                !segs.contains(&j) && (vecs[j][0].hypot(vecs[j][1]) < eps[j] || crossed(j))
+            }) {
+                return Hold::Closes(j, q);
+            }
+            before = Some(vecs);
+            let (c, jc) = self.gaps(&frames, &jq, segs, ng);
+            if !ev.grad.iter().chain(c.iter()).all(|v| v.is_finite()) {
+                return Hold::Failed;
+            }
+            if ev.grad.amax() <= gtol && c.amax() <= ctol {
+                return Hold::Reached((q, f));
+            }
+            *iterations += 1;
+            let mut rhs = DVector::zeros(n + m);
+            rhs.rows_mut(0, n).copy_from(&(-&ev.grad));
+            rhs.rows_mut(n, m).copy_from(&(-&c));
+            let Some(step) = bordered(&ev.hess, &jc).lu().solve(&rhs) else {
+                return Hold::Failed;
+            };
+            for (qi, s) in q.iter_mut().zip(step.iter()) {
+                *qi += s;
+            }
+            for (i, fi) in f.iter_mut().enumerate() {
+                fi[0] += step[n + 2 * i];
+                fi[1] += step[n + 2 * i + 1];
+            }
+        }
+        Hold::Failed
+    }
+
     /// The same for discretised coordinates q.
     pub(super) fn discretised_gauge(&self, d: &dyn Discretisation, q: &[f64]) -> Vec<f64> {
         let nd = d.dofs();
@@ -281,6 +617,72 @@ impl Chain {
             .flat_map(|e| d.kinematics(&q[e * nd..(e + 1) * nd]).tip)
             .collect()
     }
+}
+
+/// A tendon route segment is taken as closed when its length falls below this fraction of
+/// its length at rest.
+pub(crate) const CLOSED_FRACTION: f64 = 1e-3;
+
+/// Most Newton steps of one constrained solve (it starts next to its solution: one that
+/// needs more has met another closing).
+const HOLD_ITERATIONS: usize = 15;
+
+/// Where a route segment closed during a solve: segment k (route points k, k + 1), the load
+/// factor and the coordinates of the evaluation that saw it.
+struct Closing {
+    segment: usize,
+    lambda: f64,
+    q: Vec<f64>,
+}
+
+/// An equilibrium with route segments held closed, each with the force F (world) that holds
+/// it.
+struct Held {
+    q: Vec<f64>,
+    closed: Vec<(usize, [f64; 2])>,
+    iterations: usize,
+    stable: bool,
+}
+
+/// How one constrained Newton solve ended.
+enum Hold {
+    /// Converged: coordinates and holding forces.
+    Reached((Vec<f64>, Vec<[f64; 2]>)),
+    /// Another segment closed at these coordinates.
+    Closes(usize, Vec<f64>),
+    /// No convergence.
+    Failed,
+}
+
+/// The bordered matrix [H Jᵀ; J 0].
+fn bordered(h: &DMatrix<f64>, j: &DMatrix<f64>) -> DMatrix<f64> {
+    let (n, m) = (h.nrows(), j.nrows());
+    let mut a = DMatrix::zeros(n + m, n + m);
+    a.view_mut((0, 0), (n, n)).copy_from(h);
+    a.view_mut((n, 0), (m, n)).copy_from(j);
+    a.view_mut((0, n), (n, m)).copy_from(&j.transpose());
+    a
+}
+
+/// Whether H is positive definite on the null space of J (the constrained equilibrium is
+/// stable): Zᵀ H Z ≻ 0 with Z an orthonormal basis of ker J, from the projector's
+/// eigenvectors.
+fn reduced_positive_definite(h: &DMatrix<f64>, j: &DMatrix<f64>) -> bool {
+    let n = h.nrows();
+    let Some(inv) = (j * j.transpose()).try_inverse() else {
+        return false;
+    };
+    let p = DMatrix::identity(n, n) - j.transpose() * inv * j;
+    let eig = p.symmetric_eigen();
+    let cols: Vec<usize> = (0..n).filter(|&i| eig.eigenvalues[i] > 0.5).collect();
+    let z = DMatrix::from_fn(n, cols.len(), |r, c| eig.eigenvectors[(r, cols[c])]);
+    let reduced = z.transpose() * h * &z;
+    let scale = reduced.amax().max(1.0);
+    let mut shifted = reduced;
+    for i in 0..shifted.nrows() {
+        shifted[(i, i)] -= 1e-10 * scale;
+    }
+    shifted.cholesky().is_some()
 }
 
 #[cfg(test)]

@@ -109,6 +109,18 @@ impl Chain {
 
     /// Φ = −λ Σ (f·p + m θ) + λ T·length, the potential of the loads and the tendon.
     pub(crate) fn load_potential(&self, frames: &[PoseJet], lambda: f64, n: usize) -> Jet {
+        self.load_potential_without(frames, lambda, n, &[])
+    }
+
+    /// Φ with the tendon route segments `closed` (k: route points k, k + 1) left out: those
+    /// are held closed by a constraint instead (see `discretised.rs`).
+    pub(crate) fn load_potential_without(
+        &self,
+        frames: &[PoseJet],
+        lambda: f64,
+        n: usize,
+        closed: &[usize],
+    ) -> Jet {
         let mut phi = Jet::constant(0.0, n);
         for l in &self.loads {
             let (px, py) = self.point(frames, &l.point, n);
@@ -121,7 +133,10 @@ impl Chain {
         }
         if let Some(t) = &self.tendon {
             let pts: Vec<(Jet, Jet)> = t.route.iter().map(|p| self.point(frames, p, n)).collect();
-            for w in pts.windows(2) {
+            for (k, w) in pts.windows(2).enumerate() {
+                if closed.contains(&k) {
+                    continue;
+                }
                 let dx = w[1].0.sub(&w[0].0);
                 let dy = w[1].1.sub(&w[0].1);
                 let d2 = dx.mul(&dx).add(&dy.mul(&dy));
@@ -131,6 +146,46 @@ impl Chain {
             }
         }
         phi
+    }
+
+    /// The tendon route segment k as jets: p_{k+1} − p_k (world).
+    pub(crate) fn route_gap(&self, frames: &[PoseJet], k: usize, n: usize) -> (Jet, Jet) {
+        let Some(t) = &self.tendon else {
+            return (Jet::constant(0.0, n), Jet::constant(0.0, n));
+        };
+        let (a, b) = (
+            self.point(frames, &t.route[k], n),
+            self.point(frames, &t.route[k + 1], n),
+        );
+        (b.0.sub(&a.0), b.1.sub(&a.1))
+    }
+
+    /// Length of every tendon route segment |p_{k+1} − p_k| at the frames' values (empty
+    /// without a tendon).
+    pub(crate) fn route_gaps(&self, frames: &[PoseJet]) -> Vec<f64> {
+        self.route_vectors(frames)
+            .iter()
+            .map(|v| v[0].hypot(v[1]))
+            .collect()
+    }
+
+    /// Every tendon route segment p_{k+1} − p_k (world) at the frames' values.
+    pub(crate) fn route_vectors(&self, frames: &[PoseJet]) -> Vec<[f64; 2]> {
+        let Some(t) = &self.tendon else {
+            return Vec::new();
+        };
+        let at = |p: &PointRef| {
+            if p.segment < 0 {
+                self.base.transform(p.at)
+            } else {
+                let f = &frames[p.segment as usize];
+                Pose::new(f.x.v, f.y.v, f.angle.v).transform(p.at)
+            }
+        };
+        let pts: Vec<[f64; 2]> = t.route.iter().map(at).collect();
+        pts.windows(2)
+            .map(|w| [w[1][0] - w[0][0], w[1][1] - w[0][1]])
+            .collect()
     }
 
     /// Size of the loading in the first flexure's non-dimensional units (continuation steps

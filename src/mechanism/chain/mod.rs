@@ -22,6 +22,25 @@
 //!   stiffness is positive definite, tested as I + S ∇²Φ S ≻ 0 with S = (∂g/∂w)^½, which
 //!   needs no inverse of the (at a straight flexure, singular) flexure compliance.
 //!
+//! **Eyelets that meet (the tendon closing the finger).** The tendon term T·|p_{k+1} − p_k|
+//! of a route segment has a cone point where the segment's length is zero: a tendon curling
+//! the finger far enough pulls two consecutive eyelets onto each other, and there V is not
+//! smooth (Newton cannot settle: ∇²V ∝ T/|p_{k+1} − p_k|). Physically the eyelets touch and
+//! the tendon holds them together: an equilibrium of the potential without that segment's
+//! term, under the constraint p_{k+1} = p_k, whose multiplier F is the force holding them;
+//! the subgradient of T·|c| at c = 0 is the disc |F| ≤ T, so the contact holds while
+//! |F| ≤ T (else the eyelets part), and crossing through each other is excluded (no
+//! contact of the links themselves is modelled). The discretised models detect a segment
+//! shorter than `CLOSED_FRACTION` (10⁻³) of its rest length, or (in the constrained solve)
+//! eyelets crossing between Newton iterates, stop the unconstrained Newton at once, and
+//! continue in λ on ∇V_open + Jcᵀ F = 0, c = 0 (bordered Newton); the solution is then
+//! converged with the message `closed: …` naming the route points, the load factor where
+//! they met and the holding forces, its stability is the reduced Hessian's on ker Jc, and
+//! its compliance the constrained one. Where the contact state is not found the status is
+//! not_converged with a message `the finger closes: …`, a few milliseconds after the
+//! closing. Limit: within about 10⁻³ of the closing tension an open equilibrium with a gap
+//! shorter than the threshold may be reported as not converged.
+//!
 //! The files: the chain's types and [`Chain::solve`] (here); kinematics, the load and tendon
 //! potential and one flexure's linearisation (`kinematics.rs`); the discretised models
 //! (`discretised.rs`); the exact chain's evaluation, Newton, stability and solve (`exact.rs`);
