@@ -76,7 +76,7 @@ export const PRESETS = [
       'The same two-link finger with a slack tendon (tension 0) hanging under pad loads (0, −0.1) at the middle ' +
       'pad and (0, −0.2) EI/L² at the distal pad.',
     mech: () => twoLink(0, [[0, -0.1], [0, -0.2]]),
-    view: { world: { x0: -1.6, x1: 8.6, y0: -7.3, y1: 2.5 }, forceScale: 10, ellipseScale: 0.1, tensionMax: 10 },
+    view: { world: { x0: -1.6, x1: 8.6, y0: -7.3, y1: 2.5 }, forceScale: 10, ellipseScale: 0.1, tensionMax: 4 },
   },
   {
     id: 'finger-three',

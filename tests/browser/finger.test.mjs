@@ -113,6 +113,8 @@ test('finger preset: a shape for every model, ellipses at both pads, tendon, tab
 
 test('moving the tension slider (keyboard) changes shapes, ellipses and table; one solve round per frame at most', async () => {
   await loadPreset('finger-closing');
+  // the slider reaches past full closure (both joints closed near T = 8.8, examples/closure.rs)
+  assert.equal(await page.getAttribute('#tension-slider', 'max'), '10');
   const d0 = await shapes();
   const e0 = await ellipses();
   const c0 = await complianceTable();
