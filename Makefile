@@ -141,6 +141,7 @@ bench: SETUP_FLAGS += --browser
 bench: build
 	$(call header,benchmarks: native + SciPy + Node wasm + headless Chromium -> table with the targets)
 	@mkdir -p target/bench && cd target/bench && rm -f $(BENCH_PARTS) table.md
+	@$(call bench_part,compile the benches (cargo bench --no-run),cargo bench --no-run --bench solve --bench bvp --bench scaling)
 	@$(call bench_part,native (cargo bench --bench solve),BENCH_JSON=target/bench/native.json cargo bench --bench solve)
 	@$(call bench_part,bvp: collocation vs shooting + work-precision (cargo bench --bench bvp),BENCH_JSON=target/bench/bvp.json cargo bench --bench bvp)
 	@$(call bench_part,scaling: chain length / modes / elements (cargo bench --bench scaling),BENCH_JSON=target/bench/scaling.json cargo bench --bench scaling)

@@ -236,11 +236,11 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
   // grow at all.
   const memEnd = wasm.memory.buffer.byteLength;
   assert.equal(memEnd, memMid, `wasm memory grew from ${memMid} to ${memEnd} bytes`);
-  // The slowest calls of the first pass, each re-timed 3 times (the least of the 3: a call's
-  // own cost, without the machine's pauses); the slowest of those is the slowest call.
+  // The slowest calls of the first pass, each re-timed 3 times (once if over 1 s) — the least:
+  // a call's own cost, without the machine's pauses; the slowest of those is the slowest call.
   const retimed = slow.map((c) => {
     let best = Infinity;
-    for (let k = 0; k < 3; k++) {
+    for (let k = 0; k < (c.ms > 1000 ? 1 : 3); k++) {
       const t = performance.now();
       try {
         c.call();
