@@ -38,5 +38,7 @@ mod scenario;
 mod shapes;
 #[path = "stress.rs"]
 mod stress;
+#[path = "tendon.rs"]
+mod tendon;
 #[path = "wasm_api.rs"]
 mod wasm_api;
