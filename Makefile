@@ -134,6 +134,8 @@ test-docs: setup $(PKG)
 # target/bench/durations.tsv (the table prints them). BENCH_HOSTILE_CALLS: the hostile Node run.
 BENCH_PARTS := native.json bvp.json scaling.json scipy.json node.json hostile.json browser.json wasm-size.json work-precision.svg durations.tsv
 BENCH_HOSTILE_CALLS ?= 2000
+# (stopped after this many seconds: then its row says not available)
+BENCH_HOSTILE_SECONDS ?= 300
 # $(call bench_part,name,command): run it, record its seconds, say FAILED (and go on) on failure
 bench_part = t0=$$(date +%s); echo '--- $(1)'; { $(2); } || echo '--- $(1) FAILED (its rows say not available)'; \
   printf '%s\t%s\n' '$(1)' "$$(( $$(date +%s) - t0 ))" >> target/bench/durations.tsv; echo "--- $(1): $$(( $$(date +%s) - t0 )) s"
@@ -147,7 +149,7 @@ bench: build
 	@$(call bench_part,scaling: chain length / modes / elements (cargo bench --bench scaling),BENCH_JSON=target/bench/scaling.json cargo bench --bench scaling)
 	@$(call bench_part,SciPy solve_bvp (tools/bench-js-scipy/scipy.sh; venv in target/bench/venv),bash tools/bench-js-scipy/scipy.sh target/bench/scipy.json)
 	@$(call bench_part,Node wasm (tools/bench-js-scipy/node-bench.mjs),node tools/bench-js-scipy/node-bench.mjs --json target/bench/node.json)
-	@$(call bench_part,Node hostile calls: the slowest (tests/node/hostile.test.mjs x $(BENCH_HOSTILE_CALLS)),FLEXLAB_FUZZ_CALLS=$(BENCH_HOSTILE_CALLS) FLEXLAB_HOSTILE_JSON=target/bench/hostile.json node --test tests/node/hostile.test.mjs | grep -E '^# .*slowest|^# (pass|fail)')
+	@$(call bench_part,Node hostile calls: the slowest (tests/node/hostile.test.mjs x $(BENCH_HOSTILE_CALLS)),FLEXLAB_FUZZ_CALLS=$(BENCH_HOSTILE_CALLS) FLEXLAB_HOSTILE_JSON=target/bench/hostile.json timeout $(BENCH_HOSTILE_SECONDS) node --test tests/node/hostile.test.mjs | grep -E '^# .*slowest|^# (pass|fail)')
 	@$(call bench_part,headless Chromium (tools/bench-js-scipy/browser-bench.mjs),node tools/bench-js-scipy/browser-bench.mjs --json target/bench/browser.json)
 	@$(call bench_part,wasm size by feature (tools/bench-js-scipy/wasm-size.mjs),if [ -f tools/bench-js-scipy/wasm-size.mjs ]; then node tools/bench-js-scipy/wasm-size.mjs target/bench/wasm-size.json; else echo 'no tools/bench-js-scipy/wasm-size.mjs: the table keeps its plain size row'; fi)
 	@$(call bench_part,work-precision figure (tools/bench-js-scipy/work-precision.mjs),node tools/bench-js-scipy/work-precision.mjs target/bench)
