@@ -284,6 +284,33 @@ fn single_flexures_agree_across_models() {
         report("one unit flexure", &format!("α ≤ {alpha}, |m| ≤ {m}"), &t);
         all.push(t);
     }
+    // A flexure turning a long rigid lever loaded at its end: the lever aligns with the force,
+    // the flexure's tip force large and its moment small. The closed form refuses shots near
+    // its separatrix on the way, which the exact path once took for a fold and left by descent
+    // to a wound-up equilibrium (L = 3, lever 20, F = (3, 3): tip angle 7.05 rad, 32× the
+    // energy).
+    let mut rng = Rng(14);
+    let mut t = Tally::default();
+    let lever = |t: &mut Tally, i: usize, l: f64, lever: f64, f: [f64; 2]| {
+        let sc = json!({
+            "segments": [{"flexure": {"length": l, "ei": 1}}, {"rigid": {"length": lever}}],
+            "loads": [{"segment": 1, "force": f, "moment": 0}],
+        });
+        let what = format!(
+            "flexure L = {l:.3}, lever {lever:.3}, F = ({:.4}, {:.4})",
+            f[0], f[1]
+        );
+        check(t, &vs, i, &what, &sc, f[0].hypot(f[1]) * (l + lever) * l);
+    };
+    lever(&mut t, 0, 3.0, 20.0, [3.0, 3.0]);
+    for i in 1..40 * scale() {
+        let l = rng.range(0.5, 3.0);
+        let arm = rng.range(1.0, 20.0) * l;
+        let [fx, fy, _] = random_load(&mut rng, 40.0, 0.0);
+        lever(&mut t, i, l, arm, [fx / (l * l), fy / (l * l)]);
+    }
+    report("one flexure and a lever (1–20 L)", "|F|L²/EI ≤ 40", &t);
+    all.push(t);
     finish("one flexure", &all);
 }
 

@@ -95,14 +95,45 @@ function makeGen(random) {
   return { scenario, previous, junk, random, pick, clean: () => clean };
 }
 
-/** JSON for the trace, tolerant of cycles, BigInt and huge arrays. */
+/** JSON-like text for the trace, bounded in the work it does: hostile inputs hold cycles,
+ * BigInt, throwing getters, arrays of length 2³² − 1 and huge strings, which JSON.stringify
+ * can spend minutes on. At most 2000 characters, 8 array items and 16 keys per object. */
 function safe(v) {
-  try {
-    const t = JSON.stringify(v, (k, x) => (typeof x === 'bigint' ? `${x}n` : Array.isArray(x) && x.length > 8 ? `[array ${x.length}]` : x));
-    return t && t.length > 2000 ? `${t.slice(0, 2000)}…` : t;
-  } catch (e) {
-    return `(${e.message})`;
-  }
+  let out = '';
+  const put = (t) => {
+    out += t;
+    return out.length < 2000;
+  };
+  const seen = new Set();
+  const walk = (x, depth) => {
+    if (out.length >= 2000) return false;
+    try {
+      if (typeof x === 'bigint') return put(`"${x}n"`);
+      if (typeof x === 'string') return put(JSON.stringify(x.length > 80 ? `${x.slice(0, 80)}…(${x.length})` : x));
+      if (typeof x === 'number' || typeof x === 'boolean' || x === null) return put(String(x));
+      if (x === undefined || typeof x === 'function' || typeof x === 'symbol') return put(`"(${typeof x})"`);
+      if (seen.has(x) || depth > 6) return put('"…"');
+      seen.add(x);
+      if (Array.isArray(x) || ArrayBuffer.isView(x)) {
+        if (x.length > 8) return put(`"[array ${x.length}]"`);
+        put('[');
+        for (let i = 0; i < x.length; i++) if (!(i && !put(',')) && !walk(x[i], depth + 1)) return false;
+        return put(']');
+      }
+      const keys = Object.keys(x).slice(0, 16);
+      put('{');
+      for (let i = 0; i < keys.length; i++) {
+        if (i) put(',');
+        put(`${JSON.stringify(keys[i])}:`);
+        if (!walk(x[keys[i]], depth + 1)) return false;
+      }
+      return put('}');
+    } catch (e) {
+      return put(`"(${e.message})"`);
+    }
+  };
+  walk(v, 0);
+  return out.length >= 2000 ? `${out.slice(0, 2000)}…` : out;
 }
 
 /** A short description of a scenario for the slowest-call line: model, options, sizes. */
@@ -110,7 +141,8 @@ function describe(s) {
   if (!s || typeof s !== 'object') return `not an object (${typeof s})`;
   try {
     const n = (v) => (Array.isArray(v) ? v.length : v === undefined ? 'no' : 'bad');
-    const flex = Array.isArray(s.segments) ? s.segments.filter((g) => g && g.flexure).length : 0;
+    // Only short arrays are walked: the generator also makes arrays of length 2³² − 1.
+    const flex = Array.isArray(s.segments) && s.segments.length <= 10_000 ? s.segments.filter((g) => g && g.flexure).length : 0;
     const opts = s.options && typeof s.options === 'object' ? ` ${safe(s.options)}` : '';
     const tendon = s.tendon ? `, tendon ${typeof s.tendon.tension === 'number' ? s.tendon.tension.toPrecision(3) : safe(s.tendon.tension)}` : '';
     return `model ${safe(s.model)}${opts}, ${n(s.segments)} segments (${flex} flexures), ${n(s.loads)} loads, ${n(s.probes)} probes${tendon}`;

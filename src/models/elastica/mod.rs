@@ -469,7 +469,11 @@ fn descend(from: &Root, loads: &[TipLoad], iters: &mut usize) -> Option<Root> {
 
 /// The cold-solve rule ([`crate::models::follow`]) for one exact flexure at non-dimensional loads,
 /// shots from `shoot`: the followed path and the shots spent, or `None` when a shot was
-/// refused on the way and the path did not reach the full load.
+/// refused on the way and the path did not reach the full load, or passed a fold: a refused
+/// shot fails the corrector as the end of the stable branch does, so such a fold may be the
+/// refusal's and the descent past it can land on a wound-up equilibrium (a flexure of length
+/// 3 with a lever of 20 under (3, 3): tip angle 7.05 rad at 32× the energy of the 0.785 rad
+/// equilibrium every other model finds, the closed form refusing near its separatrix).
 fn follow_exact(
     loads: &[TipLoad],
     dl_min: f64,
@@ -496,7 +500,8 @@ fn follow_exact(
             max: 1.0,
         },
     );
-    (!path.unavailable || followed.stalled.is_none()).then_some((followed, path.iters))
+    (!path.unavailable || (followed.stalled.is_none() && followed.folds.is_empty()))
+        .then_some((followed, path.iters))
 }
 
 /// κ₀ of a warm-start state: its first entry in either layout (simple or multiple shooting).
