@@ -20,6 +20,8 @@
 
 use std::time::Instant;
 
+mod common;
+
 use flexlab::math::bvp::{solve_bvp, solve_bvp_from, BvpOptions, BvpSolution};
 use flexlab::models::elastica::bvp::{shape_guess, solve_rectangular, tip_pose, TipLoadElastica};
 use flexlab::{ExactElastica, Flexure, FlexureModel, Pose, TipLoad};
@@ -269,19 +271,9 @@ fn main() {
         sol.nodes(),
         sol.p[0]
     );
-    if let Ok(path) = std::env::var("BENCH_JSON") {
-        if let Some(dir) = std::path::Path::new(&path).parent() {
-            std::fs::create_dir_all(dir).ok();
-        }
-        std::fs::write(
-            &path,
-            format!(
-                r#"{{"rows":[{}],"work_precision":[{}]}}"#,
-                json.join(","),
-                wp.join(",")
-            ),
-        )
-        .unwrap();
-        println!("wrote {path}");
-    }
+    common::write_json(&format!(
+        r#"{{"rows":[{}],"work_precision":[{}]}}"#,
+        json.join(","),
+        wp.join(",")
+    ));
 }

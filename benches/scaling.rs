@@ -9,6 +9,8 @@
 
 use std::time::Instant;
 
+mod common;
+
 use flexlab::{solve, Scenario};
 
 /// The chain of `n` flexures of length 1/n (model and options JSON), tip force (0, k·−3).
@@ -169,18 +171,8 @@ fn main() {
     let elements = series("FEM elements", &[4, 8, 16, 32, 64, 128], budget, |e, k| {
         chain("fem", &format!(r#""elements": {e}"#), 1, k)
     });
-    if let Ok(path) = std::env::var("BENCH_JSON") {
-        if let Some(dir) = std::path::Path::new(&path).parent() {
-            std::fs::create_dir_all(dir).ok();
-        }
-        std::fs::write(
-            &path,
-            format!(
-                r#"{{"chains":[{}],"scm_modes":{modes},"fem_elements":{elements}}}"#,
-                chains.join(",")
-            ),
-        )
-        .unwrap();
-        println!("wrote {path}");
-    }
+    common::write_json(&format!(
+        r#"{{"chains":[{}],"scm_modes":{modes},"fem_elements":{elements}}}"#,
+        chains.join(",")
+    ));
 }

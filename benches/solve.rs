@@ -5,6 +5,8 @@
 
 use std::time::Instant;
 
+mod common;
+
 use flexlab::{solve, Scenario};
 
 fn scenario(model: &str, fy: f64, opts: Option<&str>) -> Scenario {
@@ -239,19 +241,9 @@ fn main() {
             cold.median_us, cold.p90_us, cold.calls, warm.median_us, warm.p90_us, warm.calls
         ));
     }
-    if let Ok(path) = std::env::var("BENCH_JSON") {
-        if let Some(dir) = std::path::Path::new(&path).parent() {
-            std::fs::create_dir_all(dir).ok();
-        }
-        std::fs::write(
-            &path,
-            format!(
-                r#"{{"rows":[{}],"elastica":[{}]}}"#,
-                json.join(","),
-                elastica.join(",")
-            ),
-        )
-        .unwrap();
-        println!("wrote {path}");
-    }
+    common::write_json(&format!(
+        r#"{{"rows":[{}],"elastica":[{}]}}"#,
+        json.join(","),
+        elastica.join(",")
+    ));
 }
