@@ -211,11 +211,13 @@ fn load_path_reports_folds() {
 }
 
 /// A natural load path stops after three consecutive failed steps and says where: the finger
-/// with a tendon tension past its fold (no stable equilibrium beyond λ ≈ 0.60 at T = 10).
+/// at T = 10 in the exact model, which has no contact state for eyelets that meet (no stable
+/// equilibrium found beyond λ ≈ 0.60; the discretised models hold the eyelets together there,
+/// tests/tendon.rs).
 #[test]
 fn natural_path_stops_after_consecutive_failures() {
     let s: Scenario = serde_json::from_str(
-        r#"{ "model": "scm", "options": { "modes": 3 },
+        r#"{ "model": "exact",
   "segments": [ { "flexure": { "length": 1, "ei": 1 } }, { "rigid": { "length": 3 } },
                 { "flexure": { "length": 1, "ei": 1 } }, { "rigid": { "length": 2.5 } } ],
   "loads":  [ { "segment": 3, "at": [-1.25, 0.3], "force": [0, -0.5] } ],
