@@ -171,6 +171,15 @@ impl Chain {
 
     /// Every tendon route segment p_{k+1} − p_k (world) at the frames' values.
     pub(crate) fn route_vectors(&self, frames: &[PoseJet]) -> Vec<[f64; 2]> {
+        self.route_points(frames)
+            .windows(2)
+            .map(|w| [w[1][0] - w[0][0], w[1][1] - w[0][1]])
+            .collect()
+    }
+
+    /// The tendon's route points (world) at the frames' values, without jet arithmetic
+    /// (empty without a tendon).
+    pub(crate) fn route_points(&self, frames: &[PoseJet]) -> Vec<[f64; 2]> {
         let Some(t) = &self.tendon else {
             return Vec::new();
         };
@@ -182,10 +191,7 @@ impl Chain {
                 Pose::new(f.x.v, f.y.v, f.angle.v).transform(p.at)
             }
         };
-        let pts: Vec<[f64; 2]> = t.route.iter().map(at).collect();
-        pts.windows(2)
-            .map(|w| [w[1][0] - w[0][0], w[1][1] - w[0][1]])
-            .collect()
+        t.route.iter().map(at).collect()
     }
 
     /// Size of the loading in the first flexure's non-dimensional units (continuation steps

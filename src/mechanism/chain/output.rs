@@ -50,15 +50,8 @@ impl Chain {
     }
 
     pub(super) fn tendon_path(&self, frames: &[PoseJet]) -> Option<(Vec<[f64; 2]>, f64)> {
-        let t = self.tendon.as_ref()?;
-        let pts: Vec<[f64; 2]> = t
-            .route
-            .iter()
-            .map(|p| {
-                let (x, y) = self.point(frames, p, 0);
-                [x.v, y.v]
-            })
-            .collect();
+        self.tendon.as_ref()?;
+        let pts = self.route_points(frames);
         let len = pts
             .windows(2)
             .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
