@@ -237,7 +237,7 @@ fn newton(k0: f64, loads: &[TipLoad], iters: &mut usize) -> Option<Root> {
 }
 
 /// [`newton`] with shots from `shoot` (`None` ends the iteration).
-fn newton_by(
+pub(crate) fn newton_by(
     k0: f64,
     loads: &[TipLoad],
     iters: &mut usize,
