@@ -195,23 +195,34 @@ impl System {
     /// h′(1) + G h(1) > 0. h is propagated through the segment transition matrices and
     /// renormalised at each node, so it cannot overflow.
     pub fn stable(&self) -> bool {
+        self.jacobi().is_some_and(|(h, hp)| hp + self.g * h > 0.0)
+    }
+
+    /// The first part of [`System::stable`]: h > 0 on (0, 1], no point conjugate to the base
+    /// with the angle held at both ends (the flexure is stable with its tip pose held).
+    pub fn conjugate_free(&self) -> bool {
+        self.jacobi().is_some()
+    }
+
+    /// (h, h′)(1), renormalised, when h > 0 on (0, 1]; else `None`.
+    fn jacobi(&self) -> Option<(f64, f64)> {
         let (mut h, mut hp) = (0.0f64, 1.0f64);
         for (k, s) in self.segs.iter().enumerate() {
             for (i, st) in s.steps.iter().enumerate() {
                 if (k > 0 || i > 0) && h * st[2] + hp * st[3] <= 0.0 {
-                    return false;
+                    return None;
                 }
             }
             let hn = h * s.d(0, 0) + hp * s.d(0, 1);
             let hpn = h * s.d(1, 0) + hp * s.d(1, 1);
             let norm = hn.hypot(hpn);
             if norm.is_nan() || norm <= 0.0 {
-                return false;
+                return None;
             }
             h = hn / norm;
             hp = hpn / norm;
         }
-        hp + self.g * h > 0.0
+        Some((h, hp))
     }
 
     /// Effective tip compliance d(x, y, θ)/d(fx, fy, m) with the given loads held.
