@@ -149,8 +149,10 @@ export function createEditor(root, hooks) {
     });
   }
 
+  /** The scenario JSON: rewritten only when shown (the toggle syncs it on opening) and changed. */
   function syncJSON(force = false) {
     if (jsonDirty && !force) return;
+    if (!jsonDetails.open && !force) return;
     const t = formatJSON(mech);
     if (t !== lastJSON || jsonBox.value !== t) {
       lastJSON = t;
@@ -158,8 +160,11 @@ export function createEditor(root, hooks) {
     }
   }
 
-  /** Show a mechanism; errorPath flags the field the solver complained about. */
-  function render(m, s, errorPath = null) {
+  /**
+   * Show a mechanism; errorPath flags the field the solver complained about. `lazy` (during a
+   * drag): the fields only; the scenario JSON waits for the next render that is not lazy.
+   */
+  function render(m, s, errorPath = null, { lazy = false } = {}) {
     mech = m;
     const sig = `${s.id}|${m.segments.map((x) => (x.flexure ? 'f' : 'r')).join('')}|${m.tendon?.route.length ?? -1}|${m.probes.length}|${m.loads.length}`;
     if (sys !== s || sig !== signature) {
@@ -173,7 +178,7 @@ export function createEditor(root, hooks) {
       const v = bad ? 'true' : 'false';
       if (e.getAttribute('aria-invalid') !== v) e.setAttribute('aria-invalid', v);
     });
-    syncJSON();
+    if (!lazy) syncJSON();
   }
 
   // ------------------------------------------------------------ events

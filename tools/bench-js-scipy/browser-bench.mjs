@@ -30,7 +30,10 @@
 // main thread's CPU time (trace `tdur`, not wall time, so other processes on the machine
 // matter less) by phase — script (rAF callbacks), style, layout, paint (pre-paint + paint),
 // composite (layerize + commit) — median / p90 / p99, and each thread's CPU per pointer move
-// (result messages, raster, the display compositor, the workers).
+// (result messages, raster, the display compositor, the workers). DRAG_TRACE_KEEP=FILE keeps the
+// trace there, DRAG_TRACE_CATEGORIES adds trace categories (comma-separated, e.g.
+// disabled-by-default-devtools.timeline.invalidationTracking: what invalidated style, layout and
+// paint, with JS stacks); DRAG_PROFILE=FILE writes the page's JS CPU profile of the drag.
 //
 // Usage: node tools/bench-js-scipy/browser-bench.mjs [--json FILE]. Environment: BENCH_SECONDS (solve
 // budget per case, default 0.5), CHROMIUM (default /usr/bin/chromium), DRAG_FRAMES (300),
@@ -328,7 +331,15 @@ async function dragPart(browser, server) {
     const traceFile = process.env.DRAG_TRACE ? path.join(root, 'target', 'bench', `drag-trace-${process.pid}.json`) : null;
     if (traceFile) {
       fs.mkdirSync(path.dirname(traceFile), { recursive: true });
-      await browser.startTracing(page, { path: traceFile, categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'toplevel', 'cc'] });
+      await browser.startTracing(page, { path: traceFile, categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'toplevel', 'cc', ...(process.env.DRAG_TRACE_CATEGORIES ? process.env.DRAG_TRACE_CATEGORIES.split(',') : [])] });
+    }
+    // DRAG_PROFILE=FILE: the page's JavaScript CPU profile of the drag (CDP Profiler, 100 µs
+    // samples) written to FILE (.cpuprofile, for DevTools or a script)
+    const cdp = process.env.DRAG_PROFILE ? await context.newCDPSession(page) : null;
+    if (cdp) {
+      await cdp.send('Profiler.enable');
+      await cdp.send('Profiler.setSamplingInterval', { interval: 100 });
+      await cdp.send('Profiler.start');
     }
     await page.mouse.down();
     const t0 = Date.now();
@@ -346,11 +357,16 @@ async function dragPart(browser, server) {
     });
     await page.mouse.up();
     const seconds = (Date.now() - t0) / 1000;
+    if (cdp) {
+      const { profile } = await cdp.send('Profiler.stop');
+      fs.writeFileSync(process.env.DRAG_PROFILE, JSON.stringify(profile));
+    }
     let trace;
     if (traceFile) {
       await browser.stopTracing();
       trace = traceSummary(JSON.parse(fs.readFileSync(traceFile, 'utf8')), DRAG_FRAMES, B.rounds.length);
-      fs.unlinkSync(traceFile);
+      if (process.env.DRAG_TRACE_KEEP) fs.renameSync(traceFile, process.env.DRAG_TRACE_KEEP);
+      else fs.unlinkSync(traceFile);
     }
     await settled().catch(() => {});
     const after = await page.evaluate(() => ({ error: window.flexlabDebug.state.error?.text ?? null, stats: { ...window.flexlabDebug.stats, roundMs: undefined, log: undefined } }));

@@ -10,7 +10,7 @@ import { syncLoadInputs } from './inputs.js';
 import { padName, selectedLoadValues } from './pads.js';
 import { probeLabels, renderBadges } from './picture.js';
 import { renderPlots, requestSweep, sweep } from './plots.js';
-import { LOAD_KEYS, PANEL_DRAG_INTERVAL_MS, interacting, mech, rt, state, stats, ui } from './state.js';
+import { DRAG_PAUSE_MS, LOAD_KEYS, PANEL_DRAG_INTERVAL_MS, interacting, mech, rt, state, stats, ui } from './state.js';
 import { renderStiffness } from './materials.js';
 import { renderProfile } from './profile-plot.js';
 import { renderStressTable } from './stress.js';
@@ -32,7 +32,12 @@ export function wireSliding(sl) {
   };
   for (const t of ['pointerup', 'pointercancel', 'change', 'blur']) sl.addEventListener(t, end);
 }
-export const panel = { timer: 0, last: -1e9, pending: false, partial: false };
+/**
+ * The panel's throttling while dragging: `timer` / `last` the 10 Hz updates, `offscreen` the
+ * tables or the editor skipped because they were off screen, `pauseTimer` their update when the
+ * drag pauses.
+ */
+export const panel = { timer: 0, last: -1e9, pending: false, partial: false, offscreen: false, pauseTimer: 0 };
 export const onScreen = new Map(); // element id -> intersects the viewport (IntersectionObserver)
 export const visibleNow = (id) => onScreen.get(id) !== false;
 
@@ -61,6 +66,12 @@ export function panelUpdate() {
     renderPanel();
     return 'full';
   }
+  // the off-screen parts: once no result has come for DRAG_PAUSE_MS (the pointer rests)
+  clearTimeout(panel.pauseTimer);
+  panel.pauseTimer = setTimeout(() => {
+    panel.pauseTimer = 0;
+    if (interacting() && panel.offscreen) renderPanel({ lazy: true, offscreen: true });
+  }, DRAG_PAUSE_MS);
   panel.pending = true;
   if (panel.timer) return null;
   const wait = panel.last + PANEL_DRAG_INTERVAL_MS - performance.now();
@@ -88,17 +99,22 @@ export function flushDeferred() {
 /**
  * The panel: load readouts, messages, tables, pad select, tendon, editor, the handles'
  * accessible labels. `lazy` (during a drag, at most every PANEL_DRAG_INTERVAL_MS): all of it
- * but the preset buttons (they wait for the end of the drag).
- * @param {{ lazy?: boolean, light?: boolean }} [options]
+ * but the preset buttons and the editor's scenario JSON (they wait for the end of the drag),
+ * and the tables and the editor when off screen (they wait for a pause of the drag, its end, or
+ * scrolling into view; `offscreen`: now, the pause has come). Their updates, laid out and
+ * painted though not seen, were most of a drag's long frames.
+ * @param {{ lazy?: boolean, light?: boolean, offscreen?: boolean }} [options]
  */
-export function renderPanel({ lazy = false, light = false } = {}) {
+export function renderPanel({ lazy = false, light = false, offscreen = false } = {}) {
   clearTimeout(panel.timer);
   panel.timer = 0;
   panel.pending = false;
   panel.last = performance.now();
   stats.panelRenders++;
-  const skipTables = light;
-  const skipEditor = light;
+  const wait = lazy && !offscreen;
+  const skipTables = light || (wait && !visibleNow('results'));
+  const skipEditor = light || (wait && !visibleNow('editor'));
+  panel.offscreen = !light && (skipTables || skipEditor);
   panel.partial = lazy; // e.g. the preset buttons wait for the end of the drag
   if (lazy && state.inputsStale) syncLoadInputs();
   const sys = state.sys;
@@ -162,7 +178,8 @@ export function renderPanel({ lazy = false, light = false } = {}) {
   renderKeyStep();
   renderPadSelect();
   renderTendon();
-  if (!skipEditor) rt.editor.render(mech(), sys, errPath);
+  // (on screen during a drag: its fields, not the scenario JSON, which follows when it ends)
+  if (!skipEditor) rt.editor.render(mech(), sys, errPath, { lazy });
   // the handles' accessible labels follow with the panel (not at frame rate: picture.js)
   rt.labelsDue = true;
   if (interacting()) schedule();

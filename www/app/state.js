@@ -194,9 +194,12 @@ export const mech = () => state.ui.mech;
 //
 // While the user drags (a pointer on a handle, or the handle still catching up with it), the
 // drawing follows at frame rate; the panel (tables, load fields, editor) at most every
-// PANEL_DRAG_INTERVAL_MS and the load-sweep plots at most every PLOTS_DRAG_INTERVAL_MS, and a
-// part that is off screen not at all until the drag ends. When it ends everything is updated.
+// PANEL_DRAG_INTERVAL_MS and the load-sweep plots at most every PLOTS_DRAG_INTERVAL_MS; the
+// tables and the editor off screen when the drag pauses (DRAG_PAUSE_MS), the plots and the
+// editor's scenario JSON not until it ends. When it ends everything is updated.
 export const PANEL_DRAG_INTERVAL_MS = 100;
+// the tables and the editor off screen follow a drag when it pauses: no result for this long
+export const DRAG_PAUSE_MS = 200;
 export const PLOTS_DRAG_INTERVAL_MS = 250;
 export const interacting = () => !!(state.drag || state.track || state.sliding);
 
