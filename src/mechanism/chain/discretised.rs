@@ -4,11 +4,10 @@
 
 use std::cell::RefCell;
 
-use nalgebra::{DMatrix, DVector, Matrix3};
+use nalgebra::{DMatrix, DVector, Matrix2, Matrix3};
 
-use super::kinematics::identity_jet;
-use super::output::value;
-use super::{Chain, ChainSolution};
+use super::kinematics::{identity_jet, Placement, TipPoseDerivatives};
+use super::{Chain, ChainSolution, ProbeCompliance};
 use crate::math::jet::PoseJet;
 use crate::math::minimize::{minimize, Evaluation, Options};
 use crate::models::generalised::{continuation, energy, Discretisation, Kinematics};
@@ -20,6 +19,15 @@ struct WeightTerm {
     dq: DVector<f64>,
     dqq: DMatrix<f64>,
     dgq: DMatrix<f64>,
+}
+
+/// One massive flexure's weight through its own coordinates q_e (see `Chain::evaluate`):
+/// ∂V_w/∂q_e, ∂²V_w/∂q_e² and the row ∂²V_w/∂θ_j∂q_e shared by every flexure j before it.
+struct OwnWeight {
+    flexure: usize,
+    dq: DVector<f64>,
+    dqq: DMatrix<f64>,
+    mixed: Vec<f64>,
 }
 
 impl Chain {
@@ -141,6 +149,141 @@ impl Chain {
         (Evaluation { value, grad, hess }, frames, jq)
     }
 
+    /// The Lagrangian of `Chain::lagrangian` (V itself with nothing `closed`) without jets:
+    /// Φ's gradient and Hessian in the tip poses g by rigid-body derivatives
+    /// (`TipPoseDerivatives`, O(flexures²)), carried to q through the block-diagonal
+    /// J = ∂g/∂q block by block. Returns the chain's placement and J with it.
+    fn evaluate(
+        &self,
+        d: &dyn Discretisation,
+        lambda: f64,
+        q: &[f64],
+        closed: &[(usize, [f64; 2])],
+    ) -> (Evaluation, Placement, DMatrix<f64>) {
+        let nd = d.dofs();
+        let fl = self.flexures();
+        let nf = fl.len();
+        let n = nd * nf;
+        let (poses, jq, kins) = self.reduce(d, q);
+        let p = self.placement(&poses);
+        #[cfg(test)]
+        if JETS.with(|j| j.get()) {
+            return (self.lagrangian(d, lambda, q, closed).0, p, jq);
+        }
+        let mut acc = TipPoseDerivatives::new(&p);
+        let mut value = self.load_terms(&p, lambda, closed, &mut acc);
+        // The flexures' weight: a dead force −W g at the centroid, a point of the flexure's
+        // start frame at L ĉ(q_e); its dependence on q_e is added below.
+        let mut own: Vec<OwnWeight> = Vec::new();
+        if let Some(weight) = &self.weight {
+            let g = weight.gravity;
+            for (e, (i, f)) in fl.iter().enumerate() {
+                let mu = weight.mass_per_length[*i];
+                if mu <= 0.0 || (g[0] == 0.0 && g[1] == 0.0) {
+                    continue;
+                }
+                let l = f.length();
+                let w = lambda * mu * l;
+                let phi = [-w * g[0], -w * g[1]];
+                let k = d.centroid(&q[e * nd..(e + 1) * nd]);
+                let s = *i as i64 - 1;
+                let start = p.frame(s);
+                let at = start.transform([l * k.tip[0], l * k.tip[1]]);
+                value += phi[0] * at[0] + phi[1] * at[1];
+                acc.force(s, at, phi);
+                // R(θ_S)ᵀ φ, and R(θ_S) L ∂ĉ/∂q_j
+                let (sn, cs) = start.angle.sin_cos();
+                let a = [cs * phi[0] + sn * phi[1], -sn * phi[0] + cs * phi[1]];
+                let dc: Vec<[f64; 2]> = (0..nd)
+                    .map(|j| start.rotate([l * k.jac[(0, j)], l * k.jac[(1, j)]]))
+                    .collect();
+                let dq = DVector::from_fn(nd, |j, _| phi[0] * dc[j][0] + phi[1] * dc[j][1]);
+                let dqq = (&k.hess_x * a[0] + &k.hess_y * a[1]) * l;
+                // ∂²/∂θ_j∂q_e (every flexure j before e): φ·J R L ∂ĉ/∂q
+                let mixed: Vec<f64> = dc.iter().map(|v| -phi[0] * v[1] + phi[1] * v[0]).collect();
+                own.push(OwnWeight {
+                    flexure: e,
+                    dq,
+                    dqq,
+                    mixed,
+                });
+            }
+        }
+        let (gg, hg) = acc.finish(&p);
+        value += fl
+            .iter()
+            .enumerate()
+            .map(|(e, (_, f))| energy(d, &q[e * nd..(e + 1) * nd]) * f.moment_scale())
+            .sum::<f64>();
+        let mut grad = DVector::zeros(n);
+        for (e, k) in kins.iter().enumerate() {
+            for i in 0..nd {
+                grad[e * nd + i] = (0..3).map(|r| k.jac[(r, i)] * gg[3 * e + r]).sum::<f64>();
+            }
+        }
+        // Jᵀ ∇²Φ J block by block: first H J (3·nf × n), then Jᵀ (H J).
+        let ng = 3 * nf;
+        let mut hj = DMatrix::zeros(ng, n);
+        for (j, k) in kins.iter().enumerate() {
+            for c in 0..nd {
+                let (j0, j1, j2) = (k.jac[(0, c)], k.jac[(1, c)], k.jac[(2, c)]);
+                let (h0, h1, h2) = (hg.column(3 * j), hg.column(3 * j + 1), hg.column(3 * j + 2));
+                let mut col = hj.column_mut(j * nd + c);
+                for r in 0..ng {
+                    col[r] = h0[r] * j0 + h1[r] * j1 + h2[r] * j2;
+                }
+            }
+        }
+        let mut hess = DMatrix::zeros(n, n);
+        for col in 0..n {
+            let h = hj.column(col);
+            let mut out = hess.column_mut(col);
+            for (e, k) in kins.iter().enumerate() {
+                for a in 0..nd {
+                    out[e * nd + a] = k.jac[(0, a)] * h[3 * e]
+                        + k.jac[(1, a)] * h[3 * e + 1]
+                        + k.jac[(2, a)] * h[3 * e + 2];
+                }
+            }
+        }
+        for OwnWeight {
+            flexure: e,
+            dq,
+            dqq,
+            mixed,
+        } in &own
+        {
+            let o = e * nd;
+            for i in 0..nd {
+                grad[o + i] += dq[i];
+            }
+            let mut block = hess.view_mut((o, o), (nd, nd));
+            block += dqq;
+            for (j, k) in kins.iter().enumerate().take(*e) {
+                for a in 0..nd {
+                    for b in 0..nd {
+                        let v = k.jac[(2, a)] * mixed[b];
+                        hess[(j * nd + a, o + b)] += v;
+                        hess[(o + b, j * nd + a)] += v;
+                    }
+                }
+            }
+        }
+        for (e, (_, f)) in fl.iter().enumerate() {
+            let ms = f.moment_scale();
+            let o = e * nd;
+            let curv = &kins[e].hess_x * gg[3 * e] + &kins[e].hess_y * gg[3 * e + 1];
+            let mut block = hess.view_mut((o, o), (nd, nd));
+            block += curv;
+            for i in 0..nd {
+                let k = d.stiffness(i) * ms;
+                grad[o + i] += k * q[o + i];
+                hess[(o + i, o + i)] += k;
+            }
+        }
+        (Evaluation { value, grad, hess }, p, jq)
+    }
+
     /// The weight of every massive flexure as a function of the tip poses g (through its start
     /// frame, a jet with the centroid held) and of its own coordinates: V_w = −W g·(S_xy +
     /// L R(θ_S) ĉ(q)), W = λ μ L, with ∂V_w/∂q_e, ∂²V_w/∂q_e², ∂²V_w/∂g∂q_e.
@@ -227,10 +370,10 @@ impl Chain {
         // that Newton and the continuation stop at once.
         let eps: Vec<f64> = match &self.tendon {
             Some(t) if t.tension > 0.0 => {
-                let (rest, _, _) = self.discretised_frames(d, &vec![0.0; n]);
-                self.route_gaps(&rest)
+                let rest = self.placement(&self.reduce(d, &vec![0.0; n]).0);
+                rest.route_vectors(self)
                     .iter()
-                    .map(|g| CLOSED_FRACTION * g)
+                    .map(|g| CLOSED_FRACTION * g[0].hypot(g[1]))
                     .collect()
             }
             _ => Vec::new(),
@@ -245,10 +388,14 @@ impl Chain {
             if closing.borrow().is_some() {
                 return nan();
             }
-            let (ev, frames, _) = self.discretised_potential(d, lambda, q.as_slice());
+            let (ev, placed, _) = self.evaluate(d, lambda, q.as_slice(), &[]);
             if lambda > 0.0 && !eps.is_empty() {
-                let gaps = self.route_gaps(&frames);
-                if let Some(k) = gaps.iter().zip(&eps).position(|(g, e)| g < e) {
+                let gaps = placed.route_vectors(self);
+                if let Some(k) = gaps
+                    .iter()
+                    .zip(&eps)
+                    .position(|(g, e)| g[0].hypot(g[1]) < *e)
+                {
                     *closing.borrow_mut() = Some(Closing {
                         segment: k,
                         lambda,
@@ -261,20 +408,26 @@ impl Chain {
         };
         let stop = || closing.borrow().is_some();
         let side = |_lambda: f64, q: &DVector<f64>, v: &DVector<f64>| {
-            let (frames, jq, _) = self.discretised_frames(d, q.as_slice());
+            let (poses, jq, _) = self.reduce(d, q.as_slice());
+            let placed = self.placement(&poses);
             let dg = &jq * v;
+            let along = |r: &[f64]| r.iter().zip(dg.iter()).map(|(a, b)| a * b).sum::<f64>();
             let mut score = 0.0;
             for l in &self.loads {
-                let (px, py) = self.point(&frames, &l.point, ng);
-                score += l.force[0] * px.g().dot(&dg) + l.force[1] * py.g().dot(&dg);
+                let [px, py] = placed.point_jacobian(l.point.segment, placed.point(&l.point));
+                score += l.force[0] * along(&px) + l.force[1] * along(&py);
             }
             if score != 0.0 {
                 return score;
             }
-            match frames.last() {
-                Some(t) if t.y.g().dot(&dg) != 0.0 => t.y.g().dot(&dg),
-                Some(t) => t.x.g().dot(&dg),
-                None => 1.0,
+            let Some(t) = placed.ends.last() else {
+                return 1.0;
+            };
+            let [tx, ty] = placed.point_jacobian(self.links.len() as i64 - 1, [t.x, t.y]);
+            if along(&ty) != 0.0 {
+                along(&ty)
+            } else {
+                along(&tx)
             }
         };
         let gauge = |q: &DVector<f64>| {
@@ -334,8 +487,7 @@ impl Chain {
                     // A segment shorter than its eps whose eyelets do not touch yet (within a
                     // hair of closing): the open equilibrium, by descent from there.
                     // Short (a hair from its solution) and refused if the eyelets crossed.
-                    let plain =
-                        |q: &DVector<f64>| self.discretised_potential(d, 1.0, q.as_slice()).0;
+                    let plain = |q: &DVector<f64>| self.evaluate(d, 1.0, q.as_slice(), &[]).0;
                     let opts = Options {
                         gtol: 1e-12 * (1.0 + self.load_size()),
                         max_iter: 4 * HOLD_ITERATIONS,
@@ -346,8 +498,9 @@ impl Chain {
                     let open = minimize(&plain, q0, &|_, _| 1.0, &opts);
                     iterations += open.iterations;
                     let kept = |q: &[f64]| {
-                        let g = self.route_vectors(&self.discretised_frames(d, q).0)[k];
-                        let g0 = self.route_vectors(&self.discretised_frames(d, &c.q).0)[k];
+                        let at =
+                            |q: &[f64]| self.placement(&self.reduce(d, q).0).route_vectors(self);
+                        let (g, g0) = (at(q)[k], at(&c.q)[k]);
                         g[0] * g0[0] + g[1] * g0[1] > 0.0
                     };
                     if open.converged && open.stable && c.lambda >= 1.0 && kept(open.q.as_slice()) {
@@ -365,11 +518,11 @@ impl Chain {
             }
         }
         let q = out.q.as_slice();
-        let (ev, frames, jq) = self.lagrangian(d, 1.0, q, &closed);
+        let (ev, placed, jq) = self.evaluate(d, 1.0, q, &closed);
         // With a segment held closed the stiffness is the constrained one: the bordered
         // system [K Jcᵀ; Jc 0] (the eyelets stay together under a small probe load).
         let segs: Vec<usize> = closed.iter().map(|c| c.0).collect();
-        let jc = self.gaps(&frames, &jq, &segs, ng).1;
+        let jc = self.gaps(&placed, &jq, &segs).1;
         let lu = bordered(&ev.hess, &jc).lu();
         let compliance = |rows: &[&[f64]]| -> DMatrix<f64> {
             let jg = DMatrix::from_fn(rows.len(), ng, |r, c| rows[r][c]);
@@ -381,9 +534,10 @@ impl Chain {
                 None => DMatrix::from_element(rows.len(), rows.len(), f64::NAN),
             }
         };
+        let frames = placed.value_frames();
         let (starts, shapes) =
             self.segment_shapes(&frames, |e, _| d.shape(&q[e * nd..(e + 1) * nd]));
-        let (probes, ct) = self.compliances(&frames, ng, &compliance);
+        let (probes, ct) = self.placed_compliances(&placed, &compliance);
         let energy = fl
             .iter()
             .enumerate()
@@ -395,7 +549,7 @@ impl Chain {
             message,
             iterations,
             starts,
-            ends: frames.iter().map(value).collect(),
+            ends: placed.ends.clone(),
             shapes,
             energy,
             base_moment: fl
@@ -410,24 +564,59 @@ impl Chain {
     }
 
     /// The gaps c_k = p_{k+1} − p_k (world) of the route segments `segs`, stacked, at the
-    /// frames, and their Jacobian ∂c/∂q (2m × N), from the gaps' jets in g and J = ∂g/∂q.
+    /// placement, and their Jacobian ∂c/∂q (2m × N), from the route points' rigid-body
+    /// derivatives in g and J = ∂g/∂q.
     fn gaps(
         &self,
-        frames: &[PoseJet],
+        placed: &Placement,
         jq: &DMatrix<f64>,
         segs: &[usize],
-        ng: usize,
     ) -> (DVector<f64>, DMatrix<f64>) {
+        let ng = placed.ng();
         let mut c = DVector::zeros(2 * segs.len());
         let mut jg = DMatrix::zeros(2 * segs.len(), ng);
+        let Some(t) = &self.tendon else {
+            return (c, jg * jq);
+        };
+        let at = |r: &super::PointRef| {
+            let w = placed.point(r);
+            (w, placed.point_jacobian(r.segment, w))
+        };
         for (i, k) in segs.iter().enumerate() {
-            let (cx, cy) = self.route_gap(frames, *k, ng);
-            c[2 * i] = cx.v;
-            c[2 * i + 1] = cy.v;
-            jg.row_mut(2 * i).copy_from(&cx.g().transpose());
-            jg.row_mut(2 * i + 1).copy_from(&cy.g().transpose());
+            let ((a, [ax, ay]), (b, [bx, by])) = (at(&t.route[*k]), at(&t.route[k + 1]));
+            c[2 * i] = b[0] - a[0];
+            c[2 * i + 1] = b[1] - a[1];
+            for col in 0..ng {
+                jg[(2 * i, col)] = bx[col] - ax[col];
+                jg[(2 * i + 1, col)] = by[col] - ay[col];
+            }
         }
         (c, jg * jq)
+    }
+
+    /// Every probe's position and 2×2 compliance, and the 3×3 compliance of the last
+    /// segment's end frame, from `compliance` (rows of ∂(point)/∂g → J K⁻¹ Jᵀ): the same as
+    /// the jets' `compliances`, from the placement's rigid-body derivatives.
+    fn placed_compliances(
+        &self,
+        placed: &Placement,
+        compliance: &dyn Fn(&[&[f64]]) -> DMatrix<f64>,
+    ) -> (Vec<ProbeCompliance>, DMatrix<f64>) {
+        let probes = self
+            .probes
+            .iter()
+            .map(|p| {
+                let w = placed.point(p);
+                let [px, py] = placed.point_jacobian(p.segment, w);
+                let c = compliance(&[&px, &py]);
+                (w, Matrix2::new(c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]))
+            })
+            .collect();
+        let last = self.links.len() as i64 - 1;
+        let tip = placed.frame(last);
+        let [tx, ty] = placed.point_jacobian(last, [tip.x, tip.y]);
+        let ta = placed.angle_jacobian(last);
+        (probes, compliance(&[&tx, &ty, &ta]))
     }
 
     /// The least-squares forces on ∇V_open + Jcᵀ F = 0 for the segments `segs` at (λ, q).
@@ -438,10 +627,9 @@ impl Chain {
         q: &[f64],
         segs: &[usize],
     ) -> Option<Vec<[f64; 2]>> {
-        let ng = 3 * self.flexures().len();
         let open: Vec<(usize, [f64; 2])> = segs.iter().map(|k| (*k, [0.0; 2])).collect();
-        let (ev, frames, jq) = self.lagrangian(d, lambda, q, &open);
-        let jc = self.gaps(&frames, &jq, segs, ng).1;
+        let (ev, placed, jq) = self.evaluate(d, lambda, q, &open);
+        let jc = self.gaps(&placed, &jq, segs).1;
         let f = (&jc * jc.transpose()).lu().solve(&(-(&jc * &ev.grad)))?;
         Some((0..segs.len()).map(|i| [f[2 * i], f[2 * i + 1]]).collect())
     }
@@ -460,7 +648,6 @@ impl Chain {
         eps: &[f64],
     ) -> Result<Held, String> {
         let t = self.tendon.as_ref().map_or(0.0, |t| t.tension);
-        let ng = 3 * self.flexures().len();
         let gtol = 1e-12 * (1.0 + self.load_size());
         let ctol = 1e-12 * (1.0 + eps.iter().fold(0.0, |a: f64, e| a.max(*e)) / CLOSED_FRACTION);
         let degenerate = "the contact is degenerate (the eyelets cannot be held together)";
@@ -539,8 +726,8 @@ impl Chain {
         }
         let closed: Vec<(usize, [f64; 2])> =
             segs.iter().copied().zip(x.1.iter().copied()).collect();
-        let (ev, frames, jq) = self.lagrangian(d, 1.0, &x.0, &closed);
-        let jc = self.gaps(&frames, &jq, &segs, ng).1;
+        let (ev, placed, jq) = self.evaluate(d, 1.0, &x.0, &closed);
+        let jc = self.gaps(&placed, &jq, &segs).1;
         Ok(Held {
             q: x.0,
             stable: reduced_positive_definite(&ev.hess, &jc),
@@ -563,17 +750,16 @@ impl Chain {
         eps: &[f64],
         iterations: &mut usize,
     ) -> Hold {
-        let ng = 3 * self.flexures().len();
         let (mut q, mut f) = x.clone();
         let (n, m) = (q.len(), 2 * segs.len());
         let mut before: Option<Vec<[f64; 2]>> = None;
         for _ in 0..HOLD_ITERATIONS {
             let closed: Vec<(usize, [f64; 2])> =
                 segs.iter().copied().zip(f.iter().copied()).collect();
-            let (ev, frames, jq) = self.lagrangian(d, lambda, &q, &closed);
+            let (ev, placed, jq) = self.evaluate(d, lambda, &q, &closed);
             // An open segment closes when it gets shorter than its eps or when its eyelets
             // pass through each other between two Newton iterates (the gap reverses).
-            let vecs = self.route_vectors(&frames);
+            let vecs = placed.route_vectors(self);
             let crossed = |j: usize| {
                 before
                     .as_ref()
@@ -585,7 +771,7 @@ impl Chain {
                 return Hold::Closes(j, q);
             }
             before = Some(vecs);
-            let (c, jc) = self.gaps(&frames, &jq, segs, ng);
+            let (c, jc) = self.gaps(&placed, &jq, segs);
             if !ev.grad.iter().chain(c.iter()).all(|v| v.is_finite()) {
                 return Hold::Failed;
             }
@@ -617,6 +803,12 @@ impl Chain {
             .flat_map(|e| d.kinematics(&q[e * nd..(e + 1) * nd]).tip)
             .collect()
     }
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Tests: evaluate through the jets (`lagrangian`) instead, to compare whole solves.
+    static JETS: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
 /// A tendon route segment is taken as closed when its length falls below this fraction of
@@ -687,7 +879,7 @@ fn reduced_positive_definite(h: &DMatrix<f64>, j: &DMatrix<f64>) -> bool {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{Chain, ChainLoad, Link, PointRef, Weight};
+    use super::super::{Chain, ChainLoad, Link, PointRef, Tendon, Weight};
     use crate::flexure::Flexure;
     use crate::math::pose::Pose;
     use crate::models::fem::ManyElement;
@@ -753,6 +945,242 @@ mod tests {
                         ev.hess[(i, j)]
                     );
                 }
+            }
+        }
+    }
+
+    /// A chain with bent rigid links between and after flexures, loads on a flexure, on rigid
+    /// links and on the base, a tendon routed over the base, flexures and rigid links, and
+    /// the flexures' weight.
+    fn busy_chain(tendon: bool, weight: bool) -> Chain {
+        let fl = |l, ei| Link::Flexure(Flexure::new(l, ei).unwrap());
+        let pt = |segment, at| PointRef { segment, at };
+        let load = |segment, at, force, moment| ChainLoad {
+            point: pt(segment, at),
+            force,
+            moment,
+        };
+        Chain {
+            base: Pose::new(0.3, -0.2, 0.4),
+            links: vec![
+                fl(1.0, 1.0),
+                Link::Rigid {
+                    length: 0.7,
+                    angle: 0.5,
+                },
+                fl(0.6, 2.0),
+                fl(1.3, 0.5),
+                Link::Rigid {
+                    length: 2.0,
+                    angle: -0.8,
+                },
+            ],
+            loads: vec![
+                load(4, [0.2, -0.3], [1.5, -2.0], 0.7),
+                load(2, [0.0, 0.1], [-0.4, 0.9], -0.2),
+                load(1, [-0.3, 0.2], [0.3, 0.0], 0.1),
+                load(-1, [1.0, 0.0], [5.0, 5.0], 1.0),
+            ],
+            tendon: tendon.then(|| Tendon {
+                tension: 1.7,
+                route: vec![
+                    pt(-1, [0.0, 0.3]),
+                    pt(0, [0.0, 0.2]),
+                    pt(1, [-0.2, 0.25]),
+                    pt(1, [0.0, 0.2]),
+                    pt(3, [0.1, -0.2]),
+                    pt(4, [0.0, 0.0]),
+                ],
+            }),
+            probes: vec![pt(2, [0.1, 0.1]), pt(-1, [0.0, 1.0]), pt(4, [0.3, 0.0])],
+            weight: weight.then(|| Weight {
+                gravity: [0.6, -1.7],
+                mass_per_length: vec![0.9, 0.0, 1.4, 0.0, 0.0],
+            }),
+        }
+    }
+
+    /// The rigid-body derivatives (`evaluate`) equal the jets (`lagrangian`): value, gradient
+    /// and Hessian in q to 1e-10, for dead loads alone, with a tendon, with the weight, and
+    /// with tendon route segments held closed by constraint forces; and the tip-pose
+    /// potential (`load_potential_values`) equals `load_potential`'s jets.
+    #[test]
+    fn rigid_body_derivatives_equal_the_jets() {
+        let scm = SmoothCurvature::new(3).unwrap();
+        let fem = ManyElement::new(4).unwrap();
+        let closed = [(1, [0.3, -0.4]), (3, [-0.2, 0.5])];
+        for (tendon, weight, with_closed) in [
+            (false, false, false),
+            (true, false, false),
+            (false, true, false),
+            (true, true, false),
+            (true, true, true),
+        ] {
+            let chain = busy_chain(tendon, weight);
+            let shut: &[(usize, [f64; 2])] = if with_closed { &closed } else { &[] };
+            for d in [&scm as &dyn Discretisation, &fem] {
+                let n = 3 * d.dofs();
+                let q: Vec<f64> = (0..n).map(|i| 0.3 - 0.13 * i as f64).collect();
+                let (want, frames, _) = chain.lagrangian(d, 0.8, &q, shut);
+                let (got, placed, _) = chain.evaluate(d, 0.8, &q, shut);
+                let scale = 1.0 + want.hess.amax();
+                let what = format!(
+                    "{} tendon {tendon} weight {weight} closed {with_closed}",
+                    d.name()
+                );
+                assert!(
+                    (got.value - want.value).abs() < 1e-10 * scale,
+                    "{what}: value"
+                );
+                assert!(
+                    (&got.grad - &want.grad).amax() < 1e-10 * scale,
+                    "{what}: gradient"
+                );
+                assert!(
+                    (&got.hess - &want.hess).amax() < 1e-10 * scale,
+                    "{what}: Hessian"
+                );
+                for (a, b) in placed.ends.iter().zip(&frames) {
+                    assert!(
+                        (a.x - b.x.v).abs() + (a.y - b.y.v).abs() + (a.angle - b.angle.v).abs()
+                            < 1e-12
+                    );
+                }
+                // the route points, gaps and probe rows
+                let ng = placed.ng();
+                for p in chain
+                    .probes
+                    .iter()
+                    .chain(chain.tendon.iter().flat_map(|t| &t.route))
+                {
+                    let (px, py) = chain.point(&frames, p, ng);
+                    let w = placed.point(p);
+                    let [rx, ry] = placed.point_jacobian(p.segment, w);
+                    assert!(
+                        (w[0] - px.v).abs() + (w[1] - py.v).abs() < 1e-12,
+                        "{what}: point"
+                    );
+                    for c in 0..ng {
+                        assert!(
+                            (rx[c] - px.grad()[c]).abs() + (ry[c] - py.grad()[c]).abs() < 1e-12,
+                            "{what}: point rows"
+                        );
+                    }
+                }
+            }
+            if !weight {
+                let gs: Vec<[f64; 3]> = (0..3)
+                    .map(|e| {
+                        [
+                            0.9 - 0.1 * e as f64,
+                            0.2 * e as f64 - 0.15,
+                            0.3 - 0.4 * e as f64,
+                        ]
+                    })
+                    .collect();
+                let ng = 9;
+                let locals: Vec<_> = gs
+                    .iter()
+                    .enumerate()
+                    .map(|(e, g)| super::identity_jet(*g, 3 * e, ng))
+                    .collect();
+                let phi = chain.load_potential(&chain.frames(&locals, ng), 0.7, ng);
+                let (v, g, h) = chain.load_potential_values(&gs, 0.7);
+                assert!((v - phi.v).abs() < 1e-12);
+                assert!((&g - phi.g()).amax() < 1e-12);
+                assert!((&h - phi.h()).amax() < 1e-12);
+            }
+        }
+    }
+
+    /// Solves through the rigid-body derivatives give the jets' solves: the same
+    /// equilibria (1e-10), iterations, stability, messages and compliances — the busy chain
+    /// with and without its tendon and weight, cold and warm, SCM-3 and FEM-4.
+    #[test]
+    fn solves_agree_with_the_jets() {
+        let scm = SmoothCurvature::new(3).unwrap();
+        let fem = ManyElement::new(4).unwrap();
+        let pt = |segment, at| PointRef { segment, at };
+        let f = Link::Flexure(Flexure::new(1.0, 1.0).unwrap());
+        let pad = |segment, u| ChainLoad {
+            point: pt(segment, [u, 0.3]),
+            force: [0.0, -0.05],
+            moment: 0.0,
+        };
+        // the page's finger preset, closing at T = 10 (both joints held shut) and T = 4
+        let finger = |t: f64| Chain {
+            base: Pose::new(0.0, 0.0, 0.0),
+            links: vec![
+                f,
+                Link::Rigid {
+                    length: 3.0,
+                    angle: 0.0,
+                },
+                f,
+                Link::Rigid {
+                    length: 2.5,
+                    angle: 0.0,
+                },
+            ],
+            loads: vec![pad(1, -1.5), pad(3, -1.25)],
+            tendon: Some(Tendon {
+                tension: t,
+                route: vec![
+                    pt(-1, [-0.2, 0.3]),
+                    pt(1, [-2.9, 0.3]),
+                    pt(1, [-0.1, 0.3]),
+                    pt(3, [-2.4, 0.3]),
+                ],
+            }),
+            probes: vec![pt(1, [-1.5, 0.3]), pt(3, [-1.25, 0.3])],
+            weight: None,
+        };
+        let cases = [(false, false), (true, false), (false, true), (true, true)].map(|(t, w)| {
+            (
+                format!("tendon {t} weight {w}"),
+                busy_chain(t, w).scaled(0.3),
+            )
+        });
+        let fingers = [4.0, 10.0].map(|t| (format!("finger at {t}"), finger(t)));
+        for (name, chain) in cases.iter().chain(&fingers) {
+            for d in [&scm as &dyn Discretisation, &fem] {
+                let solve = |jets: bool, warm: Option<&[f64]>| {
+                    super::JETS.with(|j| j.set(jets));
+                    let s = chain.solve_discretised(d, warm);
+                    super::JETS.with(|j| j.set(false));
+                    s
+                };
+                let (a, b) = (solve(true, None), solve(false, None));
+                let what = format!("{} {name}", d.name());
+                let same = |a: &super::ChainSolution, b: &super::ChainSolution| {
+                    assert_eq!(
+                        (a.converged, a.stable, a.iterations, &a.message),
+                        (b.converged, b.stable, b.iterations, &b.message),
+                        "{what}"
+                    );
+                    let dq = a.state.iter().zip(&b.state).map(|(x, y)| (x - y).abs());
+                    assert!(dq.fold(0.0, f64::max) < 1e-10, "{what}: state");
+                    assert!(
+                        (a.tip_compliance - b.tip_compliance).amax()
+                            < 1e-8 * (1.0 + a.tip_compliance.amax()),
+                        "{what}: tip compliance"
+                    );
+                    for (p, r) in a.probes.iter().zip(&b.probes) {
+                        assert!(
+                            (p.1 - r.1).amax() < 1e-8 * (1.0 + p.1.amax()),
+                            "{what}: probe"
+                        );
+                    }
+                };
+                same(&a, &b);
+                let moved = chain.scaled(1.1);
+                let warm = |jets: bool| {
+                    super::JETS.with(|j| j.set(jets));
+                    let s = moved.solve_discretised(d, Some(&a.state));
+                    super::JETS.with(|j| j.set(false));
+                    s
+                };
+                same(&warm(true), &warm(false));
             }
         }
     }
