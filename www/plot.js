@@ -160,7 +160,7 @@ function markerPath(shape, x, y, r) {
   }
 }
 
-function render(container, spec, width) {
+function render(container, spec, width, id) {
   const log = spec.yScale === 'log';
   const series = (spec.series ?? []).filter(Boolean);
   const points = (spec.points ?? []).filter(Boolean);
@@ -213,7 +213,6 @@ function render(container, spec, width) {
     ? (v) => top + ph - ((Math.log10(v) - ly0) / (ly1 - ly0)) * ph
     : (v) => top + ph - ((v - yd[0]) / (yd[1] - yd[0])) * ph;
 
-  const id = `flp${++uid}`;
   const svg = el('svg', {
     viewBox: `0 0 ${width} ${height}`,
     width,
@@ -431,8 +430,35 @@ function movePoints(drawn, prev, points) {
 }
 
 /**
+ * Make the live tree `a` look like the fresh tree `b` (same tag) in place: attributes and text
+ * written only where they differ, children patched by position, replaced where the tag differs,
+ * extra ones removed. A redraw of a plot whose axes did not change then rewrites its curves'
+ * paths, not every element (a rebuilt SVG is styled, laid out and painted from scratch).
+ * `map` gets each patched fresh element -> its live one.
+ * @param {Element} a @param {Element} b @param {Map<Element, Element>} map
+ */
+function patch(a, b, map) {
+  map.set(b, a);
+  for (const { name, value } of b.attributes) if (a.getAttribute(name) !== value) a.setAttribute(name, value);
+  for (const { name } of [...a.attributes]) if (!b.hasAttribute(name)) a.removeAttribute(name);
+  const bs = [...b.childNodes];
+  for (let i = 0; i < bs.length; i++) {
+    const x = a.childNodes[i];
+    const y = bs[i];
+    if (!x) a.appendChild(y);
+    else if (x.nodeType === 3 && y.nodeType === 3) {
+      if (x.nodeValue !== y.nodeValue) x.nodeValue = y.nodeValue;
+    } else if (x.nodeType === 1 && y.nodeType === 1 && /** @type {Element} */ (x).namespaceURI === /** @type {Element} */ (y).namespaceURI && /** @type {Element} */ (x).tagName === /** @type {Element} */ (y).tagName) {
+      patch(/** @type {Element} */ (x), /** @type {Element} */ (y), map);
+    } else a.replaceChild(y, x);
+  }
+  while (a.childNodes.length > bs.length) a.lastChild?.remove();
+}
+
+/**
  * Draw a line plot into `container` (an element; its content is replaced) and keep it sized
- * to the container's width. Returns { update(spec), destroy(), element, scale }.
+ * to the container's width. Returns { update(spec), destroy(), element, scale }. A redraw
+ * patches the drawn SVG (and legend) in place.
  */
 export function linePlot(container, spec) {
   injectStyle();
@@ -444,14 +470,25 @@ export function linePlot(container, spec) {
   let knownWidth = 0; // from the ResizeObserver: a redraw need not read (and force) the layout
   let drawn = null;
   const handle = { element: root, scale: null };
+  const id = `flp${++uid}`; // (the clip path's id: the same at every redraw)
 
   function draw() {
     const w = knownWidth || Math.round(root.clientWidth || container.clientWidth || 480);
     lastWidth = w;
-    drawn = render(root, current, Math.max(200, w));
-    const { svg, legend, scale } = drawn;
+    const next = render(root, current, Math.max(200, w), id);
+    const { svg, legend, scale } = next;
     handle.scale = scale;
-    root.replaceChildren(svg, ...(legend ? [legend] : []));
+    const [liveSvg, liveLegend] = [root.children[0], root.children[1]];
+    if (drawn && liveSvg === drawn.svg && (liveLegend ?? null) === (drawn.legend ?? null) && !!legend === !!drawn.legend) {
+      const map = new Map();
+      patch(liveSvg, svg, map);
+      if (legend && liveLegend) patch(liveLegend, legend, map);
+      const live = (/** @type {any} */ e) => (e ? map.get(e) ?? e : null);
+      drawn = { ...next, svg: liveSvg, legend: liveLegend ?? null, pointEls: next.pointEls.map((pe) => pe && { m: live(pe.m), t: live(pe.t) }) };
+    } else {
+      drawn = next;
+      root.replaceChildren(svg, ...(legend ? [legend] : []));
+    }
     if (current.testId) root.dataset.testid = current.testId;
   }
   draw();
