@@ -82,7 +82,9 @@ async function main() {
     scheduleHash();
     announce(`${t === 'auto' ? `system theme (${effectiveTheme(t)})` : `${t} theme`}`);
   });
-  observeVisibility(['results', 'editor', 'plots']);
+  // (the plots: their graphics, not the section, whose title line may show alone at the bottom
+  // of the first screen; nothing of them is seen then, they wait for the end of a drag)
+  observeVisibility({ results: $('results'), editor: $('editor'), plots: document.querySelector('#plots .sweep-plots') ?? $('plots') });
   if (!PLOTS_ON) $('plots').hidden = true;
   updateUnitLabels();
   syncEllipseSlider();

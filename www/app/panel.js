@@ -38,26 +38,31 @@ export function wireSliding(sl) {
  * drag pauses.
  */
 export const panel = { timer: 0, last: -1e9, pending: false, partial: false, offscreen: false, pauseTimer: 0 };
-export const onScreen = new Map(); // element id -> intersects the viewport (IntersectionObserver)
+export const onScreen = new Map(); // part ('results' | 'editor' | 'plots') -> intersects the viewport
 export const visibleNow = (id) => onScreen.get(id) !== false;
 
-/** @param {string[]} ids */
-export function observeVisibility(ids) {
+/**
+ * Watch which parts are on screen (IntersectionObserver).
+ * @param {Record<string, Element | null>} parts part name -> the element that shows it
+ */
+export function observeVisibility(parts) {
   if (typeof IntersectionObserver !== 'function') return;
+  const names = new Map(Object.entries(parts).filter(([, e]) => e).map(([k, e]) => [e, k]));
   const io = new IntersectionObserver((entries) => {
     for (const e of entries) {
-      const was = visibleNow(e.target.id);
-      onScreen.set(e.target.id, e.isIntersecting);
+      const id = names.get(e.target) ?? e.target.id;
+      const was = visibleNow(id);
+      onScreen.set(id, e.isIntersecting);
       // scrolled into view mid-drag: bring it up to date
       if (e.isIntersecting && !was && interacting()) {
-        if (e.target.id === 'plots') {
+        if (id === 'plots') {
           if (sweep.deferred) requestSweep();
           renderPlots();
         } else panelUpdate();
       }
     }
   });
-  for (const id of ids) if ($(id)) io.observe($(id));
+  for (const e of names.keys()) io.observe(e);
 }
 
 /** After a solve result: the panel now, or (dragging) throttled. Returns what was rendered. */
