@@ -256,9 +256,14 @@ fn chain_profiles_and_tendon() {
                 p0.moment[0],
                 r.base_moment
             );
-            // The second flexure's base moment: its own EI κ₀, the first entry of its shooting
-            // parameters (κ₀, fx, fy) in the warm-start state.
-            let k0 = r.state.q[3];
+            // The second flexure's base moment: its own EI κ₀ from the warm-start state, in
+            // wrench parameters (fx, fy, m) per flexure then each flexure's nodes (κ₀ alone
+            // by simple shooting), or in shooting parameters (κ₀, fx, fy) per flexure.
+            let k0 = match r.state.q.len() {
+                8 => r.state.q[7],
+                6 => r.state.q[3],
+                n => panic!("exact chain state of {n} values"),
+            };
             assert!(
                 (p2.moment[0] - k0 * EI / L).abs() < 1e-7 * p2.moment[0].abs(),
                 "{} vs {}",

@@ -16,6 +16,8 @@ mod chain_modes;
 mod closed_form_vs_integrated;
 #[path = "determinism.rs"]
 mod determinism;
+#[path = "exact_chain_loads.rs"]
+mod exact_chain_loads;
 #[path = "graph.rs"]
 mod graph;
 #[path = "linkage.rs"]

@@ -7,28 +7,27 @@ use nalgebra::{DMatrix, DVector, Matrix3};
 
 use super::kinematics::{identity_jet, linearise};
 use super::path::{ExactChain, EXACT_CHAIN_BUDGET, WRENCH_CHAIN_BUDGET};
-use super::wrench::{linearise_wrench, wrench_flexure};
+use super::wrench::{linearise_wrench, shape_single, wrench_flexure};
 use super::{Chain, ChainSolution};
-use crate::math::jet::{Jet, PoseJet};
+use crate::math::jet::PoseJet;
 use crate::math::newton;
-use crate::models::elastica::{shoot, Shot};
+use crate::models::elastica::{kappa0_for_tip_moment, shoot, Shot};
 use crate::models::follow;
 use crate::models::generalised::{Discretisation, SNAP_THROUGH};
 use crate::models::scm::SmoothCurvature;
 
-/// The linearised exact chain at parameters p: per flexure (κ₀, fx, fy) in shooting mode,
-/// the tip wrench (fx, fy, m) in wrench mode ([`Chain::node_counts`]).
+/// The linearised exact chain at parameters p: per flexure its tip wrench (fx, fy, m),
+/// non-dimensional, in its base frame ([`Chain::node_counts`]).
 #[derive(Clone)]
 pub(super) struct ExactEval {
     pub(super) shots: Vec<Shot>,
-    /// Wrench mode: each flexure's multiple-shooting nodes (empty in shooting mode).
+    /// Each flexure's nodes: κ₀ (simple shooting) or the multiple-shooting unknowns.
     pub(super) nodes: Vec<Vec<f64>>,
-    /// Each flexure is stable as a cantilever under its own tip wrench.
-    pub(super) cantilever_stable: Vec<bool>,
+    /// Each flexure has no conjugate point with its tip pose held.
+    pub(super) conjugate_free: Vec<bool>,
     /// Each flexure's base curvature (non-dimensional).
     pub(super) base_kappa: Vec<f64>,
-    /// Work this evaluation took: shots (shooting mode) or multiple-shooting segment
-    /// integrations (wrench mode).
+    /// Work this evaluation took: shots and multiple-shooting segment integrations.
     pub(super) work: usize,
     /// ∂g_e/∂p_e (user units per non-dimensional p).
     pub(super) jp: Vec<Matrix3<f64>>,
@@ -40,17 +39,29 @@ pub(super) struct ExactEval {
     pub(super) r_nd: DVector<f64>,
     /// ∂R/∂p.
     pub(super) drdp: DMatrix<f64>,
+    /// The segments' end-frame jets (filled for the solution only where the potential is
+    /// evaluated without jets, [`Chain::dead_load_potential`]).
     pub(super) frames: Vec<PoseJet>,
-    pub(super) phi: Jet,
+    /// ∇²Φ in the flexures' tip poses.
+    pub(super) hess: DMatrix<f64>,
+    /// Every flexure's tip pose in its base frame (user units).
+    pub(super) gs: Vec<[f64; 3]>,
 }
 
 /// Largest distance (in [`follow::gauge_distance`]) between a discretised seed's flexure
 /// tips and the exact equilibrium Newton reaches from it, for the two to count as one branch.
 pub(super) const SEED_GAUGE: f64 = 0.05;
 
+/// Entries of the chain's n × n Newton matrix (n = 3 × flexures) per work unit charged to
+/// the budget for one evaluation of the chain (about a shot's time per 64 entries).
+const EVAL_WORK_PER_UNIT: usize = 64;
+
 impl Chain {
-    /// Evaluate at parameters p; `nodes` (wrench mode) warm-start each flexure's multiple
-    /// shooting, empty in shooting mode.
+    /// Evaluate at tip wrenches p (non-dimensional, per flexure (fx, fy, m) in its base
+    /// frame), each flexure solved under its wrench from its `nodes` ([`wrench_flexure`]);
+    /// with no nodes, at shooting parameters p = (κ₀, fx, fy) per flexure (one shot each; the
+    /// fallback for a flexure past its cantilever limit, where its tip wrench does not fix
+    /// its shape, [`Chain::exact_from_seed`]).
     fn exact_eval(&self, p: &[f64], lambda: f64, nodes: &[Vec<f64>]) -> Option<ExactEval> {
         let fl = self.flexures();
         let n = 3 * fl.len();
@@ -59,28 +70,28 @@ impl Chain {
         let mut dwdp = Vec::with_capacity(fl.len());
         let mut locals = Vec::with_capacity(fl.len());
         let mut new_nodes = Vec::with_capacity(nodes.len());
-        let mut cantilever_stable = Vec::with_capacity(fl.len());
+        let mut conjugate_free = Vec::with_capacity(fl.len());
         let mut base_kappa = Vec::with_capacity(fl.len());
         let mut work = 0;
         let mut w = DVector::zeros(n);
+        let mut gs = Vec::with_capacity(fl.len());
         for (e, (_, f)) in fl.iter().enumerate() {
+            let pe = [p[3 * e], p[3 * e + 1], p[3 * e + 2]];
             let (lin, shot) = if nodes.is_empty() {
-                let (k0, a, b) = (p[3 * e], p[3 * e + 1], p[3 * e + 2]);
-                // Record the shape: the last evaluation's shots draw the solution.
-                let shot = shoot(k0, a, b, true).ok()?;
+                let shot = shoot(pe[0], pe[1], pe[2], true).ok()?;
                 work += 1;
-                cantilever_stable.push(shot.conjugate_free && shot.d(1, 0) > 0.0);
-                base_kappa.push(k0);
-                (linearise(f, &shot, a, b), shot)
+                conjugate_free.push(shot.conjugate_free);
+                base_kappa.push(pe[0]);
+                (linearise(f, &shot, pe[1], pe[2]), shot)
             } else {
-                let (z, sys) =
-                    wrench_flexure(&nodes[e], [p[3 * e], p[3 * e + 1], p[3 * e + 2]], &mut work)?;
-                cantilever_stable.push(sys.stable());
+                let (z, sys) = wrench_flexure(nodes.get(e)?, pe, &mut work)?;
+                conjugate_free.push(sys.conjugate_free());
                 base_kappa.push(z[0]);
                 new_nodes.push(z);
-                linearise_wrench(f, &sys, [p[3 * e], p[3 * e + 1], p[3 * e + 2]])?
+                linearise_wrench(f, &sys, pe)?
             };
             let g = lin.g;
+            gs.push(g);
             jp.push(lin.jp);
             dwdp.push(lin.dwdp);
             w[3 * e] = lin.w[0];
@@ -89,9 +100,15 @@ impl Chain {
             locals.push(identity_jet(g, 3 * e, n));
             shots.push(shot);
         }
-        let frames = self.frames(&locals, n);
-        let phi = self.load_potential(&frames, lambda, n);
-        let r = &w + phi.g();
+        let (grad, hess, frames) = match self.dead_load_potential(&gs, lambda) {
+            Some((g, h)) => (g, h, Vec::new()),
+            None => {
+                let frames = self.frames(&locals, n);
+                let phi = self.load_potential(&frames, lambda, n);
+                (phi.g().into_owned(), phi.h().into_owned(), frames)
+            }
+        };
+        let r = &w + &grad;
         let mut blk_dw = DMatrix::zeros(n, n);
         let mut blk_jp = DMatrix::zeros(n, n);
         for e in 0..fl.len() {
@@ -102,7 +119,7 @@ impl Chain {
                 .fixed_view_mut::<3, 3>(3 * e, 3 * e)
                 .copy_from(&jp[e]);
         }
-        let drdp = blk_dw + phi.h() * blk_jp;
+        let drdp = blk_dw + &hess * blk_jp;
         let mut r_nd = r.clone();
         for (e, (_, f)) in fl.iter().enumerate() {
             r_nd[3 * e] /= f.force_scale();
@@ -115,7 +132,7 @@ impl Chain {
         Some(ExactEval {
             shots,
             nodes: new_nodes,
-            cantilever_stable,
+            conjugate_free,
             base_kappa,
             work,
             jp,
@@ -124,20 +141,28 @@ impl Chain {
             r_nd,
             drdp,
             frames,
-            phi,
+            hess,
+            gs,
         })
     }
 
     /// Newton on the wrench balance from p0 (`nodes`: see [`Chain::exact_eval`]):
     /// [`crate::math::newton::solve`] with a strict decrease of the non-dimensional residual,
-    /// at most 40 steps of 12 halvings; `iters` counts the steps and the evaluations' work.
+    /// at most 40 steps of 12 halvings; `iters` counts the steps and the evaluations' work,
+    /// `cost` the chain's own evaluations (frames, potential, linear solve: O(n²) and more
+    /// per evaluation, n = 3 × flexures) in units of [`EVAL_WORK_PER_UNIT`] entries of n², for
+    /// work budgets.
     pub(super) fn exact_newton(
         &self,
         p0: &[f64],
         lambda: f64,
         nodes: &[Vec<f64>],
         iters: &mut usize,
+        cost: &mut usize,
     ) -> Option<(Vec<f64>, ExactEval)> {
+        let n = 3 * p0.len().div_ceil(3);
+        let per_eval = (n * n).div_ceil(EVAL_WORK_PER_UNIT);
+        let mut evals = 1;
         let settings = newton::Settings {
             tol: 1e-11 * (1.0 + self.load_size()),
             max_iter: 40,
@@ -156,19 +181,26 @@ impl Chain {
             |ev: &ExactEval| ev.r_nd.amax(),
             |ev| ev.drdp.clone().lu().solve(&(-&ev.r)),
             |pt, ev| {
+                evals += 1;
                 let et = self.exact_eval(pt, lambda, &ev.nodes)?;
                 work += et.work;
                 Some(et)
             },
         );
         *iters += work + steps;
+        *cost += evals * per_eval;
         out
     }
 
     /// Parameters of every flexure from a discretised equilibrium at load factor `lambda`:
-    /// the tip force transmitted at that configuration, and the base curvature from the model
-    /// (shooting mode) or the transmitted tip moment (wrench mode).
-    fn exact_seed(&self, d: &dyn Discretisation, q: &[f64], lambda: f64) -> Vec<f64> {
+    /// the tip wrench transmitted at that configuration, with the model's base curvature and
+    /// tip angle of every flexure ([`Chain::seed_nodes`]).
+    fn exact_seed(
+        &self,
+        d: &dyn Discretisation,
+        q: &[f64],
+        lambda: f64,
+    ) -> (Vec<f64>, Vec<[f64; 2]>) {
         let fl = self.flexures();
         let nd = d.dofs();
         let n = 3 * fl.len();
@@ -187,51 +219,62 @@ impl Chain {
         let frames = self.frames(&locals, n);
         let phi = self.load_potential(&frames, lambda, n);
         let mut p = vec![0.0; n];
-        let wrench = self.node_counts().is_some();
+        let mut seeds = Vec::with_capacity(fl.len());
         for (e, (_, f)) in fl.iter().enumerate() {
-            let fx = -phi.g()[3 * e] / f.force_scale();
-            let fy = -phi.g()[3 * e + 1] / f.force_scale();
-            if wrench {
-                p[3 * e] = fx;
-                p[3 * e + 1] = fy;
-                p[3 * e + 2] = -phi.g()[3 * e + 2] / f.moment_scale();
-            } else {
-                // The model's base curvature, made consistent with the transmitted tip moment
-                // by Newton on that flexure alone (shooting amplifies a base-curvature error
-                // by up to e^√|F|, too much for the chain's Newton under large loads).
-                let k0 = d.base_moment(&q[e * nd..(e + 1) * nd]);
-                let mu = -phi.g()[3 * e + 2] / f.moment_scale();
-                p[3 * e] =
-                    crate::models::elastica::kappa0_for_tip_moment(k0, fx, fy, mu).unwrap_or(k0);
-                p[3 * e + 1] = fx;
-                p[3 * e + 2] = fy;
-            }
+            p[3 * e] = -phi.g()[3 * e] / f.force_scale();
+            p[3 * e + 1] = -phi.g()[3 * e + 1] / f.force_scale();
+            p[3 * e + 2] = -phi.g()[3 * e + 2] / f.moment_scale();
+            let qe = &q[e * nd..(e + 1) * nd];
+            seeds.push([d.base_moment(qe), d.kinematics(qe).tip[2]]);
         }
-        p
+        (p, seeds)
     }
 
-    /// Stability of an exact equilibrium (see the module docs); `None` when some flexure is
-    /// not stable as a cantilever under its own tip wrench, where this test cannot decide.
+    /// Stability of an exact equilibrium (see the module docs): the condensed stiffness
+    /// K + ∇²Φ ≻ 0 in the flexures' tip poses, K = blockdiag(C_e⁻¹), C_e = ∂g_e/∂w_e each
+    /// flexure's tip compliance. Tested without inverting C_e (singular at a straight
+    /// flexure): with C_e = V Λ Vᵀ, S_e = V |Λ|^½ Vᵀ and Σ_e = V sign(Λ) Vᵀ, K + ∇²Φ =
+    /// S⁻¹(Σ + S ∇²Φ S)S⁻¹, so the test is Σ + S ∇²Φ S ≻ 0. A flexure past its cantilever
+    /// limit (∂m/∂κ₀ < 0 under its dead tip wrench) has a negative eigenvalue in C_e, which
+    /// the rest of the chain (a tendon) may hold; each flexure must be stable with its tip
+    /// pose held (no conjugate point, [`crate::models::elastica::multishoot::System::conjugate_free`]).
+    /// `None` when a flexure has a conjugate point, where this test cannot decide.
     pub(super) fn exact_stable(&self, ev: &ExactEval) -> Option<bool> {
         let nf = ev.shots.len();
         let mut s = DMatrix::zeros(3 * nf, 3 * nf);
+        let mut sigma = DMatrix::zeros(3 * nf, 3 * nf);
         for e in 0..nf {
-            if !ev.cantilever_stable[e] {
+            if !ev.conjugate_free[e] {
                 return None;
             }
             let c = ev.jp[e] * ev.dwdp[e].try_inverse()?;
             let c = (c + c.transpose()) * 0.5;
             let eig = c.symmetric_eigen();
             let scale = eig.eigenvalues.amax();
-            if eig.eigenvalues.min() < -1e-9 * scale {
+            if !scale.is_finite() {
                 return None;
             }
-            let root = eig.eigenvalues.map(|v| v.max(0.0).sqrt());
-            let sq =
-                eig.eigenvectors * Matrix3::from_diagonal(&root) * eig.eigenvectors.transpose();
+            // Eigenvalues within rounding of zero: a stiff direction (inextensible), +.
+            let neg = eig.eigenvalues.map(|v| v < -1e-9 * scale);
+            let root =
+                eig.eigenvalues.zip_map(
+                    &neg,
+                    |v, n| {
+                        if n {
+                            (-v).sqrt()
+                        } else {
+                            v.max(0.0).sqrt()
+                        }
+                    },
+                );
+            let sign = neg.map(|n| if n { -1.0 } else { 1.0 });
+            let v = &eig.eigenvectors;
+            let sq = v * Matrix3::from_diagonal(&root) * v.transpose();
+            let sg = v * Matrix3::from_diagonal(&sign) * v.transpose();
             s.fixed_view_mut::<3, 3>(3 * e, 3 * e).copy_from(&sq);
+            sigma.fixed_view_mut::<3, 3>(3 * e, 3 * e).copy_from(&sg);
         }
-        let m = DMatrix::identity(3 * nf, 3 * nf) + &s * ev.phi.h() * &s;
+        let m = sigma + &s * &ev.hess * &s;
         let m = (&m + m.transpose()) * 0.5;
         Some(m.symmetric_eigen().eigenvalues.min() > 1e-10)
     }
@@ -243,29 +286,31 @@ impl Chain {
         let mut message = None;
         let mut found: Option<(Vec<f64>, ExactEval, Option<bool>)> = None;
         let counts = self.node_counts();
-        let state_len = n + counts
-            .as_ref()
-            .map_or(0, |c| c.iter().map(|m| 2 * m - 1).sum());
+        let state_len = n + counts.iter().map(|m| 2 * m - 1).sum::<usize>();
         let warm = warm.filter(|w| w.iter().all(|v| v.is_finite()));
-        // A warm state: p, then (wrench mode) every flexure's nodes; a state of p alone gets
-        // its nodes from cold solves of the flexures under their wrenches.
+        // A warm state: p, then every flexure's nodes; a state of p alone (or with nodes for
+        // other segment counts) gets its nodes from solves of the flexures under their
+        // wrenches.
         let warm_start = warm.and_then(|w| {
             if w.len() == state_len {
                 let mut nodes = Vec::new();
                 let mut at = n;
-                for &m in counts.iter().flatten() {
+                for &m in &counts {
                     nodes.push(w[at..at + 2 * m - 1].to_vec());
                     at += 2 * m - 1;
                 }
                 Some((w[..n].to_vec(), nodes))
-            } else if w.len() == n {
-                Some((w.to_vec(), self.wrench_nodes(w)?))
+            } else if w.len() == n && counts.iter().all(|&m| m == 1) {
+                // Shooting parameters (κ₀, fx, fy) alone.
+                Some((w.to_vec(), Vec::new()))
+            } else if w.len() >= n {
+                Some((w[..n].to_vec(), self.wrench_nodes(&w[..n], None)?))
             } else {
                 None
             }
         });
         if let Some((w, nodes)) = &warm_start {
-            if let Some((p, ev)) = self.exact_newton(w, 1.0, nodes, &mut iterations) {
+            if let Some((p, ev)) = self.exact_newton(w, 1.0, nodes, &mut iterations, &mut 0) {
                 if self.exact_stable(&ev) == Some(true) {
                     found = Some((p, ev, None));
                 }
@@ -291,7 +336,8 @@ impl Chain {
             let mut path = ExactChain {
                 chain: self,
                 iters: 0,
-                budget: if counts.is_some() {
+                cost: 0,
+                budget: if counts.iter().any(|&m| m > 1) {
                     WRENCH_CHAIN_BUDGET
                 } else {
                     EXACT_CHAIN_BUDGET
@@ -332,7 +378,13 @@ impl Chain {
         }
         let Some((p, ev, seed_stable)) = found else {
             let zero = vec![0.0; n];
-            let ev = self.exact_eval(&zero, 0.0, &self.rest_nodes());
+            let ev = self
+                .exact_eval(&zero, 0.0, &self.rest_nodes())
+                .map(|mut ev| {
+                    Self::add_shapes(&zero, &mut ev);
+                    self.add_frames(&mut ev);
+                    ev
+                });
             return self.exact_solution(&zero, ev, false, false, message, iterations);
         };
         let stable = match self.exact_stable(&ev) {
@@ -348,14 +400,124 @@ impl Chain {
         if !stable && message.is_none() {
             message = Some("the equilibrium found is unstable".into());
         }
-        if let Some(w) = warm.filter(|w| w.len() == n && seed_stable.is_some()) {
+        let found_len = n + ev.nodes.iter().map(Vec::len).sum::<usize>();
+        if let Some(w) = warm.filter(|w| w.len() == found_len && seed_stable.is_some()) {
             // Solved afresh although a previous equilibrium was given: if it is far from the
             // one found, the chain snapped through.
-            if crate::models::follow::far_from(&p, w) && stable && message.is_none() {
+            if crate::models::follow::far_from(&p, &w[..n]) && stable && message.is_none() {
                 message = Some(SNAP_THROUGH.to_string());
             }
         }
+        let mut ev = ev;
+        Self::add_shapes(&p, &mut ev);
+        self.add_frames(&mut ev);
         self.exact_solution(&p, Some(ev), true, stable, message, iterations)
+    }
+
+    /// The segments' end-frame jets of an evaluation that went without them.
+    fn add_frames(&self, ev: &mut ExactEval) {
+        if ev.frames.len() != self.links.len() {
+            let n = 3 * ev.gs.len();
+            let locals: Vec<PoseJet> = (ev.gs.iter().enumerate())
+                .map(|(e, &g)| identity_jet(g, 3 * e, n))
+                .collect();
+            ev.frames = self.frames(&locals, n);
+        }
+    }
+
+    /// Φ's gradient and Hessian in the flexures' tip poses `gs` (base frames, user units)
+    /// for dead loads alone (no tendon, no weight; else `None`), by the chain's rigid-body
+    /// derivatives in O(loads × flexures²) where jets through the frames take O(flexures³).
+    /// For a point P fixed in segment s and a flexure e before it (segment i, base angle φᵢ,
+    /// tip cᵢ, local tip (x, y, θ)): ∂P/∂x = R(φᵢ)ê₁, ∂P/∂y = R(φᵢ)ê₂, ∂P/∂θ = J(P − cᵢ)
+    /// (J the quarter turn); ∂²P/∂θₑ∂θⱼ = −(P − c_max(i,k)), ∂²P/∂(x, y)ₑ∂θⱼ = J R(φᵢ)ê₁,₂ for
+    /// j before e, zero otherwise; the frame angle is linear in the θ's. Φ = −λ Σ (f·P + m Θ).
+    fn dead_load_potential(
+        &self,
+        gs: &[[f64; 3]],
+        lambda: f64,
+    ) -> Option<(DVector<f64>, DMatrix<f64>)> {
+        if self.tendon.is_some() || self.weight.is_some() {
+            return None;
+        }
+        let n = 3 * gs.len();
+        // Start and end poses of every segment, and its flexure index.
+        let mut starts = Vec::with_capacity(self.links.len());
+        let mut ends = Vec::with_capacity(self.links.len());
+        let mut flex = Vec::with_capacity(self.links.len());
+        let mut cur = self.base;
+        let mut e = 0;
+        for l in &self.links {
+            starts.push(cur);
+            let local = match l {
+                super::Link::Flexure(_) => {
+                    flex.push(Some(e));
+                    e += 1;
+                    crate::math::pose::Pose::new(gs[e - 1][0], gs[e - 1][1], gs[e - 1][2])
+                }
+                super::Link::Rigid { length, angle } => {
+                    flex.push(None);
+                    let (sn, cs) = angle.sin_cos();
+                    crate::math::pose::Pose::new(length * cs, length * sn, *angle)
+                }
+            };
+            cur = cur.compose(&local);
+            ends.push(cur);
+        }
+        let mut grad = DVector::zeros(n);
+        let mut hess = DMatrix::zeros(n, n);
+        let quarter = |v: [f64; 2]| [-v[1], v[0]];
+        for ld in &self.loads {
+            if ld.point.segment < 0 {
+                continue;
+            }
+            let s = ld.point.segment as usize;
+            let pt = ends[s].transform(ld.point.at);
+            let f = [lambda * ld.force[0], lambda * ld.force[1]];
+            let m = lambda * ld.moment;
+            // (flexure, base angle, tip point) of the flexures up to segment s.
+            let before: Vec<(usize, f64, [f64; 2])> = (0..=s)
+                .filter_map(|i| flex[i].map(|e| (e, starts[i].angle, [ends[i].x, ends[i].y])))
+                .collect();
+            for (a, &(e, phi, c)) in before.iter().enumerate() {
+                let (sn, cs) = phi.sin_cos();
+                let ux = [cs, sn];
+                let uy = [-sn, cs];
+                let rel = [pt[0] - c[0], pt[1] - c[1]];
+                grad[3 * e] -= f[0] * ux[0] + f[1] * ux[1];
+                grad[3 * e + 1] -= f[0] * uy[0] + f[1] * uy[1];
+                let jr = quarter(rel);
+                grad[3 * e + 2] -= f[0] * jr[0] + f[1] * jr[1] + m;
+                // θₑθₑ and θₑθⱼ for j before e (the later tip, c of e).
+                for &(j, _, _) in &before[..=a] {
+                    let v = f[0] * rel[0] + f[1] * rel[1];
+                    hess[(3 * e + 2, 3 * j + 2)] += v;
+                    if j != e {
+                        hess[(3 * j + 2, 3 * e + 2)] += v;
+                    }
+                }
+                // (x, y)ₑ with θⱼ for j before e.
+                let (jx, jy) = (quarter(ux), quarter(uy));
+                let vx = -(f[0] * jx[0] + f[1] * jx[1]);
+                let vy = -(f[0] * jy[0] + f[1] * jy[1]);
+                for &(j, _, _) in &before[..a] {
+                    hess[(3 * e, 3 * j + 2)] += vx;
+                    hess[(3 * j + 2, 3 * e)] += vx;
+                    hess[(3 * e + 1, 3 * j + 2)] += vy;
+                    hess[(3 * j + 2, 3 * e + 1)] += vy;
+                }
+            }
+        }
+        Some((grad, hess))
+    }
+
+    /// The centre lines of the flexures solved by simple shooting (left out while iterating).
+    fn add_shapes(p: &[f64], ev: &mut ExactEval) {
+        for (e, shot) in ev.shots.iter_mut().enumerate() {
+            if ev.nodes.get(e).is_some_and(|z| z.len() == 1) && shot.shape.is_empty() {
+                shot.shape = shape_single(ev.nodes[e][0], p[3 * e], p[3 * e + 1]);
+            }
+        }
     }
 
     /// Every flexure's tip in its own base frame, (x/L, y/L, θ), of an exact evaluation.
@@ -375,13 +537,91 @@ impl Chain {
         lambda: f64,
         iters: &mut usize,
     ) -> Option<(Vec<f64>, ExactEval)> {
-        let p0 = self.exact_seed(d, &seed.state, lambda);
-        let nodes = self.wrench_nodes(&p0)?;
-        let (p, ev) = self.exact_newton(&p0, lambda, &nodes, iters)?;
-        let near = follow::gauge_distance(
-            &Self::exact_gauge(&ev),
-            &self.discretised_gauge(d, &seed.state),
-        ) <= SEED_GAUGE;
-        near.then_some((p, ev))
+        let (p0, seeds) = self.exact_seed(d, &seed.state, lambda);
+        let gauge = self.discretised_gauge(d, &seed.state);
+        let near =
+            |ev: &ExactEval| follow::gauge_distance(&Self::exact_gauge(ev), &gauge) <= SEED_GAUGE;
+        let mut pw = p0.clone();
+        if let Some(nodes) = self.seed_nodes(&mut pw, &seeds) {
+            if let Some(hit) = self.exact_newton(&pw, lambda, &nodes, iters, &mut 0) {
+                if near(&hit.1) {
+                    return Some(hit);
+                }
+            }
+        }
+        // A flexure past its cantilever limit: its tip wrench does not fix its shape, and
+        // Newton in wrenches can leave its branch; in shooting parameters (κ₀, fx, fy), κ₀
+        // made consistent with the seed's tip moment, it cannot (simple shooting only).
+        if !self.node_counts().iter().all(|&m| m == 1) {
+            return None;
+        }
+        let mut ps = p0;
+        for (e, seed) in seeds.iter().enumerate() {
+            let (fx, fy, mu) = (ps[3 * e], ps[3 * e + 1], ps[3 * e + 2]);
+            ps[3 * e] = kappa0_for_tip_moment(seed[0], fx, fy, mu).unwrap_or(seed[0]);
+            ps[3 * e + 1] = fx;
+            ps[3 * e + 2] = fy;
+        }
+        let hit = self.exact_newton(&ps, lambda, &[], iters, &mut 0)?;
+        near(&hit.1).then_some(hit)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::flexure::Flexure;
+    use crate::math::pose::Pose;
+    use crate::mechanism::chain::{ChainLoad, Link, PointRef};
+
+    /// The rigid-body derivatives of the dead loads' potential equal the jets' (gradient and
+    /// Hessian), on a chain with bent rigid links between flexures and loads on a flexure, a
+    /// rigid link and the base.
+    #[test]
+    fn dead_load_potential_equals_the_jets() {
+        let fl = |l, ei| Link::Flexure(Flexure::new(l, ei).unwrap());
+        let load = |segment, at, force, moment| ChainLoad {
+            point: PointRef { segment, at },
+            force,
+            moment,
+        };
+        let chain = Chain {
+            base: Pose::new(0.3, -0.2, 0.4),
+            links: vec![
+                fl(1.0, 1.0),
+                Link::Rigid {
+                    length: 0.7,
+                    angle: 0.5,
+                },
+                fl(0.6, 2.0),
+                fl(1.3, 0.5),
+                Link::Rigid {
+                    length: 2.0,
+                    angle: -0.8,
+                },
+            ],
+            loads: vec![
+                load(4, [0.2, -0.3], [1.5, -2.0], 0.7),
+                load(2, [0.0, 0.1], [-0.4, 0.9], -0.2),
+                load(1, [-0.3, 0.2], [0.3, 0.0], 0.1),
+                load(-1, [1.0, 0.0], [5.0, 5.0], 1.0),
+            ],
+            tendon: None,
+            probes: Vec::new(),
+            weight: None,
+        };
+        let gs = [[0.8, 0.3, 0.6], [0.55, -0.1, -0.3], [1.1, 0.4, 1.2]];
+        let n = 9;
+        let locals: Vec<PoseJet> = gs
+            .iter()
+            .enumerate()
+            .map(|(e, &g)| identity_jet(g, 3 * e, n))
+            .collect();
+        let frames = chain.frames(&locals, n);
+        let phi = chain.load_potential(&frames, 0.7, n);
+        let (g, h) = chain.dead_load_potential(&gs, 0.7).unwrap();
+        let dg = (&g - phi.g()).amax();
+        let dh = (&h - phi.h()).amax();
+        assert!(dg < 1e-12 && dh < 1e-12, "{dg:e} {dh:e}\n{h}\n{}", phi.h());
     }
 }

@@ -11,16 +11,22 @@
 //!   coordinates, with line search, load continuation and step-off from unstable
 //!   equilibria (see [`crate::models::generalised`]); stiffness K = ∇²V; probe compliance
 //!   C = J K⁻¹ Jᵀ.
-//! * Exact: each flexure is an exact elastica parameterised by its shooting parameters
-//!   p = (κ₀, fx, fy) in its base frame. Equilibrium is w_e(p_e) + ∂Φ/∂g_e = 0 for every
-//!   flexure e, where w_e is the wrench the elastica carries at its tip and g_e its tip pose:
+//! * Exact: each flexure is an exact elastica parameterised by the wrench p = (fx, fy, m) it
+//!   carries at its tip, in its base frame, and solved under it: by simple shooting on κ₀
+//!   (in closed form where it applies) up to |F|L²/EI = 100, by multiple shooting beyond.
+//!   Equilibrium is w_e(p_e) + ∂Φ/∂g_e = 0 for every flexure e, where g_e is its tip pose:
 //!   the elastica under exactly the wrench the rest of the chain transmits. Newton on these
 //!   equations, seeded by the SCM-8 equilibrium (which supplies stability and
-//!   continuation), gives the exact equilibrium; the exact compliance follows from the
-//!   same linearisation, C = J (∂g/∂p)(∂R/∂p)⁻¹ Jᵀ. Stability: every flexure is stable as a
-//!   cantilever under its own tip wrench (no conjugate point, ∂m/∂κ₀ > 0) and the condensed
-//!   stiffness is positive definite, tested as I + S ∇²Φ S ≻ 0 with S = (∂g/∂w)^½, which
-//!   needs no inverse of the (at a straight flexure, singular) flexure compliance.
+//!   continuation; each flexure's κ₀ matched to SCM-8's tip angle), gives the exact
+//!   equilibrium; the exact compliance follows from the same linearisation,
+//!   C = J (∂g/∂p)(∂R/∂p)⁻¹ Jᵀ. Where a flexure is past its cantilever limit its tip
+//!   wrench does not fix its shape and Newton in wrenches can leave the seed's branch; the
+//!   seed is then made exact in shooting parameters p_e = (κ₀, fx, fy) (simple shooting).
+//!   Stability: every flexure has no conjugate point with its tip pose held, and the
+//!   condensed stiffness blockdiag(C_e⁻¹) + ∇²Φ is positive definite (C_e = ∂g_e/∂w_e),
+//!   tested as Σ + S ∇²Φ S ≻ 0 with S = |C_e|^½ and Σ = sign(C_e), which needs no inverse
+//!   of the (at a straight flexure, singular) compliance and admits a flexure past its
+//!   cantilever limit held by the rest of the chain (a tendon).
 //!
 //! **Eyelets that meet (the tendon closing the finger).** The tendon term T·|p_{k+1} − p_k|
 //! of a route segment has a cone point where the segment's length is zero: a tendon curling

@@ -10,29 +10,24 @@ use crate::models::follow;
 impl Chain {
     /// The hinge rotations of the many-element model with `n` elements per flexure that
     /// sample an exact chain state (p, ev): q_k = κ(s_k)/N at s_k = (k − ½)/N, κ(s) from
-    /// a short shot from the base (shooting mode) or from the nearest node before s (wrench
-    /// mode; the force rotated into that node's tangent frame).
+    /// a short shot from the nearest node before s (the force rotated into that node's
+    /// tangent frame).
     fn exact_to_fem(&self, p: &[f64], ev: &ExactEval, n: usize) -> Option<Vec<f64>> {
         let mut q = Vec::with_capacity(n * ev.shots.len());
         for e in 0..ev.shots.len() {
-            let (a, b) = if ev.nodes.is_empty() {
-                (p[3 * e + 1], p[3 * e + 2])
-            } else {
-                (p[3 * e], p[3 * e + 1])
+            // Wrench mode: (fx, fy) of p and the nodes; shooting mode: p = (κ₀, fx, fy).
+            let (a, b, z) = match ev.nodes.get(e) {
+                Some(z) => (p[3 * e], p[3 * e + 1], z.as_slice()),
+                None => (p[3 * e + 1], p[3 * e + 2], &p[3 * e..3 * e + 1]),
             };
             for k in 0..n {
                 let s = (k as f64 + 0.5) / n as f64;
-                let (start, theta0, kappa0) = if ev.nodes.is_empty() {
-                    (0.0, 0.0, p[3 * e])
+                let m = z.len().div_ceil(2);
+                let j = ((s * m as f64).floor() as usize).min(m - 1);
+                let (start, theta0, kappa0) = if j == 0 {
+                    (0.0, 0.0, z[0])
                 } else {
-                    let z = &ev.nodes[e];
-                    let m = z.len().div_ceil(2);
-                    let j = ((s * m as f64).floor() as usize).min(m - 1);
-                    if j == 0 {
-                        (0.0, 0.0, z[0])
-                    } else {
-                        (j as f64 / m as f64, z[2 * j - 1], z[2 * j])
-                    }
+                    (j as f64 / m as f64, z[2 * j - 1], z[2 * j])
                 };
                 let d = s - start;
                 let (sn, cs) = theta0.sin_cos();
@@ -51,15 +46,22 @@ impl Chain {
 pub(super) struct ExactChain<'a> {
     pub(super) chain: &'a Chain,
     pub(super) iters: usize,
-    /// [`EXACT_CHAIN_BUDGET`], or [`WRENCH_CHAIN_BUDGET`] in wrench mode.
+    /// The chain's own evaluations, in work units (see [`Chain::exact_newton`]).
+    pub(super) cost: usize,
+    /// [`EXACT_CHAIN_BUDGET`], or [`WRENCH_CHAIN_BUDGET`] with multiple shooting.
     pub(super) budget: usize,
 }
 
 impl follow::Path for ExactChain<'_> {
     type State = (Vec<f64>, ExactEval);
     fn correct(&mut self, lambda: f64, guess: &Self::State) -> Option<Self::State> {
-        self.chain
-            .exact_newton(&guess.0, lambda, &guess.1.nodes, &mut self.iters)
+        self.chain.exact_newton(
+            &guess.0,
+            lambda,
+            &guess.1.nodes,
+            &mut self.iters,
+            &mut self.cost,
+        )
     }
     fn stable(&self, s: &Self::State) -> bool {
         // Undecided (a flexure past its cantilever limit) counts as stable while followed
@@ -113,7 +115,7 @@ impl follow::Path for ExactChain<'_> {
         None
     }
     fn exhausted(&self) -> bool {
-        self.iters > self.budget
+        self.iters + self.cost > self.budget
     }
 }
 
@@ -121,10 +123,11 @@ impl follow::Path for ExactChain<'_> {
 /// chain (its error, ≈ 8e-3 rad at α_e = 100, is far below [`SEED_GAUGE`]).
 const PASS_ELEMENTS: usize = 32;
 
-/// Most work (flexure shots, or multiple-shooting segment integrations) the exact chain may
-/// spend following the load from rest, bounding the time of a hopeless load (a chain wound
-/// several turns takes a few hundred steps of at most [`follow::MAX_CHANGE`]).
+/// Most work (flexure shots, multiple-shooting segment integrations, chain evaluations:
+/// each a few µs) the exact chain may spend following the load from rest, bounding the time
+/// of a hopeless load (a chain wound several turns takes a few hundred steps of at most
+/// [`follow::MAX_CHANGE`]).
 pub(super) const EXACT_CHAIN_BUDGET: usize = 60_000;
 
-/// The same in wrench mode, in segment integrations (a few µs each).
+/// The same with a flexure solved by multiple shooting (segment integrations, a few µs each).
 pub(super) const WRENCH_CHAIN_BUDGET: usize = 100_000;

@@ -1,6 +1,11 @@
-//! Wrench mode, for loads beyond what simple shooting resolves: each flexure's parameters are
-//! its tip wrench and it is solved by multiple shooting under it, its nodes carried with the
-//! chain's state.
+//! The exact chain's flexures in wrench mode: each flexure's parameters are its tip wrench
+//! (fx, fy, m) and it is solved under it by the single-flexure machinery — simple shooting
+//! on κ₀ (in closed form where it applies) up to
+//! [`crate::models::elastica::CLOSED_SINGLE_MAX_FORCE`], multiple shooting beyond — its
+//! nodes (κ₀ alone, or the multiple-shooting unknowns) carried with the chain's state. The
+//! chain's Newton then solves w + ∂Φ/∂g(g(w)) = 0, whose Jacobian diag(scales) + ∇²Φ C
+//! (C the flexures' tip compliances) stays well conditioned under any load, where the
+//! shooting parameters' does not (∂κ(1)/∂κ₀ grows like e^√|F|).
 
 use nalgebra::Matrix3;
 
@@ -9,14 +14,36 @@ use super::Chain;
 use crate::flexure::load::TipLoad;
 use crate::flexure::Flexure;
 use crate::models::elastica::multishoot;
-use crate::models::elastica::{ExactElastica, Shot};
+use crate::models::elastica::{ExactElastica, Root, Shot};
+use crate::models::model::FlexureModel;
+
+/// One flexure solved under its tip wrench: by simple shooting (a root of the shooting
+/// residual in κ₀) or by multiple shooting.
+#[derive(Clone)]
+pub(super) enum FlexureSystem {
+    /// Simple shooting, tip load without offset (geometric stiffness G = 0).
+    Single(Root),
+    /// Multiple shooting.
+    Multi(multishoot::System),
+}
+
+impl FlexureSystem {
+    /// No conjugate point with the tip pose held (h > 0 on (0, 1]).
+    pub(super) fn conjugate_free(&self) -> bool {
+        match self {
+            FlexureSystem::Single(r) => r.shot.conjugate_free,
+            FlexureSystem::Multi(s) => s.conjugate_free(),
+        }
+    }
+}
 
 impl Chain {
-    /// Wrench mode: each flexure's tip force bound (Σ|load forces| + tension × route points,
-    /// non-dimensional) exceeds what simple shooting resolves
-    /// ([`crate::models::elastica::CLOSED_SINGLE_MAX_FORCE`]); then each flexure is solved by
-    /// multiple shooting under its tip wrench, with these segment counts.
-    pub(super) fn node_counts(&self) -> Option<Vec<usize>> {
+    /// Nodes per flexure: 1 (κ₀, simple shooting) where its tip force bound (Σ|load forces| +
+    /// tension × route points, non-dimensional) is within
+    /// [`crate::models::elastica::CLOSED_SINGLE_MAX_FORCE`], else 2m − 1 for m ≥ 2
+    /// multiple-shooting segments ([`multishoot::segment_count`]); as segment counts m (1 for
+    /// simple shooting).
+    pub(super) fn node_counts(&self) -> Vec<usize> {
         let total: f64 = self
             .loads
             .iter()
@@ -31,68 +58,159 @@ impl Chain {
             .iter()
             .map(|(_, f)| total / f.force_scale())
             .collect();
+        let single = crate::models::elastica::CLOSED_FORM;
         bounds
             .iter()
-            .any(|&b| b > crate::models::elastica::CLOSED_SINGLE_MAX_FORCE)
-            .then(|| {
-                bounds
-                    .iter()
-                    .map(|&b| multishoot::segment_count(&[TipLoad::at_tip(b, 0.0, 0.0)]).max(2))
-                    .collect()
-            })
-    }
-
-    /// Wrench mode: multiple-shooting nodes for wrenches p, each flexure solved cold under
-    /// its own tip wrench (the load path from rest); empty in shooting mode.
-    pub(super) fn wrench_nodes(&self, p: &[f64]) -> Option<Vec<Vec<f64>>> {
-        let Some(counts) = self.node_counts() else {
-            return Some(Vec::new());
-        };
-        let unit = Flexure::new(1.0, 1.0).ok()?;
-        counts
-            .iter()
-            .enumerate()
-            .map(|(e, &m)| {
-                let load = [TipLoad::at_tip(p[3 * e], p[3 * e + 1], p[3 * e + 2])];
-                let eq = ExactElastica.multiple_shooting(&unit, &load, None);
-                (eq.status == crate::models::model::Status::Converged)
-                    .then(|| multishoot::resample(&eq.state, m))
+            .map(|&b| {
+                if single && b <= crate::models::elastica::CLOSED_SINGLE_MAX_FORCE {
+                    1
+                } else {
+                    multishoot::segment_count(&[TipLoad::at_tip(b, 0.0, 0.0)]).max(2)
+                }
             })
             .collect()
     }
 
-    /// Wrench mode at rest: straight flexures.
+    /// Nodes for wrenches p, each flexure solved under its own tip wrench: from the base
+    /// curvature `kappa0[e]` when given (simple shooting: Newton on κ₀ nearest it, stable or
+    /// not), else cold (the single flexure's load path from rest).
+    pub(super) fn wrench_nodes(&self, p: &[f64], kappa0: Option<&[f64]>) -> Option<Vec<Vec<f64>>> {
+        let unit = Flexure::new(1.0, 1.0).ok()?;
+        self.node_counts()
+            .iter()
+            .enumerate()
+            .map(|(e, &m)| {
+                let (fx, fy, mu) = (p[3 * e], p[3 * e + 1], p[3 * e + 2]);
+                if m == 1 {
+                    if let Some(k) = kappa0.and_then(|k| k.get(e)).and_then(|&k| {
+                        crate::models::elastica::kappa0_for_tip_moment(k, fx, fy, mu)
+                    }) {
+                        return Some(vec![k]);
+                    }
+                }
+                let load = [TipLoad::at_tip(fx, fy, mu)];
+                let eq = if m == 1 {
+                    ExactElastica.equilibrium(&unit, &load, None)
+                } else {
+                    ExactElastica.multiple_shooting(&unit, &load, None)
+                };
+                (eq.status == crate::models::model::Status::Converged && !eq.state.is_empty()).then(
+                    || {
+                        if m == 1 {
+                            vec![eq.state[0]]
+                        } else {
+                            multishoot::resample(&eq.state, m)
+                        }
+                    },
+                )
+            })
+            .collect()
+    }
+
+    /// Nodes for a discretised seed: each flexure under the tip force of p, its base
+    /// curvature found by Newton from the model's `seeds[e][0]` so that its tip angle is the
+    /// model's `seeds[e][1]`, and the tip moment of p replaced by the one it then carries.
+    /// The tip angle, not the tip moment: under a large force pulling the flexure straight,
+    /// equilibria with nearly the same tip moment lie within e^−√|F| in κ₀ of each other, but
+    /// their tip angles differ. Flexures solved by multiple shooting, and those where this
+    /// fails, get [`Chain::wrench_nodes`] from the model's κ₀.
+    pub(super) fn seed_nodes(&self, p: &mut [f64], seeds: &[[f64; 2]]) -> Option<Vec<Vec<f64>>> {
+        let counts = self.node_counts();
+        let mut out = Vec::with_capacity(counts.len());
+        for (e, &m) in counts.iter().enumerate() {
+            let (a, b) = (p[3 * e], p[3 * e + 1]);
+            // Simple shooting only: partial shots for multiple-shooting nodes would integrate
+            // from the base, amplifying κ₀'s rounding by e^√|F| where the closed form does
+            // not apply.
+            let matched = (m == 1)
+                .then(|| kappa0_for_tip_angle(seeds[e][0], a, b, seeds[e][1]))
+                .flatten()
+                .and_then(|k| {
+                    let end = crate::models::elastica::shoot(k, a, b, false).ok()?;
+                    end.kappa().is_finite().then_some((end.kappa(), vec![k]))
+                });
+            match matched {
+                Some((mu, z)) => {
+                    p[3 * e + 2] = mu;
+                    out.push(z);
+                }
+                None => {
+                    let k: Vec<f64> = seeds.iter().map(|s| s[0]).collect();
+                    let one = self.wrench_nodes(p, Some(&k))?;
+                    out.push(one[e].clone());
+                }
+            }
+        }
+        Some(out)
+    }
+
+    /// Nodes at rest: straight flexures.
     pub(super) fn rest_nodes(&self) -> Vec<Vec<f64>> {
         self.node_counts()
-            .map(|c| c.iter().map(|&m| vec![0.0; 2 * m - 1]).collect())
-            .unwrap_or_default()
+            .iter()
+            .map(|&m| vec![0.0; 2 * m - 1])
+            .collect()
     }
 }
 
-/// One flexure under its tip wrench p = (fx, fy, m) (non-dimensional, base frame) by multiple
-/// shooting from the nodes `z0`: the nodes and the system.
+/// One flexure under its tip wrench p = (fx, fy, m) (non-dimensional, base frame) from the
+/// nodes `z0`: Newton on κ₀ by simple shooting (one node) or multiple shooting; the nodes
+/// and the system. `work` counts shots, or segment integrations.
 pub(super) fn wrench_flexure(
     z0: &[f64],
     p: [f64; 3],
     work: &mut usize,
-) -> Option<(Vec<f64>, multishoot::System)> {
+) -> Option<(Vec<f64>, FlexureSystem)> {
     let load = [TipLoad::at_tip(p[0], p[1], p[2])];
+    if z0.len() == 1 {
+        let mut shots = 0;
+        let root = crate::models::elastica::newton_by(z0[0], &load, &mut shots, |k, a, b| {
+            crate::models::elastica::shoot(k, a, b, false).ok()
+        });
+        *work += shots;
+        let root = root?;
+        return Some((vec![root.kappa0], FlexureSystem::Single(root)));
+    }
     let tol = 1e-11 * (1.0 + p[0].hypot(p[1]) + p[2].abs());
     let mut iters = 1;
     let out = multishoot::newton(z0, &load, tol, &mut iters);
     *work += iters * z0.len().div_ceil(2);
-    out
+    out.map(|(z, s)| (z, FlexureSystem::Multi(s)))
 }
 
-/// The linearisation of a flexure solved under its tip wrench p (wrench mode): g, ∂g/∂p =
-/// its tip compliance, w = p in user units; with a shot-like record of its tip, energy and
-/// shape for drawing.
+/// The linearisation of a flexure solved under its tip wrench p: g, ∂g/∂p = its tip
+/// compliance, w = p in user units; with a shot-like record of its tip and energy (and, by
+/// multiple shooting, its shape; by simple shooting the shape is added to the solution
+/// only, [`shape_single`]).
 pub(super) fn linearise_wrench(
     f: &Flexure,
-    sys: &multishoot::System,
+    sys: &FlexureSystem,
     p: [f64; 3],
 ) -> Option<(FlexureLinearisation, Shot)> {
     let (l, fs, ms) = (f.length(), f.force_scale(), f.moment_scale());
+    let sys = match sys {
+        FlexureSystem::Multi(s) => s,
+        FlexureSystem::Single(root) => {
+            let s = &root.shot;
+            // Tip load without offset: G = 0.
+            let c = crate::models::elastica::tip_compliance(s, root.dr, 0.0);
+            let lin = FlexureLinearisation {
+                g: [l * s.y[2], l * s.y[3], s.y[0]],
+                jp: Matrix3::from_fn(|i, j| if i < 2 { l * c[(i, j)] } else { c[(i, j)] }),
+                w: [p[0] * fs, p[1] * fs, p[2] * ms],
+                dwdp: Matrix3::new(fs, 0.0, 0.0, 0.0, fs, 0.0, 0.0, 0.0, ms),
+            };
+            return lin.jp.iter().all(|v| v.is_finite()).then(|| {
+                (
+                    lin,
+                    Shot {
+                        shape: Vec::new(),
+                        ..s.clone()
+                    },
+                )
+            });
+        }
+    };
     let t = sys.tip();
     let c = sys.tip_compliance()?;
     let lin = FlexureLinearisation {
@@ -109,9 +227,80 @@ pub(super) fn linearise_wrench(
     y[4] = sys.energy();
     let shot = Shot {
         y,
-        conjugate_free: sys.stable(),
+        conjugate_free: sys.conjugate_free(),
         shape: sys.shape(),
         max_angle: 0.0,
     };
     Some((lin, shot))
+}
+
+/// The centre line (non-dimensional) of a flexure solved by simple shooting with base
+/// curvature κ₀ under tip force (a, b): in closed form where it applies, else a recorded
+/// shot.
+pub(super) fn shape_single(kappa0: f64, a: f64, b: f64) -> Vec<[f64; 2]> {
+    let closed = crate::models::elastica::CLOSED_FORM
+        .then(|| crate::models::elastica::closed::shape_closed(kappa0, a, b))
+        .flatten();
+    closed.unwrap_or_else(|| {
+        crate::models::elastica::shoot(kappa0, a, b, true)
+            .map(|s| s.shape)
+            .unwrap_or_default()
+    })
+}
+
+/// The base curvature nearest `k0` of the elastica under tip force (a, b)
+/// (non-dimensional) whose tip angle is `theta1`: bracketed from `k0` outward (steps
+/// doubling from 1 % of 1 + |k0|, within the first-integral bound), then safeguarded Newton
+/// (θ(1) can saturate within e^−√|F| of the separatrix, where plain Newton overshoots);
+/// `None` when no bracket is found.
+fn kappa0_for_tip_angle(k0: f64, a: f64, b: f64, theta1: f64) -> Option<f64> {
+    let bound = crate::models::elastica::kappa_bound(&[TipLoad::at_tip(a, b, 0.0)]);
+    let eval = |k: f64| {
+        let s = crate::models::elastica::shoot(k, a, b, false).ok()?;
+        let r = s.angle() - theta1;
+        r.is_finite().then_some((r, s.d(0, 0)))
+    };
+    let (r0, d0) = eval(k0)?;
+    if r0 == 0.0 {
+        return Some(k0);
+    }
+    // Toward the target along the slope (θ(1) rises with κ₀ where h(1) > 0).
+    let dir = if (r0 > 0.0) == (d0 > 0.0) { -1.0 } else { 1.0 };
+    let (mut lo, mut rlo) = (k0, r0);
+    let mut step = 0.01 * (1.0 + k0.abs());
+    let mut hi = None;
+    for _ in 0..40 {
+        let k = lo + dir * step;
+        if k.abs() > bound + step {
+            break;
+        }
+        let (r, _) = eval(k)?;
+        if (r > 0.0) != (rlo > 0.0) {
+            hi = Some(k);
+            break;
+        }
+        (lo, rlo) = (k, r);
+        step *= 2.0;
+    }
+    let mut hi = hi?;
+    let mut k = 0.5 * (lo + hi);
+    for _ in 0..100 {
+        let (r, d) = eval(k)?;
+        if r.abs() <= 1e-13 || (hi - lo).abs() <= 1e-15 * (1.0 + k.abs()) {
+            return Some(k);
+        }
+        if (r > 0.0) == (rlo > 0.0) {
+            (lo, rlo) = (k, r);
+        } else {
+            hi = k;
+        }
+        let kn = k - r / d;
+        let (x, y) = if lo < hi { (lo, hi) } else { (hi, lo) };
+        k = if d != 0.0 && kn > x && kn < y {
+            kn
+        } else {
+            0.5 * (lo + hi)
+        };
+    }
+    None
 }
