@@ -1,6 +1,6 @@
 //! Elliptic integrals and Jacobi elliptic functions, generic over a scalar type so that the
-//! same code gives values (`f64`) and exact first derivatives ([`Dual`], forward mode with
-//! three directions) — the closed-form elastica ([`crate::models::elastica::closed`]) needs both.
+//! same code gives values (`f64`) and exact first derivatives ([`DualN`], forward mode in N
+//! directions) — the closed-form elastica ([`crate::models::elastica::closed`]) needs both.
 //!
 //! Everything is in the parameter m = k² together with its complement m_c = 1 − m, passed
 //! separately so that m close to 1 loses nothing to cancellation.
@@ -78,91 +78,102 @@ impl Real for f64 {
     }
 }
 
-/// A value with its derivatives in three directions (forward-mode automatic
-/// differentiation): exact first derivatives of whatever is computed with it.
+/// A value with its derivatives in N directions (forward-mode automatic differentiation):
+/// exact first derivatives of whatever is computed with it. Each direction's derivative is
+/// computed by the same operations whatever N, so a [`DualN<1>`] seeded in one variable gives
+/// bit for bit that variable's derivative of a [`Dual`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Dual {
+pub struct DualN<const N: usize> {
     /// Value.
     pub v: f64,
     /// Derivatives.
-    pub d: [f64; 3],
+    pub d: [f64; N],
 }
 
-impl Dual {
-    /// The independent variable number `i` (0..3) at value `v`.
+/// Three directions: the closed-form elastica's (κ₀, a, b).
+pub type Dual = DualN<3>;
+
+impl<const N: usize> DualN<N> {
+    /// The independent variable number `i` (0..N) at value `v`.
     pub fn var(v: f64, i: usize) -> Self {
-        let mut d = [0.0; 3];
+        let mut d = [0.0; N];
         d[i] = 1.0;
         Self { v, d }
     }
     /// Value v with derivatives scaled from `self`'s: the chain rule with f(self) = v and
     /// f′(self) = slope.
+    #[inline(always)]
     fn chain(self, v: f64, slope: f64) -> Self {
         Self {
             v,
-            d: [self.d[0] * slope, self.d[1] * slope, self.d[2] * slope],
+            d: self.d.map(|x| x * slope),
         }
+    }
+    #[inline(always)]
+    fn zip(self, o: Self, f: impl Fn(f64, f64) -> f64) -> [f64; N] {
+        std::array::from_fn(|i| f(self.d[i], o.d[i]))
     }
 }
 
-impl Add for Dual {
+impl<const N: usize> Add for DualN<N> {
     type Output = Self;
+    #[inline(always)]
     fn add(self, o: Self) -> Self {
         Self {
             v: self.v + o.v,
-            d: [self.d[0] + o.d[0], self.d[1] + o.d[1], self.d[2] + o.d[2]],
+            d: self.zip(o, |x, y| x + y),
         }
     }
 }
-impl Sub for Dual {
+impl<const N: usize> Sub for DualN<N> {
     type Output = Self;
+    #[inline(always)]
     fn sub(self, o: Self) -> Self {
         Self {
             v: self.v - o.v,
-            d: [self.d[0] - o.d[0], self.d[1] - o.d[1], self.d[2] - o.d[2]],
+            d: self.zip(o, |x, y| x - y),
         }
     }
 }
-impl Mul for Dual {
+impl<const N: usize> Mul for DualN<N> {
     type Output = Self;
+    #[inline(always)]
+    // The product rule.
+    #[allow(clippy::suspicious_arithmetic_impl)]
     fn mul(self, o: Self) -> Self {
+        let (a, b) = (self.v, o.v);
         Self {
-            v: self.v * o.v,
-            d: [
-                self.d[0] * o.v + self.v * o.d[0],
-                self.d[1] * o.v + self.v * o.d[1],
-                self.d[2] * o.v + self.v * o.d[2],
-            ],
+            v: a * b,
+            d: self.zip(o, |x, y| x * b + a * y),
         }
     }
 }
-impl Div for Dual {
+impl<const N: usize> Div for DualN<N> {
     type Output = Self;
+    #[inline(always)]
     fn div(self, o: Self) -> Self {
         let r = 1.0 / o.v;
         // The value as f64 computes it, so values agree bit for bit with the f64 path.
         let v = self.v / o.v;
         Self {
             v,
-            d: [
-                (self.d[0] - v * o.d[0]) * r,
-                (self.d[1] - v * o.d[1]) * r,
-                (self.d[2] - v * o.d[2]) * r,
-            ],
+            d: self.zip(o, |x, y| (x - v * y) * r),
         }
     }
 }
-impl Neg for Dual {
+impl<const N: usize> Neg for DualN<N> {
     type Output = Self;
+    #[inline(always)]
     fn neg(self) -> Self {
         Self {
             v: -self.v,
-            d: [-self.d[0], -self.d[1], -self.d[2]],
+            d: self.d.map(|x| -x),
         }
     }
 }
-impl Add<f64> for Dual {
+impl<const N: usize> Add<f64> for DualN<N> {
     type Output = Self;
+    #[inline(always)]
     fn add(self, o: f64) -> Self {
         Self {
             v: self.v + o,
@@ -170,8 +181,9 @@ impl Add<f64> for Dual {
         }
     }
 }
-impl Sub<f64> for Dual {
+impl<const N: usize> Sub<f64> for DualN<N> {
     type Output = Self;
+    #[inline(always)]
     fn sub(self, o: f64) -> Self {
         Self {
             v: self.v - o,
@@ -179,22 +191,24 @@ impl Sub<f64> for Dual {
         }
     }
 }
-impl Mul<f64> for Dual {
+impl<const N: usize> Mul<f64> for DualN<N> {
     type Output = Self;
+    #[inline(always)]
     fn mul(self, o: f64) -> Self {
         self.chain(self.v * o, o)
     }
 }
-impl Div<f64> for Dual {
+impl<const N: usize> Div<f64> for DualN<N> {
     type Output = Self;
+    #[inline(always)]
     fn div(self, o: f64) -> Self {
         self.chain(self.v / o, 1.0 / o)
     }
 }
 
-impl Real for Dual {
+impl<const N: usize> Real for DualN<N> {
     fn cst(v: f64) -> Self {
-        Self { v, d: [0.0; 3] }
+        Self { v, d: [0.0; N] }
     }
     fn val(self) -> f64 {
         self.v
@@ -213,11 +227,7 @@ impl Real for Dual {
         let (a, b) = (x.v * r, -self.v * r);
         Self {
             v: self.v.atan2(x.v),
-            d: [
-                a * self.d[0] + b * x.d[0],
-                a * self.d[1] + b * x.d[1],
-                a * self.d[2] + b * x.d[2],
-            ],
+            d: self.zip(x, |dy, dx| a * dy + b * dx),
         }
     }
 }

@@ -74,7 +74,7 @@
 //! derivatives are then within 2e-11 of the exact ones (tests/closed_form_vs_integrated.rs).
 
 use crate::math::elliptic::{
-    ellip_f, ellip_k, incomplete_d, incomplete_db, jacobi, rf, Dual, Real,
+    ellip_f, ellip_k, incomplete_d, incomplete_db, jacobi, rf, Dual, DualN, Real,
 };
 use crate::models::elastica::Shot;
 
@@ -127,7 +127,10 @@ struct Frame {
     kappa0: f64,
 }
 
-fn evaluate<T: Real>(k0: T, a: T, b: T) -> Option<(Tip<T>, Frame)> {
+/// The closed form at base curvature `k0` under force (a, b); with `POSITION` false only
+/// θ(1), κ(1) and the phase (x, y and energy are left at zero, their elliptic integrals
+/// skipped).
+fn evaluate<T: Real, const POSITION: bool>(k0: T, a: T, b: T) -> Option<(Tip<T>, Frame)> {
     let f = (a * a + b * b).sqrt();
     if f.val().is_nan() || f.val() < F_MIN || !k0.val().is_finite() {
         return None;
@@ -167,11 +170,15 @@ fn evaluate<T: Real>(k0: T, a: T, b: T) -> Option<(Tip<T>, Frame)> {
         let cd = d1 * c0 + p1 * p;
         theta = sd.atan2(cd) * 2.0;
         kappa = omega * q1 * 2.0;
-        let (s_w, c_w) = incomplete_db(amw, mc);
-        let ps = p * sw * p1;
-        xx = one - (m * s_w + ps) * 2.0 / omega;
-        yy = (k0 - kappa) / f;
-        energy = omega * (m * c_w - ps) * 2.0;
+        if POSITION {
+            let (s_w, c_w) = incomplete_db(amw, mc);
+            let ps = p * sw * p1;
+            xx = one - (m * s_w + ps) * 2.0 / omega;
+            yy = (k0 - kappa) / f;
+            energy = omega * (m * c_w - ps) * 2.0;
+        } else {
+            (xx, yy, energy) = (T::cst(0.0), T::cst(0.0), T::cst(0.0));
+        }
         phase = Phase::Libration {
             m: m.val(),
             mc: mc.val(),
@@ -196,12 +203,16 @@ fn evaluate<T: Real>(k0: T, a: T, b: T) -> Option<(Tip<T>, Frame)> {
         let half0 = p.atan2(c0);
         theta = am1 * (2.0 * sigma) - half0 * 2.0;
         kappa = w * dn1 * (2.0 * sigma);
-        let d1 = incomplete_d(am1, mcr);
-        let d0 = incomplete_d(half0 * sigma, mcr);
-        let ds = d1 - d0;
-        xx = one - ds * 2.0 / w;
-        yy = (sn1 * sn1 - sn0 * sn0) * (2.0 * sigma) / (w * (dn0 + dn1));
-        energy = w * (w - mr * ds) * 2.0;
+        if POSITION {
+            let d1 = incomplete_d(am1, mcr);
+            let d0 = incomplete_d(half0 * sigma, mcr);
+            let ds = d1 - d0;
+            xx = one - ds * 2.0 / w;
+            yy = (sn1 * sn1 - sn0 * sn0) * (2.0 * sigma) / (w * (dn0 + dn1));
+            energy = w * (w - mr * ds) * 2.0;
+        } else {
+            (xx, yy, energy) = (T::cst(0.0), T::cst(0.0), T::cst(0.0));
+        }
         phase = Phase::Rotation {
             mr: mr.val(),
             mcr: mcr.val(),
@@ -351,7 +362,7 @@ fn shape(tip: &Tip<f64>, fr: &Frame) -> Vec<[f64; 2]> {
 /// blocks, conjugate-point test, max |θ|, and, when `record`, shape samples at equally spaced
 /// s). `None` where the closed form is not used (see the module docs).
 pub fn shoot_closed(kappa0: f64, a: f64, b: f64, record: bool) -> Option<Shot> {
-    let (t, fr) = evaluate(Dual::var(kappa0, 0), Dual::var(a, 1), Dual::var(b, 2))?;
+    let (t, fr) = evaluate::<_, true>(Dual::var(kappa0, 0), Dual::var(a, 1), Dual::var(b, 2))?;
     let mut y = [0.0; 17];
     let comps = [t.theta, t.kappa, t.x, t.y];
     for (i, c) in comps.iter().enumerate() {
@@ -396,7 +407,7 @@ pub fn shoot_closed(kappa0: f64, a: f64, b: f64, record: bool) -> Option<Shot> {
 /// under force (a, b): the `shape` of [`shoot_closed`] with `record`, at a fraction of its
 /// cost; `None` where the closed form is not used.
 pub fn shape_closed(kappa0: f64, a: f64, b: f64) -> Option<Vec<[f64; 2]>> {
-    let (t, fr) = evaluate(kappa0, a, b)?;
+    let (t, fr) = evaluate::<_, true>(kappa0, a, b)?;
     let pts = shape(&t, &fr);
     pts.iter().flatten().all(|v| v.is_finite()).then_some(pts)
 }
@@ -404,11 +415,22 @@ pub fn shape_closed(kappa0: f64, a: f64, b: f64) -> Option<Vec<[f64; 2]>> {
 /// Tip angle θ(1), tip curvature κ(1) and max |θ| alone (values, no derivatives), or `None`
 /// where the closed form is not used.
 pub fn tip_closed(kappa0: f64, a: f64, b: f64) -> Option<(f64, f64, f64)> {
-    let (t, _) = evaluate(kappa0, a, b)?;
+    let (t, _) = evaluate::<_, false>(kappa0, a, b)?;
     let (_, top) = turning(&t.phase);
     (t.theta.is_finite() && t.kappa.is_finite()).then_some((
         t.theta,
         t.kappa,
         t.theta.abs().max(top),
     ))
+}
+
+/// Tip angle and curvature with their derivatives in κ₀ alone, [θ, ∂θ/∂κ₀, κ, ∂κ/∂κ₀](1),
+/// for the iterations of Newton's method on the shooting residual: bit for bit the same
+/// numbers as the [`shoot_closed`] shot (forward mode in one direction, no stability test, no
+/// position or energy), at about a quarter of its cost. `None` where the closed form is not
+/// used or these values are not finite ([`shoot_closed`] is then `None` too).
+pub fn tip_dk(kappa0: f64, a: f64, b: f64) -> Option<[f64; 4]> {
+    let (t, _) = evaluate::<_, false>(DualN::<1>::var(kappa0, 0), DualN::cst(a), DualN::cst(b))?;
+    let out = [t.theta.v, t.theta.d[0], t.kappa.v, t.kappa.d[0]];
+    out.iter().all(|v| v.is_finite()).then_some(out)
 }

@@ -231,9 +231,108 @@ fn scale(loads: &[TipLoad]) -> f64 {
     1.0 + load_size(loads)
 }
 
-/// Newton's method on r(κ₀) from `k0`, at non-dimensional loads.
-fn newton(k0: f64, loads: &[TipLoad], iters: &mut usize) -> Option<Root> {
-    newton_by(k0, loads, iters, |k, a, b| shoot(k, a, b, false).ok())
+/// Newton's method on r(κ₀) from `k0`, at non-dimensional loads ([`newton_fast`] with the
+/// shots of [`shoot`]); the root's shot carries its shape when `record` and it was taken in
+/// closed form.
+fn newton(k0: f64, loads: &[TipLoad], iters: &mut usize, record: bool) -> Option<Root> {
+    newton_fast(k0, loads, iters, record, |k, a, b| {
+        shoot(k, a, b, false).ok()
+    })
+}
+
+/// [`newton_by`] for shots `shoot` that are [`closed::shoot_closed`]'s wherever the closed
+/// form applies: the same iterates, iteration count and root bit for bit, at less cost. The
+/// iterations take the closed form's tip angle and curvature with their κ₀-derivatives alone
+/// ([`closed::tip_dk`], about a quarter of a full shot); the full shot (every variational
+/// block, the conjugate-point test, the shape when `record`) is taken where the iteration is
+/// forecast to converge, and at the root. Where the closed form refuses any shot on the way,
+/// [`newton_by`] with `shoot` from the start.
+fn newton_fast(
+    k0: f64,
+    loads: &[TipLoad],
+    iters: &mut usize,
+    record: bool,
+    shoot: impl Fn(f64, f64, f64) -> Option<Shot>,
+) -> Option<Root> {
+    let start = *iters;
+    if CLOSED_FORM {
+        if let Ok(root) = newton_closed(k0, loads, iters, record) {
+            return root;
+        }
+        *iters = start;
+    }
+    newton_by(k0, loads, iters, shoot)
+}
+
+/// The closed form refused a shot.
+struct Refused;
+
+/// [`newton_by`]'s iteration with closed-form shots only, value-and-κ₀-derivative shots where
+/// the iteration is not forecast to converge ([`newton_fast`]). `Err` where the closed form
+/// refuses a shot.
+fn newton_closed(
+    k0: f64,
+    loads: &[TipLoad],
+    iters: &mut usize,
+    record: bool,
+) -> Result<Option<Root>, Refused> {
+    use crate::models::elastica::closed::{shoot_closed, tip_dk};
+    let f = total_force(loads);
+    let bound = kappa_bound(loads);
+    let tol = 1e-11 * scale(loads);
+    let full = |k: f64| shoot_closed(k, f[0], f[1], record).ok_or(Refused);
+    let mut k = k0;
+    let mut last_step: Option<f64> = None;
+    let mut expect = false;
+    for _ in 0..40 {
+        *iters += 1;
+        let (shot, r, dr) = if expect {
+            let shot = full(k)?;
+            let (r, dr, _) = residual(&shot, loads);
+            (Some(shot), r, dr)
+        } else {
+            let t = tip_dk(k, f[0], f[1]).ok_or(Refused)?;
+            let res = resultant(loads, t[0]);
+            (None, t[2] - res.moment, t[3] + res.g * t[1])
+        };
+        if !r.is_finite() {
+            return Ok(None);
+        }
+        let floor = tol.max(8.0 * f64::EPSILON * dr.abs() * (1.0 + k.abs()));
+        if r.abs() <= floor {
+            let shot = match shot {
+                Some(s) => s,
+                None => full(k)?,
+            };
+            return Ok(Some(Root {
+                kappa0: k,
+                shot,
+                dr,
+            }));
+        }
+        if dr == 0.0 || !dr.is_finite() {
+            return Ok(None);
+        }
+        let mut step = -r / dr;
+        let cap = 0.25 * bound.max(1.0);
+        if step.abs() > cap {
+            step = cap * step.signum();
+        }
+        k += step;
+        if step.abs() <= 1e-14 * (1.0 + k.abs()) {
+            let shot = full(k)?;
+            let (r, dr, _) = residual(&shot, loads);
+            return Ok((r.abs() <= 1e3 * tol).then_some(Root {
+                kappa0: k,
+                shot,
+                dr,
+            }));
+        }
+        // Quadratic convergence: r(k + step) ≈ r·(step / previous step)².
+        expect = last_step.is_some_and(|p| (r * (step / p) * (step / p)).abs() <= floor);
+        last_step = Some(step);
+    }
+    Ok(None)
 }
 
 /// [`newton`] with shots from `shoot` (`None` ends the iteration).
@@ -288,7 +387,7 @@ pub(crate) fn newton_by(
 /// The base curvature, nearest `k0` by Newton, of the elastica under tip force (fx, fy) and
 /// tip moment `m` (non-dimensional), stable or not; `None` when Newton fails.
 pub(crate) fn kappa0_for_tip_moment(k0: f64, fx: f64, fy: f64, m: f64) -> Option<f64> {
-    newton(k0, &[TipLoad::at_tip(fx, fy, m)], &mut 0).map(|r| r.kappa0)
+    newton(k0, &[TipLoad::at_tip(fx, fy, m)], &mut 0, false).map(|r| r.kappa0)
 }
 
 pub(crate) fn total_force(loads: &[TipLoad]) -> [f64; 2] {
@@ -417,7 +516,7 @@ impl<F: Fn(f64, f64, f64) -> Option<Shot>> follow::Path for Shooting<'_, F> {
         let here = scaled(self.unit, lambda);
         let sh = &self.shoot;
         let refused = std::cell::Cell::new(false);
-        let root = newton_by(guess.kappa0, &here, &mut self.iters, |k, a, b| {
+        let root = newton_fast(guess.kappa0, &here, &mut self.iters, false, |k, a, b| {
             let s = sh(k, a, b);
             refused.set(refused.get() | s.is_none());
             s
@@ -514,7 +613,7 @@ fn solve_nd(loads: &[TipLoad], warm: Option<&[f64]>) -> Solved {
     let mut iters = 0;
     let warm_k0 = warm_kappa0(warm);
     if let Some(k) = warm_k0 {
-        if let Some(root) = newton(k, loads, &mut iters) {
+        if let Some(root) = newton(k, loads, &mut iters, true) {
             if root.stable() {
                 return Solved {
                     root: Some(root),
@@ -639,9 +738,9 @@ impl FlexureModel for ExactElastica {
                 return None;
             }
             let closed = |k, a, b| crate::models::elastica::closed::shoot_closed(k, a, b, false);
-            newton_by(k, &nd, &mut iters, closed)?
+            newton_fast(k, &nd, &mut iters, true, closed)?
         } else {
-            newton(k, &nd, &mut iters)?
+            newton(k, &nd, &mut iters, true)?
         };
         Some(from_root(flexure, &nd, &root, iters, None))
     }
@@ -665,7 +764,7 @@ fn closed_single(flexure: &Flexure, nd: &[TipLoad], warm: Option<&[f64]>) -> Opt
     let mut iters = 0;
     let closed = |k, a, b| crate::models::elastica::closed::shoot_closed(k, a, b, false);
     let warm_k0 = warm_kappa0(warm);
-    if let Some(root) = warm_k0.and_then(|k| newton_by(k, nd, &mut iters, closed)) {
+    if let Some(root) = warm_k0.and_then(|k| newton_fast(k, nd, &mut iters, true, closed)) {
         if root.stable() {
             return Some(from_root(flexure, nd, &root, iters, None));
         }
@@ -695,20 +794,28 @@ pub(crate) fn from_root(
 ) -> Equilibrium {
     let l = flexure.length();
     let f = total_force(nd);
-    // The root's own shot, with its shape added (values only, in closed form), else a
-    // recorded re-shot.
-    let closed_shape = CLOSED_FORM
-        .then(|| crate::models::elastica::closed::shape_closed(root.kappa0, f[0], f[1]))
-        .flatten();
-    let shot = match closed_shape {
-        Some(shape) => Shot {
-            shape,
-            ..root.shot.clone()
-        },
-        None => shoot(root.kappa0, f[0], f[1], true).unwrap_or(root.shot.clone()),
+    // The root's own shot: with its shape when it carries one (closed form, finite), else with
+    // the shape added (values only, in closed form), else a recorded re-shot.
+    let carried =
+        !root.shot.shape.is_empty() && root.shot.shape.iter().flatten().all(|v| v.is_finite());
+    let reshot;
+    let shot = if carried {
+        &root.shot
+    } else {
+        let closed_shape = CLOSED_FORM
+            .then(|| crate::models::elastica::closed::shape_closed(root.kappa0, f[0], f[1]))
+            .flatten();
+        reshot = match closed_shape {
+            Some(shape) => Shot {
+                shape,
+                ..root.shot.clone()
+            },
+            None => shoot(root.kappa0, f[0], f[1], true).unwrap_or(root.shot.clone()),
+        };
+        &reshot
     };
-    let (_, dr, res) = residual(&shot, nd);
-    let c_nd = tip_compliance(&shot, dr, res.g);
+    let (_, dr, res) = residual(shot, nd);
+    let c_nd = tip_compliance(shot, dr, res.g);
     Equilibrium {
         status: Status::Converged,
         stable: shot.conjugate_free && dr > 0.0,
@@ -742,6 +849,67 @@ pub(crate) fn tip_compliance(shot: &Shot, dr: f64, g: f64) -> Matrix3<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Loads and starting κ₀ over both closed-form cases, near and far from the root.
+    fn corpus() -> Vec<(Vec<TipLoad>, f64)> {
+        let mut out = Vec::new();
+        for (fx, fy, m) in [
+            (0.0, 1.0, 0.0),
+            (0.0, 5.0, 0.0),
+            (0.0, 20.0, 0.0),
+            (-1.0, 2.0, 0.5),
+            (-3.4375929, 0.0, 0.0),
+            (2.0, -3.0, 1.5),
+            (-8.0, 1.0, -2.0),
+            (0.3, 0.0, 4.0),
+        ] {
+            for k0 in [-3.0, -0.5, 0.0, 0.7, 1.9, 6.0] {
+                out.push((vec![TipLoad::at_tip(fx, fy, m)], k0));
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn value_shots_match_full_shots_bit_for_bit() {
+        for (loads, k0) in corpus() {
+            let f = total_force(&loads);
+            let full = closed::shoot_closed(k0, f[0], f[1], true);
+            let tip = closed::tip_dk(k0, f[0], f[1]);
+            if let Some(s) = &full {
+                assert_eq!(
+                    tip,
+                    Some([s.y[0], s.d(0, 0), s.y[1], s.d(1, 0)]),
+                    "{loads:?} {k0}"
+                );
+                assert_eq!(
+                    Some(&s.shape),
+                    closed::shape_closed(k0, f[0], f[1]).as_ref()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn fast_newton_is_newton_bit_for_bit() {
+        let mut closed_roots = 0;
+        for (loads, k0) in corpus() {
+            let by = |k, a, b| shoot(k, a, b, false).ok();
+            let (mut i1, mut i2) = (3, 3);
+            let a = newton_by(k0, &loads, &mut i1, by);
+            let b = newton_fast(k0, &loads, &mut i2, false, by);
+            assert_eq!(i1, i2, "{loads:?} {k0}");
+            assert_eq!(a.is_some(), b.is_some(), "{loads:?} {k0}");
+            if let (Some(a), Some(b)) = (a, b) {
+                assert_eq!((a.kappa0, a.dr, a.shot.y), (b.kappa0, b.dr, b.shot.y));
+                assert_eq!(a.shot.conjugate_free, b.shot.conjugate_free);
+                assert_eq!(a.shot.max_angle, b.shot.max_angle);
+                closed_roots += newton_closed(k0, &loads, &mut 0, false).is_ok() as usize;
+            }
+        }
+        // The comparison is not vacuous: most roots were found by the closed-form iteration.
+        assert!(closed_roots > 20, "{closed_roots}");
+    }
 
     #[test]
     fn small_load_matches_beam_theory() {
