@@ -424,7 +424,7 @@ pub fn tip_closed(kappa0: f64, a: f64, b: f64) -> Option<(f64, f64, f64)> {
     ))
 }
 
-/// Tip angle and curvature with their derivatives in κ₀ alone, [θ, ∂θ/∂κ₀, κ, ∂κ/∂κ₀](1),
+/// Tip angle and curvature with their derivatives in κ₀ alone, (θ, ∂θ/∂κ₀, κ, ∂κ/∂κ₀) at s = 1,
 /// for the iterations of Newton's method on the shooting residual: bit for bit the same
 /// numbers as the [`shoot_closed`] shot (forward mode in one direction, no stability test, no
 /// position or energy), at about a quarter of its cost. `None` where the closed form is not
