@@ -39,8 +39,9 @@ pub(super) struct ExactEval {
     pub(super) r_nd: DVector<f64>,
     /// ∂R/∂p.
     pub(super) drdp: DMatrix<f64>,
-    /// The segments' end-frame jets (filled for the solution only where the potential is
-    /// evaluated without jets, [`Chain::dead_load_potential`]).
+    /// The segments' end-frame jets, for the solution's output only ([`Chain::add_frames`];
+    /// Newton takes Φ's derivatives in the tip poses without jets,
+    /// [`Chain::load_potential_values`]).
     pub(super) frames: Vec<PoseJet>,
     /// ∇²Φ in the flexures' tip poses.
     pub(super) hess: DMatrix<f64>,
@@ -68,7 +69,6 @@ impl Chain {
         let mut shots = Vec::with_capacity(fl.len());
         let mut jp = Vec::with_capacity(fl.len());
         let mut dwdp = Vec::with_capacity(fl.len());
-        let mut locals = Vec::with_capacity(fl.len());
         let mut new_nodes = Vec::with_capacity(nodes.len());
         let mut conjugate_free = Vec::with_capacity(fl.len());
         let mut base_kappa = Vec::with_capacity(fl.len());
@@ -97,17 +97,9 @@ impl Chain {
             w[3 * e] = lin.w[0];
             w[3 * e + 1] = lin.w[1];
             w[3 * e + 2] = lin.w[2];
-            locals.push(identity_jet(g, 3 * e, n));
             shots.push(shot);
         }
-        let (grad, hess, frames) = match self.dead_load_potential(&gs, lambda) {
-            Some((g, h)) => (g, h, Vec::new()),
-            None => {
-                let frames = self.frames(&locals, n);
-                let phi = self.load_potential(&frames, lambda, n);
-                (phi.g().into_owned(), phi.h().into_owned(), frames)
-            }
-        };
+        let (_, grad, hess) = self.load_potential_values(&gs, lambda);
         let r = &w + &grad;
         let mut blk_dw = DMatrix::zeros(n, n);
         let mut blk_jp = DMatrix::zeros(n, n);
@@ -140,7 +132,7 @@ impl Chain {
             r,
             r_nd,
             drdp,
-            frames,
+            frames: Vec::new(),
             hess,
             gs,
         })
@@ -204,26 +196,21 @@ impl Chain {
         let fl = self.flexures();
         let nd = d.dofs();
         let n = 3 * fl.len();
-        let locals: Vec<PoseJet> = fl
+        let gs: Vec<[f64; 3]> = fl
             .iter()
             .enumerate()
             .map(|(e, (_, f))| {
                 let k = d.kinematics(&q[e * nd..(e + 1) * nd]);
-                identity_jet(
-                    [f.length() * k.tip[0], f.length() * k.tip[1], k.tip[2]],
-                    3 * e,
-                    n,
-                )
+                [f.length() * k.tip[0], f.length() * k.tip[1], k.tip[2]]
             })
             .collect();
-        let frames = self.frames(&locals, n);
-        let phi = self.load_potential(&frames, lambda, n);
+        let (_, grad, _) = self.load_potential_values(&gs, lambda);
         let mut p = vec![0.0; n];
         let mut seeds = Vec::with_capacity(fl.len());
         for (e, (_, f)) in fl.iter().enumerate() {
-            p[3 * e] = -phi.g()[3 * e] / f.force_scale();
-            p[3 * e + 1] = -phi.g()[3 * e + 1] / f.force_scale();
-            p[3 * e + 2] = -phi.g()[3 * e + 2] / f.moment_scale();
+            p[3 * e] = -grad[3 * e] / f.force_scale();
+            p[3 * e + 1] = -grad[3 * e + 1] / f.force_scale();
+            p[3 * e + 2] = -grad[3 * e + 2] / f.moment_scale();
             let qe = &q[e * nd..(e + 1) * nd];
             seeds.push([d.base_moment(qe), d.kinematics(qe).tip[2]]);
         }
@@ -425,92 +412,6 @@ impl Chain {
         }
     }
 
-    /// Φ's gradient and Hessian in the flexures' tip poses `gs` (base frames, user units)
-    /// for dead loads alone (no tendon, no weight; else `None`), by the chain's rigid-body
-    /// derivatives in O(loads × flexures²) where jets through the frames take O(flexures³).
-    /// For a point P fixed in segment s and a flexure e before it (segment i, base angle φᵢ,
-    /// tip cᵢ, local tip (x, y, θ)): ∂P/∂x = R(φᵢ)ê₁, ∂P/∂y = R(φᵢ)ê₂, ∂P/∂θ = J(P − cᵢ)
-    /// (J the quarter turn); ∂²P/∂θₑ∂θⱼ = −(P − c_max(i,k)), ∂²P/∂(x, y)ₑ∂θⱼ = J R(φᵢ)ê₁,₂ for
-    /// j before e, zero otherwise; the frame angle is linear in the θ's. Φ = −λ Σ (f·P + m Θ).
-    fn dead_load_potential(
-        &self,
-        gs: &[[f64; 3]],
-        lambda: f64,
-    ) -> Option<(DVector<f64>, DMatrix<f64>)> {
-        if self.tendon.is_some() || self.weight.is_some() {
-            return None;
-        }
-        let n = 3 * gs.len();
-        // Start and end poses of every segment, and its flexure index.
-        let mut starts = Vec::with_capacity(self.links.len());
-        let mut ends = Vec::with_capacity(self.links.len());
-        let mut flex = Vec::with_capacity(self.links.len());
-        let mut cur = self.base;
-        let mut e = 0;
-        for l in &self.links {
-            starts.push(cur);
-            let local = match l {
-                super::Link::Flexure(_) => {
-                    flex.push(Some(e));
-                    e += 1;
-                    crate::math::pose::Pose::new(gs[e - 1][0], gs[e - 1][1], gs[e - 1][2])
-                }
-                super::Link::Rigid { length, angle } => {
-                    flex.push(None);
-                    let (sn, cs) = angle.sin_cos();
-                    crate::math::pose::Pose::new(length * cs, length * sn, *angle)
-                }
-            };
-            cur = cur.compose(&local);
-            ends.push(cur);
-        }
-        let mut grad = DVector::zeros(n);
-        let mut hess = DMatrix::zeros(n, n);
-        let quarter = |v: [f64; 2]| [-v[1], v[0]];
-        for ld in &self.loads {
-            if ld.point.segment < 0 {
-                continue;
-            }
-            let s = ld.point.segment as usize;
-            let pt = ends[s].transform(ld.point.at);
-            let f = [lambda * ld.force[0], lambda * ld.force[1]];
-            let m = lambda * ld.moment;
-            // (flexure, base angle, tip point) of the flexures up to segment s.
-            let before: Vec<(usize, f64, [f64; 2])> = (0..=s)
-                .filter_map(|i| flex[i].map(|e| (e, starts[i].angle, [ends[i].x, ends[i].y])))
-                .collect();
-            for (a, &(e, phi, c)) in before.iter().enumerate() {
-                let (sn, cs) = phi.sin_cos();
-                let ux = [cs, sn];
-                let uy = [-sn, cs];
-                let rel = [pt[0] - c[0], pt[1] - c[1]];
-                grad[3 * e] -= f[0] * ux[0] + f[1] * ux[1];
-                grad[3 * e + 1] -= f[0] * uy[0] + f[1] * uy[1];
-                let jr = quarter(rel);
-                grad[3 * e + 2] -= f[0] * jr[0] + f[1] * jr[1] + m;
-                // θₑθₑ and θₑθⱼ for j before e (the later tip, c of e).
-                for &(j, _, _) in &before[..=a] {
-                    let v = f[0] * rel[0] + f[1] * rel[1];
-                    hess[(3 * e + 2, 3 * j + 2)] += v;
-                    if j != e {
-                        hess[(3 * j + 2, 3 * e + 2)] += v;
-                    }
-                }
-                // (x, y)ₑ with θⱼ for j before e.
-                let (jx, jy) = (quarter(ux), quarter(uy));
-                let vx = -(f[0] * jx[0] + f[1] * jx[1]);
-                let vy = -(f[0] * jy[0] + f[1] * jy[1]);
-                for &(j, _, _) in &before[..a] {
-                    hess[(3 * e, 3 * j + 2)] += vx;
-                    hess[(3 * j + 2, 3 * e)] += vx;
-                    hess[(3 * e + 1, 3 * j + 2)] += vy;
-                    hess[(3 * j + 2, 3 * e + 1)] += vy;
-                }
-            }
-        }
-        Some((grad, hess))
-    }
-
     /// The centre lines of the flexures solved by simple shooting (left out while iterating).
     fn add_shapes(p: &[f64], ev: &mut ExactEval) {
         for (e, shot) in ev.shots.iter_mut().enumerate() {
@@ -564,64 +465,5 @@ impl Chain {
         }
         let hit = self.exact_newton(&ps, lambda, &[], iters, &mut 0)?;
         near(&hit.1).then_some(hit)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::flexure::Flexure;
-    use crate::math::pose::Pose;
-    use crate::mechanism::chain::{ChainLoad, Link, PointRef};
-
-    /// The rigid-body derivatives of the dead loads' potential equal the jets' (gradient and
-    /// Hessian), on a chain with bent rigid links between flexures and loads on a flexure, a
-    /// rigid link and the base.
-    #[test]
-    fn dead_load_potential_equals_the_jets() {
-        let fl = |l, ei| Link::Flexure(Flexure::new(l, ei).unwrap());
-        let load = |segment, at, force, moment| ChainLoad {
-            point: PointRef { segment, at },
-            force,
-            moment,
-        };
-        let chain = Chain {
-            base: Pose::new(0.3, -0.2, 0.4),
-            links: vec![
-                fl(1.0, 1.0),
-                Link::Rigid {
-                    length: 0.7,
-                    angle: 0.5,
-                },
-                fl(0.6, 2.0),
-                fl(1.3, 0.5),
-                Link::Rigid {
-                    length: 2.0,
-                    angle: -0.8,
-                },
-            ],
-            loads: vec![
-                load(4, [0.2, -0.3], [1.5, -2.0], 0.7),
-                load(2, [0.0, 0.1], [-0.4, 0.9], -0.2),
-                load(1, [-0.3, 0.2], [0.3, 0.0], 0.1),
-                load(-1, [1.0, 0.0], [5.0, 5.0], 1.0),
-            ],
-            tendon: None,
-            probes: Vec::new(),
-            weight: None,
-        };
-        let gs = [[0.8, 0.3, 0.6], [0.55, -0.1, -0.3], [1.1, 0.4, 1.2]];
-        let n = 9;
-        let locals: Vec<PoseJet> = gs
-            .iter()
-            .enumerate()
-            .map(|(e, &g)| identity_jet(g, 3 * e, n))
-            .collect();
-        let frames = chain.frames(&locals, n);
-        let phi = chain.load_potential(&frames, 0.7, n);
-        let (g, h) = chain.dead_load_potential(&gs, 0.7).unwrap();
-        let dg = (&g - phi.g()).amax();
-        let dh = (&h - phi.h()).amax();
-        assert!(dg < 1e-12 && dh < 1e-12, "{dg:e} {dh:e}\n{h}\n{}", phi.h());
     }
 }

@@ -519,8 +519,6 @@ impl Chain {
 
     /// The dead loads' and tendon's potential Φ at the flexures' tip poses `gs` with its
     /// gradient and Hessian in them (no jets; equal to `Chain::load_potential`'s).
-    // exact.rs (the lead's) is to call this instead of its own dead-load derivatives.
-    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) fn load_potential_values(
         &self,
         gs: &[[f64; 3]],
