@@ -56,6 +56,10 @@ fn main() {
         return;
     }
     let budget: f64 = arg.parse().unwrap_or(0.3);
+    let rest = time(budget, |_| {
+        black_box(flexlab::models::elastica::shoot_ode(black_box(0.0), 0.0, 0.0, false).ok());
+    });
+    println!("the straight beam at rest, integrated (the cold path's start): {rest:.2} µs");
     let fl = Flexure::new(1.0, 1.0).unwrap();
     println!(
         "{:<20} {:>8} {:>8} {:>6} {:>8} {:>8} {:>6} {:>8} {:>8} {:>6} {:>7} {:>7} {:>7} {:>7}",

@@ -584,10 +584,9 @@ fn follow_exact(
         iters: 0,
         unavailable: false,
     };
-    // The straight beam, unloaded (shot by the ODE: the closed form needs a force).
     let rest = Root {
         kappa0: 0.0,
-        shot: shoot_ode(0.0, 0.0, 0.0, false).ok()?,
+        shot: rest_shot(),
         dr: 1.0,
     };
     let followed = follow::follow(
@@ -601,6 +600,23 @@ fn follow_exact(
     );
     (!path.unavailable || (followed.stalled.is_none() && followed.folds.is_empty()))
         .then_some((followed, path.iters))
+}
+
+/// The straight beam unloaded (κ₀ = a = b = 0), in closed form: θ = κ = y = 0, x = s, and the
+/// variational blocks are polynomials in s — ∂/∂κ₀: hκ = 1, hθ = s, hy = s²/2; ∂/∂a: 0 (its
+/// forcing sin θ vanishes); ∂/∂b (forcing −cos θ = −1): hκ = −s, hθ = −s²/2, hy = −s³/6; every
+/// ∂x = 0 — at s = 1. The integration [`shoot_ode`] gives the same to rounding at 5 µs.
+fn rest_shot() -> Shot {
+    let mut y = [0.0; D];
+    y[2] = 1.0;
+    y[5..9].copy_from_slice(&[1.0, 1.0, 0.0, 0.5]);
+    y[13..17].copy_from_slice(&[-0.5, -1.0, 0.0, -1.0 / 6.0]);
+    Shot {
+        y,
+        conjugate_free: true,
+        shape: Vec::new(),
+        max_angle: 0.0,
+    }
 }
 
 /// κ₀ of a warm-start state: its first entry in either layout (simple or multiple shooting).
@@ -888,6 +904,16 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn rest_shot_is_the_integrated_one() {
+        let ode = shoot_ode(0.0, 0.0, 0.0, false).unwrap();
+        let rest = rest_shot();
+        for (i, (a, b)) in rest.y.iter().zip(&ode.y).enumerate() {
+            assert!((a - b).abs() <= 1e-14, "y[{i}]: {a} vs {b}");
+        }
+        assert_eq!((rest.conjugate_free, rest.max_angle), (true, 0.0));
     }
 
     #[test]
