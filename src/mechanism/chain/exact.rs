@@ -7,7 +7,9 @@ use nalgebra::{DMatrix, DVector, Matrix3};
 
 use super::kinematics::{identity_jet, linearise};
 use super::path::{ExactChain, EXACT_CHAIN_BUDGET, WRENCH_CHAIN_BUDGET};
-use super::wrench::{linearise_wrench, shape_single, wrench_flexure};
+use super::wrench::{
+    linearise_wrench, nodes_from_curvature, shape_single, wrench_flexure, FlexureSeed,
+};
 use super::{Chain, ChainSolution};
 use crate::math::jet::PoseJet;
 use crate::math::newton;
@@ -185,14 +187,16 @@ impl Chain {
     }
 
     /// Parameters of every flexure from a discretised equilibrium at load factor `lambda`:
-    /// the tip wrench transmitted at that configuration, with the model's base curvature and
-    /// tip angle of every flexure ([`Chain::seed_nodes`]).
+    /// the tip wrench transmitted at that configuration, with the model's base curvature,
+    /// tip angle and (for flexures solved by multiple shooting) shape of every flexure
+    /// ([`Chain::seed_nodes`]).
     fn exact_seed(
         &self,
         d: &dyn Discretisation,
         q: &[f64],
         lambda: f64,
-    ) -> (Vec<f64>, Vec<[f64; 2]>) {
+    ) -> (Vec<f64>, Vec<FlexureSeed>) {
+        let counts = self.node_counts();
         let fl = self.flexures();
         let nd = d.dofs();
         let n = 3 * fl.len();
@@ -212,7 +216,13 @@ impl Chain {
             p[3 * e + 1] = -grad[3 * e + 1] / f.force_scale();
             p[3 * e + 2] = -grad[3 * e + 2] / f.moment_scale();
             let qe = &q[e * nd..(e + 1) * nd];
-            seeds.push([d.base_moment(qe), d.kinematics(qe).tip[2]]);
+            seeds.push(FlexureSeed {
+                kappa0: d.base_moment(qe),
+                tip_angle: d.kinematics(qe).tip[2],
+                nodes: (counts[e] > 1)
+                    .then(|| nodes_from_curvature(|s| d.curvature(qe, s), counts[e]))
+                    .flatten(),
+            });
         }
         (p, seeds)
     }
@@ -442,11 +452,16 @@ impl Chain {
         let gauge = self.discretised_gauge(d, &seed.state);
         let near =
             |ev: &ExactEval| follow::gauge_distance(&Self::exact_gauge(ev), &gauge) <= SEED_GAUGE;
-        let mut pw = p0.clone();
-        if let Some(nodes) = self.seed_nodes(&mut pw, &seeds) {
-            if let Some(hit) = self.exact_newton(&pw, lambda, &nodes, iters, &mut 0) {
-                if near(&hit.1) {
-                    return Some(hit);
+        // Nodes by cold solves under the seed's wrenches, then (multiple shooting, where the
+        // model has a curvature field) the model's own shapes.
+        let shaped = seeds.iter().any(|s| s.nodes.is_some());
+        for shapes in [false, true].into_iter().take(1 + usize::from(shaped)) {
+            let mut pw = p0.clone();
+            if let Some(nodes) = self.seed_nodes(&mut pw, &seeds, shapes) {
+                if let Some(hit) = self.exact_newton(&pw, lambda, &nodes, iters, &mut 0) {
+                    if near(&hit.1) {
+                        return Some(hit);
+                    }
                 }
             }
         }
@@ -459,7 +474,7 @@ impl Chain {
         let mut ps = p0;
         for (e, seed) in seeds.iter().enumerate() {
             let (fx, fy, mu) = (ps[3 * e], ps[3 * e + 1], ps[3 * e + 2]);
-            ps[3 * e] = kappa0_for_tip_moment(seed[0], fx, fy, mu).unwrap_or(seed[0]);
+            ps[3 * e] = kappa0_for_tip_moment(seed.kappa0, fx, fy, mu).unwrap_or(seed.kappa0);
             ps[3 * e + 1] = fx;
             ps[3 * e + 2] = fy;
         }

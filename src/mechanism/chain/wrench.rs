@@ -37,6 +37,41 @@ impl FlexureSystem {
     }
 }
 
+/// A discretised model's equilibrium shape of one flexure, seeding its exact solve
+/// ([`Chain::seed_nodes`]).
+pub(super) struct FlexureSeed {
+    /// Base curvature κ(0)·L.
+    pub(super) kappa0: f64,
+    /// Tip angle (rad).
+    pub(super) tip_angle: f64,
+    /// Multiple-shooting nodes of the model's shape ([`nodes_from_curvature`]), for a
+    /// flexure solved by multiple shooting whose model has a curvature field.
+    pub(super) nodes: Option<Vec<f64>>,
+}
+
+/// Multiple-shooting nodes (κ₀, then θₖ, κₖ at s = k/m, k = 1 … m − 1; non-dimensional) of
+/// a centre line with curvature field κ(s)·L, s/L ∈ [0, 1]: θ by Simpson's rule on 16
+/// intervals per segment (exact for the smooth-curvature model's polynomials up to cubic
+/// per interval); `None` where κ is not given or not finite.
+pub(super) fn nodes_from_curvature(
+    kappa: impl Fn(f64) -> Option<f64>,
+    m: usize,
+) -> Option<Vec<f64>> {
+    const SUB: usize = 16;
+    let mut z = vec![kappa(0.0)?];
+    let mut theta = 0.0;
+    let h = 1.0 / (m * SUB) as f64;
+    for k in 1..m {
+        for j in 0..SUB {
+            let s0 = ((k - 1) * SUB + j) as f64 * h;
+            theta += h / 6.0 * (kappa(s0)? + 4.0 * kappa(s0 + 0.5 * h)? + kappa(s0 + h)?);
+        }
+        z.push(theta);
+        z.push(kappa(k as f64 / m as f64)?);
+    }
+    z.iter().all(|v| v.is_finite()).then_some(z)
+}
+
 impl Chain {
     /// Nodes per flexure: 1 (κ₀, simple shooting) where its tip force bound (Σ|load forces| +
     /// tension × route points, non-dimensional) is within
@@ -108,22 +143,35 @@ impl Chain {
     }
 
     /// Nodes for a discretised seed: each flexure under the tip force of p, its base
-    /// curvature found by Newton from the model's `seeds[e][0]` so that its tip angle is the
-    /// model's `seeds[e][1]`, and the tip moment of p replaced by the one it then carries.
-    /// The tip angle, not the tip moment: under a large force pulling the flexure straight,
-    /// equilibria with nearly the same tip moment lie within e^−√|F| in κ₀ of each other, but
-    /// their tip angles differ. Flexures solved by multiple shooting, and those where this
-    /// fails, get [`Chain::wrench_nodes`] from the model's κ₀.
-    pub(super) fn seed_nodes(&self, p: &mut [f64], seeds: &[[f64; 2]]) -> Option<Vec<Vec<f64>>> {
+    /// curvature found by Newton from the model's `seeds[e].kappa0` so that its tip angle is
+    /// the model's `seeds[e].tip_angle`, and the tip moment of p replaced by the one it then
+    /// carries. The tip angle, not the tip moment: under a large force pulling the flexure
+    /// straight, equilibria with nearly the same tip moment lie within e^−√|F| in κ₀ of each
+    /// other, but their tip angles differ. With `shapes`, flexures solved by multiple
+    /// shooting take the model's own shape as nodes (`seeds[e].nodes`: a cold solve under
+    /// the wrench can land on another branch, wound turns away); the others get
+    /// [`Chain::wrench_nodes`] from the model's κ₀.
+    pub(super) fn seed_nodes(
+        &self,
+        p: &mut [f64],
+        seeds: &[FlexureSeed],
+        shapes: bool,
+    ) -> Option<Vec<Vec<f64>>> {
         let counts = self.node_counts();
         let mut out = Vec::with_capacity(counts.len());
         for (e, &m) in counts.iter().enumerate() {
             let (a, b) = (p[3 * e], p[3 * e + 1]);
+            if m > 1 && shapes {
+                if let Some(z) = seeds[e].nodes.as_ref().filter(|z| z.len() == 2 * m - 1) {
+                    out.push(z.clone());
+                    continue;
+                }
+            }
             // Simple shooting only: partial shots for multiple-shooting nodes would integrate
             // from the base, amplifying κ₀'s rounding by e^√|F| where the closed form does
             // not apply.
             let matched = (m == 1)
-                .then(|| kappa0_for_tip_angle(seeds[e][0], a, b, seeds[e][1]))
+                .then(|| kappa0_for_tip_angle(seeds[e].kappa0, a, b, seeds[e].tip_angle))
                 .flatten()
                 .and_then(|k| {
                     let end = crate::models::elastica::shoot(k, a, b, false).ok()?;
@@ -135,7 +183,7 @@ impl Chain {
                     out.push(z);
                 }
                 None => {
-                    let k: Vec<f64> = seeds.iter().map(|s| s[0]).collect();
+                    let k: Vec<f64> = seeds.iter().map(|s| s.kappa0).collect();
                     let one = self.wrench_nodes(p, Some(&k))?;
                     out.push(one[e].clone());
                 }
@@ -303,4 +351,24 @@ fn kappa0_for_tip_angle(k0: f64, a: f64, b: f64, theta1: f64) -> Option<f64> {
         };
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::nodes_from_curvature;
+
+    /// Nodes of κ(s) = 1 + 2s − 3s² (θ = s + s² − s³): κ₀, then θ and κ at k/m.
+    #[test]
+    fn nodes_integrate_the_curvature() {
+        let z = nodes_from_curvature(|s| Some(1.0 + 2.0 * s - 3.0 * s * s), 4).unwrap();
+        assert_eq!(z.len(), 7);
+        assert_eq!(z[0], 1.0);
+        for k in 1..4 {
+            let s = k as f64 / 4.0;
+            assert!((z[2 * k - 1] - (s + s * s - s * s * s)).abs() < 1e-14);
+            assert!((z[2 * k] - (1.0 + 2.0 * s - 3.0 * s * s)).abs() < 1e-14);
+        }
+        assert!(nodes_from_curvature(|_| None, 4).is_none());
+        assert!(nodes_from_curvature(|_| Some(f64::NAN), 4).is_none());
+    }
 }
