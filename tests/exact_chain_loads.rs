@@ -13,9 +13,11 @@ use flexlab::{solve, SolveResult};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-/// Most iterations of a cold exact solve here (measured at most 359, SCM-8's ≈ 80
-/// included; 1876–7725 before at tip forces 50–100).
-const MAX_ITERATIONS: usize = 400;
+/// Most iterations of a cold exact solve here (measured at most 416, SCM-8's ≈ 80 and the
+/// seed's single-flexure solves included — those were not counted when this bound was 400,
+/// measured 359 —; 1876–7725 before the flexures were solved under their tip wrenches, at
+/// tip forces 50–100).
+const MAX_ITERATIONS: usize = 450;
 
 fn solved(model: &str, segments: &str, loads: &str) -> SolveResult {
     let s = parse(&format!(

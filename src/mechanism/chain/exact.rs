@@ -301,7 +301,10 @@ impl Chain {
                 // Shooting parameters (κ₀, fx, fy) alone.
                 Some((w.to_vec(), Vec::new()))
             } else if w.len() >= n {
-                Some((w[..n].to_vec(), self.wrench_nodes(&w[..n], None)?))
+                Some((
+                    w[..n].to_vec(),
+                    self.wrench_nodes(&w[..n], &mut iterations)?,
+                ))
             } else {
                 None
             }
@@ -452,12 +455,12 @@ impl Chain {
         let gauge = self.discretised_gauge(d, &seed.state);
         let near =
             |ev: &ExactEval| follow::gauge_distance(&Self::exact_gauge(ev), &gauge) <= SEED_GAUGE;
-        // Nodes by cold solves under the seed's wrenches, then (multiple shooting, where the
-        // model has a curvature field) the model's own shapes.
+        // Nodes from the model's own shapes (multiple shooting, where the model has a
+        // curvature field), then by cold solves under the seed's wrenches.
         let shaped = seeds.iter().any(|s| s.nodes.is_some());
-        for shapes in [false, true].into_iter().take(1 + usize::from(shaped)) {
+        for shapes in [true, false].into_iter().skip(usize::from(!shaped)) {
             let mut pw = p0.clone();
-            if let Some(nodes) = self.seed_nodes(&mut pw, &seeds, shapes) {
+            if let Some(nodes) = self.seed_nodes(&mut pw, &seeds, shapes, iters) {
                 if let Some(hit) = self.exact_newton(&pw, lambda, &nodes, iters, &mut 0) {
                     if near(&hit.1) {
                         return Some(hit);

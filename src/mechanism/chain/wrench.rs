@@ -106,39 +106,11 @@ impl Chain {
             .collect()
     }
 
-    /// Nodes for wrenches p, each flexure solved under its own tip wrench: from the base
-    /// curvature `kappa0[e]` when given (simple shooting: Newton on κ₀ nearest it, stable or
-    /// not), else cold (the single flexure's load path from rest).
-    pub(super) fn wrench_nodes(&self, p: &[f64], kappa0: Option<&[f64]>) -> Option<Vec<Vec<f64>>> {
-        let unit = Flexure::new(1.0, 1.0).ok()?;
-        self.node_counts()
-            .iter()
-            .enumerate()
-            .map(|(e, &m)| {
-                let (fx, fy, mu) = (p[3 * e], p[3 * e + 1], p[3 * e + 2]);
-                if m == 1 {
-                    if let Some(k) = kappa0.and_then(|k| k.get(e)).and_then(|&k| {
-                        crate::models::elastica::kappa0_for_tip_moment(k, fx, fy, mu)
-                    }) {
-                        return Some(vec![k]);
-                    }
-                }
-                let load = [TipLoad::at_tip(fx, fy, mu)];
-                let eq = if m == 1 {
-                    ExactElastica.equilibrium(&unit, &load, None)
-                } else {
-                    ExactElastica.multiple_shooting(&unit, &load, None)
-                };
-                (eq.status == crate::models::model::Status::Converged && !eq.state.is_empty()).then(
-                    || {
-                        if m == 1 {
-                            vec![eq.state[0]]
-                        } else {
-                            multishoot::resample(&eq.state, m)
-                        }
-                    },
-                )
-            })
+    /// Nodes for wrenches p, each flexure solved cold under its own tip wrench (the single
+    /// flexure's load path from rest, [`flexure_nodes`]).
+    pub(super) fn wrench_nodes(&self, p: &[f64], work: &mut usize) -> Option<Vec<Vec<f64>>> {
+        (self.node_counts().iter().enumerate())
+            .map(|(e, &m)| flexure_nodes(m, [p[3 * e], p[3 * e + 1], p[3 * e + 2]], None, work))
             .collect()
     }
 
@@ -150,12 +122,13 @@ impl Chain {
     /// other, but their tip angles differ. With `shapes`, flexures solved by multiple
     /// shooting take the model's own shape as nodes (`seeds[e].nodes`: a cold solve under
     /// the wrench can land on another branch, wound turns away); the others get
-    /// [`Chain::wrench_nodes`] from the model's κ₀.
+    /// [`flexure_nodes`] from the model's κ₀. `work` counts the shots and integrations.
     pub(super) fn seed_nodes(
         &self,
         p: &mut [f64],
         seeds: &[FlexureSeed],
         shapes: bool,
+        work: &mut usize,
     ) -> Option<Vec<Vec<f64>>> {
         let counts = self.node_counts();
         let mut out = Vec::with_capacity(counts.len());
@@ -183,9 +156,8 @@ impl Chain {
                     out.push(z);
                 }
                 None => {
-                    let k: Vec<f64> = seeds.iter().map(|s| s.kappa0).collect();
-                    let one = self.wrench_nodes(p, Some(&k))?;
-                    out.push(one[e].clone());
+                    let pe = [a, b, p[3 * e + 2]];
+                    out.push(flexure_nodes(m, pe, Some(seeds[e].kappa0), work)?);
                 }
             }
         }
@@ -199,6 +171,36 @@ impl Chain {
             .map(|&m| vec![0.0; 2 * m - 1])
             .collect()
     }
+}
+
+/// Nodes of one flexure (`m` segments; 1: simple shooting) under its tip wrench p
+/// (non-dimensional): by simple shooting, κ₀ by Newton from `kappa0` when given (nearest it,
+/// stable or not); else cold, the single flexure's load path from rest. `work` counts its
+/// iterations.
+fn flexure_nodes(m: usize, p: [f64; 3], kappa0: Option<f64>, work: &mut usize) -> Option<Vec<f64>> {
+    let [fx, fy, mu] = p;
+    if m == 1 {
+        if let Some(k) =
+            kappa0.and_then(|k| crate::models::elastica::kappa0_for_tip_moment(k, fx, fy, mu))
+        {
+            return Some(vec![k]);
+        }
+    }
+    let unit = Flexure::new(1.0, 1.0).ok()?;
+    let load = [TipLoad::at_tip(fx, fy, mu)];
+    let eq = if m == 1 {
+        ExactElastica.equilibrium(&unit, &load, None)
+    } else {
+        ExactElastica.multiple_shooting(&unit, &load, None)
+    };
+    *work += eq.iterations;
+    (eq.status == crate::models::model::Status::Converged && !eq.state.is_empty()).then(|| {
+        if m == 1 {
+            vec![eq.state[0]]
+        } else {
+            multishoot::resample(&eq.state, m)
+        }
+    })
 }
 
 /// One flexure under its tip wrench p = (fx, fy, m) (non-dimensional, base frame) from the
