@@ -149,10 +149,12 @@ export function createEditor(root, hooks) {
     });
   }
 
-  /** The scenario JSON: rewritten only when shown (the toggle syncs it on opening) and changed. */
+  /**
+   * The scenario JSON, rewritten where it changed (not during a drag: `render` is lazy then).
+   * Also while folded: opening it shows the text at once (the toggle event comes a task later).
+   */
   function syncJSON(force = false) {
     if (jsonDirty && !force) return;
-    if (!jsonDetails.open && !force) return;
     const t = formatJSON(mech);
     if (t !== lastJSON || jsonBox.value !== t) {
       lastJSON = t;
