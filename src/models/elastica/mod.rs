@@ -278,31 +278,77 @@ fn newton_closed(
 ) -> Result<Option<Root>, Refused> {
     use crate::models::elastica::closed::{shoot_closed, tip_dk};
     let f = total_force(loads);
+    let full = |k: f64| shoot_closed(k, f[0], f[1], record).ok_or(Refused).map(Some);
+    let eval = |k: f64, expect: bool| {
+        if expect {
+            let shot = full(k)?.ok_or(Refused)?;
+            let (r, dr, _) = residual(&shot, loads);
+            Ok(Some((Some(shot), r, dr)))
+        } else {
+            let t = tip_dk(k, f[0], f[1]).ok_or(Refused)?;
+            let res = resultant(loads, t[0]);
+            Ok(Some((None, t[2] - res.moment, t[3] + res.g * t[1])))
+        }
+    };
+    iterate(k0, loads, iters, eval, full)
+}
+
+/// [`newton`] with shots from `shoot` (`None` ends the iteration).
+pub(crate) fn newton_by(
+    k0: f64,
+    loads: &[TipLoad],
+    iters: &mut usize,
+    shoot: impl Fn(f64, f64, f64) -> Option<Shot>,
+) -> Option<Root> {
+    let f = total_force(loads);
+    let full = |k: f64| Ok::<_, std::convert::Infallible>(shoot(k, f[0], f[1]));
+    let eval = |k: f64, _| {
+        Ok(full(k)?.map(|shot| {
+            let (r, dr, _) = residual(&shot, loads);
+            (Some(shot), r, dr)
+        }))
+    };
+    iterate(k0, loads, iters, eval, full).unwrap_or_else(|e| match e {})
+}
+
+/// One evaluation of r(κ₀): the shot when a full one was taken, r and ∂r/∂κ₀.
+type Evaluation = (Option<Shot>, f64, f64);
+
+/// Newton's iteration on r(κ₀) from `k0` (at most 40 steps, each capped at a quarter of the
+/// first-integral bound): `eval(κ₀, expect)` evaluates r, a full shot when `expect` (the step
+/// before was forecast by quadratic convergence to land within tolerance); `full(κ₀)` takes the
+/// root's full shot where `eval` did not. `Ok(None)` from either ends the iteration, `Err`
+/// passes through.
+fn iterate<E>(
+    k0: f64,
+    loads: &[TipLoad],
+    iters: &mut usize,
+    mut eval: impl FnMut(f64, bool) -> Result<Option<Evaluation>, E>,
+    mut full: impl FnMut(f64) -> Result<Option<Shot>, E>,
+) -> Result<Option<Root>, E> {
     let bound = kappa_bound(loads);
     let tol = 1e-11 * scale(loads);
-    let full = |k: f64| shoot_closed(k, f[0], f[1], record).ok_or(Refused);
     let mut k = k0;
     let mut last_step: Option<f64> = None;
     let mut expect = false;
     for _ in 0..40 {
         *iters += 1;
-        let (shot, r, dr) = if expect {
-            let shot = full(k)?;
-            let (r, dr, _) = residual(&shot, loads);
-            (Some(shot), r, dr)
-        } else {
-            let t = tip_dk(k, f[0], f[1]).ok_or(Refused)?;
-            let res = resultant(loads, t[0]);
-            (None, t[2] - res.moment, t[3] + res.g * t[1])
+        let Some((shot, r, dr)) = eval(k, expect)? else {
+            return Ok(None);
         };
         if !r.is_finite() {
             return Ok(None);
         }
+        // Converged: to tolerance, or to the residual's floor where κ₀ is rounded to the
+        // last bit (under large loads r amplifies κ₀'s rounding error by ≈ e^√|F|).
         let floor = tol.max(8.0 * f64::EPSILON * dr.abs() * (1.0 + k.abs()));
         if r.abs() <= floor {
             let shot = match shot {
                 Some(s) => s,
-                None => full(k)?,
+                None => match full(k)? {
+                    Some(s) => s,
+                    None => return Ok(None),
+                },
             };
             return Ok(Some(Root {
                 kappa0: k,
@@ -320,7 +366,9 @@ fn newton_closed(
         }
         k += step;
         if step.abs() <= 1e-14 * (1.0 + k.abs()) {
-            let shot = full(k)?;
+            let Some(shot) = full(k)? else {
+                return Ok(None);
+            };
             let (r, dr, _) = residual(&shot, loads);
             return Ok((r.abs() <= 1e3 * tol).then_some(Root {
                 kappa0: k,
@@ -333,55 +381,6 @@ fn newton_closed(
         last_step = Some(step);
     }
     Ok(None)
-}
-
-/// [`newton`] with shots from `shoot` (`None` ends the iteration).
-pub(crate) fn newton_by(
-    k0: f64,
-    loads: &[TipLoad],
-    iters: &mut usize,
-    shoot: impl Fn(f64, f64, f64) -> Option<Shot>,
-) -> Option<Root> {
-    let f = total_force(loads);
-    let bound = kappa_bound(loads);
-    let tol = 1e-11 * scale(loads);
-    let mut k = k0;
-    for _ in 0..40 {
-        *iters += 1;
-        let shot = shoot(k, f[0], f[1])?;
-        let (r, dr, _) = residual(&shot, loads);
-        if !r.is_finite() {
-            return None;
-        }
-        // Converged: to tolerance, or to the residual's floor where κ₀ is rounded to the
-        // last bit (under large loads r amplifies κ₀'s rounding error by ≈ e^√|F|).
-        if r.abs() <= tol.max(8.0 * f64::EPSILON * dr.abs() * (1.0 + k.abs())) {
-            return Some(Root {
-                kappa0: k,
-                shot,
-                dr,
-            });
-        }
-        if dr == 0.0 || !dr.is_finite() {
-            return None;
-        }
-        let mut step = -r / dr;
-        let cap = 0.25 * bound.max(1.0);
-        if step.abs() > cap {
-            step = cap * step.signum();
-        }
-        k += step;
-        if step.abs() <= 1e-14 * (1.0 + k.abs()) {
-            let shot = shoot(k, f[0], f[1])?;
-            let (r, dr, _) = residual(&shot, loads);
-            return (r.abs() <= 1e3 * tol).then_some(Root {
-                kappa0: k,
-                shot,
-                dr,
-            });
-        }
-    }
-    None
 }
 
 /// The base curvature, nearest `k0` by Newton, of the elastica under tip force (fx, fy) and
