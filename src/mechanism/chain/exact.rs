@@ -218,7 +218,7 @@ impl Chain {
             let qe = &q[e * nd..(e + 1) * nd];
             seeds.push(FlexureSeed {
                 kappa0: d.base_moment(qe),
-                tip_angle: d.kinematics(qe).tip[2],
+                tip_angle: gs[e][2],
                 nodes: (counts[e] > 1)
                     .then(|| nodes_from_curvature(|s| d.curvature(qe, s), counts[e]))
                     .flatten(),
