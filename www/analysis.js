@@ -39,7 +39,8 @@ const rt = { reqId: 0, eqTimer: 0, pathTimer: 0, eqLoad: null }; // eqLoad: the 
 const latest = { eq: 0, paths: 0 };
 const plots = {};
 
-const fmt = (/** @type {number} */ v, d = 3) => fixed(v, d);
+// (no “−0.000”: a value that rounds to zero is shown unsigned)
+const fmt = (/** @type {number} */ v, d = 3) => fixed(Math.abs(v) < 0.5 * 10 ** -d ? 0 : v, d);
 
 function put(id, spec) {
   if (plots[id]) plots[id].update(spec);

@@ -85,7 +85,7 @@ test('non-dimensional: the unloaded cantilever reads ω√(μL⁴/EI) = β₁² 
   await idle();
   const v = Number(await page.innerText('#vib-row-scm td[data-col="f1"]'));
   assert.ok(Math.abs(v - 3.516) < 0.002, `SCM-3 ${v}`);
-  assert.match(await page.innerText('#vib-unit'), /ω√\(μL⁴\/EI\)/);
+  assert.match(await page.innerText('#vib-table thead'), /ω1 √\(μL⁴\/EI\)/);
 });
 
 test('the compressed cantilever: f₁ against λ falls towards zero at Euler\'s P_cr, rises past it', async () => {

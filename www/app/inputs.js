@@ -16,7 +16,9 @@ import { expandView } from './world.js';
 export function inputText(k) {
   const v = toDisplay(state.sys, INPUT_QUANTITY[k], selectedLoadValues()[k]);
   if (!Number.isFinite(v)) return String(v);
-  return String(Number(v.toPrecision(9)));
+  // non-dimensional: the value itself (drags are rounded already); converted to other units,
+  // six significant digits (1 EI/L² is 34.3111 N of the steel flexure, not 34.3111111)
+  return String(Number(v.toPrecision(state.sys.id === 'nondim' ? 9 : 6)));
 }
 
 /** Write the selected load into the inputs, except one the user is typing in. */

@@ -78,6 +78,10 @@ export function renderStiffness() {
       const what = plainError(state.error.text).replace(/,?\s*got\s+\S+\s*$/, '');
       const unit = FIELDS[k] ? sys[FIELDS[k]].unit : 'kg/m³';
       msgs.push(`${NAMES[k]}: ${what} (entered ${fieldText(k)} ${unit}).`);
+    } else if (on && k !== 'density' && st[k] != null && !(st[k] > 0 && Number.isFinite(st[k]))) {
+      // (nothing derived from a modulus of 0: no “yield strain = Infinity”)
+      setAttr(inp, 'aria-invalid', 'true');
+      msgs.push(`${NAMES[k]} must be a positive, finite number (entered ${fieldText(k)}).`);
     }
   }
   setText($('stiff-msg'), msgs.join(' '));
@@ -100,7 +104,8 @@ export function renderStiffness() {
   note.classList.toggle('polymer', !!mat?.polymer);
   const ei = (st.E * st.width * st.thickness ** 3) / 12;
   const eps = st.yield != null ? st.yield / st.E : null;
-  setText($('stiff-derived'), on
+  const valid = ['E', 'width', 'thickness'].every((k) => st[k] > 0 && Number.isFinite(st[k])) && (eps == null || Number.isFinite(eps));
+  setText($('stiff-derived'), on && valid
     ? `EI = E w t³/12 = ${show(sys, 'ei', ei)} ${sys.ei.unit}${sys.id === 'nondim' ? '' : ` (${(ei).toPrecision(3)} × the reference)`}` +
       (eps != null ? `; yield strain σy/E = ${eps.toPrecision(3)}` : '; no yield stress: no safety factor')
     : '');

@@ -8,7 +8,7 @@ import { padName } from './pads.js';
 import { visibleNow } from './panel.js';
 import { PANEL_DRAG_INTERVAL_MS, PLOTS_DRAG_INTERVAL_MS, PLOTS_ON, interacting, rt, state, stats, ui } from './state.js';
 import { renderStressTable } from './stress.js';
-import { MODAL, MODE_COUNT, renderVibrationPlot, vibrationOn } from './vibration.js';
+import { MODAL, MODE_COUNT, eulerLambda, renderVibrationPlot, vibrationOn } from './vibration.js';
 import * as M from '../mechanism.js';
 
 // ---------------------------------------------------------------- load sweep and its plots
@@ -60,9 +60,25 @@ export function sweepAxis(mm, padIdx) {
   return { value: 1, label: 'load factor λ' };
 }
 
+/**
+ * The sweep's load factors: SWEEP_PER_UNIT a unit up to the λ set, and, with the vibration
+ * panel open and Euler's buckling load λ_cr on the plot, refined just below it (λ_cr (1 − d),
+ * d = 3 %, 1 %, 0.3 %, 0.1 %), where f₁ ∝ √(1 − λ/λ_cr) falls to 0 faster than the grid.
+ * @returns {{ lambdas: number[], i0: number }} i0: the index of λ = 1
+ */
 export function lambdaGrid() {
-  const n = Math.max(SWEEP_PER_UNIT, Math.round(SWEEP_PER_UNIT * ui().plots.lambdaMax));
-  return { lambdas: Array.from({ length: n + 1 }, (_, i) => i / SWEEP_PER_UNIT), i0: SWEEP_PER_UNIT };
+  const max = ui().plots.lambdaMax;
+  const n = Math.max(SWEEP_PER_UNIT, Math.round(SWEEP_PER_UNIT * max));
+  const lambdas = Array.from({ length: n + 1 }, (_, i) => i / SWEEP_PER_UNIT);
+  const lc = vibrationOn() ? eulerLambda() : null;
+  if (lc != null && lc < lambdas[n]) {
+    for (const d of [0.03, 0.01, 0.003, 0.001]) {
+      const l = lc * (1 - d);
+      if (lambdas.every((x) => Math.abs(x - l) > 1e-3 / SWEEP_PER_UNIT)) lambdas.push(l);
+    }
+    lambdas.sort((a, b) => a - b);
+  }
+  return { lambdas, i0: lambdas.indexOf(1) };
 }
 
 /** After a good solve round: sweep the loads of the picture (latest request wins). */
@@ -221,7 +237,7 @@ export function plotCurves({ withCurves = true } = {}) {
   // that sweep's state (its λ = 1 point, the state it was started from) so that they stay on
   // their curves; once the drag ends, the state on screen (and a new sweep through it)
   if (data && interacting()) {
-    const i0 = lambdaGrid().i0;
+    const i0 = data.lambdas.indexOf(1);
     const fromSweep = sweepCurrent(data, i0, pi, p0, L, C);
     if (fromSweep) Object.assign(cur, fromSweep);
   }

@@ -114,6 +114,13 @@ export function startSolve() {
 /** @param {any} mm @returns {number} the size of its loads (forces, moments, tension) */
 const loadSize = (mm) => Math.hypot(...mm.loads.flatMap((l) => [l.force[0], l.force[1], l.moment]), mm.tendon?.tension ?? 0);
 
+/** @param {any} mm @returns {string} the mechanism with its load values left out */
+const structureKey = (mm) => JSON.stringify({
+  ...mm,
+  loads: mm.loads.map((l) => ({ ...l, force: null, moment: null })),
+  tendon: mm.tendon ? { ...mm.tendon, tension: null } : null,
+});
+
 /**
  * The solver's messages as the page's notes: one per model, `short` (one line) and `text`.
  * A snap-through is only reported where the equilibrium jumped under a small change of load
@@ -125,7 +132,8 @@ const loadSize = (mm) => Math.hypot(...mm.loads.flatMap((l) => [l.force[0], l.fo
  */
 export function modelNotes(notes, mm, prev, cold) {
   const size = loadSize(mm);
-  let small = !cold && !!prev && prev.loads.length === mm.loads.length;
+  // (and only the loads changed: another length, EI or geometry is another mechanism)
+  let small = !cold && !!prev && prev.loads.length === mm.loads.length && structureKey(prev) === structureKey(mm);
   if (small) {
     const d = Math.hypot(
       ...mm.loads.flatMap((l, i) => [l.force[0] - prev.loads[i].force[0], l.force[1] - prev.loads[i].force[1], l.moment - prev.loads[i].moment]),

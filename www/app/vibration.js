@@ -123,7 +123,11 @@ export function renderVibration() {
   if (!vibrationOn() || interacting()) return;
   requestModes();
   const fu = freqUnit();
-  setText($('vib-unit'), fu.head);
+  // the columns say what they hold: f₁ … in Hz, or the non-dimensional ω₁√(μL⁴/EI) …
+  const nondim = state.sys.id === 'nondim';
+  setText($('vib-unit'), nondim ? '√(μL⁴/EI)' : fu.head);
+  const sym = nondim ? 'ω' : 'f';
+  document.querySelectorAll('#vib-table thead .sym').forEach((el) => setText(el, sym));
   const body = $('vib-body');
   const msgs = new Set();
   for (const id of MODAL) {

@@ -121,18 +121,22 @@ export function drawMain(items) {
   const H = Math.round(Math.min(540, Math.max(200, W * 0.46)));
   const box = sceneBox(items, state.overlay);
   // Keep the view unless the arm leaves it or shrinks well inside it (no jitter while dragging).
+  // (and at least EDGE px: the end marker, 10 px about its point, and its label above it stay
+  // inside the view in every pose)
   const pad = 0.07;
+  const EDGE = 28;
   const fitted = () => {
     const bw = box.x1 - box.x0;
     const bh = box.y1 - box.y0;
     const cx = (box.x0 + box.x1) / 2;
     const cy = (box.y0 + box.y1) / 2;
-    const k = Math.max((bw * (1 + 2 * pad)) / W, (bh * (1 + 2 * pad)) / H);
+    const k = Math.max((bw * (1 + 2 * pad)) / W, (bh * (1 + 2 * pad)) / H, bw / (W - 2 * EDGE), bh / (H - 2 * EDGE));
     return { x0: cx - (k * W) / 2, x1: cx + (k * W) / 2, y0: cy - (k * H) / 2, y1: cy + (k * H) / 2, W, H };
   };
   let v = state.view;
+  const e = v ? (EDGE * (v.x1 - v.x0)) / W : 0;
   const inside = v && v.W === W && v.H === H
-    && box.x0 >= v.x0 && box.x1 <= v.x1 && box.y0 >= v.y0 && box.y1 <= v.y1;
+    && box.x0 >= v.x0 + e && box.x1 <= v.x1 - e && box.y0 >= v.y0 + e && box.y1 <= v.y1 - e;
   const big = v && Math.max((box.x1 - box.x0) / (v.x1 - v.x0), (box.y1 - box.y0) / (v.y1 - v.y0)) > 0.62;
   if (!inside || !big) v = state.view = fitted();
   const k = W / (v.x1 - v.x0);
