@@ -8,7 +8,7 @@ import { renderIfChanged } from './picture.js';
 import { startSolve } from './solve.js';
 import { interacting, mech, rt, state, stats, ui } from './state.js';
 import * as M from '../mechanism.js';
-import { trackForce } from '../track.js';
+import { TRACK_TOL, trackForce } from '../track.js';
 
 // ---------------------------------------------------------------- frame loop
 
@@ -54,6 +54,28 @@ export function pictureSegments(mm) {
 }
 
 /**
+ * One tracking step with the load's direction locked to the unit vector `d`: F = f d, the
+ * arrow head's component along d brought to the pointer's (the pointer's offset across d is
+ * ignored): a Newton step on f, (dᵀ C d + s) Δf = d · (target − h(F)), damped as trackForce's.
+ * Returns null when there, else the next force (exactly along d).
+ * @param {import('../track.js').TrackInput} p @param {number[]} d
+ * @returns {number[] | null}
+ */
+export function trackAlong({ force, anchor, target, scale: s, compliance: C, stable, fails, width }, d) {
+  const f = force[0] * d[0] + force[1] * d[1];
+  const r = d[0] * (target.x - anchor[0] - s * f * d[0]) + d[1] * (target.y - anchor[1] - s * f * d[1]);
+  if (Math.abs(r) < TRACK_TOL * width) return null;
+  const cdd = C && stable !== false && C.flat().every(Number.isFinite)
+    ? C[0][0] * d[0] * d[0] + (C[0][1] + C[1][0]) * d[0] * d[1] + C[1][1] * d[1] * d[1]
+    : NaN;
+  let df = cdd + s > 0 ? r / (cdd + s) : (0.5 * r) / s;
+  df *= 0.5 ** fails;
+  const maxStep = (0.16 * width) / s;
+  if (Math.abs(df) > maxStep) df = Math.sign(df) * maxStep;
+  return [(f + df) * d[0], (f + df) * d[1]];
+}
+
+/**
  * While dragging a pad handle: move its load so that the arrow head (exact point + s·F)
  * follows the pointer: one step of trackForce (track.js, shared with <flexlab-view>) per frame,
  * a Newton step on head(F) = target with the exact model's compliance at that point.
@@ -73,7 +95,8 @@ export function trackStep() {
   const F = pad.load != null ? mm.loads[pad.load].force : [0, 0];
   const a = M.pointWorld(mm, ex.segments, pad.point);
   const probe = pad.probe != null ? ex.probes[pad.probe] : ex.extraProbes?.[pads.slice(0, tr.pad).filter((p) => p.probe == null).length];
-  const next = trackForce({ force: F, anchor: a, target: tr.target, scale: s, compliance: probe?.compliance, stable: ex.stable, fails: tr.fails, width: W });
+  const input = { force: F, anchor: a, target: tr.target, scale: s, compliance: probe?.compliance, stable: ex.stable, fails: tr.fails, width: W };
+  const next = tr.lockDir ? trackAlong(input, tr.lockDir) : trackForce(input);
   if (!next) {
     if (!state.drag && --tr.framesLeft <= 0) state.track = null;
     return;

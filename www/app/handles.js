@@ -55,6 +55,26 @@ export function movePoint(kind, i, at) {
   requestSolve();
 }
 
+/** Is the "lock the load's direction" toggle on? */
+export const axisLockOn = () => !!(/** @type {HTMLInputElement | null} */ (document.getElementById('axis-lock'))?.checked);
+
+/**
+ * The direction a locked drag keeps: the pad's load's (a unit vector); with no load yet, the
+ * axis (±x or ±y) nearest the pointer's way from the handle; null until the pointer has moved.
+ * @param {number} i a pad index @param {{ x: number, y: number }} target @returns {number[] | null}
+ */
+export function lockDirection(i, target) {
+  const mm = state.shownMech;
+  const pad = M.padList(mm)[i];
+  const F = pad?.load != null ? mm.loads[pad.load].force : [0, 0];
+  const n = Math.hypot(F[0], F[1]);
+  if (n > 0) return [F[0] / n, F[1] / n];
+  const h = padHead(i);
+  const dx = target.x - h.x, dy = target.y - h.y;
+  if (Math.hypot(dx, dy) < 1e-3 * (ui().world.x1 - ui().world.x0)) return null;
+  return Math.abs(dx) >= Math.abs(dy) ? [Math.sign(dx), 0] : [0, Math.sign(dy)];
+}
+
 export function wireHandles() {
   const svg = $('view');
   svg.addEventListener('pointerdown', (ev) => {
@@ -91,9 +111,13 @@ export function wireHandles() {
     if (!p) return;
     const target = clampToWorld(ui().world, { x: p.x + d.offset.x, y: p.y + d.offset.y });
     if (d.kind === 'pad') {
+      // the axis lock (Shift held, or the toggle): the load keeps its direction
+      if (ev.shiftKey || axisLockOn()) d.lockDir ??= lockDirection(d.index, target);
+      else d.lockDir = null;
       // coalesce: only remember where the pointer is; the frame loop solves once per frame
       if (!state.track) state.track = { pad: d.index, target, framesLeft: 60, fails: 0 };
       state.track.target = target;
+      state.track.lockDir = d.lockDir ?? null;
       state.track.fails = 0;
       schedule();
     } else {

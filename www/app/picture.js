@@ -107,8 +107,42 @@ export function render() {
   });
   rt.labelsDue = false;
   renderStress();
+  placeBadges();
   scheduleHash();
   drawnKey = pictureKey();
+}
+
+/** Where the badges may go, in order: a corner of the drawing, else below it. */
+const BADGE_PLACES = ['', 'at-tl', 'at-br', 'at-bl', 'below'];
+
+/**
+ * Labels never cover a handle: the badges stay where they are while no handle is under them,
+ * else move to the first corner of the drawing clear of every handle (else below it).
+ */
+export function placeBadges() {
+  const box = $('badges');
+  if (!box.childElementCount || getComputedStyle(box).position === 'static' && !box.dataset.place) return;
+  const handles = [...document.querySelectorAll('#view .handle')].map((h) => h.getBoundingClientRect()).filter((r) => r.width > 0);
+  const clear = () => [...box.children].every((b) => {
+    const r = b.getBoundingClientRect();
+    return handles.every((h) => r.right < h.left - 4 || r.left > h.right + 4 || r.bottom < h.top - 4 || r.top > h.bottom + 4);
+  });
+  const set = (p) => {
+    box.classList.remove(...BADGE_PLACES.filter(Boolean));
+    if (p) box.classList.add(p);
+    box.dataset.place = p;
+  };
+  // (the first clear place in the order: back to the top right as soon as it is clear)
+  const now = box.dataset.place ?? '';
+  const nowClear = now === 'below' || clear();
+  for (const p of BADGE_PLACES) {
+    if (p === now) {
+      if (nowClear) return set(now);
+      continue;
+    }
+    set(p);
+    if (p === 'below' || clear()) return;
+  }
 }
 
 export function renderBadges() {
@@ -131,7 +165,10 @@ export function renderBadges() {
   if (ex?.nd && !ex.stale && ex.nd.stable !== false) out.unshift('<span class="badge good">exact: stable</span>');
   const html = out.join('');
   const box = $('badges');
-  if (box.innerHTML !== html) box.innerHTML = html;
+  if (box.innerHTML !== html) {
+    box.innerHTML = html;
+    placeBadges();
+  }
 }
 
 export function probeLabels(mm) {
