@@ -123,8 +123,27 @@ function sendEquilibria() {
 
 function dashFor(stable) { return stable ? false : '7 5'; }
 
+// ------------------------------------------------------------------ linear theory (switchable)
+// Small-deflection beam theory beside the exact shapes: w(s) = f_y s²(3 − s)/6 + m s²/2
+// (EI = L = 1; f_x does nothing in linear theory), and the line y = f_y L³/3EI on the vertical
+// load's tip-deflection plot, drawn up to y = 1.05 L (no inextensible tip goes further).
+const linearOn = () => /** @type {HTMLInputElement} */ ($('linear')).checked;
+const LINEAR_STYLE = { color: 'var(--fg)', dash: '2 3', width: 1.8, opacity: 0.9 };
+/** @param {number} fy @param {number} m */
+function linearShape(fy, m) {
+  const x = Array.from({ length: 41 }, (_, i) => i / 40);
+  return { id: 'linear-shape', label: 'linear theory', x, y: x.map((t) => (fy * t * t * (3 - t)) / 6 + (m * t * t) / 2), ...LINEAR_STYLE, annotation: true };
+}
+/** @param {number} vmax the largest α plotted */
+function linearVy(vmax) {
+  const a = Math.min(vmax, 3.15);
+  return { id: 'linear-vy', label: 'linear: y = FL³/3EI', x: [0, a / 2, a], y: [0, a / 6, a / 3], ...LINEAR_STYLE };
+}
+const last = { eq: /** @type {any} */ (null), paths: /** @type {any} */ (null), meta: /** @type {any} */ (null) };
+
 function showEquilibria(msg) {
   if (msg.id !== latest.eq) return;
+  last.eq = msg;
   $('shapes-section').setAttribute('aria-busy', 'false');
   $('eq-busy').hidden = true;
   const err = $('eq-error');
@@ -157,6 +176,7 @@ function showEquilibria(msg) {
       ax.push(e.tip.x, x1, NaN, x1 - H * (ux + 0.5 * uy), x1, x1 - H * (ux - 0.5 * uy), NaN);
       ay.push(e.tip.y, y1, NaN, y1 - H * (uy - 0.5 * ux), y1, y1 - H * (uy + 0.5 * ux), NaN);
     }
+    if (linearOn() && (lfy || lm)) series.push(linearShape(lfy, lm));
     series.push({ id: 'load-arrow', label: `load f = (${fmt(lfx, 2)}, ${fmt(lfy, 2)})${lm ? `, m = ${fmt(lm, 2)}` : ''}`, x: ax, y: ay, color: 'var(--c-force, var(--fg))', width: 2.2, dash: false, annotation: true });
   }
   put('eq-plot', {
@@ -301,10 +321,10 @@ function interp(xs, ys, x) {
   return ys[lo] + t * (ys[hi] - ys[lo]);
 }
 
-function showPaths(msg) {
-  if (msg.id !== latest.paths) return;
-  const meta = pendingMeta.get(msg.id);
+function showPaths(msg, meta = pendingMeta.get(msg.id)) {
+  if (msg.id !== latest.paths || !meta) return;
   pendingMeta.clear();
+  Object.assign(last, { paths: msg, meta });
   $('paths-section').setAttribute('aria-busy', 'false');
   $('paths-busy').hidden = true;
   const err = $('paths-error');
@@ -322,7 +342,7 @@ function showPaths(msg) {
     ...models.flatMap((k) => R[`v:${k}`].path.branches.flatMap((b, j) => branchSeries(b.points, f, { id: `v-${k}-${j}`, color: MODELS[k].color, width: MODELS[k].width, dash: MODELS[k].dash, opacity: MODELS[k].opacity }))),
   ];
   const common = { xLabel: 'α = f_y L²/EI', xDomain: [0, meta.vmax], minHeight: 220, aspect: 0.6 };
-  put('plot-vy', { ...common, title: 'Tip deflection y/L', yLabel: 'y / L', series: vSeries((p) => p.y) });
+  put('plot-vy', { ...common, title: 'Tip deflection y/L', yLabel: 'y / L', series: [...vSeries((p) => p.y), ...(linearOn() ? [linearVy(meta.vmax)] : [])] });
   put('plot-vx', { ...common, title: 'Tip shortening 1 − x/L', yLabel: '1 − x / L', series: vSeries((p) => 1 - p.x) });
   put('plot-vangle', { ...common, title: 'Tip angle', yLabel: 'θ_{tip} (°)', series: vSeries((p) => p.angle * DEG) });
 
@@ -433,6 +453,10 @@ for (const p of PRESETS) {
   presets.appendChild(b);
 }
 for (const id of ['fx', 'fy', 'm', 'max-angle']) $(id).addEventListener('input', requestEquilibria);
-for (const inp of document.querySelectorAll('#paths-form input')) inp.addEventListener('input', requestPaths);
+for (const inp of document.querySelectorAll('#paths-form input:not(#linear)')) inp.addEventListener('input', requestPaths);
+$('linear').addEventListener('change', () => {
+  if (last.eq) showEquilibria(last.eq);
+  if (last.paths) showPaths(last.paths, last.meta);
+});
 sendEquilibria();
 sendPaths();

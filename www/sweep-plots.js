@@ -106,7 +106,7 @@ export function createSweepPlots(root) {
    * current: { x (display), models: { id: { defl, err, major, minor } } } for the markers;
    * labels: { x, length, compliance, pad };  visible: { id: bool }
    */
-  function update({ data, current, labels, visible, emptyText }) {
+  function update({ data, current, labels, visible, emptyText, linear = null }) {
     const curves = data ? curvesOf(data) : null;
     last = { curves, current };
     const shown = MODELS.filter((m) => visible[m.id] && (curves?.models[m.id] || current?.models?.[m.id]));
@@ -138,8 +138,8 @@ export function createSweepPlots(root) {
         title: `Deflection at ${labels.pad}`,
         yLabel: `|Δr| [${labels.length}]`,
         ariaLabel: `Deflection of ${labels.pad} against ${labels.x}, one curve per model; the state on screen is marked`,
-        series: series('defl'),
-        points: [...marks('defl'), ...yieldPts],
+        series: [...series('defl'), ...linearSeries(curves, data, linear)],
+        points: [...marks('defl'), ...yieldPts, ...linearLabel(curves, data, linear)],
         testId: 'plot-defl',
       },
       err: {
@@ -201,6 +201,37 @@ export function createSweepPlots(root) {
   }
 
   return { update, moveMarks, get last() { return last; } };
+}
+
+/**
+ * Linear theory's tip deflection on the deflection plot (app/linear.js): δ = λ·y1 over the
+ * sweep's loads, thin and dotted, in the text colour.
+ * @param {any} curves @param {any} data @param {{ y1: number, label: string } | null} linear
+ */
+function linearSeries(curves, data, linear) {
+  const line = linearLine(curves, data, linear);
+  return line ? [{ id: 'linear-defl', label: linear.label, ...line, color: 'var(--fg, #222)', dash: '2 3', width: 1.6, opacity: 0.9, legend: false }] : [];
+}
+
+/**
+ * The line δ = λ·y1 from λ = 0, up to 1.1 × the largest deflection a model reaches (past it
+ * linear theory is off the plot's scale, and that is where it fails).
+ * @returns {{ x: number[], y: number[] } | null}
+ */
+function linearLine(curves, data, linear) {
+  if (!linear || !curves || !data || !(linear.y1 > 0)) return null;
+  const top = Math.max(...Object.values(curves.models).flatMap((m) => m.defl).filter(Number.isFinite));
+  const lMax = data.lambdas[data.lambdas.length - 1];
+  const lEnd = Number.isFinite(top) && top > 0 ? Math.min(lMax, (1.1 * top) / linear.y1) : lMax;
+  const xOf = (l) => l * data.xBase;
+  return { x: [0, xOf(lEnd / 2), xOf(lEnd)], y: [0, (lEnd / 2) * linear.y1, lEnd * linear.y1] };
+}
+
+/** The linear line's name, at its middle. @param {any} curves @param {any} data @param {any} linear */
+function linearLabel(curves, data, linear) {
+  const line = linearLine(curves, data, linear);
+  if (!line) return [];
+  return [{ x: line.x[1], y: line.y[1], color: 'var(--fg, #222)', shape: 'triangle', size: 0.01, label: linear.label, className: 'linear-mark', data: { y1: linear.y1 } }];
 }
 
 /** The first-yield markers (triangles) on the deflection curves, one per shown model that yields. */

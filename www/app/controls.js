@@ -1,5 +1,6 @@
 // @ts-check
 // The legend (model toggles), the presets, the units and the view options.
+import { buildLinearToggle } from './linear.js';
 import { $ } from '../dom.js';
 import { MODELS } from '../models.js';
 import { PRESETS, presetById } from '../presets.js';
@@ -37,6 +38,10 @@ export function buildLegend() {
       renderPlots();
     });
   }
+  buildLinearToggle(() => {
+    render();
+    renderPlots();
+  });
 }
 
 export function buildPresets() {

@@ -9,6 +9,7 @@ import { scheduleHash } from './link.js';
 import { isTip, padName, pointText } from './pads.js';
 import { mech, rt, state, ui } from './state.js';
 import { renderStress, yieldBadges } from './stress.js';
+import { renderLinear } from './linear.js';
 import * as M from '../mechanism.js';
 
 // ---------------------------------------------------------------- rendering
@@ -107,6 +108,7 @@ export function render() {
   });
   rt.labelsDue = false;
   renderStress();
+  renderLinear(mm);
   placeBadges();
   scheduleHash();
   drawnKey = pictureKey();

@@ -6,6 +6,7 @@ import { MODELS } from '../models.js';
 import { mechToSolver, toDisplay } from '../units.js';
 import { padName } from './pads.js';
 import { visibleNow } from './panel.js';
+import { linearPlotLine } from './linear.js';
 import { PANEL_DRAG_INTERVAL_MS, PLOTS_DRAG_INTERVAL_MS, PLOTS_ON, interacting, rt, state, stats, ui } from './state.js';
 import { renderStressTable } from './stress.js';
 import { MODAL, MODE_COUNT, eulerLambda, renderVibrationPlot, vibrationOn } from './vibration.js';
@@ -340,6 +341,7 @@ export function renderPlots() {
       labels: cv?.labels ?? { x: 'load', length: state.sys.length.unit, compliance: state.sys.compliance.unit, pad: 'the tip' },
       visible: ui().visible,
       emptyText,
+      linear: linearPlotLine(mm),
     });
     setText($('stress-yield-unit'), cv?.labels ? `(${cv.labels.x})` : '');
     renderStressTable();
