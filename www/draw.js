@@ -220,8 +220,10 @@ export function createView(svg) {
     if (!w || !h) return;
     inv = null;
     // with "meet" the scale is the smaller ratio
-    // (full screen, the presentation mode: type, handles and markers 1.6× larger)
-    k = Math.max(VB_W / w, VB_H / h) * (document.fullscreenElement?.contains(svg) ? 1.6 : 1);
+    // (full screen, the presentation layout: type, handles and markers at the presenter scale)
+    // (the presentation layout: its presenter scale --ps, app/presenting.js)
+    const ps = svg.closest('.presenting') ? Number(getComputedStyle(svg).getPropertyValue('--ps')) || 1.6 : 1;
+    k = Math.max(VB_W / w, VB_H / h) * ps;
     svg.style.setProperty('--k', k);
     set(gLabels, { 'font-size': n2(12 * k) });
     set(gLoads, { 'font-size': n2(13 * k) });

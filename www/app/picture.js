@@ -10,6 +10,7 @@ import { isTip, padName, pointText } from './pads.js';
 import { mech, rt, state, ui } from './state.js';
 import { renderStress, yieldBadges } from './stress.js';
 import { renderLinear } from './linear.js';
+import { renderPresentNumbers } from './presenting.js';
 import * as M from '../mechanism.js';
 
 // ---------------------------------------------------------------- rendering
@@ -109,6 +110,7 @@ export function render() {
   rt.labelsDue = false;
   renderStress();
   renderLinear(mm);
+  renderPresentNumbers();
   placeBadges();
   scheduleHash();
   drawnKey = pictureKey();

@@ -7,6 +7,7 @@ import { schedule } from './frame.js';
 import { announce, requestSolve, syncLoadInputs } from './inputs.js';
 import { renderPanel } from './panel.js';
 import { mech, state } from './state.js';
+import { presenting, setPresenting, wirePresenting } from './presenting.js';
 import * as M from '../mechanism.js';
 
 export const RAMP_MS = 2500; // zero to the values set, and as long back
@@ -91,11 +92,32 @@ function renderPlayButton() {
   b.setAttribute('aria-pressed', ramp ? 'true' : 'false');
 }
 
-/** Full screen: the drawing (with its legend and badges) alone, large type. */
+/**
+ * Full screen: the presentation layout (presenting.js), the drawing, the key numbers and one
+ * plot; where the browser refuses full screen, the same layout over the window.
+ */
 export function toggleFullscreen() {
   const fig = $('figure');
   if (document.fullscreenElement) document.exitFullscreen?.();
-  else fig.requestFullscreen?.().catch(() => announce('Full screen is not available here'));
+  else if (presenting()) {
+    setPresenting(false);
+    renderFullscreenButton(false);
+  }
+  else if (!fig.requestFullscreen) windowed();
+  else fig.requestFullscreen().catch(() => windowed());
+}
+
+function windowed() {
+  $('figure').classList.add('windowed');
+  setPresenting(true);
+  renderFullscreenButton(true);
+  announce('Full screen is not available here: the presentation layout over the window (F or Esc to leave)');
+}
+
+/** @param {boolean} on */
+function renderFullscreenButton(on) {
+  $('fullscreen').setAttribute('aria-pressed', on ? 'true' : 'false');
+  $('fullscreen').textContent = on ? '⤡ Exit full screen' : '⤢ Full screen';
 }
 
 /** Is the key event meant for a field (typing), not for the page's shortcuts? @param {KeyboardEvent} ev */
@@ -119,10 +141,11 @@ export function wirePresentation() {
   $('help-open').addEventListener('click', () => toggleHelp(true));
   $('help-close').addEventListener('click', () => toggleHelp(false));
   document.addEventListener('fullscreenchange', () => {
-    const on = !!document.fullscreenElement;
-    $('fullscreen').setAttribute('aria-pressed', on ? 'true' : 'false');
-    $('fullscreen').textContent = on ? '⤡ Exit full screen' : '⤢ Full screen';
+    const on = document.fullscreenElement === $('figure');
+    setPresenting(on);
+    renderFullscreenButton(on);
   });
+  wirePresenting();
   document.addEventListener('keydown', (ev) => {
     if (typing(ev)) return;
     const onHandle = !!(/** @type {HTMLElement} */ (ev.target).closest?.('.handle'));
@@ -138,6 +161,9 @@ export function wirePresentation() {
       else startRamp();
     } else if (ev.key === 'Escape' && ramp) {
       stopRamp();
+    } else if (ev.key === 'Escape' && presenting() && !document.fullscreenElement) {
+      setPresenting(false);
+      renderFullscreenButton(false);
     }
   });
 }
