@@ -4,6 +4,7 @@
 // solver runs in analysis-worker.js; plots via plot.js. Non-dimensional: EI = L = 1.
 
 import { linePlot } from './plot.js';
+import { plotTools } from './plot-exports.js';
 import { initPageTheme } from './theme.js';
 import { MODELS as BASE_MODELS } from './models.js';
 import { $, fixed } from './dom.js';
@@ -44,7 +45,10 @@ const fmt = (/** @type {number} */ v, d = 3) => fixed(Math.abs(v) < 0.5 * 10 ** 
 
 function put(id, spec) {
   if (plots[id]) plots[id].update(spec);
-  else plots[id] = linePlot($(id), spec);
+  else {
+    plots[id] = linePlot($(id), spec);
+    plotTools($(id), `flexlab-${id.replace(/^plot-/, '')}`);
+  }
 }
 
 const scenario = (fx, fy, m, model = 'exact', options) => ({

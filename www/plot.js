@@ -460,16 +460,22 @@ function patch(a, b, map) {
  * to the container's width. Returns { update(spec), destroy(), element, scale }. A redraw
  * patches the drawn SVG (and legend) in place.
  */
+/** The plots drawn, by container (plotOf: for the plots' own exports, plot-exports.js). */
+const PLOTS = new WeakMap();
+/** The linePlot handle drawn into `container`, if any. @param {Element} container */
+export const plotOf = (container) => PLOTS.get(container) ?? null;
+
 export function linePlot(container, spec) {
   injectStyle();
   const root = document.createElement('div');
   root.className = 'fl-plot';
-  container.replaceChildren(root);
+  container.replaceChildren(root, ...container.querySelectorAll(':scope > .plot-tools')); // (plot-exports.js)
   let current = spec;
   let lastWidth = 0;
   let knownWidth = 0; // from the ResizeObserver: a redraw need not read (and force) the layout
   let drawn = null;
-  const handle = { element: root, scale: null };
+  const handle = { element: root, scale: null, get spec() { return current; } };
+  PLOTS.set(container, handle);
   const id = `flp${++uid}`; // (the clip path's id: the same at every redraw)
 
   function draw() {
@@ -513,6 +519,6 @@ export function linePlot(container, spec) {
     current = { ...current, points };
     return true;
   };
-  handle.destroy = () => { ro?.disconnect(); cancelAnimationFrame(raf); root.remove(); };
+  handle.destroy = () => { ro?.disconnect(); cancelAnimationFrame(raf); root.remove(); PLOTS.delete(container); };
   return handle;
 }

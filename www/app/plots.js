@@ -7,6 +7,7 @@ import { mechToSolver, toDisplay } from '../units.js';
 import { padName } from './pads.js';
 import { visibleNow } from './panel.js';
 import { linearPlotLine } from './linear.js';
+import { plotTools } from '../plot-exports.js';
 import { PANEL_DRAG_INTERVAL_MS, PLOTS_DRAG_INTERVAL_MS, PLOTS_ON, interacting, rt, state, stats, ui } from './state.js';
 import { renderStressTable } from './stress.js';
 import { MODAL, MODE_COUNT, eulerLambda, renderVibrationPlot, vibrationOn } from './vibration.js';
@@ -24,6 +25,7 @@ export function loadPlots() {
     ([sp, sw]) => {
       rt.curvesOf = sp.curvesOf;
       rt.plots = sp.createSweepPlots($('plots'));
+      for (const [id, name] of [['plot-defl', 'deflection'], ['plot-err', 'error'], ['plot-comp', 'compliance']]) plotTools($(id), `flexlab-${name}`);
       try {
         rt.sweeper = sw.createSweeper({ onResult: onSweep, onState: onSweepState });
       } catch {

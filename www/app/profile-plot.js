@@ -6,6 +6,7 @@
 import { $, setProp } from '../dom.js';
 import { MODELS } from '../models.js';
 import { linePlot } from '../plot.js';
+import { plotTools } from '../plot-exports.js';
 import { toDisplay } from '../units.js';
 import { visibleNow } from './panel.js';
 import { PLOTS_DRAG_INTERVAL_MS, interacting, state, ui } from './state.js';
@@ -115,7 +116,10 @@ function draw() {
       emptyText: st.from === 'section' ? 'no result' : 'EI only: no stress' },
   };
   for (const [key, spec] of Object.entries(specs)) {
-    if (!plots[key]) plots[key] = linePlot($(`profile-${key}`), spec);
+    if (!plots[key]) {
+      plots[key] = linePlot($(`profile-${key}`), spec);
+      plotTools($(`profile-${key}`), `flexlab-${key}`);
+    }
     else plots[key].update(spec);
   }
 }

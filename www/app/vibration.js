@@ -7,6 +7,7 @@
 import { $, setProp, setText } from '../dom.js';
 import { MODELS } from '../models.js';
 import { linePlot } from '../plot.js';
+import { plotTools } from '../plot-exports.js';
 import { presetById } from '../presets.js';
 import { mechToSolver } from '../units.js';
 import { applyPreset } from './controls.js';
@@ -223,7 +224,10 @@ export function renderVibrationPlot() {
     ariaLabel: 'The first natural frequency of each discretised model against the load factor λ of the load sweep',
     emptyText: !cv ? 'no picture yet' : !data ? 'no load to sweep (try the compressed cantilever)' : 'no frequencies (no flexure mass?)',
   };
-  if (!plot) plot = linePlot($('vib-plot'), spec);
+  if (!plot) {
+    plot = linePlot($('vib-plot'), spec);
+    plotTools($('vib-plot'), 'flexlab-frequency');
+  }
   else plot.update(spec);
 }
 

@@ -3,6 +3,7 @@
 import { $ } from '../dom.js';
 import { linkageCurve } from '../pkg/flexlab.js';
 import { linePlot } from '../plot.js';
+import { plotTools } from '../plot-exports.js';
 import { draw } from './render.js';
 import { setOverlay } from './runs.js';
 import { FF, MM, fmtLen, plots, state } from './state.js';
@@ -27,6 +28,8 @@ export function drawLinkage() {
     title: 'Actuator force FA against rod extension l0 (Fig. 7b)', xLabel: 'l0 (mm)', yLabel: 'FA (N)',
     series: [{ id: 'force', label: 'flexure model', x: l0, y: curve.map((c) => c.force), color: '#d1242f', width: 2.2 }],
   });
+  plotTools($('plot-link-angle'), 'flexlab-rig-link-angle');
+  plotTools($('plot-link-force'), 'flexlab-rig-link-force');
 }
 
 // ------------------------------------------------------------------ result plots
@@ -77,7 +80,10 @@ export function drawPlots() {
   const log = $('log-err').checked;
   const put = (id, spec) => {
     if (plots[id]) plots[id].update(spec);
-    else plots[id] = linePlot($(id), spec);
+    else {
+      plots[id] = linePlot($(id), spec);
+      plotTools($(id), `flexlab-rig-${id.replace(/^plot-/, '')}`);
+    }
   };
   put('plot-dx', plotSpec(keys, (r) => r.error.map((e) => e[0] * MM), { title: 'Δx(t): end-point error in x', yLabel: log ? '|Δx| (mm)' : 'Δx (mm)', log }));
   put('plot-dy', plotSpec(keys, (r) => r.error.map((e) => e[1] * MM), { title: 'Δy(t): end-point error in y', yLabel: log ? '|Δy| (mm)' : 'Δy (mm)', log }));
