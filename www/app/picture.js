@@ -125,7 +125,7 @@ const BADGE_PLACES = ['', 'at-tl', 'at-br', 'at-bl', 'below'];
  */
 export function placeBadges() {
   const box = $('badges');
-  if (!box.childElementCount || getComputedStyle(box).position === 'static' && !box.dataset.place) return;
+  if (!box.childElementCount || (getComputedStyle(box).position === 'static' && !box.dataset.place)) return;
   const handles = [...document.querySelectorAll('#view .handle')].map((h) => h.getBoundingClientRect()).filter((r) => r.width > 0);
   const clear = () => [...box.children].every((b) => {
     const r = b.getBoundingClientRect();
