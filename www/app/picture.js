@@ -7,7 +7,7 @@ import { fmt, show } from '../units.js';
 import { pictureSegments } from './frame.js';
 import { scheduleHash } from './link.js';
 import { isTip, padName, pointText } from './pads.js';
-import { mech, rt, state, ui } from './state.js';
+import { interacting, mech, rt, state, ui } from './state.js';
 import { renderStress, yieldBadges } from './stress.js';
 import { renderLinear } from './linear.js';
 import { renderPresentNumbers } from './presenting.js';
@@ -116,6 +116,9 @@ export function render() {
   drawnKey = pictureKey();
 }
 
+const BADGE_CHECK_MS = 100;
+const badgeCheck = { at: -1e9, timer: 0 };
+
 /** Where the badges may go, in order: a corner of the drawing, else below it. */
 const BADGE_PLACES = ['', 'at-tl', 'at-br', 'at-bl', 'below'];
 
@@ -124,6 +127,16 @@ const BADGE_PLACES = ['', 'at-tl', 'at-br', 'at-bl', 'below'];
  * else move to the first corner of the drawing clear of every handle (else below it).
  */
 export function placeBadges() {
+  // (it reads the layout: while dragging, at most every BADGE_CHECK_MS, the last one deferred)
+  const now = performance.now();
+  if (interacting() && now - badgeCheck.at < BADGE_CHECK_MS) {
+    badgeCheck.timer ||= setTimeout(() => {
+      badgeCheck.timer = 0;
+      placeBadges();
+    }, BADGE_CHECK_MS);
+    return;
+  }
+  badgeCheck.at = now;
   const box = $('badges');
   if (!box.childElementCount || (getComputedStyle(box).position === 'static' && !box.dataset.place)) return;
   const handles = [...document.querySelectorAll('#view .handle')].map((h) => h.getBoundingClientRect()).filter((r) => r.width > 0);
@@ -137,11 +150,11 @@ export function placeBadges() {
     box.dataset.place = p;
   };
   // (the first clear place in the order: back to the top right as soon as it is clear)
-  const now = box.dataset.place ?? '';
-  const nowClear = now === 'below' || clear();
+  const here = box.dataset.place ?? '';
+  const nowClear = here === 'below' || clear();
   for (const p of BADGE_PLACES) {
-    if (p === now) {
-      if (nowClear) return set(now);
+    if (p === here) {
+      if (nowClear) return set(here);
       continue;
     }
     set(p);
