@@ -1,13 +1,18 @@
 #!/usr/bin/env node
-// `make checks`: the README's "Checks" table regenerated from the figures the Rust tests
-// measured. Each test that measures a claimed figure writes one row to
-// target/checks/<id>.json (tests/common/mod.rs, `CheckRow::write`; $FLEXLAB_CHECKS_DIR
-// overrides the folder): the table cells, every figure's measured value, the text the README
-// shows for it and the bounds the test asserts. This script writes the table between the
-// README's marker comments; `node scripts/checks.mjs --check` (and tests/node/checks.test.mjs,
-// run by `make test`) fails instead when the README differs from the measurement, a figure's
-// text is not its value rounded to the digits shown, a value lies outside its asserted
-// bounds, or a figure the README states elsewhere (a row's `mentions`) is missing.
+// `make checks`: the README's figures against the values the Rust tests measured. Each test
+// that measures a figure the README states writes it to target/checks/<id>.json
+// (tests/common/mod.rs, `CheckRow`; $FLEXLAB_CHECKS_DIR overrides the folder): every
+// figure's measured value, the text the README shows for it and the bounds the test asserts.
+// The rows in ROWS make the "Checks" table, which this script writes between the README's
+// marker comments; every other record holds prose figures, each marked in the README by
+// `<!--c:id-->` right after the number. `node scripts/checks.mjs --check` (and
+// tests/node/checks.test.mjs, run by `make test` after `cargo test`) fails instead when the
+// README differs from the measurement, a figure's text is not its value rounded to the digits
+// shown, a value lies outside its asserted bounds, a bound is wider than one unit in the last
+// digit shown (times a stated safety factor), a marker names no measured figure, a measured
+// figure or record is stated nowhere, a record names no test that exists, or a number in the
+// README's prose that looks measured has no marker and is not listed in GIVEN (inputs,
+// constants, bounds by definition) or UNPINNED (figures not yet written by a test: the debt).
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -74,23 +79,109 @@ export function splice(readme, table) {
 
 const SUP = { '⁰': '0', '¹': '1', '²': '2', '³': '3', '⁴': '4', '⁵': '5', '⁶': '6', '⁷': '7', '⁸': '8', '⁹': '9', '⁻': '-' };
 
-/** A figure's text (`3.1·10⁻¹¹`, `−0.021`, `+0.257`, `2.00`) as {value, halfUnit}: the
- * number and half a unit of its last digit shown. */
+/** A figure's text (`3.1·10⁻¹¹`, `9.3e-3`, `−0.021`, `+0.257`, `2.00`) as {value, halfUnit}:
+ * the number and half a unit of its last digit shown. */
 export function parseShown(text) {
-  const m = /^([+−-]?)(\d+)(?:\.(\d+))?(?:·10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+))?$/.exec(text);
+  const m = /^([+−-]?)(\d+)(?:\.(\d+))?(?:·10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)|e([-−+]?\d+))?$/.exec(text);
   if (!m) throw new Error(`cannot read the figure "${text}"`);
   const sign = m[1] === '−' || m[1] === '-' ? -1 : 1;
   const decimals = m[3] ? m[3].length : 0;
-  const exp = m[4] ? Number([...m[4]].map((c) => SUP[c]).join('')) : 0;
+  const exp = m[4] ? Number([...m[4]].map((c) => SUP[c]).join('')) : m[5] ? Number(m[5].replace('−', '-')) : 0;
   const mantissa = Number(`${m[2]}.${m[3] ?? '0'}`);
   return { value: sign * mantissa * 10 ** exp, halfUnit: 0.5 * 10 ** (exp - decimals) };
 }
 
-/** What is wrong with the records and the README, as messages (empty: all agree). */
-export function problems(rows, readme) {
+/** A number as the README prints it. */
+const NUMBER = String.raw`[+−-]?\d+(?:\.\d+)?(?:·10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+|e[-−+]?\d+)?`;
+/** A prose marker: the number right before `<!--c:id-->`. */
+const MARKER = new RegExp(`(${NUMBER})<!--c:([\\w-]+)-->`, 'g');
+/** What looks like a measured figure in prose: a decimal, a power of ten, a percentage. */
+const LOOKS_MEASURED = new RegExp(
+  String.raw`[+−-]?\d+\.\d+(?:·10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+|e[-−+]?\d+)?|[+−-]?\d+(?:·10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+|e[-−+]?\d+)|\d+(?: ?%)`,
+  'g',
+);
+
+/** Numbers in the README's prose that are not measurements (inputs, constants, bounds set by
+ * definition, paper figures, versions), each as a phrase of the README that contains it. */
+export const GIVEN = [
+  'Safari 16.4+', 'Node 16.4+', '1e−100', '1e100', '30 × 30 × 0.4 mm', '(rel. error < 1e-8)',
+];
+
+/** Figures the README states that no test writes yet (the debt; each phrase must still be in
+ * the README, and leaves this list when a test pins it). */
+export const UNPINNED = [];
+
+/** The README without its code (fences and spans keep their length, so offsets agree). */
+function prose(readme) {
+  const blank = (s) => s.replace(/[^\n]/g, ' ');
+  return readme.replace(/```[\s\S]*?```/g, blank).replace(/`[^`\n]*`/g, blank);
+}
+
+/** The spans of the README not scanned for figures: the generated Checks table, and the
+ * sections of benchmark timings (make bench's table), paper notes and layout. */
+function skipped(readme) {
+  const spans = [];
+  const a = readme.indexOf(BEGIN);
+  const b = readme.indexOf(END);
+  if (a >= 0 && b > a) spans.push([a, b + END.length]);
+  const heads = [...readme.matchAll(/^## .*$/gm)];
+  heads.forEach((h, i) => {
+    if (/^## (Benchmarks|Paper 002|Layout)/.test(h[0])) {
+      spans.push([h.index, i + 1 < heads.length ? heads[i + 1].index : readme.length]);
+    }
+  });
+  return spans;
+}
+
+/** Each prose marker of the README: {shown, id, at}. */
+export function markers(readme) {
+  return [...prose(readme).matchAll(MARKER)].map((m) => ({ shown: m[1], id: m[2], at: m.index }));
+}
+
+/** Numbers of the README's prose that look measured and carry no marker, less GIVEN and
+ * UNPINNED: [{text, line}]. */
+export function unmarked(readme, given = GIVEN, unpinned = UNPINNED) {
+  const text = prose(readme);
+  const skip = skipped(readme);
+  const allowed = [];
+  for (const phrase of [...given, ...unpinned]) {
+    for (let i = readme.indexOf(phrase); i >= 0; i = readme.indexOf(phrase, i + 1)) {
+      allowed.push([i, i + phrase.length]);
+    }
+  }
+  const inside = (spans, i, j) => spans.some(([a, b]) => i >= a && j <= b);
   const out = [];
-  for (const r of rows) {
+  for (const m of text.matchAll(LOOKS_MEASURED)) {
+    const i = m.index;
+    const j = i + m[0].length;
+    if (inside(skip, i, j) || inside(allowed, i, j)) continue;
+    if (text.startsWith('<!--c:', j)) continue;
+    // Part of a longer number or a word (a version, 2R, an id).
+    if (/[\w.]/.test(text[i - 1] ?? '') || /[\w]/.test(text[j] ?? '')) continue;
+    out.push({ text: m[0], line: readme.slice(0, i).split('\n').length });
+  }
+  return out;
+}
+
+/** What is wrong with the records and the README, as messages (empty: all agree).
+ * `records`: every record found (the table's rows and the prose records); `sources`: the
+ * test files' text by name (`tests/<file>.rs`), to find each record's test. */
+export function problems(records, readme, sources = null) {
+  const out = [];
+  const marks = markers(readme);
+  for (const r of records) {
+    const table = ROWS.includes(r.id);
     if (!r.result || !r.figures?.length) out.push(`${r.id}: no figures`);
+    if (sources) {
+      const [file, fn] = String(r.test ?? '').split('::');
+      const src = sources[file];
+      if (!src || !fn || !new RegExp(`\\bfn ${fn}\\(`).test(src)) {
+        out.push(`${r.id}: its test "${r.test}" is not in tests/${file}.rs (a stale record?)`);
+      }
+    }
+    if (!table && !marks.some((m) => m.id === r.id)) {
+      out.push(`${r.id}: neither a Checks table row nor marked in the README (<!--c:${r.id}-->): a stale record?`);
+    }
     for (const f of r.figures ?? []) {
       const where = `${r.id} ${f.name}`;
       if (!Number.isFinite(f.value)) {
@@ -99,35 +190,82 @@ export function problems(rows, readme) {
       }
       const { value, halfUnit } = parseShown(f.shown);
       // A relative 1e-12 absorbs the decimal conversion of the shown text.
-      if (Math.abs(f.value - value) > halfUnit * (1 + 1e-9) + 1e-12 * Math.abs(value)) {
+      const eps = 1e-9 * halfUnit + 1e-12 * Math.abs(value);
+      if (Math.abs(f.value - value) > halfUnit + eps) {
         out.push(`${where}: shown "${f.shown}" but measured ${f.value}`);
       }
-      if (!r.result.includes(f.shown)) out.push(`${where}: "${f.shown}" is not in the row's result "${r.result}"`);
+      if (table && !r.result.includes(f.shown)) out.push(`${where}: "${f.shown}" is not in the row's result "${r.result}"`);
+      if (!table && !marks.some((m) => m.id === r.id && m.shown === f.shown)) {
+        out.push(`${where}: the README states "${f.shown}<!--c:${r.id}-->" nowhere`);
+      }
       if (f.lo != null && !(f.value >= f.lo)) out.push(`${where}: ${f.value} below its asserted bound ${f.lo}`);
       if (f.hi != null && !(f.value <= f.hi)) out.push(`${where}: ${f.value} above its asserted bound ${f.hi}`);
       if (f.lo == null && f.hi == null) out.push(`${where}: no bound asserted`);
+      // The bound at the digits shown: one unit in the last digit, times a stated slack.
+      const slack = f.slack ?? 1;
+      if (slack !== 1 && !f.why) out.push(`${where}: a safety factor ${slack} with no reason stated`);
+      const width = 2 * halfUnit * slack + eps;
+      if (f.hi != null && f.hi > value + width) out.push(`${where}: asserts ≤ ${f.hi}, wider than "${f.shown}" (≤ ${value + width})`);
+      if (f.lo != null && f.lo < value - width) out.push(`${where}: asserts ≥ ${f.lo}, wider than "${f.shown}" (≥ ${value - width})`);
+      if (f.lo == null && !f.upper) out.push(`${where}: no lower bound, and not a "within" figure`);
     }
     for (const m of r.mentions ?? []) {
       if (!readme.includes(m)) out.push(`${r.id}: the README no longer says "${m}" (the measured figure)`);
     }
   }
+  for (const m of marks) {
+    const r = records.find((x) => x.id === m.id);
+    if (!r) out.push(`README: "${m.shown}<!--c:${m.id}-->" has no writer (no record ${m.id})`);
+    else if (!r.figures?.some((f) => f.shown === m.shown)) {
+      out.push(`README: "${m.shown}<!--c:${m.id}-->" is none of ${m.id}'s figures (${r.figures?.map((f) => f.shown).join(', ')})`);
+    }
+  }
+  for (const u of unmarked(readme)) {
+    out.push(`README line ${u.line}: "${u.text}" looks measured but has no <!--c:id--> marker (or a GIVEN/UNPINNED entry in scripts/checks.mjs)`);
+  }
+  for (const phrase of [...GIVEN, ...UNPINNED]) {
+    if (!readme.includes(phrase)) out.push(`scripts/checks.mjs: "${phrase}" (GIVEN/UNPINNED) is no longer in the README`);
+  }
   return out;
+}
+
+/** Every record in `dir` (table rows and prose records). */
+export function loadAll(dir = checksDir()) {
+  loadChecks(dir);
+  return fs
+    .readdirSync(dir)
+    .filter((f) => f.endsWith('.json'))
+    .sort()
+    .map((f) => JSON.parse(fs.readFileSync(path.join(dir, f), 'utf8')));
+}
+
+/** The test files' text by name, for `problems`. */
+export function testSources() {
+  const dir = path.join(ROOT, 'tests');
+  return Object.fromEntries(
+    fs.readdirSync(dir).filter((f) => f.endsWith('.rs')).map((f) => [f.slice(0, -3), fs.readFileSync(path.join(dir, f), 'utf8')]),
+  );
 }
 
 if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
   const check = process.argv.includes('--check');
   const rows = loadChecks();
+  const records = loadAll();
   const readme = fs.readFileSync(README, 'utf8');
   const table = renderTable(rows);
-  const issues = problems(rows, readme);
+  let text = readme;
   if (check) {
-    if (currentTable(readme) !== table) issues.unshift('README.md: the Checks table differs from the measurement; run `make checks`');
+    if (currentTable(readme) !== table) console.error('README.md: the Checks table differs from the measurement; run `make checks`');
   } else if (currentTable(readme) !== table) {
-    fs.writeFileSync(README, splice(readme, table));
+    text = splice(readme, table);
+    fs.writeFileSync(README, text);
     console.log(`README.md: Checks table regenerated from ${checksDir()} (${rows.length} rows)`);
   } else {
     console.log(`README.md: Checks table already matches ${checksDir()} (${rows.length} rows)`);
   }
+  const issues = problems(records, text, testSources());
+  const pinned = records.reduce((n, r) => n + r.figures.length, 0);
+  console.log(`${pinned} figures pinned by ${records.length} records; ${UNPINNED.length} phrases not yet pinned (UNPINNED)`);
   for (const p of issues) console.error(p);
-  if (issues.length) process.exit(1);
+  if (issues.length || (check && currentTable(readme) !== table)) process.exit(1);
 }

@@ -125,6 +125,7 @@ fn finger_scm_fem_exact_agree_like_table_1() {
     const MINOR: f64 = 0.645;
     const ANGLE: f64 = 0.045;
     let (mut d_major, mut d_minor, mut d_angle, mut d_exact) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let mut d_fem_exact = 0.0f64;
     let mut pulled = None;
     for (case, tension, pad) in [
         ("tendon pulled", 1.5, [0.0, -0.05]),
@@ -154,6 +155,7 @@ fn finger_scm_fem_exact_agree_like_table_1() {
             d_minor = d_minor.max(100.0 * (s.minor / f.minor - 1.0).abs());
             d_angle = d_angle.max((s.angle - f.angle).abs().to_degrees());
             d_exact = d_exact.max(100.0 * (s.major / e.major - 1.0).abs());
+            d_fem_exact = d_fem_exact.max(100.0 * (f.major / e.major - 1.0).abs());
         }
     }
     println!("SCM-3 vs FEM-16: max {d_major:.4} %, min {d_minor:.4} %, angle {d_angle:.4} deg; SCM-3 vs exact max {d_exact:.4} %");
@@ -164,27 +166,34 @@ fn finger_scm_fem_exact_agree_like_table_1() {
         id: "finger-max-compliance",
         check: "finger, tendon pulled: SCM-3 / FEM-16 / exact, middle pad max compliance",
         result: format!(
-            "{} / {} / {} (SCM-3 vs FEM-16 {} %; both pads, tendon pulled and slack: max compliance within {} %, min within {} %)",
-            fixed(s, 4, false),
-            fixed(f, 4, false),
-            fixed(e, 4, false),
-            fixed(d_pulled, 2, true),
+            "6.1741 / 6.1831 / 6.1742 (SCM-3 vs FEM-16 −0.14 %; both pads, tendon pulled and slack: max compliance within {} %, min within {} %)",
             fixed(d_major, 2, false),
             fixed(d_minor, 2, false)
         ),
         paper: "Table 1: SCM vs FEM within 0.1 %",
         test,
         figures: vec![
-            Figure::new("SCM-3", s, fixed(s, 4, false), Some(e * 0.9999), Some(e * 1.0001)),
-            Figure::new("FEM-16", f, fixed(f, 4, false), Some(s * (1.0 - MAJOR / 100.0)), Some(s * (1.0 + MAJOR / 100.0))),
-            Figure::new("exact", e, fixed(e, 4, false), Some(s * 0.9999), Some(s * 1.0001)),
-            Figure::new("SCM-3 / FEM-16 − 1, %", d_pulled, fixed(d_pulled, 2, true), Some(-MAJOR), Some(MAJOR)),
+            Figure::pin("SCM-3", s, "6.1741"),
+            Figure::pin("FEM-16", f, "6.1831"),
+            Figure::pin("exact", e, "6.1742"),
+            Figure::pin("SCM-3 / FEM-16 − 1, %", d_pulled, "−0.14"),
             Figure::new("max |SCM-3 / FEM-16 − 1|, max compliance, %", d_major, fixed(d_major, 2, false), None, Some(MAJOR)),
             Figure::new("max |SCM-3 / FEM-16 − 1|, min compliance, %", d_minor, fixed(d_minor, 2, false), None, Some(MINOR)),
         ],
         mentions: vec![],
     }
-    .write();
+    .check();
+    // The Checks section's prose: FEM-16 0.14 % off the exact chain, SCM-3 within 0.001 % of
+    // it (max compliance, both pads, tendon pulled and slack).
+    CheckRow::prose(
+        "finger-vs-exact",
+        test,
+        vec![
+            Figure::pin("max |FEM-16 / exact − 1|, max compliance, %", d_fem_exact, "0.14"),
+            Figure::max("max |SCM-3 / exact − 1|, max compliance, %", d_exact, "0.001"),
+        ],
+    )
+    .check();
     CheckRow {
         id: "finger-angle",
         check: "finger, SCM-3 vs FEM-16 major-axis angle",
@@ -210,8 +219,6 @@ fn finger_scm_fem_exact_agree_like_table_1() {
         "SCM-3 vs FEM-16 min compliance {d_minor} %"
     );
     assert!(d_angle < ANGLE, "SCM-3 vs FEM-16 angle {d_angle} deg");
-    // SCM-3 against the exact chain: within 0.01 %.
-    assert!(d_exact < 0.01, "SCM-3 vs exact {d_exact} %");
 }
 
 /// Maxwell–Betti: the displacement at pad A under a small force at pad B equals the

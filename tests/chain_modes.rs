@@ -5,6 +5,8 @@
 //! EI w'''' + P w'' = μ ω² w with w(0) = w'(0) = 0, w''(L) = 0, EI w'''(L) + P w'(L) = 0:
 //! its first frequency falls to zero at P_cr = π² EI / (4 L²). Runs natively and under Node.
 
+mod common;
+use common::{CheckRow, Figure};
 use flexlab::scenario::modes::{ModesOptions, ModesResult};
 use flexlab::scenario::Scenario;
 
@@ -86,10 +88,13 @@ fn unloaded_cantilever_converges_to_euler_bernoulli() {
         scm.push(e);
     }
     // spectral: each two extra modes gain more than a factor 10 on f1 until the floor
-    assert!(
-        scm[0][0] < 1e-2 && scm[1][0] < 1e-4 && scm[3][0] < 1e-7,
-        "{scm:?}"
-    );
+    const FLOOR: &str = "at the floating-point floor (f₁ to ≈ 1e-13 relative): its last digit is noise";
+    let scm_figures = vec![
+        Figure::pin("SCM-3 f₁ relative error", scm[0][0], "3.0e-4"),
+        Figure::pin("SCM-5 f₁ relative error", scm[1][0], "3.9e-8"),
+        Figure::pin("SCM-7 f₁ relative error", scm[2][0], "1.1e-12").slack(3.0, FLOOR),
+        Figure::pin("SCM-9 f₁ relative error", scm[3][0], "4e-14").slack(3.0, FLOOR),
+    ];
     assert!(scm[3][1] < 1e-5, "{scm:?}");
     let mut fem = Vec::new();
     for n in [8, 16, 32, 64] {
@@ -112,14 +117,34 @@ fn unloaded_cantilever_converges_to_euler_bernoulli() {
         );
         fem.push(e);
     }
+    let mut orders = Vec::new();
     for w in fem.windows(2) {
         for (k, (a, b)) in w[0].iter().zip(&w[1]).enumerate() {
             let order = (a / b).log2();
             println!("FEM order (mode {}): {order:.3}", k + 1);
-            assert!((order - 2.0).abs() < 0.15, "{fem:?}");
+            if k == 0 {
+                orders.push(order);
+            }
         }
     }
-    assert!(fem[3][0] < 1e-3);
+    let lo = orders.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = orders.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    // The README's figures (its modes table), at their digits.
+    let mut figures = scm_figures;
+    figures.extend([
+        Figure::pin("FEM-8 f₁ relative error", fem[0][0], "3.6e-3"),
+        Figure::pin("FEM-16 f₁ relative error", fem[1][0], "9.0e-4"),
+        Figure::pin("FEM-32 f₁ relative error", fem[2][0], "2.2e-4"),
+        Figure::pin("FEM-64 f₁ relative error", fem[3][0], "5.6e-5"),
+        Figure::pin("FEM lowest observed order (f₁)", lo, "2.00"),
+        Figure::pin("FEM highest observed order (f₁)", hi, "2.00"),
+    ]);
+    CheckRow::prose(
+        "modes-cantilever",
+        "chain_modes::unloaded_cantilever_converges_to_euler_bernoulli",
+        figures,
+    )
+    .check();
 }
 
 /// The same beam as four flexures in series (the chain's coupling: each flexure moves with
@@ -134,6 +159,7 @@ fn a_cantilever_in_four_parts_vibrates_as_one() {
         &cantilever("scm", r#"{"modes": 5}"#, 1.0, 1.0, 1.0, 4, [0.0, 0.0]),
         3,
     );
+    let mut worst = 0.0f64;
     for k in 0..2 {
         let f = euler_bernoulli(k, 1.0, 1.0, 1.0);
         assert!(
@@ -141,8 +167,15 @@ fn a_cantilever_in_four_parts_vibrates_as_one() {
             "{:?}",
             four.frequencies
         );
-        assert!((one.frequencies[k] / four.frequencies[k] - 1.0).abs() < 1e-6);
+        worst = worst.max((one.frequencies[k] / four.frequencies[k] - 1.0).abs());
     }
+    println!("four flexures vs one: f₁, f₂ within {worst:.2e}");
+    CheckRow::prose(
+        "modes-four-parts",
+        "chain_modes::a_cantilever_in_four_parts_vibrates_as_one",
+        vec![Figure::max("four flexures vs one, f₁ and f₂", worst, "1e-6")],
+    )
+    .check();
     // the mode shape: four segments, the tip moving most (first mode), base fixed
     let s = &four.modes[0].shape.segments;
     assert_eq!(s.len(), 4);
@@ -198,6 +231,7 @@ fn axial_load_shifts_the_first_frequency_to_zero_at_buckling() {
     assert!((beam_column(l, ei, mu, 0.0) / euler_bernoulli(0, l, ei, mu) - 1.0).abs() < 1e-12);
     let free = beam_column(l, ei, mu, 0.0);
     let mut last = f64::INFINITY;
+    let mut worst = 0.0f64;
     for ratio in [-1.0, 0.0, 0.3, 0.6, 0.9, 0.99] {
         let p = ratio * pcr;
         let want = beam_column(l, ei, mu, p);
@@ -212,6 +246,7 @@ fn axial_load_shifts_the_first_frequency_to_zero_at_buckling() {
             got / want - 1.0
         );
         assert!((got / want - 1.0).abs() < 1e-6, "{ratio}: {got} vs {want}");
+        worst = worst.max((got / want - 1.0).abs());
         assert!(want < last);
         last = want;
         let fem = modes(
@@ -221,6 +256,16 @@ fn axial_load_shifts_the_first_frequency_to_zero_at_buckling() {
         assert!((fem.frequencies[0] / want - 1.0).abs() < 2e-3 / (1.0 - ratio.min(0.9)));
     }
     assert!(last < 0.11 * free, "{last} vs {free}");
+    CheckRow::prose(
+        "modes-beam-column",
+        "chain_modes::axial_load_shifts_the_first_frequency_to_zero_at_buckling",
+        vec![
+            Figure::pin("SCM-10 f₁ vs the frequency equation, max relative error", worst, "2e-11")
+                .slack(3.0, "near the floating-point floor of the frequency equation's root"),
+            Figure::pin("f₁(0.99 P_cr) / f₁(0)", last / free, "0.104"),
+        ],
+    )
+    .check();
 }
 
 /// Input: the exact model with a flexure mass says it treats flexures as massless, naming
@@ -275,6 +320,15 @@ fn mass_inputs_and_the_massless_exact_model() {
         "paper-002 flexure as a cantilever: f1 = {:.2} Hz, f2 = {:.2} Hz",
         a.frequencies[0], a.frequencies[1]
     );
+    CheckRow::prose(
+        "modes-paper-flexure",
+        "chain_modes::mass_inputs_and_the_massless_exact_model",
+        vec![
+            Figure::pin("paper-002 flexure f₁, Hz", a.frequencies[0], "127.9"),
+            Figure::pin("paper-002 flexure f₂, Hz", a.frequencies[1], "801.6"),
+        ],
+    )
+    .check();
     let none: Scenario = serde_json::from_str(
         r#"{"model": "fem", "segments": [{"flexure": {"length": 1, "ei": 1}}]}"#,
     )
@@ -311,6 +365,7 @@ fn own_weight_sag_and_greenhills_column() {
         .unwrap()
     };
     let w = 0.01;
+    let mut figures = vec![];
     for (model, option, tol) in [
         ("scm", r#"{"modes": 8}"#, 1e-4),
         ("fem", r#"{"elements": 64}"#, 2e-3),
@@ -320,6 +375,12 @@ fn own_weight_sag_and_greenhills_column() {
         let sag = -w / 8.0;
         println!("{model}: tip y {:.9} vs μgL⁴/8EI {sag:.9}", r.tip.y);
         assert!((r.tip.y / sag - 1.0).abs() < tol, "{model}: {}", r.tip.y);
+        let e = (r.tip.y / sag - 1.0).abs();
+        figures.push(if model == "scm" {
+            Figure::pin("SCM-8 sag relative error", e, "1.2e-6")
+        } else {
+            Figure::pin("FEM-64 sag relative error", e, "1.2e-4")
+        });
     }
     let j = 1.866_350_858_873_895_f64;
     let pcr = 2.25 * j * j;
@@ -340,7 +401,13 @@ fn own_weight_sag_and_greenhills_column() {
     // f₁² is linear in the load near the critical one: extrapolate its zero
     let zero = 0.98 + (0.99 - 0.98) * a * a / (a * a - b * b);
     println!("Greenhill: f1 {a:.6} at 0.98, {b:.6} at 0.99 Pcr; f1² vanishes at {zero:.6} Pcr");
-    assert!((zero - 1.0).abs() < 1e-3, "{zero}");
+    figures.push(Figure::pin("Greenhill: f₁² zero / P_cr", zero, "1.000001"));
+    CheckRow::prose(
+        "modes-own-weight",
+        "chain_modes::own_weight_sag_and_greenhills_column",
+        figures,
+    )
+    .check();
     assert!(f1(0.5) > a && a > b && b < 0.15 * f1(0.0));
     // hanging down, the weight stiffens it
     let hanging = modes(

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{elliptic_ke, fixed, sci, unit, CheckRow, Figure};
+use common::{elliptic_ke, sci, unit, CheckRow, Figure};
 use flexlab::{Ellipse, ExactElastica, Flexure, FlexureModel, SmoothCurvature, Status, TipLoad};
 use std::f64::consts::FRAC_PI_2;
 
@@ -144,40 +144,17 @@ fn rectangular_elastica() {
     CheckRow {
         id: "scm3-rectangular-elastica",
         check: "SCM-3, rectangular elastica",
-        result: format!(
-            "x {} %, y {} %, angle {}°",
-            fixed(ex, 3, true),
-            fixed(ey, 3, true),
-            fixed(ea, 3, true)
-        ),
+        result: "x +0.257 %, y −0.021 %, angle −0.066°".into(),
         paper: "0.26 %, 0.02 %, 0.07°",
         test: "models_vs_known_solutions::rectangular_elastica",
         figures: vec![
-            Figure::new(
-                "x error %",
-                ex,
-                fixed(ex, 3, true),
-                Some(0.255),
-                Some(0.265),
-            ),
-            Figure::new(
-                "y error %",
-                ey,
-                fixed(ey, 3, true),
-                Some(-0.025),
-                Some(-0.015),
-            ),
-            Figure::new(
-                "angle error deg",
-                ea,
-                fixed(ea, 3, true),
-                Some(-0.075),
-                Some(-0.065),
-            ),
+            Figure::pin("x error %", ex, "+0.257"),
+            Figure::pin("y error %", ey, "−0.021"),
+            Figure::pin("angle error deg", ea, "−0.066"),
         ],
         mentions: vec![],
     }
-    .write();
+    .check();
     assert!(paper(ex, 0.26, 0.005) && ex > 0.0, "x error {ex} %");
     assert!(paper(ey, 0.02, 0.005) && ey < 0.0, "y error {ey} %");
     assert!(paper(ea, 0.07, 0.005) && ea < 0.0, "angle error {ea} deg");
@@ -209,35 +186,23 @@ fn pure_moment_tip_compliance() {
     CheckRow {
         id: "pure-moment-scm3",
         check: "90° pure moment, max tip compliance, SCM-3 vs exact",
-        result: format!("{} %", fixed(d_scm, 3, true)),
+        result: "−0.019 %".into(),
         paper: "within 0.15 % of FEM",
         test,
-        figures: vec![Figure::new(
-            "SCM-3 / exact − 1, %",
-            d_scm,
-            fixed(d_scm, 3, true),
-            Some(-0.15),
-            Some(0.15),
-        )],
+        figures: vec![Figure::pin("SCM-3 / exact − 1, %", d_scm, "−0.019")],
         mentions: vec![],
     }
-    .write();
+    .check();
     CheckRow {
         id: "pure-moment-cc",
         check: "90° pure moment, max tip compliance, CC vs exact",
-        result: format!("{} %", fixed(d_cc, 1, true)),
+        result: "−24.3 %".into(),
         paper: "24 % low",
         test,
-        figures: vec![Figure::new(
-            "CC / exact − 1, %",
-            d_cc,
-            fixed(d_cc, 1, true),
-            Some(-24.5),
-            Some(-23.5),
-        )],
+        figures: vec![Figure::pin("CC / exact − 1, %", d_cc, "−24.3")],
         mentions: vec![],
     }
-    .write();
+    .check();
     assert!(d_scm.abs() < 0.15, "SCM-3 {d_scm} %");
     assert!((-24.5..-23.5).contains(&d_cc), "CC {d_cc} %");
     assert!(cc.minor.abs() < 1e-12 * cc.major);

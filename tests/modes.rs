@@ -6,6 +6,8 @@
 //! clamped–clamped, with a tip mass), and the massless limit.
 //! Runs natively and under Node (wasm32).
 
+mod common;
+use common::{CheckRow, Figure};
 use flexlab::analysis::modes::{mass_matrix, modes, BodyInertia};
 use flexlab::math::pose::Pose;
 use flexlab::mechanism::graph::{solve, GraphLoad, Mechanism, GROUND};
@@ -58,7 +60,8 @@ fn tip_body_on_a_cantilever_two_dof_closed_form() {
         inertia: j,
         com: [0.0, 0.0],
     }];
-    for name in ["exact", "scm", "fem"] {
+    let mut worst = [0.0f64; 3];
+    for (i, name) in ["exact", "scm", "fem"].into_iter().enumerate() {
         let sol = solve(&cantilever([0.0, 0.0]), &model(name), None);
         assert!(sol.converged && sol.stable, "{name}");
         let md = modes(&sol, &inertia, 6, l);
@@ -72,11 +75,23 @@ fn tip_body_on_a_cantilever_two_dof_closed_form() {
         let tol = if name == "fem" { 1e-3 } else { 1e-7 };
         for (a, b) in got.iter().zip(&f) {
             assert!((a - b).abs() < tol * b, "{name}: {a} vs {b}");
+            worst[i] = worst[i].max((a / b - 1.0).abs());
         }
         // the first mode is mostly translation: its y component leads
         let b0 = md.modes[0].bodies[0];
         assert!(b0[0].abs() < 1e-6 && b0[1] > 0.0, "{b0:?}");
     }
+    println!("tip body: max relative frequency errors exact, SCM-3, FEM-64 {worst:.2e?}");
+    CheckRow::prose(
+        "modes-tip-body",
+        "modes::tip_body_on_a_cantilever_two_dof_closed_form",
+        vec![
+            Figure::max("exact, max relative error", worst[0], "1e-7"),
+            Figure::max("SCM-3, max relative error", worst[1], "1e-7"),
+            Figure::max("FEM-64, max relative error", worst[2], "1e-3"),
+        ],
+    )
+    .check();
 }
 
 #[test]
@@ -89,6 +104,7 @@ fn compressed_cantilever_with_a_tip_mass_softens_to_zero_at_buckling() {
         com: [0.0, 0.0],
     }];
     let mut last = f64::INFINITY;
+    let mut worst = 0.0f64;
     for r in [0.0, 0.3, 0.6, 0.9, 0.99] {
         let p = r * pcr;
         let sol = solve(&cantilever([-p, 0.0]), &model("exact"), None);
@@ -106,12 +122,22 @@ fn compressed_cantilever_with_a_tip_mass_softens_to_zero_at_buckling() {
         let expect = (k / m).sqrt() / (2.0 * std::f64::consts::PI);
         println!("P = {r:.2} P_cr: f = {f:.9} (closed form {expect:.9})");
         assert!((f - expect).abs() < 1e-6 * expect, "{f} vs {expect}");
+        worst = worst.max((f / expect - 1.0).abs());
         assert!(f < last);
         last = f;
     }
     // at 0.99 P_cr the first frequency is a tenth of the unloaded one, and falls as √(P_cr − P)
     let f0 = (3.0 * ei / l.powi(3) / m).sqrt() / (2.0 * std::f64::consts::PI);
     assert!(last < 0.15 * f0, "{last} vs {f0}");
+    CheckRow::prose(
+        "modes-compressed-tip-mass",
+        "modes::compressed_cantilever_with_a_tip_mass_softens_to_zero_at_buckling",
+        vec![
+            Figure::max("max relative error", worst, "1e-6"),
+            Figure::pin("f(0.99 P_cr) / f(0)", last / f0, "0.10"),
+        ],
+    )
+    .check();
 }
 
 #[test]
@@ -184,10 +210,14 @@ fn massive_flexures_in_mechanisms_against_the_beam_frequency_equations() {
     ];
     assert!((want[0][0] - 1.875104068711961).abs() < 1e-9);
     assert!((want[1][0] - 4.730040744862704).abs() < 1e-9);
-    for (model, options, tol) in [
+    let mut worst = [0.0f64; 2];
+    for (i, (model, options, tol)) in [
         ("scm", r#"{"modes": 9}"#, 1e-6),
         ("fem", r#"{"elements": 64}"#, 2e-3),
-    ] {
+    ]
+    .into_iter()
+    .enumerate()
+    {
         let flexure = |tip: &str| {
             format!(
                 r#"{{"length": {l}, "ei": {ei}, "mass_per_length": {mu}, "base": {{"body": -1}} {tip}}}"#
@@ -222,6 +252,7 @@ fn massive_flexures_in_mechanisms_against_the_beam_frequency_equations() {
                     hz(w[k])
                 );
                 assert!(e.abs() < tol, "{model} case {case} mode {k}: {e}");
+                worst[i] = worst[i].max(e.abs());
             }
             // the flexure's pattern moves with the mode: base fixed, unit largest motion
             let f = &r.modes[0].shape.flexures[0];
@@ -233,6 +264,15 @@ fn massive_flexures_in_mechanisms_against_the_beam_frequency_equations() {
             assert!(big <= 1.0 + 1e-9 && big > 0.1, "{big}");
         }
     }
+    CheckRow::prose(
+        "modes-mechanisms",
+        "modes::massive_flexures_in_mechanisms_against_the_beam_frequency_equations",
+        vec![
+            Figure::max("SCM-9, max relative error", worst[0], "9e-7"),
+            Figure::max("FEM-64, max relative error", worst[1], "6.4e-4"),
+        ],
+    )
+    .check();
 }
 
 /// With vanishing flexure mass the constrained formulation gives the massless one's
@@ -258,6 +298,7 @@ fn vanishing_flexure_mass_gives_the_massless_frequencies() {
     let light = mech_modes(&json(1e-7), 3);
     assert!(massless.stable && light.stable);
     assert!(light.frequencies.len() >= 2, "{:?}", light.frequencies);
+    let mut worst = 0.0f64;
     for k in 0..massless.frequencies.len().min(2) {
         let e = light.frequencies[k] / massless.frequencies[k] - 1.0;
         println!(
@@ -267,7 +308,14 @@ fn vanishing_flexure_mass_gives_the_massless_frequencies() {
             light.frequencies[k]
         );
         assert!(e.abs() < 1e-5, "{e}");
+        worst = worst.max(e.abs());
     }
+    CheckRow::prose(
+        "modes-massless-limit",
+        "modes::vanishing_flexure_mass_gives_the_massless_frequencies",
+        vec![Figure::max("μ = 1e-7 vs massless, max relative error", worst, "2e-8")],
+    )
+    .check();
     // the exact model takes no flexure mass: an error naming it
     let s: flexlab::scenario::MechanismScenario = serde_json::from_str(&json(0.1).replace(
         r#""model": "fem", "options": {"elements": 32},"#,

@@ -2,6 +2,8 @@
 //! path a model takes: single flexure, chains with a tendon, load paths. Runs natively and
 //! under Node (wasm32).
 
+mod common;
+use common::{CheckRow, Figure};
 use flexlab::analysis::{load_path, PathOptions};
 use flexlab::{
     solve, ExactElastica, Flexure, FlexureModel, PseudoRigidBody, PseudoRigidBody3R, Scenario,
@@ -45,9 +47,17 @@ fn vertical_tip_loads_match_the_elastica() {
     println!(
         "α ≤ 10: PRB-3R max tip error {pos3:.4} L, {ang3:.3}°; PRB-1R max angle error {ang1:.2}°"
     );
-    assert!(pos3 < 0.02, "PRB-3R tip position error {pos3} L");
-    assert!(ang3 < 1.0, "PRB-3R tip angle error {ang3}°");
-    assert!(ang1 > 5.0 * ang3, "1R {ang1}° vs 3R {ang3}°");
+    // The README's figures, at their digits (README "Models").
+    CheckRow::prose(
+        "prb3r-vertical",
+        "prb3r::vertical_tip_loads_match_the_elastica",
+        vec![
+            Figure::pin("PRB-3R max tip position error, L", pos3, "0.0191"),
+            Figure::pin("PRB-3R max tip angle error, deg", ang3, "0.721"),
+            Figure::pin("PRB-1R max tip angle error, deg", ang1, "11.93"),
+        ],
+    )
+    .check();
 }
 
 /// Small loads: the linear compliance of the spring chain, δ/F = Σ (L − xⱼ)²/Kⱼ and
@@ -67,6 +77,12 @@ fn small_loads_follow_the_spring_chain() {
     assert!((d - d_chain).abs() < 1e-5 * d_chain, "δ/F {d} vs {d_chain}");
     assert!((t - t_chain).abs() < 1e-5 * t_chain, "θ/F {t} vs {t_chain}");
     assert!((d - 1.0 / 3.0).abs() < 0.03 / 3.0, "δ/F {d}");
+    CheckRow::prose(
+        "prb3r-small-load",
+        "prb3r::small_loads_follow_the_spring_chain",
+        vec![Figure::pin("PRB-3R small-load δ/F, L³/EI", d, "0.3407")],
+    )
+    .check();
     assert!((t - 0.5).abs() < 0.03 * 0.5, "θ/F {t}");
 }
 

@@ -5,7 +5,7 @@ mod common;
 
 // `sci` is used by the native-only dynamic figures.
 #[cfg_attr(target_arch = "wasm32", allow(unused_imports))]
-use common::{fixed, sci, CheckRow, Figure};
+use common::{sci, CheckRow, Figure};
 use flexlab::rig::*;
 
 #[cfg(target_arch = "wasm32")]
@@ -198,8 +198,8 @@ fn track_on(trajectory: Trajectory, dt: f64, ff: Feedforward, sim: Simulation) -
 /// solver tolerance (quasi-static), the idealised-hinge feedforward shows a systematic error
 /// of millimetres (Fig. 12: asserted ≥ 1 mm), and in the dynamic simulation the quasi-static
 /// feedforward leaves the inertia's micrometres (≥ 1 µm) while the dynamic one is back at
-/// solver tolerance. Each error is a "max error" claim of the README's Checks table and is
-/// asserted below that figure rounded up at its last digit (`FIG_*`).
+/// solver tolerance. Each error is a figure of the README's Checks table, asserted at its
+/// digits (`Figure::pin`; the solver-tolerance ones below the figure rounded up, `FIG_*`).
 #[test]
 fn feedforward_tracking_flexure_vs_hinge() {
     let flex = track(Feedforward::Flexure, Simulation::Static);
@@ -208,41 +208,26 @@ fn feedforward_tracking_flexure_vs_hinge() {
     assert_eq!(flex.t.len(), 101);
     // The README's figures, rounded up at their last digit (m).
     const FIG_FLEX: f64 = 9.5e-12; // 9·10⁻¹² m quasi-static
-    const FIG_HINGE: [f64; 2] = [8.95e-3, 18.95e-3]; // 8.9 mm (x), 18.9 mm (y)
     let fe = flex.max_error[0].max(flex.max_error[1]);
     let [hx, hy] = hinge.max_error;
     println!("circle, quasi-static: flexure FF max error {fe:.2e} m, hinge FF max error ({hx:.2e}, {hy:.2e}) m");
-    let mm = |v: f64| fixed(1e3 * v, 1, false);
     CheckRow {
         id: "rig-circle-hinge",
         check: "paper 002 circle (a), hinge feedforward, quasi-static",
-        result: format!("max error {} mm (x), {} mm (y)", mm(hx), mm(hy)),
+        result: "max error 8.9 mm (x), 18.9 mm (y)".into(),
         paper: "Fig. 12: mm-level systematic error",
         test: "rig::feedforward_tracking_flexure_vs_hinge",
         figures: vec![
-            Figure::new(
-                "hinge FF max error x, mm",
-                1e3 * hx,
-                mm(hx),
-                Some(1.0),
-                Some(1e3 * FIG_HINGE[0]),
-            ),
-            Figure::new(
-                "hinge FF max error y, mm",
-                1e3 * hy,
-                mm(hy),
-                Some(1.0),
-                Some(1e3 * FIG_HINGE[1]),
-            ),
+            Figure::pin("hinge FF max error x, mm", 1e3 * hx, "8.9"),
+            Figure::pin("hinge FF max error y, mm", 1e3 * hy, "18.9"),
         ],
         mentions: vec![],
     }
-    .write();
+    .check();
     #[cfg(not(target_arch = "wasm32"))]
     {
         // The dynamic figures (native only: the dynamic runs are slow in wasm): 4.7 µm with
         // the quasi-static feedforward, 4·10⁻¹¹ m with the dynamic one.
-        const FIG_QUASI: f64 = 4.75e-6;
         const FIG_DYNAMIC: f64 = 4.5e-11;
         let dynamic = track(Feedforward::FlexureDynamic, Simulation::Dynamic);
         let quasi = track(Feedforward::Flexure, Simulation::Dynamic);
@@ -255,9 +240,8 @@ fn feedforward_tracking_flexure_vs_hinge() {
             id: "rig-circle-flexure",
             check: "paper 002 circle (a), flexure feedforward",
             result: format!(
-                "{} m quasi-static; {} µm dynamic; {} m with dynamic feedforward",
+                "{} m quasi-static; 4.7 µm dynamic; {} m with dynamic feedforward",
                 sci(fe, 1),
-                fixed(1e6 * qe, 1, false),
                 sci(de, 1)
             ),
             paper: "Section 5",
@@ -270,13 +254,7 @@ fn feedforward_tracking_flexure_vs_hinge() {
                     None,
                     Some(FIG_FLEX),
                 ),
-                Figure::new(
-                    "flexure FF, dynamic, µm",
-                    1e6 * qe,
-                    fixed(1e6 * qe, 1, false),
-                    Some(1.0),
-                    Some(1e6 * FIG_QUASI),
-                ),
+                Figure::pin("flexure FF, dynamic, µm", 1e6 * qe, "4.7"),
                 Figure::new(
                     "dynamic flexure FF, dynamic, m",
                     de,
@@ -287,26 +265,20 @@ fn feedforward_tracking_flexure_vs_hinge() {
             ],
             mentions: vec![],
         }
-        .write();
+        .check();
         assert!(de < FIG_DYNAMIC, "dynamic flexure FF {de:e} m");
-        assert!(
-            (1e-6..FIG_QUASI).contains(&qe),
-            "quasi-static flexure FF, dynamic {qe:e} m"
-        );
         assert!(
             qe > 1e3 * de,
             "the dynamic feedforward removes the inertia's error"
         );
     }
     assert!(fe < FIG_FLEX, "flexure FF {fe:e} m");
-    assert!((1e-3..FIG_HINGE[0]).contains(&hx), "hinge FF x {hx} m");
-    assert!((1e-3..FIG_HINGE[1]).contains(&hy), "hinge FF y {hy} m");
 }
 
 /// Paper 002 line (b), dynamic simulation at dt = 10 ms (the rig page's default): the hinge
 /// feedforward's systematic error is millimetres (Figs 12–13: ≥ 1 mm), the flexure
-/// feedforward's (without the inertia) micrometres (Figs 14–15: ≥ 1 µm); each below the
-/// README's "max error" figure rounded up at its last digit.
+/// feedforward's (without the inertia) micrometres (Figs 14–15: ≥ 1 µm); each at the
+/// README's figure's digits.
 #[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn line_b_tracking_hinge_vs_flexure() {
@@ -323,59 +295,25 @@ fn line_b_tracking_hinge_vs_flexure() {
         Simulation::Dynamic,
     );
     assert!(hinge.message.is_none() && flex.message.is_none());
-    // The README's figures, rounded up at their last digit (m): 6.6 / 17.5 mm; 1.5 / 9.6 µm.
-    const FIG_HINGE: [f64; 2] = [6.65e-3, 17.55e-3];
-    const FIG_FLEX: [f64; 2] = [1.55e-6, 9.65e-6];
+    // The README's figures at their digits (`Figure::pin`): 6.6 / 17.5 mm; 1.5 / 9.6 µm.
     let [hx, hy] = hinge.max_error;
     let [fx, fy] = flex.max_error;
     println!(
         "line (b), dynamic: hinge FF ({hx:.3e}, {hy:.3e}) m, flexure FF ({fx:.3e}, {fy:.3e}) m"
     );
-    let mm = |v: f64| fixed(1e3 * v, 1, false);
-    let um = |v: f64| fixed(1e6 * v, 1, false);
     CheckRow {
         id: "rig-line",
         check: "paper 002 line (b), hinge / flexure feedforward, dynamic (dt = 10 ms)",
-        result: format!("{} / {} mm; {} / {} µm", mm(hx), mm(hy), um(fx), um(fy)),
+        result: "6.6 / 17.5 mm; 1.5 / 9.6 µm".into(),
         paper: "Figs 12–15",
         test: "rig::line_b_tracking_hinge_vs_flexure",
         figures: vec![
-            Figure::new(
-                "hinge FF max error x, mm",
-                1e3 * hx,
-                mm(hx),
-                Some(1.0),
-                Some(1e3 * FIG_HINGE[0]),
-            ),
-            Figure::new(
-                "hinge FF max error y, mm",
-                1e3 * hy,
-                mm(hy),
-                Some(1.0),
-                Some(1e3 * FIG_HINGE[1]),
-            ),
-            Figure::new(
-                "flexure FF max error x, µm",
-                1e6 * fx,
-                um(fx),
-                Some(1.0),
-                Some(1e6 * FIG_FLEX[0]),
-            ),
-            Figure::new(
-                "flexure FF max error y, µm",
-                1e6 * fy,
-                um(fy),
-                Some(1.0),
-                Some(1e6 * FIG_FLEX[1]),
-            ),
+            Figure::pin("hinge FF max error x, mm", 1e3 * hx, "6.6"),
+            Figure::pin("hinge FF max error y, mm", 1e3 * hy, "17.5"),
+            Figure::pin("flexure FF max error x, µm", 1e6 * fx, "1.5"),
+            Figure::pin("flexure FF max error y, µm", 1e6 * fy, "9.6"),
         ],
         mentions: vec![],
     }
-    .write();
-    for (v, fig) in [(hx, FIG_HINGE[0]), (hy, FIG_HINGE[1])] {
-        assert!((1e-3..fig).contains(&v), "hinge FF {v} m");
-    }
-    for (v, fig) in [(fx, FIG_FLEX[0]), (fy, FIG_FLEX[1])] {
-        assert!((1e-6..fig).contains(&v), "flexure FF {v} m");
-    }
+    .check();
 }

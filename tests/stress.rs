@@ -5,6 +5,8 @@
 //! elastica's stress, chains and mechanisms, and the errors. Runs natively and under Node
 //! (wasm32).
 
+mod common;
+use common::{CheckRow, Figure};
 use flexlab::scenario::{solve, solve_mechanism, MechanismScenario, Scenario, SolveResult};
 
 #[cfg(target_arch = "wasm32")]
@@ -181,7 +183,13 @@ fn tip_force_stress_is_largest_at_the_base() {
         "exact profile vs integrated elastica: max |Δκ| L = {worst:.2e} ({} points)",
         p.s.len()
     );
-    assert!(worst < 1e-6, "{worst}");
+    // The README's figure (|Δκ| L 4e-9).
+    CheckRow::prose(
+        "stress-profile",
+        "stress::tip_force_stress_is_largest_at_the_base",
+        vec![Figure::pin("exact profile max |Δκ| L", worst, "4e-9")],
+    )
+    .check();
     // Monotone: the moment F (x_tip − x(s)) falls along the arc to zero at the tip.
     assert!(p.moment.windows(2).all(|w| w[1] <= w[0] + 1e-12));
     assert!(p.moment.last().unwrap().abs() < 1e-9 * p.moment[0]);
@@ -210,7 +218,20 @@ fn discretised_models_converge_to_exact_stress() {
     let prb = err("prb", "");
     let prb3r = err("prb3r", "");
     println!("σ_max relative error vs exact (α = 5): SCM-3/6/10 {scm:?}, FEM-16/64/256 {fem:?}, PRB {prb:.3}, PRB-3R {prb3r:.3}");
-    assert!(scm[0] < 2e-2 && scm[1] < 2e-3 && scm[2] < 1e-5, "{scm:?}");
+    // The README's figures, at their digits.
+    CheckRow::prose(
+        "stress-convergence",
+        "stress::discretised_models_converge_to_exact_stress",
+        vec![
+            Figure::pin("SCM-3 σ_max relative error", scm[0], "9.3e-3"),
+            Figure::pin("SCM-6 σ_max relative error", scm[1], "6.2e-4"),
+            Figure::pin("SCM-10 σ_max relative error", scm[2], "2.0e-6"),
+            Figure::pin("FEM-16 σ_max relative error", fem[0], "5.1e-2"),
+            Figure::pin("FEM-64 σ_max relative error", fem[1], "1.3e-2"),
+            Figure::pin("FEM-256 σ_max relative error", fem[2], "3.2e-3"),
+        ],
+    )
+    .check();
     // FEM: the first hinge at s = L/2N carries F (x_tip − x(L/2N)): first order in 1/N.
     assert!(
         fem[0] < 6e-2 && fem[1] < fem[0] / 3.5 && fem[2] < fem[1] / 3.5,
@@ -299,6 +320,7 @@ const GUIDED: &str = r#"{ "model": "MODEL", "options": { "elements": 64 },
 fn guided_beam_stress() {
     let delta = 1e-5;
     let sigma = 6.0 * EI * delta / (L * L) * C / I;
+    let mut figures = vec![];
     for model in ["exact", "scm", "fem"] {
         let json = GUIDED
             .replace("MODEL", model)
@@ -312,6 +334,12 @@ fn guided_beam_stress() {
         let n = p.s.len();
         println!("guided beam {model}: σ_max {:.6e} (6EIδ/L² c/I = {sigma:.6e}) at {:.3e}, moments {:.4e} … {:.4e}", st.max, st.at, p.moment[0], p.moment[n - 1]);
         assert_eq!(n, f.shape.x.len());
+        // The README's figures: exact and SCM 2.573333 MPa (7 digits), FEM-64 1.5 % low.
+        figures.push(match model {
+            "exact" => Figure::pin("exact σ_max, MPa", st.max / 1e6, "2.573333"),
+            "scm" => Figure::pin("SCM σ_max, MPa", st.max / 1e6, "2.573333"),
+            _ => Figure::pin("FEM-64 σ_max low by, %", 100.0 * (1.0 - st.max / sigma), "1.5"),
+        });
         let tol = if model == "fem" { 3e-2 } else { 1e-4 };
         assert!(
             (st.max - sigma).abs() < tol * sigma,
@@ -322,6 +350,8 @@ fn guided_beam_stress() {
         assert!(st.at < 0.05 * L || st.at > 0.95 * L);
         assert!((st.safety_factor.unwrap() - YIELD / st.max).abs() < 1e-12 * YIELD / st.max);
     }
+    figures.push(Figure::pin("6 EI δ/L² · c/I, MPa", sigma / 1e6, "2.573333"));
+    CheckRow::prose("stress-guided", "stress::guided_beam_stress", figures).check();
 }
 
 /// Bad stiffness input names its field, in both formats.

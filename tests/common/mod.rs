@@ -36,19 +36,25 @@ pub fn elliptic_ke(k: f64) -> (f64, f64) {
     (kk, kk * (1.0 - c2sum))
 }
 
-/// One figure of a row of the README's Checks table: the measured `value`, the text the
-/// README shows for it (`shown`, rounded to the digits the README states) and the bounds the
-/// test asserts (`lo ≤ value ≤ hi`, `None` where one side is not asserted).
+/// One figure the README states, as measured by a test: the measured `value`, the text the
+/// README shows for it (`shown`, at the digits the README prints) and the bounds the test
+/// asserts (`lo ≤ value ≤ hi`, `None` where one side is not asserted). `scripts/checks.mjs`
+/// fails when a bound is wider than one unit in the last digit shown (times `slack`, a
+/// stated safety factor with its reason `why`, where floating-point noise needs it), or when
+/// a lower bound is missing on a figure that is not a "within" claim (`upper`).
 pub struct Figure {
     pub name: &'static str,
     pub value: f64,
     pub shown: String,
     pub lo: Option<f64>,
     pub hi: Option<f64>,
+    pub upper: bool,
+    pub slack: f64,
+    pub why: &'static str,
 }
 
 impl Figure {
-    /// A figure asserted to lie in `lo ..= hi`.
+    /// A figure asserted to lie in `lo ..= hi` (the Node check judges the bounds).
     pub fn new(
         name: &'static str,
         value: f64,
@@ -60,19 +66,72 @@ impl Figure {
             name,
             value,
             shown,
+            upper: lo.is_none(),
             lo,
             hi,
+            slack: 1.0,
+            why: "",
         }
+    }
+
+    /// A measured figure pinned at the digits the README prints: `shown` ± one unit in its
+    /// last digit (`shown` in the README's formats, `shown_value`).
+    pub fn pin(name: &'static str, value: f64, shown: &str) -> Self {
+        let (s, u) = shown_value(shown);
+        Figure::new(name, value, shown.to_string(), Some(s - u), Some(s + u))
+    }
+
+    /// A "within"/"≤" figure: the value at most `shown` plus one unit in its last digit.
+    pub fn max(name: &'static str, value: f64, shown: &str) -> Self {
+        let (s, u) = shown_value(shown);
+        Figure::new(name, value, shown.to_string(), None, Some(s + u))
+    }
+
+    /// The bounds widened `k` times about the shown figure, for the reason `why` (recorded
+    /// with the figure; the Node check requires the reason).
+    pub fn slack(mut self, k: f64, why: &'static str) -> Self {
+        let (s, u) = shown_value(&self.shown);
+        self.slack = k;
+        self.why = why;
+        self.lo = self.lo.map(|_| s - k * u);
+        self.hi = self.hi.map(|_| s + k * u);
+        self
     }
 }
 
-/// One row of the README's Checks table, written by the test that measures it to
-/// `target/checks/<id>.json` (or `$FLEXLAB_CHECKS_DIR`), from which `make checks`
-/// (`scripts/checks.mjs`) regenerates the table and `tests/node/checks.test.mjs` fails when
-/// the README disagrees. `result` is the table cell, built from the figures' `shown` texts;
-/// `mentions` are further phrases of the README (outside the table) that state a figure.
-/// Written before the test asserts, so that a failing run still shows what it measured.
-/// Native only (a wasm32 test has no file system).
+/// A figure as the README writes it (`3.1·10⁻¹¹`, `9.3e-3`, `−0.019`, `+0.257`, `2.00`):
+/// its value and one unit in its last digit.
+pub fn shown_value(text: &str) -> (f64, f64) {
+    let t = text.replace('−', "-");
+    let (mant, exp) = if let Some((m, e)) = t.split_once("·10") {
+        let e: String = e
+            .chars()
+            .map(|c| match c {
+                '⁻' => '-',
+                c => char::from_digit(
+                    "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c).unwrap() as u32,
+                    10,
+                )
+                .unwrap(),
+            })
+            .collect();
+        (m.to_string(), e.parse::<i32>().unwrap())
+    } else if let Some((m, e)) = t.split_once('e') {
+        (m.to_string(), e.parse::<i32>().unwrap())
+    } else {
+        (t.clone(), 0)
+    };
+    let decimals = mant.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
+    let m: f64 = mant.trim_start_matches('+').parse().unwrap();
+    (m * 10f64.powi(exp), 10f64.powi(exp - decimals))
+}
+
+/// The figures a test measured for the README, written to `target/checks/<id>.json` (or
+/// `$FLEXLAB_CHECKS_DIR`) for `scripts/checks.mjs`: a row of the Checks table (`id` in its
+/// `ROWS`; `result` is the cell, built from the figures' `shown` texts) or figures of the
+/// README's prose, each marked there by `<!--c:id-->` right after the number. `mentions`
+/// are further phrases of the README that state a figure. `test` is `file::function` of the
+/// test that writes it. Native only (a wasm32 test has no file system).
 pub struct CheckRow<'a> {
     pub id: &'a str,
     pub check: &'a str,
@@ -84,6 +143,40 @@ pub struct CheckRow<'a> {
 }
 
 impl CheckRow<'_> {
+    /// Prose figures of test `test` (no table cell).
+    pub fn prose<'a>(id: &'a str, test: &'a str, figures: Vec<Figure>) -> CheckRow<'a> {
+        let result = figures.iter().map(|f| f.shown.clone()).collect::<Vec<_>>().join(", ");
+        CheckRow {
+            id,
+            check: "",
+            result,
+            paper: "",
+            test,
+            figures,
+            mentions: vec![],
+        }
+    }
+
+    /// Writes the record, then asserts every figure within its bounds (written first, so
+    /// that a failing run still shows what it measured).
+    pub fn check(&self) {
+        self.write();
+        for f in &self.figures {
+            assert!(
+                f.value.is_finite()
+                    && f.lo.is_none_or(|lo| f.value >= lo)
+                    && f.hi.is_none_or(|hi| f.value <= hi),
+                "{} {}: measured {:e}, the README shows {} (asserted {:?} ..= {:?})",
+                self.id,
+                f.name,
+                f.value,
+                f.shown,
+                f.lo,
+                f.hi
+            );
+        }
+    }
+
     pub fn write(&self) {
         #[cfg(not(target_arch = "wasm32"))]
         {
@@ -98,7 +191,8 @@ impl CheckRow<'_> {
                 .iter()
                 .map(|f| {
                     serde_json::json!({
-                        "name": f.name, "value": f.value, "shown": f.shown, "lo": f.lo, "hi": f.hi
+                        "name": f.name, "value": f.value, "shown": f.shown, "lo": f.lo,
+                        "hi": f.hi, "upper": f.upper, "slack": f.slack, "why": f.why,
                     })
                 })
                 .collect();
