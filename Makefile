@@ -74,8 +74,11 @@ lint:
 	$(call header,cargo doc --no-deps (rustdoc warnings are errors))
 	RUSTDOCFLAGS='-D warnings' cargo doc --no-deps
 
+# target/checks is emptied first: a record whose writer is gone cannot survive into the
+# README check (tests/node/checks.test.mjs, in test-node, after this).
 test-native:
 	$(call header,native tests (cargo test: unit, tests/, doctests))
+	rm -rf target/checks
 	cargo test
 	$(call header,TypeScript declarations up to date (cargo test --features ts --test ts_types))
 	cargo test --features ts --test ts_types
@@ -106,12 +109,14 @@ test-browser:
 	@test -f tests/browser/package.json || { echo "tests/browser/package.json missing: the browser tests cannot run" >&2; exit 1; }
 	npm test --prefix tests/browser
 
-# The README's Checks table: the tests that measure its figures write them to
-# target/checks/<row>.json (tests/common/mod.rs); scripts/checks.mjs writes the table between
-# the README's marker comments; tests/node/checks.test.mjs (make test-node) fails on a mismatch.
-CHECK_TESTS := models_vs_known_solutions models chain analysis rig
+# The README's figures: the tests that measure them write them to target/checks/<id>.json
+# (tests/common/mod.rs, CheckRow; every tests/*.rs that uses it); scripts/checks.mjs writes the
+# Checks table between the README's marker comments and checks every figure marked
+# <!--c:id--> in its prose; tests/node/checks.test.mjs (make test-node) fails on a mismatch.
+CHECK_TESTS := $(sort $(basename $(notdir $(shell grep -l 'CheckRow' tests/*.rs))))
 checks:
-	$(call header,Checks table: cargo test $(CHECK_TESTS), then scripts/checks.mjs -> README.md)
+	$(call header,README figures: cargo test $(CHECK_TESTS), then scripts/checks.mjs -> README.md)
+	rm -rf target/checks
 	cargo test $(addprefix --test ,$(CHECK_TESTS))
 	node scripts/checks.mjs
 

@@ -97,19 +97,41 @@ const NUMBER = String.raw`[+−-]?\d+(?:\.\d+)?(?:·10[⁻⁰¹²³⁴⁵⁶⁷�
 const MARKER = new RegExp(`(${NUMBER})<!--c:([\\w-]+)-->`, 'g');
 /** What looks like a measured figure in prose: a decimal, a power of ten, a percentage. */
 const LOOKS_MEASURED = new RegExp(
-  String.raw`[+−-]?\d+\.\d+(?:·10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+|e[-−+]?\d+)?|[+−-]?\d+(?:·10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+|e[-−+]?\d+)|\d+(?: ?%)`,
+  String.raw`\d+(?:\.\d+)? ?%|[+−-]?\d+\.\d+(?:·10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+|e[-−+]?\d+)?|[+−-]?\d+(?:·10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+|e[-−+]?\d+)`,
   'g',
 );
 
 /** Numbers in the README's prose that are not measurements (inputs, constants, bounds set by
  * definition, paper figures, versions), each as a phrase of the README that contains it. */
 export const GIVEN = [
-  'Safari 16.4+', 'Node 16.4+', '1e−100', '1e100', '30 × 30 × 0.4 mm', '(rel. error < 1e-8)',
+  'Safari 16.4+', 'Node 16.4+', '1e−100…1e100', '30 × 30 × 0.4 mm', '(rel. error < 1e-8)',
+  'at δ = 0.02', 'at δ = 0.6 L', 'span shortened 5 %', 'at y = 0.252', 'driven 0.3 L',
+  'P ≤ 0.99 P_cr', 'μ = 1e-7 |', 'at 0.99 P_cr', '−1 … 0.99 P_cr', 'β₁L = 1.875104, β₂L = 4.694091',
+  'β₁L = 4.730041', 'μgL³/EI = 0.01', 'j²₋₁/₃ = 7.837347', '50 × 30 × 0.4 mm', '90 % gravity',
+  'λ = 0, 1/16, …, 1.5', 'β₁² = 3.516', 'VitePress\n1.6.4', '1.6.4 from npm, MkDocs 1.6.1',
+  'default 100 % × 360 px', 'eqs 3.2–3.5', 'γ = 0.85, K_Θ = 2.65',
+  '0.10, 0.35, 0.40, 0.15 L', '3.51, 2.99,\n  2.58 EI/L', 'within 0.05)', '0.25 L, or 0.25 rad',
+  'λ = 0.2467 of the load', 'each over 5 % of', "paper's 0.1 %", 'tension 1.5 EI/L²',
+  'load (0, −0.05) EI/L²', '(0, −0.2) at the distal pad', 'tension\n2.5 EI/L²', '(0, −0.05) at both pads',
+  'T = 1.5, middle pad', '4·10⁻⁶ (1 + α_e)', '6·10⁻⁵ (1 + α_e)', 'by > 0.01 L', '> 0.01 L |',
+  'rigid 0.5, flexure', '3.1·10⁻¹¹ →', '1e-11 → ', '4e-15 → ',
 ];
-
 /** Figures the README states that no test writes yet (the debt; each phrase must still be in
  * the README, and leaves this list when a test pins it). */
-export const UNPINNED = [];
+export const UNPINNED = [
+  // tests/graph.rs prints these; no record yet.
+  "12.00001 exact, SCM; FEM-64 12.0029; PRB-3R 10.65234 = its spring chain's 10.65233",
+  '2.4003e-4', '24.00000', '2.000000', 'solver to 1e-9', 'order 2.00 (errors 1.6e-3,\n4.1e-4, 1.0e-4 L)',
+  '(1.8e-4, 3.9e-9, 1.4e-11 L)', '0.564 rad', '6.874 EI/L²', 'within 2.5e-3', '1.8e-13',
+  'to 7.7e-12', 'to 5.6e-12', '7.70424964',
+  // The rig_modes figures rounded to one decimal (the two-decimal ones are pinned).
+  '13.7–14.5 Hz',
+  // Node/browser-measured (load paths, the mechanisms page, the finger preset): no record.
+  'λ ≈ 0.60', '0.62 s natively, 0.69 s', '0.1–0.4 s', 'exact 5e-5 at a load of 0.24 EI/L²',
+  'λ = 1.23', '8.354 L³/EI', '(SCM-3 8.353)', 'about 9 % are',
+  // tests/differential.rs (ignored corpus).
+  'λ = 0.81',
+];
 
 /** The README without its code (fences and spans keep their length, so offsets agree). */
 function prose(readme) {
@@ -194,10 +216,9 @@ export function problems(records, readme, sources = null) {
       if (Math.abs(f.value - value) > halfUnit + eps) {
         out.push(`${where}: shown "${f.shown}" but measured ${f.value}`);
       }
-      if (table && !r.result.includes(f.shown)) out.push(`${where}: "${f.shown}" is not in the row's result "${r.result}"`);
-      if (!table && !marks.some((m) => m.id === r.id && m.shown === f.shown)) {
-        out.push(`${where}: the README states "${f.shown}<!--c:${r.id}-->" nowhere`);
-      }
+      const marked = marks.some((m) => m.id === r.id && m.shown === f.shown);
+      if (table && !marked && !r.result.includes(f.shown)) out.push(`${where}: "${f.shown}" is neither in the row's result "${r.result}" nor marked in the README`);
+      if (!table && !marked) out.push(`${where}: the README states "${f.shown}<!--c:${r.id}-->" nowhere`);
       if (f.lo != null && !(f.value >= f.lo)) out.push(`${where}: ${f.value} below its asserted bound ${f.lo}`);
       if (f.hi != null && !(f.value <= f.hi)) out.push(`${where}: ${f.value} above its asserted bound ${f.hi}`);
       if (f.lo == null && f.hi == null) out.push(`${where}: no bound asserted`);

@@ -189,8 +189,16 @@ fn finger_scm_fem_exact_agree_like_table_1() {
         "finger-vs-exact",
         test,
         vec![
-            Figure::pin("max |FEM-16 / exact − 1|, max compliance, %", d_fem_exact, "0.14"),
-            Figure::max("max |SCM-3 / exact − 1|, max compliance, %", d_exact, "0.001"),
+            Figure::pin(
+                "max |FEM-16 / exact − 1|, max compliance, %",
+                d_fem_exact,
+                "0.14",
+            ),
+            Figure::max(
+                "max |SCM-3 / exact − 1|, max compliance, %",
+                d_exact,
+                "0.001",
+            ),
         ],
     )
     .check();

@@ -88,10 +88,11 @@ fn unloaded_cantilever_converges_to_euler_bernoulli() {
         scm.push(e);
     }
     // spectral: each two extra modes gain more than a factor 10 on f1 until the floor
-    const FLOOR: &str = "at the floating-point floor (f₁ to ≈ 1e-13 relative): its last digit is noise";
+    const FLOOR: &str =
+        "at the floating-point floor (f₁ to ≈ 1e-13 relative): its last digit is noise";
     let scm_figures = vec![
         Figure::pin("SCM-3 f₁ relative error", scm[0][0], "3.0e-4"),
-        Figure::pin("SCM-5 f₁ relative error", scm[1][0], "3.9e-8"),
+        Figure::pin("SCM-5 f₁ relative error", scm[1][0], "3.8e-8"),
         Figure::pin("SCM-7 f₁ relative error", scm[2][0], "1.1e-12").slack(3.0, FLOOR),
         Figure::pin("SCM-9 f₁ relative error", scm[3][0], "4e-14").slack(3.0, FLOOR),
     ];
@@ -173,7 +174,11 @@ fn a_cantilever_in_four_parts_vibrates_as_one() {
     CheckRow::prose(
         "modes-four-parts",
         "chain_modes::a_cantilever_in_four_parts_vibrates_as_one",
-        vec![Figure::max("four flexures vs one, f₁ and f₂", worst, "1e-6")],
+        vec![Figure::max(
+            "four flexures vs one, f₁ and f₂",
+            worst,
+            "9e-9",
+        )],
     )
     .check();
     // the mode shape: four segments, the tip moving most (first mode), base fixed
@@ -260,8 +265,15 @@ fn axial_load_shifts_the_first_frequency_to_zero_at_buckling() {
         "modes-beam-column",
         "chain_modes::axial_load_shifts_the_first_frequency_to_zero_at_buckling",
         vec![
-            Figure::pin("SCM-10 f₁ vs the frequency equation, max relative error", worst, "2e-11")
-                .slack(3.0, "near the floating-point floor of the frequency equation's root"),
+            Figure::pin(
+                "SCM-10 f₁ vs the frequency equation, max relative error",
+                worst,
+                "2e-11",
+            )
+            .slack(
+                3.0,
+                "near the floating-point floor of the frequency equation's root",
+            ),
             Figure::pin("f₁(0.99 P_cr) / f₁(0)", last / free, "0.104"),
         ],
     )

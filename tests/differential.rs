@@ -11,6 +11,8 @@
 //! per corpus, how many loads the exact model and SCM-12 disagree on by more than 0.01 L,
 //! and of those how many have the exact model at the higher energy (a wound-up equilibrium).
 
+mod common;
+use common::{CheckRow, Figure};
 use flexlab::math::bvp::{self, BvpOptions};
 use flexlab::models::elastica::bvp as elastica_bvp;
 use flexlab::{solve, Scenario, SolveResult};
@@ -461,8 +463,8 @@ fn finger_with_tendon_agrees_across_models() {
 /// An independent reference for the single flexure at large loads: the collocation BVP
 /// solver (Lobatto IIIa, `flexlab::math::bvp`, no shooting) continued in λ from the straight beam
 /// in small steps, each warm-started from the last. Where the exact model reports no fold on
-/// the path, both must end on the same equilibrium to 1e-9 (the collocation tolerance;
-/// measured ≤ 2e-11).
+/// the path, both must end on the same equilibrium to 1e-9 (the collocation tolerance); the
+/// README's figures (≤ 2·10⁻¹¹ on 12 loads) are pinned at their digits at the default scale.
 #[test]
 fn collocation_continued_in_lambda_confirms_the_exact_branch() {
     let mut rng = Rng(41);
@@ -471,6 +473,7 @@ fn collocation_continued_in_lambda_confirms_the_exact_branch() {
         ..BvpOptions::default()
     };
     let mut checked = 0;
+    let mut worst = 0.0f64;
     for _ in 0..12 * scale() {
         let [fx, fy, m] = random_load(&mut rng, 400.0, 10.0);
         let exact = run(&one_flexure(fx, fy, m), "exact", json!({}));
@@ -527,11 +530,23 @@ fn collocation_continued_in_lambda_confirms_the_exact_branch() {
             exact.tip
         );
         checked += 1;
+        worst = worst.max(d);
     }
     assert!(
         checked >= 8 * scale(),
         "only {checked} fold-free loads checked"
     );
+    if scale() == 1 {
+        CheckRow::prose(
+            "collocation-vs-exact",
+            "differential::collocation_continued_in_lambda_confirms_the_exact_branch",
+            vec![
+                Figure::max("max tip difference", worst, "2·10⁻¹¹"),
+                Figure::pin("fold-free loads checked", checked as f64, "12"),
+            ],
+        )
+        .check();
+    }
 }
 
 /// Loads whose path from rest meets a fold or a bifurcation: every model reports it at the

@@ -119,16 +119,13 @@ fn rectangular_elastica() {
         result: format!("{} max error", sci(err, 2)),
         paper: "—",
         test: "models_vs_known_solutions::rectangular_elastica",
-        figures: vec![Figure::new(
-            "max tip error",
-            err,
-            sci(err, 2),
-            None,
-            Some(bound),
-        )],
-        mentions: vec![format!("Bernoulli's closed form to {}", sci(err, 1))],
+        figures: vec![
+            Figure::new("max tip error", err, sci(err, 2), None, Some(bound)),
+            Figure::max("max tip error, one digit", err, "3·10⁻¹¹"),
+        ],
+        mentions: vec![],
     }
-    .write();
+    .check();
     assert!(err < bound, "exact error {err:e}");
 
     let scm = SmoothCurvature::new(3)

@@ -81,14 +81,14 @@ fn tip_body_on_a_cantilever_two_dof_closed_form() {
         let b0 = md.modes[0].bodies[0];
         assert!(b0[0].abs() < 1e-6 && b0[1] > 0.0, "{b0:?}");
     }
-    println!("tip body: max relative frequency errors exact, SCM-3, FEM-64 {worst:.2e?}");
+    println!("tip body: max relative frequency errors exact, SCM-3, FEM-64 {worst:?}");
     CheckRow::prose(
         "modes-tip-body",
         "modes::tip_body_on_a_cantilever_two_dof_closed_form",
         vec![
-            Figure::max("exact, max relative error", worst[0], "1e-7"),
-            Figure::max("SCM-3, max relative error", worst[1], "1e-7"),
-            Figure::max("FEM-64, max relative error", worst[2], "1e-3"),
+            Figure::max("exact, max relative error", worst[0], "4e-15").slack(3.0, "at the floating-point floor (a few ulps of the frequency): its last digit is noise"),
+            Figure::max("SCM-3, max relative error", worst[1], "4e-15").slack(3.0, "at the floating-point floor (a few ulps of the frequency): its last digit is noise"),
+            Figure::max("FEM-64, max relative error", worst[2], "9e-5"),
         ],
     )
     .check();
@@ -133,7 +133,7 @@ fn compressed_cantilever_with_a_tip_mass_softens_to_zero_at_buckling() {
         "modes-compressed-tip-mass",
         "modes::compressed_cantilever_with_a_tip_mass_softens_to_zero_at_buckling",
         vec![
-            Figure::max("max relative error", worst, "1e-6"),
+            Figure::max("max relative error", worst, "2e-11"),
             Figure::pin("f(0.99 P_cr) / f(0)", last / f0, "0.10"),
         ],
     )
@@ -298,8 +298,9 @@ fn vanishing_flexure_mass_gives_the_massless_frequencies() {
     let light = mech_modes(&json(1e-7), 3);
     assert!(massless.stable && light.stable);
     assert!(light.frequencies.len() >= 2, "{:?}", light.frequencies);
-    let mut worst = 0.0f64;
-    for k in 0..massless.frequencies.len().min(2) {
+    assert!(massless.frequencies.len() >= 2, "{:?}", massless.frequencies);
+    let mut worst = [0.0f64; 2];
+    for (k, w) in worst.iter_mut().enumerate() {
         let e = light.frequencies[k] / massless.frequencies[k] - 1.0;
         println!(
             "mode {}: massless {:.9}, μ = 1e-7 {:.9} ({e:.1e})",
@@ -308,12 +309,15 @@ fn vanishing_flexure_mass_gives_the_massless_frequencies() {
             light.frequencies[k]
         );
         assert!(e.abs() < 1e-5, "{e}");
-        worst = worst.max(e.abs());
+        *w = e.abs();
     }
     CheckRow::prose(
         "modes-massless-limit",
         "modes::vanishing_flexure_mass_gives_the_massless_frequencies",
-        vec![Figure::max("μ = 1e-7 vs massless, max relative error", worst, "2e-8")],
+        vec![
+            Figure::max("μ = 1e-7 vs massless, f₁ relative error", worst[0], "2e-8"),
+            Figure::max("μ = 1e-7 vs massless, f₂ relative error", worst[1], "7e-6"),
+        ],
     )
     .check();
     // the exact model takes no flexure mass: an error naming it

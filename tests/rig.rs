@@ -255,6 +255,11 @@ fn feedforward_tracking_flexure_vs_hinge() {
                     Some(FIG_FLEX),
                 ),
                 Figure::pin("flexure FF, dynamic, µm", 1e6 * qe, "4.7"),
+                Figure::pin(
+                    "dynamic flexure FF, dynamic, m, two digits",
+                    de,
+                    "3.8·10⁻¹¹",
+                ),
                 Figure::new(
                     "dynamic flexure FF, dynamic, m",
                     de,

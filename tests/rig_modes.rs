@@ -2,6 +2,8 @@
 //! 13–14 Hz mode measured on the rig), against the linearisation's own consistency and a
 //! free-vibration simulation of the nonlinear dynamics.
 
+mod common;
+use common::{CheckRow, Figure};
 use flexlab::rig::{rig_modes, rig_modes_with, Rig, RigParams};
 
 #[test]
@@ -15,9 +17,31 @@ fn rig_frequencies_at_the_nominal_pose() {
     println!("  with Δt = 0.003: {f2:.6?}; 0.03: {f3:.6?}");
     // the linearisation does not depend on the step that sets α (two lowest to 1e-6)
     assert!(f.len() >= 2);
-    for (a, b) in f.iter().zip(&f2).take(2).chain(f.iter().zip(&f3).take(2)) {
-        assert!((a - b).abs() < 1e-6 * a, "{a} vs {b}");
-    }
+    let change = f
+        .iter()
+        .zip(&f2)
+        .take(2)
+        .chain(f.iter().zip(&f3).take(2))
+        .map(|(a, b)| (a - b).abs() / a)
+        .fold(0.0, f64::max);
+    println!("  largest relative change of the two lowest with the step: {change:.1e}");
+    // The README's figures (README "JS API", rigModes), at their digits; the value that
+    // tests/node/modes.test.mjs compares the wasm build with (14.5235 Hz) to its 1e-3.
+    CheckRow::prose(
+        "rig-modes-nominal",
+        "rig_modes::rig_frequencies_at_the_nominal_pose",
+        vec![
+            Figure::pin("f₁ at the nominal rods, Hz", f[0], "14.52"),
+            Figure::pin("f₂ at the nominal rods, Hz", f[1], "25.76"),
+            Figure::max(
+                "largest relative change with the step that sets α",
+                change,
+                "3e-8",
+            ),
+        ],
+    )
+    .check();
+    assert!((f[0] - 14.5235).abs() < 1e-4, "{}", f[0]);
 }
 
 /// A free vibration of the nonlinear dynamics (trapezoidal rule, energy conserving): released
@@ -64,6 +88,19 @@ fn free_vibration_peaks_at_the_linearised_frequencies() {
         .map(|&hz| (hz, power(hz)))
         .fold((0.0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
     println!("free vibration: largest spectral peak {peak:.2} Hz; linearised {f:.3?}");
+    // The README's figures, at their digits; the value tests/node/modes.test.mjs compares the
+    // wasm build with (13.699 Hz) to its 1e-3.
+    CheckRow::prose(
+        "rig-modes-bent",
+        "rig_modes::free_vibration_peaks_at_the_linearised_frequencies",
+        vec![
+            Figure::pin("f₁ at rods (+10, −10) mm, Hz", f[0], "13.70"),
+            Figure::pin("f₂ at rods (+10, −10) mm, Hz", f[1], "28.41"),
+            Figure::pin("free vibration's largest spectral peak, Hz", peak, "13.69"),
+        ],
+    )
+    .check();
+    assert!((f[0] - 13.699).abs() < 1e-3, "{}", f[0]);
     let near = f
         .iter()
         .map(|x| (x - peak).abs() / x)

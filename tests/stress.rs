@@ -338,7 +338,11 @@ fn guided_beam_stress() {
         figures.push(match model {
             "exact" => Figure::pin("exact σ_max, MPa", st.max / 1e6, "2.573333"),
             "scm" => Figure::pin("SCM σ_max, MPa", st.max / 1e6, "2.573333"),
-            _ => Figure::pin("FEM-64 σ_max low by, %", 100.0 * (1.0 - st.max / sigma), "1.5"),
+            _ => Figure::pin(
+                "FEM-64 σ_max low by, %",
+                100.0 * (1.0 - st.max / sigma),
+                "1.5",
+            ),
         });
         let tol = if model == "fem" { 3e-2 } else { 1e-4 };
         assert!(

@@ -145,7 +145,11 @@ pub struct CheckRow<'a> {
 impl CheckRow<'_> {
     /// Prose figures of test `test` (no table cell).
     pub fn prose<'a>(id: &'a str, test: &'a str, figures: Vec<Figure>) -> CheckRow<'a> {
-        let result = figures.iter().map(|f| f.shown.clone()).collect::<Vec<_>>().join(", ");
+        let result = figures
+            .iter()
+            .map(|f| f.shown.clone())
+            .collect::<Vec<_>>()
+            .join(", ");
         CheckRow {
             id,
             check: "",
