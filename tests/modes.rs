@@ -298,7 +298,11 @@ fn vanishing_flexure_mass_gives_the_massless_frequencies() {
     let light = mech_modes(&json(1e-7), 3);
     assert!(massless.stable && light.stable);
     assert!(light.frequencies.len() >= 2, "{:?}", light.frequencies);
-    assert!(massless.frequencies.len() >= 2, "{:?}", massless.frequencies);
+    assert!(
+        massless.frequencies.len() >= 2,
+        "{:?}",
+        massless.frequencies
+    );
     let mut worst = [0.0f64; 2];
     for (k, w) in worst.iter_mut().enumerate() {
         let e = light.frequencies[k] / massless.frequencies[k] - 1.0;
