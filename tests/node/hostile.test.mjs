@@ -184,9 +184,13 @@ function check(what, f) {
 function reference() {
   const s = { model: 'exact', segments: [{ flexure: { length: 1, ei: 1 } }], loads: [{ segment: 0, force: [0, 0.001] }], probes: [{ segment: 0 }] };
   const r = solve(s);
-  // Small-deflection closed form: tip deflection F L³ / 3EI, compliance L³/3EI.
+  // The cantilever's perturbation series y/L = α/3 − 4α³/105 + O(α⁵), α = 10⁻³, at the
+  // exact model's accuracy (3·10⁻¹¹ relative; the Rust twin, tests/hostile.rs, asserts the
+  // same); compliance L³/3EI.
   assert.equal(r.status, 'converged');
-  assert.ok(Math.abs(r.tip.y - 0.001 / 3) < 1e-9, `tip y ${r.tip.y}`);
+  const a = 0.001;
+  const series = a / 3 - (4 * a ** 3) / 105;
+  assert.ok(Math.abs(r.tip.y / series - 1) < 3e-11, `tip y ${r.tip.y} vs series ${series}`);
   assert.ok(Math.abs(r.probes[0].compliance[1][1] - 1 / 3) < 1e-6);
   return r;
 }
@@ -251,10 +255,13 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
   const memMid = wasm.memory.buffer.byteLength;
   const again = pass();
   assert.deepEqual(again.counts, counts, 'the second pass gives the same outcomes');
-  // Cycles and throwing getters: rejected with an error, the module survives.
+  // Cycles, throwing getters and proxies: rejected with an Error naming the field, the module
+  // survives. A cycle is the scenario's fault ("scenario: contains a cycle"); a proxy that
+  // answers 1 to everything fails at its first field read, the model.
   const cyc = { segments: [] };
   cyc.segments.push(cyc);
-  check('cycle', () => solve(cyc));
+  assert.equal(check('cycle', () => solve(cyc)), 'error');
+  assert.throws(() => solve(cyc), (e) => e.field === 'scenario' && /^scenario: contains a cycle/.test(e.message), 'cycle');
   const trap = { get segments() { throw new Error('getter'); } };
   // A throwing getter: solve rethrows as an Error (no wasm trap) naming the scenario.
   assert.throws(
@@ -262,7 +269,9 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
     (e) => e instanceof Error && !(e instanceof WebAssembly.RuntimeError) && /getter/.test(e.message),
     'getter: an Error naming the failure, not a trap',
   );
-  check('proxy', () => solve(new Proxy({}, { get: () => 1 })));
+  const proxy = new Proxy({}, { get: () => 1 });
+  assert.equal(check('proxy', () => solve(proxy)), 'error');
+  assert.throws(() => solve(proxy), (e) => e.field === 'model' && /^model: must be a string/.test(e.message), 'proxy');
 
   // Memory: the README says the wasm memory stays flat: over the second pass it must not
   // grow at all.
