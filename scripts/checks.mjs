@@ -120,8 +120,7 @@ export const GIVEN = [
  * the README, and leaves this list when a test pins it). */
 export const UNPINNED = [
   // tests/graph.rs prints these; no record yet.
-  "12.00001 exact, SCM; FEM-64 12.0029; PRB-3R 10.65234 = its spring chain's 10.65233",
-  '2.4003e-4', '24.00000', '2.000000', 'solver to 1e-9', 'order 2.00 (errors 1.6e-3,\n4.1e-4, 1.0e-4 L)',
+  'solver to 1e-9', 'order 2.00 (errors 1.6e-3,\n4.1e-4, 1.0e-4 L)',
   '(1.8e-4, 3.9e-9, 1.4e-11 L)', '0.564 rad', '6.874 EI/L²', 'within 2.5e-3', '1.8e-13',
   'to 7.7e-12', 'to 5.6e-12', '7.70424964',
   // The rig_modes figures rounded to one decimal (the two-decimal ones are pinned).

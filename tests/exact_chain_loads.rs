@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::parse;
+use common::{parse, CheckRow, Figure};
 use flexlab::{solve, SolveResult};
 
 #[cfg(target_arch = "wasm32")]
@@ -29,7 +29,7 @@ fn solved(model: &str, segments: &str, loads: &str) -> SolveResult {
 /// Exact against SCM-12 on one chain: converged, stable, few iterations, the tip within
 /// 10⁻⁸ (1 + α) of SCM-12's (α = |F| × reach + |m|; SCM-12's measured error here is at most
 /// 4.4·10⁻⁹ α, and its bound in the README 4·10⁻⁶ (1 + α)).
-fn check(name: &str, segments: &str, loads: &str, alpha: f64) {
+fn check(name: &str, segments: &str, loads: &str, alpha: f64) -> usize {
     let ex = solved("exact", segments, loads);
     let scm = solved("scm", segments, loads);
     assert_eq!(ex.status, "converged", "{name}: {:?}", ex.message);
@@ -44,6 +44,16 @@ fn check(name: &str, segments: &str, loads: &str, alpha: f64) {
         .max((ex.tip.y - scm.tip.y).abs())
         .max((ex.tip.angle - scm.tip.angle).abs());
     assert!(d <= 1e-8 * (1.0 + alpha), "{name}: tip off SCM-12 by {d:e}");
+    ex.iterations
+}
+
+/// The README's iteration counts (its "Slow corners" list), pinned natively (under wasm32 the
+/// last bits of the libm differ, so a count may differ by a few: the ceilings above hold).
+fn pin_iterations(id: &str, test: &str, figures: Vec<Figure>) {
+    #[cfg(not(target_arch = "wasm32"))]
+    CheckRow::prose(id, test, figures).check();
+    #[cfg(target_arch = "wasm32")]
+    let _ = (id, test, figures);
 }
 
 const FLEX: &str = r#"{ "flexure": { "length": 1, "ei": 1 } }"#;
@@ -51,14 +61,25 @@ const FLEX: &str = r#"{ "flexure": { "length": 1, "ei": 1 } }"#;
 /// Two unit flexures in series under a tip force across them, up to 1000 per flexure.
 #[test]
 fn two_flexures_under_large_tip_forces() {
+    let mut counts = vec![];
     for f in [50.0, 100.0, 200.0, 1000.0] {
-        check(
+        let n = check(
             &format!("two flexures, tip force {f}"),
             &format!("{FLEX}, {FLEX}"),
             &format!(r#"{{ "segment": 1, "at": [0, 0], "force": [0, -{f}], "moment": 0 }}"#),
             2.0 * f,
         );
+        counts.push(n as f64);
     }
+    println!("two flexures: iterations {counts:?} at tip forces 50, 100, 200, 1000");
+    pin_iterations(
+        "exact-chain-iterations",
+        "exact_chain_loads::two_flexures_under_large_tip_forces",
+        vec![
+            Figure::pin("iterations, two flexures, |F| = 100", counts[1], "88"),
+            Figure::pin("iterations, two flexures, |F| = 1000", counts[3], "332"),
+        ],
+    );
 }
 
 /// A flexure, a bent rigid link and a flexure, under an oblique force and a moment.
@@ -96,8 +117,10 @@ fn the_slack_finger_pulled_agrees_with_scm() {
                   {{ "segment": 1, "at": [-0.1, 0.3] }}, {{ "segment": 3, "at": [-2.4, 0.3] }}] }} }}"#
         ))
     };
+    let mut at4 = 0;
     for t in [0.0, 1.0, 2.0, 3.0, 3.5, 4.0] {
         let ex = solve(&finger("exact", t), None).unwrap();
+        at4 = ex.iterations;
         let scm = solve(&finger("scm", t), None).unwrap();
         assert_eq!(ex.status, "converged", "T = {t}: {:?}", ex.message);
         assert_eq!(ex.stable, scm.stable, "T = {t}: {:?}", ex.message);
@@ -113,4 +136,9 @@ fn the_slack_finger_pulled_agrees_with_scm() {
             .max((ex.tip.angle - scm.tip.angle).abs());
         assert!(d <= 1e-6, "T = {t}: tip off SCM-12 by {d:e}");
     }
+    pin_iterations(
+        "slack-finger-iterations",
+        "exact_chain_loads::the_slack_finger_pulled_agrees_with_scm",
+        vec![Figure::pin("iterations at T = 4", at4 as f64, "356")],
+    );
 }

@@ -2,6 +2,8 @@
 //! deflection closed forms, the serial-chain solver and each other. Runs natively and under
 //! Node (wasm32).
 
+mod common;
+use common::{CheckRow, Figure};
 use flexlab::math::pose::Pose;
 use flexlab::mechanism::graph::{solve, Drive, GraphLoad, Mechanism, GROUND, STEPPED_OFF};
 use flexlab::models::registry::{ModelKind, NAMES};
@@ -39,6 +41,7 @@ fn fixed_guided(delta: f64) -> Mechanism {
 /// 2001, §5.6; the shortening from ∫ ½ w'² ds with w = δ(3s² − 2s³)).
 #[test]
 fn fixed_guided_beam_matches_small_deflection_theory() {
+    let mut figures = vec![];
     for name in NAMES {
         let delta = 1e-3;
         let m = fixed_guided(delta);
@@ -75,6 +78,21 @@ fn fixed_guided_beam_matches_small_deflection_theory() {
             12.0
         };
         println!("{name}: fixed-guided stiffness {k:.5} ({expect:.5})");
+        // The README's figures ("JS API", mechanisms), at their digits.
+        match name {
+            "exact" => figures.push(Figure::pin("exact k, EI/L³", k, "12.00001")),
+            "scm" => figures.push(Figure::pin("SCM-3 k, EI/L³", k, "12.00001")),
+            "fem" => figures.push(Figure::pin("FEM-64 k, EI/L³", k, "12.0029")),
+            "prb3r" => {
+                figures.push(Figure::pin("PRB-3R k, EI/L³", k, "10.65234"));
+                figures.push(Figure::pin(
+                    "PRB-3R spring chain k, EI/L³",
+                    expect,
+                    "10.65233",
+                ));
+            }
+            _ => {}
+        }
         // FEM-64 is second order in 1/N (measured 12.0029: 1.0/N² relative)
         let tol = if name == "fem" {
             2.0 / 64.0f64.powi(2)
@@ -88,6 +106,17 @@ fn fixed_guided_beam_matches_small_deflection_theory() {
     let short = 1.0 - s.bodies[0].x;
     let expect = 0.6 * delta * delta;
     println!("exact shortening {short:.6e} ({expect:.6e})");
+    figures.push(Figure::pin(
+        "exact shortening at δ = 0.02, L",
+        short,
+        "2.4003e-4",
+    ));
+    CheckRow::prose(
+        "graph-fixed-guided",
+        "graph::fixed_guided_beam_matches_small_deflection_theory",
+        figures,
+    )
+    .check();
     assert!(
         (short - expect).abs() < 1e-3 * expect,
         "{short} vs {expect}"
@@ -128,6 +157,12 @@ fn parallelogram_transverse_stiffness() {
         s.bodies[0].angle
     );
     assert!((f / dy - 24.0).abs() < 1e-3 * 24.0);
+    CheckRow::prose(
+        "graph-parallelogram",
+        "graph::parallelogram_transverse_stiffness",
+        vec![Figure::pin("exact k, EI/L³", f / dy, "24.00000")],
+    )
+    .check();
     assert!(s.bodies[0].angle.abs() < 1e-3 * dy);
     let c = s.point_compliance(0, [0.0, 0.0]);
     assert!((c[(1, 1)] - 1.0 / 24.0).abs() < 1e-3 / 24.0, "{c}");
@@ -289,6 +324,14 @@ fn cross_axis_pivot_rotational_stiffness() {
         };
         assert!((k - 2.0).abs() < tol * 2.0, "{name}: {k}");
         assert!(shift < 1e-2 * b.angle, "{name}: shift {shift}");
+        if name == "exact" {
+            CheckRow::prose(
+                "graph-cross-axis",
+                "graph::cross_axis_pivot_rotational_stiffness",
+                vec![Figure::pin("exact K, EI/L", k, "2.000000")],
+            )
+            .check();
+        }
     }
 }
 
