@@ -105,7 +105,7 @@ const LOOKS_MEASURED = new RegExp(
  * definition, paper figures, versions), each as a phrase of the README that contains it. */
 export const GIVEN = [
   'Safari 16.4+', 'Node 16.4+', '1e−100…1e100', '30 × 30 × 0.4 mm', '(rel. error < 1e-8)',
-  'at δ = 0.02', 'at δ = 0.6 L', 'span shortened 5 %', 'at y = 0.252', 'driven 0.3 L',
+  'at δ = 0.02', 'at δ = 0.6 L', 'span shortened 5 %', 'driven 0.3 L',
   'P ≤ 0.99 P_cr', 'μ = 1e-7 |', 'at 0.99 P_cr', '−1 … 0.99 P_cr', 'β₁L = 1.875104, β₂L = 4.694091',
   'β₁L = 4.730041', 'μgL³/EI = 0.01', 'j²₋₁/₃ = 7.837347', '50 × 30 × 0.4 mm', '90 % gravity',
   'λ = 0, 1/16, …, 1.5', 'β₁² = 3.516', 'VitePress\n1.6.4', '1.6.4 from npm, MkDocs 1.6.1',
@@ -119,13 +119,8 @@ export const GIVEN = [
 /** Figures the README states that no test writes yet (the debt; each phrase must still be in
  * the README, and leaves this list when a test pins it). */
 export const UNPINNED = [
-  // tests/graph.rs prints these; no record yet.
-  'solver to 1e-9', 'order 2.00 (errors 1.6e-3,\n4.1e-4, 1.0e-4 L)',
-  '(1.8e-4, 3.9e-9, 1.4e-11 L)', '0.564 rad', '6.874 EI/L²', 'within 2.5e-3', '1.8e-13',
-  'to 7.7e-12', 'to 5.6e-12', '7.70424964',
-  // The rig_modes figures rounded to one decimal (the two-decimal ones are pinned).
-  '13.7–14.5 Hz',
-  // Node/browser-measured (load paths, the mechanisms page, the finger preset): no record.
+  // Measured in Node or the browser, no record (the finger preset's 8.354 / 8.353 are compared
+  // with this README by tests/browser/finger.test.mjs; the load-path times are machine times).
   'λ ≈ 0.60', '0.62 s natively, 0.69 s', '0.1–0.4 s', 'exact 5e-5 at a load of 0.24 EI/L²',
   'λ = 1.23', '8.354 L³/EI', '(SCM-3 8.353)', 'about 9 % are',
   // tests/differential.rs (ignored corpus).

@@ -429,6 +429,23 @@ fn offset_load_past_a_flexure_cantilever_critical_load() {
         scm.iter().map(|v| format!("{v:.2e}")).collect::<Vec<_>>()
     );
     assert!(scm[1] < 0.1 * scm[0] && scm[2] < 0.1 * scm[1], "{scm:?}");
+    let lo = order.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = order.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    CheckRow::prose(
+        "graph-offset-parallelogram",
+        "graph::offset_load_past_a_flexure_cantilever_critical_load",
+        vec![
+            Figure::pin("FEM-8 stage error, L", e[0], "1.6e-3"),
+            Figure::pin("FEM-16 stage error, L", e[1], "4.1e-4"),
+            Figure::pin("FEM-32 stage error, L", e[2], "1.0e-4"),
+            Figure::pin("FEM lowest observed order", lo, "2.00"),
+            Figure::pin("FEM highest observed order", hi, "2.00"),
+            Figure::pin("SCM-3 stage error, L", scm[0], "1.8e-4"),
+            Figure::pin("SCM-5 stage error, L", scm[1], "3.9e-9"),
+            Figure::pin("SCM-7 stage error, L", scm[2], "1.4e-11"),
+        ],
+    )
+    .check();
 }
 
 /// The fixed-guided beam at large deflection (δ = 0.6 L, x free) is two cantilevers of
@@ -448,8 +465,19 @@ fn fixed_guided_beam_is_two_half_cantilevers() {
         c.tip.y,
         s.bodies[0].x / 2.0
     );
-    assert!((c.tip.y - 0.3).abs() < 1e-9, "{}", c.tip.y);
-    assert!((2.0 * c.tip.x - s.bodies[0].x).abs() < 1e-9);
+    let d = (c.tip.y - 0.3)
+        .abs()
+        .max((2.0 * c.tip.x - s.bodies[0].x).abs());
+    println!("fixed-guided δ = 0.6 vs two half cantilevers: {d:.1e}");
+    CheckRow::prose(
+        "graph-half-cantilevers",
+        "graph::fixed_guided_beam_is_two_half_cantilevers",
+        vec![Figure::max("largest difference, L", d, "1e-14").slack(
+            3.0,
+            "at the floating-point floor (a few ulps of 0.3): its digit is noise",
+        )],
+    )
+    .check();
     assert!((s.reactions[0][2]).abs() > 0.0);
 }
 
@@ -587,6 +615,25 @@ fn bistable_beam_force_displacement_under_displacement_control() {
         .fold(0.0, f64::max);
     println!("bistable beam, FEM-64 vs exact: largest force difference {dev:.2e} (of {fmax:.3})");
     assert!(dev < 1e-2 * fmax, "{dev}");
+    CheckRow::prose(
+        "graph-bistable",
+        "graph::bistable_beam_force_displacement_under_displacement_control",
+        vec![
+            Figure::pin("mid body angle at y = 0, rad", ex[n / 2].3.abs(), "0.564"),
+            Figure::pin(
+                "largest force on the grid, EI/L²",
+                ex[peak].1.abs(),
+                "6.874",
+            ),
+            Figure::pin("its y, L", ex[peak].0, "0.252"),
+            Figure::max(
+                "FEM-64 vs exact, largest force difference, EI/L²",
+                dev,
+                "2.5e-3",
+            ),
+        ],
+    )
+    .check();
 }
 
 /// A serial chain through the graph format (two flexures and two rigid links, the finger of
@@ -594,6 +641,7 @@ fn bistable_beam_force_displacement_under_displacement_control() {
 /// the serial-chain solver to 1e-10, in the exact model and SCM-3.
 #[test]
 fn serial_chain_through_the_graph_matches_the_chain_solver() {
+    let mut worst = 0.0f64;
     for name in ["exact", "scm"] {
         let chain: flexlab::Scenario = serde_json::from_str(&format!(
             r#"{{ "model": "{name}", "options": {{ "modes": 3 }},
@@ -630,8 +678,20 @@ fn serial_chain_through_the_graph_matches_the_chain_solver() {
                 .max((a.angle - b.angle).abs());
             println!("{name}: chain segment {seg} vs body {body}: {d:.1e}");
             assert!(d < 1e-10, "{name}: {a:?} vs {b:?}");
+            worst = worst.max(d);
         }
     }
+    CheckRow::prose(
+        "graph-serial-chain",
+        "graph::serial_chain_through_the_graph_matches_the_chain_solver",
+        vec![
+            Figure::max("largest pose difference (exact, SCM-3)", worst, "1.9e-13").slack(
+                3.0,
+                "a few ulps of the poses (order 1–5): its last digit is noise",
+            ),
+        ],
+    )
+    .check();
 }
 
 /// Maxwell–Betti and the probe compliance: finite differences of the stage's position under
@@ -666,6 +726,7 @@ fn probe_compliance_and_reactions_against_finite_differences() {
         )
         .unwrap()
     };
+    let (mut worst_dev, mut worst_asym) = (0.0f64, 0.0f64);
     for name in ["exact", "scm"] {
         let md = model(name);
         let s0 = solve(&loaded([0.0, 0.0]), &md, None);
@@ -691,7 +752,13 @@ fn probe_compliance_and_reactions_against_finite_differences() {
             "{name}: probe compliance FD {fd:.6?}, |C12 − C21| {asym:.1e}, vs reported {dev:.1e}"
         );
         assert!(asym < 1e-6 && dev < 1e-6, "{name}: {fd:?} vs {c}");
+        worst_dev = worst_dev.max(dev);
+        worst_asym = worst_asym.max(asym);
     }
+    let mut figures = vec![
+        Figure::max("FD vs reported compliance", worst_dev, "7.7e-12").slack(3.0, FD_NOISE),
+        Figure::max("FD |C12 − C21|", worst_asym, "5.6e-12").slack(3.0, FD_NOISE),
+    ];
     // a drive's reaction = dU/dy (no dead loads: the drive does all the work)
     let driven = |y: f64| {
         Mechanism::new(
@@ -723,5 +790,17 @@ fn probe_compliance_and_reactions_against_finite_differences() {
             "{name}: driven parallelogram y = 0.55 (0.3 L up): reaction {f:.8}, dU/dy {du:.8}"
         );
         assert!((f - du).abs() < 1e-6 * f.abs(), "{name}: {f} vs {du}");
+        if name == "exact" {
+            figures.push(Figure::pin("exact reaction at y = 0.55", f, "7.70424964"));
+        }
     }
+    CheckRow::prose(
+        "graph-finite-differences",
+        "graph::probe_compliance_and_reactions_against_finite_differences",
+        figures,
+    )
+    .check();
 }
+
+const FD_NOISE: &str =
+    "finite differences of two solves (h = 1e-5): their last digit is rounding noise";

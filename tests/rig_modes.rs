@@ -32,6 +32,7 @@ fn rig_frequencies_at_the_nominal_pose() {
         "rig_modes::rig_frequencies_at_the_nominal_pose",
         vec![
             Figure::pin("f₁ at the nominal rods, Hz", f[0], "14.52"),
+            Figure::pin("f₁ at the nominal rods, one decimal, Hz", f[0], "14.5"),
             Figure::pin("f₂ at the nominal rods, Hz", f[1], "25.76"),
             Figure::max(
                 "largest relative change with the step that sets α",
@@ -95,6 +96,7 @@ fn free_vibration_peaks_at_the_linearised_frequencies() {
         "rig_modes::free_vibration_peaks_at_the_linearised_frequencies",
         vec![
             Figure::pin("f₁ at rods (+10, −10) mm, Hz", f[0], "13.70"),
+            Figure::pin("f₁ at rods (+10, −10) mm, one decimal, Hz", f[0], "13.7"),
             Figure::pin("f₂ at rods (+10, −10) mm, Hz", f[1], "28.41"),
             Figure::pin("free vibration's largest spectral peak, Hz", peak, "13.69"),
         ],

@@ -31,7 +31,7 @@ import { loadMaterials, wireStiffness } from './app/materials.js';
 import { wireProfile } from './app/profile-plot.js';
 import { wireStress } from './app/stress.js';
 import { wireVibration } from './app/vibration.js';
-import { observeVisibility, renderPanel } from './app/panel.js';
+import { observeVisibility, panel, renderPanel } from './app/panel.js';
 import { render } from './app/picture.js';
 import { ramping, startRamp, stopRamp, wirePresentation } from './app/present.js';
 import { plotCurves, plotsLoad, sweep } from './app/plots.js';
@@ -102,6 +102,7 @@ async function main() {
   $('version').textContent = `flexlab ${rt.solver.version}`;
   $('version').title = rt.solver.inWorker ? 'solving in a web worker' : 'solving in the page';
   Object.assign(window.flexlabDebug, {
+    panel, // its drag timers (tests/browser/drag-editor.test.mjs waits for them)
     redraw: () => {
       renderPanel();
       render();

@@ -22,7 +22,16 @@ after(async () => {
 async function pageReady(page) {
   await page.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
   await page.waitForFunction(() => [...document.querySelectorAll('flexlab-view')].every((e) => e.result && !e._busy && !e._pending), null, { timeout: 30000 });
-  await page.evaluate(() => new Promise((r) => setTimeout(r, 300)));
+  // fonts loaded and every finite CSS transition/animation finished (contrast is measured on
+  // the final colours), then two frames
+  await page.evaluate(async () => {
+    await document.fonts.ready;
+    await Promise.all(document.getAnimations().filter((a) => a.effect?.getComputedTiming().endTime !== Infinity).map((a) => a.finished.catch(() => {})));
+    for (const e of document.querySelectorAll('flexlab-view')) {
+      const root = e.shadowRoot;
+      if (root) await Promise.all(root.getAnimations().filter((a) => a.effect?.getComputedTiming().endTime !== Infinity).map((a) => a.finished.catch(() => {})));
+    }
+  });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 }
 
@@ -39,11 +48,9 @@ async function violations(page) {
 
 const PAGES = ['index.html', 'analysis.html', 'rig.html', 'mechanisms.html', 'embed.html', 'embed-frame.html?preset=finger-closing&models=exact+scm+prb'];
 
-const TODO = {};
-
 for (const scheme of ['light', 'dark']) {
   for (const p of PAGES) {
-    test(`axe: ${p} (${scheme})`, { todo: TODO[`${p} ${scheme}`] }, async () => {
+    test(`axe: ${p} (${scheme})`, async () => {
       const { page, problems } = await h.newPage({ viewport: { width: 1280, height: 900 }, colorScheme: scheme });
       await page.goto(`${h.url}${p}`);
       await pageReady(page);

@@ -110,7 +110,12 @@ test('text typed in the JSON before or during a drag is kept; Revert then shows 
   }
   await page.mouse.up();
   await settled(page);
-  await page.waitForTimeout(300); // (past the drag's pause timer too)
+  // past the drag's throttle and pause timers too (whatever they would render has rendered)
+  await page.waitForFunction(() => {
+    const p = /** @type {any} */ (window).flexlabDebug.panel;
+    return !p.timer && !p.pauseTimer;
+  }, null, { timeout: 5000 });
+  await frames(page);
   assert.equal(await boxValue(page), `${typed} during`, 'the typed text is all there');
   assert.match(await page.locator('#json-status').textContent(), /edited/, 'still marked edited');
   // the drag applied its loads, not the text; Revert shows the scenario the drag ended on

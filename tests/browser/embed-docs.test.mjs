@@ -121,10 +121,13 @@ test('models accepts every id of models.js', async () => {
     el.setAttribute('models', MODELS.map((m) => m.id).join(' '));
     el.setAttribute('preset', 'vertical-load');
     document.body.append(el);
-    await el.settled();
-    await new Promise((r) => setTimeout(r, 50));
-    await el.settled();
+    // every model solved, or a message shown (awaited frame by frame, up to 600 frames)
     const m = el.shadowRoot.querySelector('.msg');
+    for (let n = 0; n < 600; n++) {
+      await el.settled();
+      if (!m.hidden || Object.keys(el.results).length === MODELS.length) break;
+      await new Promise((r) => requestAnimationFrame(r));
+    }
     return { ids: MODELS.map((x) => x.id), got: Object.keys(el.results), msg: m.hidden ? null : m.textContent };
   });
   // every id passes the attribute (no "models: unknown model"); each is solved — or, where

@@ -78,6 +78,22 @@ export async function ready(page, timeout = 20000) {
   await page.waitForSelector('body[data-ready="true"]', { timeout });
 }
 
+/**
+ * The main page's responsiveness while its solver works: animation frames drawn while a solve
+ * is in flight, awaited until `want` of them (or until the solve ends). A count, not a rate,
+ * so a loaded machine slows the test rather than failing it.
+ */
+export const framesWhileSolving = (page, want = 10) =>
+  page.evaluate(async (w) => {
+    const busy = () => /** @type {any} */ (window).flexlabDebug.state.inFlight;
+    let n = 0;
+    while (n < w && busy()) {
+      await new Promise((r) => requestAnimationFrame(r));
+      if (busy()) n++;
+    }
+    return n;
+  }, want);
+
 /** Next two animation frames (whatever was just computed is drawn). */
 export const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 

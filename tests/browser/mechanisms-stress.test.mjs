@@ -33,8 +33,8 @@ const shownHz = () => page.$$eval('#vib-body tr', (rs) => Object.fromEntries(rs.
 
 /** Set the drag offset exactly (the page's own entry point, as the keyboard and pointer use). */
 async function dragTo(d) {
+  // (setDrag requests the solve at once: `solved` is false until it has landed)
   await page.evaluate((dd) => /** @type {any} */ (window).flexlabMechanisms.setDrag(dd), d);
-  await page.waitForTimeout(50);
   await solved();
 }
 
@@ -192,9 +192,8 @@ test('a mode animates about the equilibrium and stops on an input', async () => 
   assert.equal(await page.getAttribute('#vib-animate', 'aria-pressed'), 'true');
   await page.waitForSelector('#svg [data-testid="mode-anim"]');
   const d0 = await page.getAttribute('#svg .mode-anim path.mode-flexure', 'd');
-  await page.waitForTimeout(300);
-  const d1 = await page.getAttribute('#svg .mode-anim path.mode-flexure', 'd');
-  assert.notEqual(d0, d1, 'the flexures move');
+  // the flexures move: the drawn path changes (awaited, up to 5 s)
+  await page.waitForFunction((d) => document.querySelector('#svg .mode-anim path.mode-flexure')?.getAttribute('d') !== d, d0, { timeout: 5000 });
   assert.match(await page.locator('#vib-anim-status').innerText(), /SCM-3, mode 1 \(\d/);
   // an input: the arrow key on the drawing
   await page.focus('#view');
@@ -221,7 +220,12 @@ test('prefers-reduced-motion: the two extremes, still', async () => {
   assert.equal(await p.getAttribute('#vib-details', 'data-anim'), 'still');
   assert.equal(await p.locator('#svg .mode-anim path.extreme').count(), 4, 'two extremes of both flexures');
   const d0 = await p.getAttribute('#svg .mode-anim path.extreme', 'd');
-  await p.waitForTimeout(300);
+  // still over 30 frames (an animation would redraw on each)
+  await p.evaluate(() => new Promise((r) => {
+    let n = 0;
+    const f = () => (++n >= 30 ? r(undefined) : requestAnimationFrame(f));
+    requestAnimationFrame(f);
+  }));
   assert.equal(await p.getAttribute('#svg .mode-anim path.extreme', 'd'), d0, 'not moving');
   await context.close();
 });
