@@ -488,7 +488,7 @@ fn fixed_guided_beam_is_two_half_cantilevers() {
 /// each solve warm-started from the last (the warm state carries over from the scenario
 /// without the mid drive), in shorter steps where Newton needs them or where a step passes
 /// the bifurcation near the top (the symmetric branch turns unstable in the mid body's
-/// rotation and the solve steps off it onto the antisymmetric one). Under displacement
+/// rotation; measured: no step here needs the step-off, none says it). Under displacement
 /// control the curve is S-shaped: zero force at both stable states and at the middle (the
 /// antisymmetric S shape, mid body turned), negative stiffness between, odd in y, every
 /// point stable with the drive held (under force control the beam snaps at the largest

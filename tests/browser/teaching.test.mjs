@@ -4,7 +4,7 @@
 // Debian chromium via playwright-core (harness.mjs). Run: node --test teaching.test.mjs
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { openBrowser, ready, settled, sweepSettled, centre, screenshot, numbersIn, MODELS } from './harness.mjs';
+import { openBrowser, ready, settled, sweepSettled, centre, screenshot, numbersIn, MODELS, framesWhileSolving } from './harness.mjs';
 
 /** One animation frame of the page: touch and pen moves are paced by its frames. */
 const nextFrame = (p) => p.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(undefined))));
@@ -142,16 +142,8 @@ test('past what a model can follow: the message names it, the last good shape st
   // a tension the exact model cannot follow (load continuation stalls: the chain would snap through)
   await page.fill('#in-tension', '10');
   await page.press('#in-tension', 'Enter');
-  const frames = await page.evaluate(async () => {
-    let n = 0;
-    const t = performance.now();
-    while (performance.now() - t < 500) {
-      await new Promise((r) => requestAnimationFrame(r));
-      n++;
-    }
-    return n;
-  });
-  assert.ok(frames >= 10, `page responsive while solving (${frames} frames in 500 ms)`);
+  const frames = await framesWhileSolving(page);
+  assert.equal(frames, 10, `page responsive while solving (${frames} frames drawn while it was in flight)`);
   await settled(page, 30000);
   const msg = page.locator('#message');
   await msg.waitFor({ state: 'visible', timeout: 10000 });
