@@ -46,6 +46,7 @@ import { clampToWorld } from './draw.js';
 import { trackForce } from './track.js';
 import { AttrError, parseModels, parseControls, scenarioToMech, cssSize, parseScenarioText, scenarioMessage } from './embed/attrs.js';
 import { STYLE, modelColor, svgEl, n4, poly } from './embed/style.js';
+import { ellipseAxes, offBranch, statusText } from './embed/notes.js';
 
 // ---------------------------------------------------------------- one solver per page
 let solverPromise = null;
@@ -70,7 +71,7 @@ export class FlexlabView extends HTMLElement {
     this._root = this.attachShadow({ mode: 'open' });
     this._root.innerHTML = `<style>${STYLE}</style>
       <div class="wrap" part="wrap">
-        <div class="stage"><svg part="view" role="img"></svg></div>
+        <div class="stage"><svg part="view" role="img"></svg><div class="status" part="status" aria-live="polite" hidden></div></div>
         <div class="bar" part="controls"></div>
         <div class="readout" part="readout" aria-live="polite"></div>
         <div class="msg" part="message" role="alert" hidden></div>
@@ -81,6 +82,9 @@ export class FlexlabView extends HTMLElement {
     this._readout = this._root.querySelector('.readout');
     /** @type {HTMLElement} */
     this._msg = this._root.querySelector('.msg');
+    /** @type {HTMLElement} */
+    this._status = this._root.querySelector('.status');
+    this._fold = null; // the label of the tracked model while a dragged handle is held at its fold
     this._results = {}; // key -> raw result of the last successful solve (the scenario's probes only)
     this._loadC = {}; // key -> 2×2 compliance (non-dimensional) at each load point, of that solve
     this._solved = {}; // key -> the mechanism of that solve
@@ -164,6 +168,7 @@ export class FlexlabView extends HTMLElement {
     this._drag = null;
     this._track = null;
     this._warm = null;
+    this._fold = null;
     let cfg;
     try {
       const unitsId = (this.getAttribute('units') || 'nondim').trim();
@@ -457,13 +462,22 @@ export class FlexlabView extends HTMLElement {
       if (t) svgEl('path', { class: 'tendon', d: poly(t.path.x, t.path.y), 'data-testid': 'tendon' }, svg);
     }
     const es = this._ellipseScale(nd);
+    let clipped = false;
     for (const m of shown.slice().reverse()) {
       const r = nd[m.key];
       const color = modelColor(m.model);
       for (const p of r.probes) {
         if (!p.ellipse || !p.position) continue;
-        const a = Math.abs(p.ellipse.major) * es, c = Math.max(Math.abs(p.ellipse.minor) * es, 0.6 * k);
-        svgEl('ellipse', { class: 'ellipse', rx: n4(a), ry: n4(c), stroke: color, fill: color, transform: `translate(${n4(p.position[0])} ${n4(-p.position[1])}) rotate(${n4((-p.ellipse.angle * 180) / Math.PI)})` }, svg);
+        const ax = ellipseAxes(p.ellipse, es, W.x1 - W.x0, k);
+        const tf = `translate(${n4(p.position[0])} ${n4(-p.position[1])})`;
+        svgEl('ellipse', { class: `ellipse${ax.clipped ? ' clipped' : ''}`, rx: n4(ax.rx), ry: n4(ax.ry), stroke: color, fill: color, 'data-model': m.key, transform: `${tf} rotate(${n4((-p.ellipse.angle * 180) / Math.PI)})` }, svg);
+        if (ax.clipped) {
+          clipped = true;
+          // (inside the view: below the top edge, left of the right edge by a label's width)
+          const lx = Math.min(p.position[0] + 10 * k, W.x1 - 230 * k), ly = Math.min(p.position[1] + 10 * k, W.y1 - 14 * k);
+          const t = svgEl('text', { class: 'elabel', fill: color, 'font-size': n4(11 * k), 'stroke-width': n4(3 * k), x: n4(lx), y: n4(-ly), 'data-model': m.key }, svg);
+          t.textContent = `${m.label}: ${show(cfg.sys, 'compliance', p.ellipse.major)} ${cfg.sys.compliance.unit}, off scale`;
+        }
       }
     }
     for (const m of shown) {
@@ -502,6 +516,19 @@ export class FlexlabView extends HTMLElement {
       if (focused === String(i)) hg.focus({ preventScroll: true });
     });
     this._renderReadout(nd);
+    const branch = offBranch(shown, nd, cfg.mech);
+    this._branch = branch;
+    const st = statusText(this._fold, branch, clipped, cfg.models.find((m) => m.id === 'exact')?.label ?? 'Exact');
+    if (this._status.textContent !== st) this._status.textContent = st;
+    this._status.hidden = !st;
+    for (const tr of this._readout.querySelectorAll('tbody tr')) {
+      const m = cfg.models.find((q) => q.key === /** @type {HTMLElement} */ (tr).dataset.model);
+      if (m && branch.includes(m.label)) {
+        tr.classList.add('branch');
+        tr.firstElementChild.textContent = `${m.label} ≠`;
+        tr.setAttribute('title', 'on another branch than exact');
+      }
+    }
   }
 
   _ellipseScale(nd) {
@@ -611,6 +638,9 @@ export class FlexlabView extends HTMLElement {
     // a budget of solves per pointer position: where the head cannot reach the pointer (a fold
     // of the equilibrium path) it stays at the nearest point found instead of solving forever
     if (!next || --tr.framesLeft <= 0) {
+      // held short of the pointer (more than 1.5 px): a fold of the tracked model's path
+      const far = next && b.res > 1.5 * ((W.x1 - W.x0) / (this._svg.clientWidth || 400));
+      this._fold = far ? cfg.models.find((m) => m.key === ref)?.label ?? ref : null;
       if (b !== here) {
         this._warm = { key: ref, state: b.state };
         cfg.mech.loads[tr.index].force = [...b.force];

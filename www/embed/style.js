@@ -85,6 +85,12 @@ th { font-weight: 600; color: var(--_muted); }
 .shape.stale { opacity: 0.35; }
 .bone { fill: none; stroke: var(--_bone); stroke-linecap: round; }
 .ellipse { fill-opacity: 0.06; stroke-width: 1.2; vector-effect: non-scaling-stroke; }
+.ellipse.clipped { stroke-dasharray: 5 3; fill-opacity: 0.03; }
+.elabel { font-family: system-ui, sans-serif; paint-order: stroke; stroke: var(--_bg); stroke-linejoin: round; }
+.status { position: absolute; left: 6px; right: 6px; bottom: 4px; padding: 2px 6px; border-radius: 4px; font-size: 12px;
+  background: color-mix(in srgb, var(--_bg) 85%, transparent); color: var(--_fg); pointer-events: none; }
+.status[hidden] { display: none; }
+tr.branch td:first-child { color: var(--_error); font-weight: 600; }
 .tendon { fill: none; stroke: var(--_tendon); stroke-width: 1.4; vector-effect: non-scaling-stroke; }
 .clamp { fill: var(--_clamp); stroke: var(--_clamp-edge); stroke-width: 1; vector-effect: non-scaling-stroke; }
 .force { stroke: var(--_force); stroke-width: 2; vector-effect: non-scaling-stroke; fill: none; }
