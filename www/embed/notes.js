@@ -47,3 +47,17 @@ export function statusText(fold, branch, clipped, ref) {
   if (clipped) out.push('A compliance ellipse is off scale (near-singular: a fold): drawn clipped, dashed, with its value.');
   return out.join(' ');
 }
+
+/**
+ * Mark the readout rows (tr[data-model]) of the models on another branch: "≠" after the name.
+ * @param {HTMLElement} readout @param {{ key: string, label: string }[]} models @param {string[]} branch
+ */
+export function markBranchRows(readout, models, branch) {
+  for (const tr of readout.querySelectorAll('tbody tr')) {
+    const m = models.find((q) => q.key === /** @type {HTMLElement} */ (tr).dataset.model);
+    if (!m || !branch.includes(m.label) || !tr.firstElementChild) continue;
+    tr.classList.add('branch');
+    tr.firstElementChild.textContent = `${m.label} ≠`;
+    tr.setAttribute('title', 'on another branch than exact');
+  }
+}

@@ -114,3 +114,9 @@ export function svgEl(name, attrs = {}, parent = null) {
 export const n4 = (v) => (Math.round(v * 1e4) / 1e4).toString();
 export const poly = (xs, ys) => xs.map((x, i) => `${i ? 'L' : 'M'}${n4(x)} ${n4(-ys[i])}`).join('');
 
+/** A round grid step (1, 2 or 5 × 10^k) near `v`. */
+export function niceGrid(v) {
+  const e = 10 ** Math.floor(Math.log10(v));
+  const f = v / e;
+  return (f >= 5 ? 5 : f >= 2 ? 2 : 1) * e;
+}
