@@ -31,11 +31,15 @@ export function dropReaction(/** @type {{model: string, state: {q: number[]}}} *
 /**
  * A warm start for `target` (a scenario of a bootstrap preset: drives [stage drive?, pre]), or
  * null. solver.run: solve-jobs.js. The middle's drive, if any, is drives[0] with y only.
+ * `side` +1 starts from the upper buckled state (the preset's home), −1 from the lower one
+ * (its mirror image: the lift pointing down).
  * @param {{ run: (jobs: any[]) => Promise<any[]> }} solver
  * @param {any} target
+ * @param {1 | -1} [side]
+ * @param {{reach?: number}} [info]  set: |y| of the buckled state prepared (the model's stable state)
  * @returns {Promise<any>}  {model, state, result} or null
  */
-export async function prepare(solver, target) {
+export async function prepare(solver, target, side = 1, info = {}) {
   /** @returns {Promise<any>} */
   const one = async (/** @type {any} */ scenario, /** @type {any} */ previous) => {
     const [o] = await solver.run([{ id: 'prepare', scenario, previous }]);
@@ -47,11 +51,12 @@ export async function prepare(solver, target) {
   const at = stage?.at ?? target.loads[0]?.at ?? [0, 0];
   // the target's moment on the stage (an imperfection), kept all along
   const m = target.loads[0]?.moment ?? 0;
-  const LIFT = 0.01;
+  const LIFT = 0.01 * side;
   const lift = { body, at: [...at], force: [0, LIFT], moment: m };
   // 1. the upper buckled state
   const up = await one({ ...target, loads: [lift], drives: [{ ...pre }] }, null);
   if (!up) return null;
+  info.reach = Math.abs(up.result.bodies[body].pose.y);
   if (!stage) {
     // 2. force mode: the lift taken to the drag's load
     const f1 = target.loads[0]?.force ?? [0, 0];
@@ -64,6 +69,42 @@ export async function prepare(solver, target) {
   const driven = (/** @type {number} */ t) => ({ ...target, drives: [{ body, at: [...at], y: y0 + (stage.y - y0) * t }, { ...pre }] });
   return approach(solver, driven, up);
 }
+
+/**
+ * The buckled side (+1 up, −1 down) to prepare `target` from first: under a drive of the
+ * middle, the side of the driven y (the middle of the span is y = 0); under a dead force, the
+ * side the beam was on (`previous`): it stays there while an equilibrium is there.
+ * @param {any} target @param {1 | -1} previous @returns {1 | -1}
+ */
+export function firstSide(target, previous) {
+  const stage = target.drives.length > 1 ? target.drives[0] : null;
+  return stage && stage.y !== 0 ? (stage.y > 0 ? 1 : -1) : previous;
+}
+
+/**
+ * The warm start for `target` when none follows from the last equilibrium (bootstrap presets):
+ * prepared from the buckled state on the first side (firstSide), then from the other one.
+ * Past a fold of the path (force control past the largest force; a drive past the end of the
+ * second-mode branch, where the imperfection makes that branch fold back) no equilibrium is
+ * near the last one: the descent from there under the new load ends in the far stable state
+ * (the cold-solve rule), which is the state prepared from the far side. Resolves to {model,
+ * state, result, side} or null.
+ * @param {{ run: (jobs: any[]) => Promise<any[]> }} solver
+ * @param {any} target
+ * @param {1 | -1} previous  the side of the last equilibrium
+ * @param {{reach?: number}} [info]  prepare's
+ */
+export async function prepareEitherSide(solver, target, previous, info = {}) {
+  const first = firstSide(target, previous);
+  for (const side of [first, /** @type {1 | -1} */ (-first)]) {
+    const w = await prepare(solver, target, side, info);
+    if (w) return { ...w, side };
+  }
+  return null;
+}
+
+/** The side (+1 up, −1 down) a bootstrap preset's solved middle is on: the sign of the stage's y. */
+export const sideOf = (/** @type {any} */ result, /** @type {number} */ stage) => (result.bodies[stage].pose.y < 0 ? -1 : 1);
 
 /**
  * From warm start w (the solution at t = 0) to t = 1 of scenarioAt(t), step by step with
@@ -96,4 +137,44 @@ export async function approach(solver, scenarioAt, w, maxSolves = 40) {
     }
   }
   return t >= 1 ? w : null;
+}
+
+/**
+ * One model's solve of a bootstrap preset at the drag: from the last equilibrium (warm start
+ * `previous`, solved at t = 0 of scenarioAt) step by step (approach), else prepared from
+ * either side (prepareEitherSide: the side of the last equilibrium first under a dead force).
+ * `snapped` is the side (+1 up, −1 down) the beam jumped to when it ends on the other side of
+ * the span from the last equilibrium without a path from it (past a fold: a snap-through),
+ * else 0; `reach` |y| of the model's stable state where one was prepared (a drive beyond it
+ * has no equilibrium: past its stable states the inextensible beam stiffens without bound).
+ * Resolves to {w, snapped, reach} (w null: no equilibrium reached).
+ * @param {{ run: (jobs: any[]) => Promise<any[]> }} solver
+ * @param {((t: number) => any) | null} scenarioAt  null: no last equilibrium
+ * @param {any} target  the scenario at the drag
+ * @param {any} previous  the last equilibrium's warm start {model, state} or null
+ * @param {any} last  the last equilibrium's result or null
+ * @param {number} stage  the stage body (its y gives the side)
+ */
+export async function bootstrapSolve(solver, scenarioAt, target, previous, last, stage) {
+  const w = previous && scenarioAt ? await approach(solver, scenarioAt, previous, 8) : null;
+  if (w) return { w, snapped: 0, reach: NaN };
+  const was = last ? sideOf(last, stage) : 1;
+  /** @type {{reach?: number}} */
+  const info = {};
+  const p = await prepareEitherSide(solver, target, was, info);
+  return { w: p, snapped: p && last && p.side !== was ? p.side : 0, reach: info.reach ?? NaN };
+}
+
+/**
+ * The error for a model of a bootstrap preset that reached no equilibrium at `target`: a drive
+ * of the middle beyond the model's stable state (`reach`, |y|) says why (the middle of two
+ * inextensible flexures between clamps 2L − δ apart cannot go far past it: the force grows
+ * without bound toward the straight V at √(1 − (1 − δ/2)²) L).
+ */
+export function beyondReach(/** @type {any} */ target, /** @type {number} */ reach) {
+  const stage = target.drives.length > 1 ? target.drives[0] : null;
+  if (stage && Number.isFinite(reach) && Math.abs(stage.y) > reach) {
+    return `the middle cannot be driven to y = ${stage.y.toFixed(4).replace('-', '\u2212')} L in this model: its stable states are at y = \u00b1${reach.toFixed(4)} L, and past them the inextensible beam stiffens without bound`;
+  }
+  return 'no equilibrium reached from the last one or from the prepared pre-compressed beam';
 }

@@ -9,13 +9,13 @@ import { createSolver, TimeoutError } from '../solver.js';
 import { MODELS, installModelCss } from '../models.js';
 import { initPageTheme } from '../theme.js';
 import { $, setText } from '../dom.js';
-import { PRESETS, presetById, restHandle, worldPoint } from './presets.js';
+import { PRESETS, presetById, restHandle, worldPoint, inTravel } from './presets.js';
 import { scenarioFor, releasedScenario, readouts, fmt } from './scenario.js';
 import { drawScene, nice } from './draw.js';
 import { createSweep } from './sweep.js';
 import { renderTable } from './table.js';
 import { solveRobust } from './robust.js';
-import { prepare, approach, dropReaction, reactionBase } from './bistable.js';
+import { bootstrapSolve, beyondReach, sideOf, dropReaction, reactionBase } from './bistable.js';
 import { encodeLink, decodeLink } from './link.js';
 import { toCSV, download } from '../export.js';
 import { formatJSON } from '../mechanism.js';
@@ -152,13 +152,13 @@ async function round(/** @type {{preset: any, s: any, models: any[]}} */ snap) {
     for (let i = 0; i < jobs.length; i++) {
       const m = models[i], key = keyOf(m.id, kind);
       const from = warmS[key];
-      /** @type {any} */
-      let w = null;
-      if (jobs[i].previous && from) {
-        w = await approach(solver, (t) => scenarioFor(p, { ...s, d: [from.d[0] + (s.d[0] - from.d[0]) * t, from.d[1] + (s.d[1] - from.d[1]) * t] }, m.id, m.options), jobs[i].previous, 8);
-      }
-      if (!w && p === eff()) w = await prepare(solver, jobs[i].scenario);
-      outs.push(w ? { id: m.id, ok: true, result: w.result } : { id: m.id, ok: false, reason: 'not converged', error: 'no equilibrium reached from the last one or from the prepared pre-compressed beam' });
+      const at = from ? (/** @type {number} */ t) => scenarioFor(p, { ...s, d: [from.d[0] + (s.d[0] - from.d[0]) * t, from.d[1] + (s.d[1] - from.d[1]) * t] }, m.id, m.options) : null;
+      // (past a fold no equilibrium is near the last one: prepared on the far side, a snap)
+      const { w, snapped, reach } = p === eff() ? await bootstrapSolve(solver, at, jobs[i].scenario, jobs[i].previous, results[m.id]?.result ?? null, p.stage) : { w: null, snapped: 0, reach: NaN };
+      // (the snap is told while the beam stays on the side it snapped to)
+      const rm = (results[m.id] ??= {});
+      if (w) rm.snapped = snapped || (rm.snapped && sideOf(w.result, p.stage) === rm.snapped ? rm.snapped : 0);
+      outs.push(w ? { id: m.id, ok: true, result: w.result } : { id: m.id, ok: false, reason: 'not converged', error: beyondReach(jobs[i].scenario, reach) });
     }
   } else {
     outs = await solver.run(jobs);
@@ -266,9 +266,22 @@ function draw() {
   const err = $('error');
   err.hidden = !lastError;
   setText(err, lastError);
+  renderSnap();
   if (models.length && document.body.dataset.ready !== 'true') document.body.dataset.ready = 'true';
   $('view').dataset.mode = s.mode;
   $('view').dataset.solved = String(done);
+}
+
+/** The snap-through note: the models whose last solve jumped to the far stable state. */
+function renderSnap() {
+  const snapped = active().filter((m) => results[m.id]?.snapped && !results[m.id]?.error);
+  const box = $('snap-note');
+  box.hidden = !snapped.length;
+  box.dataset.models = snapped.map((m) => m.id).join(' ');
+  if (snapped.length) {
+    const side = results[snapped[0].id].snapped > 0 ? 'upper' : 'lower';
+    setText(box, `Snapped through (${snapped.map((m) => m.short).join(', ')}): past the fold no equilibrium is near the last one, so the beam jumped to the ${side} stable state (the force–displacement plot marks both folds).`);
+  }
 }
 
 // ------------------------------------------------------------------ stress
@@ -472,7 +485,7 @@ function setDrag(/** @type {number[]} */ d) {
   const p = state.preset;
   const n = Math.hypot(d[0], d[1]);
   const k = n > p.drag ? p.drag / n : 1;
-  state.s.d = [d[0] * k, d[1] * k];
+  state.s.d = inTravel(p, state.s.mode, [d[0] * k, d[1] * k]);
   frame();
   request();
 }
@@ -491,7 +504,7 @@ function choosePreset(/** @type {string} */ id, /** @type {[number, number] | nu
   if (state.masses && state.masses.length !== p.bodies.length) state.masses = null;
   results = {};
   lastError = '';
-  state.s.d = d ? [d[0], d[1]] : [...p.start];
+  state.s.d = inTravel(p, state.s.mode, d ? [d[0], d[1]] : [...p.start]);
   for (const b of $('presets').querySelectorAll('button')) b.setAttribute('aria-pressed', String(b.dataset.preset === id));
   setText($('preset-note'), p.note);
   setText($('fd-title'), p.bootstrap
@@ -538,11 +551,13 @@ for (const m of MODELS) {
 
 function modeHint() {
   setText($('mode-hint'), state.s.mode === 'drive'
-    ? `The drag prescribes the handle\u2019s ${state.preset.axis ? 'y' : 'x'} (a displacement drive; the other direction is left free: the flexures are inextensible, so prescribing both asks for a position the stage cannot reach). The arrow is the drive\u2019s reaction on the stage.`
+    ? `The drag prescribes the handle\u2019s ${state.preset.axis ? 'y' : 'x'} (a displacement drive; the other direction is left free: the flexures are inextensible, so prescribing both asks for a position the stage cannot reach). The arrow is the drive\u2019s reaction on the stage.${state.preset.travel ? ' The drive travels from the upper stable state to the lower one: past them the inextensible beam stiffens without bound.' : ''}`
     : 'The drag sets a dead force on the stage at the handle (the arrow), proportional to the offset.');
 }
 $('drive').addEventListener('change', () => {
   state.s.mode = $('drive').checked ? 'drive' : 'force';
+  state.s.d = inTravel(state.preset, state.s.mode, state.s.d);
+  for (const r of Object.values(results)) r.snapped = 0;
   modeHint();
   frame();
   request();

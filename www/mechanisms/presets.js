@@ -22,6 +22,9 @@
 //               offset d is taken from rest + home (the bistable beam: its upper stable state)
 //   moment      (optional) a small moment on the stage (imperfection: the bistable beam's
 //               symmetric path would otherwise go on past the bifurcation, unstable)
+//   travel      (optional) [lo, hi]: the drive's range of the axis coordinate's offset in drive
+//               mode (the bistable beam: from its upper stable state to the lower one; past them
+//               the inextensible beam stiffens without bound and no model can be driven there)
 //   bootstrap   (optional) cold solves cannot start this preset from rest (the straight
 //               inextensible beam under end shortening has an indeterminate axial force):
 //               the page prepares a warm start (bistable.js)
@@ -51,6 +54,7 @@
  * @property {{body: number, at: [number, number], x?: number, y?: number, angle?: number}} [pre]
  * @property {[number, number]} [home]
  * @property {boolean} [bootstrap]
+ * @property {[number, number]} [travel]  drive mode: the range of d[axis] (L)
  * @property {number} [delta]          the bistable beam's pre-compression δ (L)
  * @property {number} [moment]         a small moment always applied to the stage (EI/L): an
  *                                     imperfection that picks the asymmetric branch
@@ -160,8 +164,16 @@ export const PRESETS = [
     stage: 0, handle: [0, 0], gain: 15, hold: {}, axis: 1, parasitic: 'bistable',
     view: { x0: -0.3, y0: -0.75, x1: 2.35, y1: 0.75 }, drag: 2 * BISTABLE_AMPLITUDE + 0.05, start: [0, 0],
     pre: { body: 1, at: [0, 0], x: 2 - DELTA, y: 0, angle: 0 }, home: [0, BISTABLE_AMPLITUDE], bootstrap: true, delta: DELTA, moment: 0.01,
+    travel: [-2 * BISTABLE_AMPLITUDE, 0],
   },
 ];
+
+/** The drag offset d kept within the preset's drive travel in drive mode. @returns {[number, number]} */
+export function inTravel(/** @type {Preset} */ p, /** @type {string} */ mode, /** @type {number[]} */ d) {
+  const out = /** @type {[number, number]} */ ([d[0], d[1]]);
+  if (mode === 'drive' && p.travel) out[p.axis] = Math.min(p.travel[1], Math.max(p.travel[0], out[p.axis]));
+  return out;
+}
 
 /** @param {string} id */
 export const presetById = (id) => PRESETS.find((p) => p.id === id);

@@ -30,6 +30,24 @@ function marks(/** @type {number[]} */ xs, /** @type {number[]} */ ys, /** @type
   });
 }
 
+/**
+ * The folds of a force–displacement curve under force control: its largest and its smallest
+ * force (where a dead load past them has no equilibrium nearby and the beam snaps), each an
+ * interior extremum of the solved points (none at an end of the curve).
+ * @returns {{x: number, y: number}[]}
+ */
+export function foldsOf(/** @type {number[]} */ xs, /** @type {number[]} */ ys) {
+  const idx = ys.map((_, i) => i).filter((i) => Number.isFinite(ys[i]) && Number.isFinite(xs[i]));
+  if (idx.length < 3) return [];
+  const out = [];
+  for (const pick of [Math.max, Math.min]) {
+    const v = pick(...idx.map((i) => ys[i]));
+    const i = idx.find((j) => ys[j] === v);
+    if (i !== undefined && i !== idx[0] && i !== idx[idx.length - 1]) out.push({ x: xs[i], y: ys[i] });
+  }
+  return out;
+}
+
 /** A dashed segment covers a non-solid point and joins its solid neighbours. */
 const dashed = (/** @type {boolean[]} */ st, /** @type {number} */ i) => !st[i] || (i > 0 && !st[i - 1]) || (i + 1 < st.length && !st[i + 1]);
 
@@ -193,12 +211,18 @@ export function createSweep(solver, container, onState = () => {}, results = und
         { id: `${id}-unstable`, label: `${def?.short ?? id}: negative stiffness or unstable`, x: c.xs.map((x) => x * kx()), y: c.ys.map((y, i) => (dashed(st, i) ? y * ky() : NaN)), color, width: id === 'exact' ? 2.5 : 1.6, dash: '6 4' },
       );
     }
+    const ex = curves.exact;
+    const folds = foldsOf(ex.xs, ex.ys);
+    const color = modelById('exact')?.color ?? 'currentColor';
     plot.update({
       ...emptySpec(), xLabel: `mid-point y (${ux()})`, yLabel: `drive reaction f\u1d67 (${uy()})`, series, legend: true,
-      ariaLabel: 'Force against the mid-point position of the bistable beam, exact and FEM-16',
-      points: nowPoint ? [{ x: nowPoint.x * kx(), y: nowPoint.y * ky(), label: 'now', color: modelById('exact')?.color ?? 'currentColor' }] : [],
+      ariaLabel: `Force against the mid-point position of the bistable beam, exact and FEM-16; folds (force control snaps) at f = ${folds.map((f) => f.y.toPrecision(3)).join(' and ')}`,
+      points: [
+        ...folds.map((f) => ({ x: f.x * kx(), y: f.y * ky(), label: `fold: snaps ${f.y > 0 ? 'down' : 'up'}`, color })),
+        ...(nowPoint ? [{ x: nowPoint.x * kx(), y: nowPoint.y * ky(), label: 'now', color }] : []),
+      ],
     });
-    const ex = curves.exact;
+    container.dataset.folds = JSON.stringify(folds.map((f) => ({ x: r6(f.x), y: r6(f.y) })));
     container.dataset.points = String(ex.xs.filter((x) => Number.isFinite(x)).length);
     container.dataset.unstable = String(marks(ex.xs, ex.ys, ex.st).filter((v, i) => !v && Number.isFinite(ex.xs[i])).length);
     container.dataset.curve = JSON.stringify(Object.fromEntries(Object.entries(curves).map(([id, c]) => [id, { x: c.xs.map(r6), y: c.ys.map(r6), stable: c.st, solid: marks(c.xs, c.ys, c.st) }])));
