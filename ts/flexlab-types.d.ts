@@ -327,6 +327,15 @@ export type ProbeResult = {
    * Its ellipse.
    */
   ellipse: Ellipse,
+  /**
+   * Unit directions (world axes) in which the point has no compliance: the inextensible
+   * flexures' axial direction, or both axes where the whole compliance is held. A principal
+   * compliance counts as none when it is below [`NO_COMPLIANCE`] of the larger one (or of
+   * the flexures' largest L³/EI when that is larger): what is left there is a rounding
+   * residue of either sign (a stiffness 1/c of ~1e30, meaningless), never a compliance.
+   * Empty: compliant in every direction.
+   */
+  inextensible: Array<[number, number]>,
 };
 
 export type Ellipse = {

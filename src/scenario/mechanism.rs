@@ -9,7 +9,6 @@ use super::{
 };
 use crate::analysis::modes::BodyInertia;
 use crate::error::{finite, FlexlabError};
-use crate::flexure::ellipse::Ellipse;
 use crate::flexure::strip::Strip;
 use crate::flexure::Flexure;
 use crate::math::pose::Pose;
@@ -519,7 +518,7 @@ impl ValidatedMechanism {
             x: pts.iter().map(|p| p[0]).collect(),
             y: pts.iter().map(|p| p[1]).collect(),
         };
-        MechanismResult {
+        let mut r = MechanismResult {
             status: if s.converged {
                 "converged"
             } else {
@@ -569,16 +568,33 @@ impl ValidatedMechanism {
                 .probes
                 .iter()
                 .map(|&(b, at)| {
-                    let c = s.point_compliance(b, at);
-                    ProbeResult {
-                        position: s.bodies[b].transform(at),
-                        compliance: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
-                        ellipse: Ellipse::of(&c),
-                    }
+                    let scale = self
+                        .mechanism
+                        .flexures
+                        .iter()
+                        .map(|g| g.flexure.length().powi(3) / g.flexure.ei())
+                        .fold(0.0, f64::max);
+                    ProbeResult::new(s.bodies[b].transform(at), &s.point_compliance(b, at), scale)
                 })
                 .collect(),
             state: State { q: s.state },
+        };
+        if r.model == "prb" {
+            // (PRB's tip-force parameters: a note where a flexure's load is not a tip force)
+            let notes: Vec<_> = r
+                .flexures
+                .iter()
+                .zip(&self.mechanism.flexures)
+                .enumerate()
+                .filter_map(|(i, (f, g))| {
+                    let m = &f.profile.as_ref()?.moment;
+                    let scale = g.flexure.ei() / g.flexure.length();
+                    Some((format!("flexures[{i}]"), *m.first()?, *m.last()?, scale))
+                })
+                .collect();
+            r.message = crate::models::prb::with_load_notes(r.message.take(), notes);
         }
+        r
     }
 }
 

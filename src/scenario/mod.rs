@@ -358,6 +358,57 @@ pub struct ProbeResult {
     pub compliance: [[f64; 2]; 2],
     /// Its ellipse.
     pub ellipse: Ellipse,
+    /// Unit directions (world axes) in which the point has no compliance: the inextensible
+    /// flexures' axial direction, or both axes where the whole compliance is held. A principal
+    /// compliance counts as none when it is below [`NO_COMPLIANCE`] of the larger one (or of
+    /// the flexures' largest L³/EI when that is larger): what is left there is a rounding
+    /// residue of either sign (a stiffness 1/c of ~1e30, meaningless), never a compliance.
+    /// Empty: compliant in every direction.
+    pub inextensible: Vec<[f64; 2]>,
+}
+
+/// Relative size below which a principal compliance is a rounding residue, not a compliance
+/// (see [`ProbeResult::inextensible`]): the residue of an inextensible direction is of order
+/// machine precision (1e-16…1e-29 of the other); a bent flexure's real axial compliance is of
+/// order (δ/L)² of its transverse one, above this for any δ > 1e-4 L.
+pub const NO_COMPLIANCE: f64 = 1e-9;
+
+/// The largest L³/EI of a chain's flexures (length/force): its reference compliance.
+fn compliance_scale(chain: &Chain) -> f64 {
+    chain
+        .flexures()
+        .iter()
+        .map(|(_, f)| f.length().powi(3) / f.ei())
+        .fold(0.0, f64::max)
+}
+
+impl ProbeResult {
+    /// The probe at `position` (world) with compliance `c` (world axes, symmetrised by the
+    /// ellipse); `scale` a reference compliance of the flexures (length/force: their largest
+    /// L³/EI), for telling a compliance that is all residue.
+    pub fn new(position: [f64; 2], c: &Matrix2<f64>, scale: f64) -> Self {
+        let ellipse = Ellipse::of(c);
+        let size = ellipse
+            .major
+            .abs()
+            .max(ellipse.minor.abs())
+            .max(scale.abs());
+        let floor = NO_COMPLIANCE * size;
+        let (s, co) = ellipse.angle.sin_cos();
+        let mut inextensible = Vec::new();
+        if !ellipse.major.is_finite() || !ellipse.minor.is_finite() {
+        } else if ellipse.major.abs() <= floor {
+            inextensible = vec![[1.0, 0.0], [0.0, 1.0]];
+        } else if ellipse.minor.abs() <= floor {
+            inextensible.push([-s, co]);
+        }
+        ProbeResult {
+            position,
+            compliance: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
+            ellipse,
+            inextensible,
+        }
+    }
 }
 
 /// Warm-start state.
@@ -699,6 +750,20 @@ impl Validated {
                     .into(),
             );
         }
+        if self.model.name() == "prb" {
+            // (PRB's tip-force parameters: a note where a flexure's load is not a tip force)
+            let notes = self.chain.flexures().into_iter().filter_map(|(i, f)| {
+                let m = &r.segments.get(i)?.profile.as_ref()?.moment;
+                Some((
+                    format!("segment {i}"),
+                    *m.first()?,
+                    *m.last()?,
+                    f.ei() / f.length(),
+                ))
+            });
+            let notes: Vec<_> = notes.collect();
+            r.message = crate::models::prb::with_load_notes(r.message.take(), notes);
+        }
         r
     }
 
@@ -757,11 +822,7 @@ impl Validated {
             probes: sol
                 .probes
                 .iter()
-                .map(|(p, c)| ProbeResult {
-                    position: *p,
-                    compliance: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
-                    ellipse: Ellipse::of(c),
-                })
+                .map(|(p, c)| ProbeResult::new(*p, c, compliance_scale(&self.chain)))
                 .collect(),
             tendon: sol.tendon.map(|(pts, length)| TendonResult {
                 tension: self.chain.tendon.as_ref().map_or(0.0, |t| t.tension),
@@ -906,11 +967,7 @@ impl Validated {
                     let r2 = r.fixed_view::<2, 2>(0, 0).into_owned();
                     (start.transform(eq.point(off)), r2 * local * r2.transpose())
                 };
-                ProbeResult {
-                    position,
-                    compliance: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
-                    ellipse: Ellipse::of(&c),
-                }
+                ProbeResult::new(position, &c, compliance_scale(&self.chain))
             })
             .collect();
         SolveResult {

@@ -36,7 +36,9 @@ after(async () => {
 
 test('every preset converges in every model shown and is drawn (flexures of each model, bodies, ground)', async () => {
   const ids = await page.$$eval('#presets button', (bs) => bs.map((b) => b.dataset.preset));
-  assert.deepEqual(ids, ['fixed-guided', 'parallelogram', 'compound', 'cross-axis', 'four-bar', 'bistable']);
+  // (issue 29: 'compound', two parallelograms in series, is now labelled so; 'folded' is the
+  // compound design whose parasitic motion cancels)
+  assert.deepEqual(ids, ['fixed-guided', 'parallelogram', 'compound', 'folded', 'cross-axis', 'four-bar', 'bistable']);
   await page.check('#model-fem');
   // (the bistable beam: its own test below; not every model reaches it today)
   for (const id of ids.filter((i) => i !== 'bistable')) {

@@ -203,7 +203,7 @@ async function round(/** @type {{preset: any, s: any, models: any[]}} */ snap) {
     const r = results[m.id];
     if (!r?.result) continue;
     const C = r.released?.probes?.[0]?.compliance ?? null;
-    r.readout = readouts(p, r.s, r.result, C);
+    r.readout = readouts(p, r.s, r.result, C, r.released?.probes?.[0] ?? null);
   }
   lastError = errors.length ? `Not converged — ${errors.join('; ')}. The drawing keeps the last equilibrium found.` : '';
 }

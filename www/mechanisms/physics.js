@@ -69,7 +69,7 @@ export function effective(p, st) {
 
 /** Grams per body of each preset (a plate of the size drawn; a driven body's mass does not matter). */
 const GRAMS = {
-  'fixed-guided': [10], parallelogram: [20], compound: [10, 20], 'cross-axis': [20],
+  'fixed-guided': [10], parallelogram: [20], compound: [10, 20], folded: [10, 20], 'cross-axis': [20],
   'four-bar': [3, 2, 6], bistable: [2, 0],
 };
 

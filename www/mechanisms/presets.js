@@ -98,8 +98,8 @@ export const PRESETS = [
   },
   {
     id: 'compound',
-    label: 'Compound parallelogram',
-    note: 'Two parallelograms in series (an intermediate body, then the stage): twice the travel, half the stiffness (12 EI/L³); each stage of it drops.',
+    label: 'Parallelograms in series',
+    note: 'Two parallelograms in series, both pointing away from the ground (an intermediate body, then the stage): twice the travel, half the stiffness (12 EI/L³), and the drops add ≈ 2 × (3/5)(δ/2)²/L. The folded (compound) design cancels them.',
     bodies: [{ pose: { x: 1, y: 0.25, angle: 0 } }, { pose: { x: 2.12, y: 0.25, angle: 0 } }],
     outline: [{ x0: 0, y0: -0.34, x1: 0.12, y1: 0.34 }, { x0: 0, y0: -0.34, x1: 0.16, y1: 0.34 }],
     flexures: [
@@ -111,6 +111,22 @@ export const PRESETS = [
     ground: [{ x0: -0.14, y0: -0.15, x1: 0, y1: 0.65 }],
     stage: 1, handle: [0.08, 0], gain: 12, hold: {}, axis: 1, parasitic: 'guide',
     view: { x0: -0.3, y0: -0.85, x1: 2.5, y1: 1.35 }, drag: 0.75, start: [0, 0.12],
+  },
+  {
+    id: 'folded',
+    label: 'Compound (folded) parallelogram',
+    note: 'The outer parallelogram carries an intermediate body away from the ground, the inner one folds back from it to the stage: 12 EI/L³ like two in series, but the intermediate body\u2019s drop and the stage\u2019s pull towards it cancel, so the stage moves straight (Δx ≈ 0 to first order in δ²).',
+    bodies: [{ pose: { x: 1, y: 0, angle: 0 } }, { pose: { x: 0, y: 0, angle: 0 } }],
+    outline: [{ x0: 0, y0: -1.05, x1: 0.12, y1: 1.05 }, { x0: -0.16, y0: -0.32, x1: 0, y1: 0.32 }],
+    flexures: [
+      { ...unit, base: { body: -1, at: [0, -0.95], angle: 0 }, tip: { body: 0 } },
+      { ...unit, base: { body: -1, at: [0, 0.95], angle: 0 }, tip: { body: 0 } },
+      { ...unit, base: { body: 0, at: [0, -0.25], angle: Math.PI }, tip: { body: 1 } },
+      { ...unit, base: { body: 0, at: [0, 0.25], angle: Math.PI }, tip: { body: 1 } },
+    ],
+    ground: [{ x0: -0.14, y0: 0.82, x1: 0, y1: 1.1 }, { x0: -0.14, y0: -1.1, x1: 0, y1: -0.82 }],
+    stage: 1, handle: [-0.08, 0], gain: 12, hold: {}, axis: 1, parasitic: 'guide',
+    view: { x0: -0.75, y0: -1.45, x1: 1.65, y1: 1.45 }, drag: 0.45, start: [0, 0.12],
   },
   {
     id: 'cross-axis',

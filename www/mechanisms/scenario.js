@@ -87,7 +87,7 @@ export function direction(/** @type {Preset} */ p, /** @type {DragState} */ s) {
  * stability. `compliance` is the 2×2 probe compliance to use (the
  * released solve's in drive mode).
  */
-export function readouts(/** @type {Preset} */ p, /** @type {DragState} */ s, /** @type {any} */ r, /** @type {number[][] | null} */ compliance) {
+export function readouts(/** @type {Preset} */ p, /** @type {DragState} */ s, /** @type {any} */ r, /** @type {number[][] | null} */ compliance, /** @type {any} */ probe = null) {
   const pose = r.bodies[p.stage].pose;
   const rest = restHandle(p);
   const at = worldPoint(pose, p.handle);
@@ -97,6 +97,7 @@ export function readouts(/** @type {Preset} */ p, /** @type {DragState} */ s, /*
     const c = u[0] * (compliance[0][0] * u[0] + compliance[0][1] * u[1]) + u[1] * (compliance[1][0] * u[0] + compliance[1][1] * u[1]);
     // (negative where the stage is past a force maximum: the bistable beam's snap region)
     stiffness = Number.isFinite(c) && Math.abs(c) > 1e-300 ? 1 / c : NaN;
+    if (probe && inextensibleAlong(probe, u)) stiffness = Infinity;
   }
   const reaction = s.mode === 'drive' && hasStageDrive(p, s) && r.reactions?.[0] ? r.reactions[0] : null;
   const rest0 = p.bodies[p.stage].pose;
@@ -125,6 +126,23 @@ export function readouts(/** @type {Preset} */ p, /** @type {DragState} */ s, /*
   }
   out.parasitic = parasiticText(p, out);
   return out;
+}
+
+/**
+ * Has the probe no compliance along unit direction u? The solver flags the directions of no
+ * compliance (probe.inextensible: an inextensible flexure's axis, a residue of ~1e-30 left in
+ * the compliance there); along u what compliance is left is that of the other principal
+ * direction, major·(u·e)², and none when that is below the solver's NO_COMPLIANCE (1e-9) of
+ * the major one.
+ * @param {{inextensible?: number[][], ellipse?: {major: number, angle: number}}} probe @param {number[]} u
+ */
+export function inextensibleAlong(probe, u) {
+  const dirs = probe.inextensible ?? [];
+  if (dirs.length >= 2) return true;
+  if (dirs.length === 0 || !probe.ellipse) return false;
+  const e = [Math.cos(probe.ellipse.angle), Math.sin(probe.ellipse.angle)];
+  const ue = u[0] * e[0] + u[1] * e[1];
+  return ue * ue <= 1e-9;
 }
 
 /**

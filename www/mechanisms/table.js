@@ -48,7 +48,8 @@ export function renderTable(tbody, models, results, s, p = undefined, U = undefi
       td(`(${L(o.x)}, ${L(o.y)})${U ? ` ${U.u.length}` : ''}`),
       td(fmt(o.angle)),
       td(force),
-      td(Number.isFinite(o.stiffness) ? `${U ? U.show('stiffness', o.stiffness) : fmt(o.stiffness)} along (${fmt(o.u[0], 2)}, ${fmt(o.u[1], 2)})` : '–'),
+      td(o.stiffness === Infinity ? `inextensible (\u221e) along (${fmt(o.u[0], 2)}, ${fmt(o.u[1], 2)})`
+        : Number.isFinite(o.stiffness) ? `${U ? U.show('stiffness', o.stiffness) : fmt(o.stiffness)} along (${fmt(o.u[0], 2)}, ${fmt(o.u[1], 2)})` : '–'),
       ...stressCells(o.stress ?? [], U),
       td(p ? parasiticText(p, o, U ?? null) : o.parasitic),
       td(U ? U.show('moment', o.energy) : fmt(o.energy)),
