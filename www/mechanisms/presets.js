@@ -22,6 +22,9 @@
 //               offset d is taken from rest + home (the bistable beam: its upper stable state)
 //   moment      (optional) a small moment on the stage (imperfection: the bistable beam's
 //               symmetric path would otherwise go on past the bifurcation, unstable)
+//   travel      (optional) [lo, hi]: the drive's range of the axis coordinate's offset in drive
+//               mode (the bistable beam: from its upper stable state to the lower one; past them
+//               the inextensible beam stiffens without bound and no model can be driven there)
 //   bootstrap   (optional) cold solves cannot start this preset from rest (the straight
 //               inextensible beam under end shortening has an indeterminate axial force):
 //               the page prepares a warm start (bistable.js)
@@ -51,6 +54,7 @@
  * @property {{body: number, at: [number, number], x?: number, y?: number, angle?: number}} [pre]
  * @property {[number, number]} [home]
  * @property {boolean} [bootstrap]
+ * @property {[number, number]} [travel]  drive mode: the range of d[axis] (L)
  * @property {number} [delta]          the bistable beam's pre-compression δ (L)
  * @property {number} [moment]         a small moment always applied to the stage (EI/L): an
  *                                     imperfection that picks the asymmetric branch
@@ -94,8 +98,8 @@ export const PRESETS = [
   },
   {
     id: 'compound',
-    label: 'Compound parallelogram',
-    note: 'Two parallelograms in series (an intermediate body, then the stage): twice the travel, half the stiffness (12 EI/L³); each stage of it drops.',
+    label: 'Parallelograms in series',
+    note: 'Two parallelograms in series, both pointing away from the ground (an intermediate body, then the stage): twice the travel, half the stiffness (12 EI/L³), and the drops add ≈ 2 × (3/5)(δ/2)²/L. The folded (compound) design cancels them.',
     bodies: [{ pose: { x: 1, y: 0.25, angle: 0 } }, { pose: { x: 2.12, y: 0.25, angle: 0 } }],
     outline: [{ x0: 0, y0: -0.34, x1: 0.12, y1: 0.34 }, { x0: 0, y0: -0.34, x1: 0.16, y1: 0.34 }],
     flexures: [
@@ -107,6 +111,22 @@ export const PRESETS = [
     ground: [{ x0: -0.14, y0: -0.15, x1: 0, y1: 0.65 }],
     stage: 1, handle: [0.08, 0], gain: 12, hold: {}, axis: 1, parasitic: 'guide',
     view: { x0: -0.3, y0: -0.85, x1: 2.5, y1: 1.35 }, drag: 0.75, start: [0, 0.12],
+  },
+  {
+    id: 'folded',
+    label: 'Compound (folded) parallelogram',
+    note: 'The outer parallelogram carries an intermediate body away from the ground, the inner one folds back from it to the stage: 12 EI/L³ like two in series, but the intermediate body\u2019s drop and the stage\u2019s pull towards it cancel, so the stage moves straight (Δx ≈ 0 to first order in δ²).',
+    bodies: [{ pose: { x: 1, y: 0, angle: 0 } }, { pose: { x: 0, y: 0, angle: 0 } }],
+    outline: [{ x0: 0, y0: -1.05, x1: 0.12, y1: 1.05 }, { x0: -0.16, y0: -0.32, x1: 0, y1: 0.32 }],
+    flexures: [
+      { ...unit, base: { body: -1, at: [0, -0.95], angle: 0 }, tip: { body: 0 } },
+      { ...unit, base: { body: -1, at: [0, 0.95], angle: 0 }, tip: { body: 0 } },
+      { ...unit, base: { body: 0, at: [0, -0.25], angle: Math.PI }, tip: { body: 1 } },
+      { ...unit, base: { body: 0, at: [0, 0.25], angle: Math.PI }, tip: { body: 1 } },
+    ],
+    ground: [{ x0: -0.14, y0: 0.82, x1: 0, y1: 1.1 }, { x0: -0.14, y0: -1.1, x1: 0, y1: -0.82 }],
+    stage: 1, handle: [-0.08, 0], gain: 12, hold: {}, axis: 1, parasitic: 'guide',
+    view: { x0: -0.75, y0: -1.45, x1: 1.65, y1: 1.45 }, drag: 0.45, start: [0, 0.12],
   },
   {
     id: 'cross-axis',
@@ -160,8 +180,16 @@ export const PRESETS = [
     stage: 0, handle: [0, 0], gain: 15, hold: {}, axis: 1, parasitic: 'bistable',
     view: { x0: -0.3, y0: -0.75, x1: 2.35, y1: 0.75 }, drag: 2 * BISTABLE_AMPLITUDE + 0.05, start: [0, 0],
     pre: { body: 1, at: [0, 0], x: 2 - DELTA, y: 0, angle: 0 }, home: [0, BISTABLE_AMPLITUDE], bootstrap: true, delta: DELTA, moment: 0.01,
+    travel: [-2 * BISTABLE_AMPLITUDE, 0],
   },
 ];
+
+/** The drag offset d kept within the preset's drive travel in drive mode. @returns {[number, number]} */
+export function inTravel(/** @type {Preset} */ p, /** @type {string} */ mode, /** @type {number[]} */ d) {
+  const out = /** @type {[number, number]} */ ([d[0], d[1]]);
+  if (mode === 'drive' && p.travel) out[p.axis] = Math.min(p.travel[1], Math.max(p.travel[0], out[p.axis]));
+  return out;
+}
 
 /** @param {string} id */
 export const presetById = (id) => PRESETS.find((p) => p.id === id);
