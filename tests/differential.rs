@@ -579,3 +579,7 @@ fn folds_on_the_path_from_rest_are_reported_alike() {
     assert_eq!(t.folds, 2);
     finish("fold loads", &[t]);
 }
+
+/// Near bifurcations: the imperfection picks the side (issue 26).
+#[path = "differential/bifurcation.rs"]
+mod bifurcation;

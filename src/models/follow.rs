@@ -17,6 +17,19 @@
 //! dV/dκ₀ = r·h(L)); where descent has no preferred side (a symmetric bifurcation), the
 //! step-off goes toward the side of any transverse load, else toward +y. The fold's λ is
 //! recorded and named in the result's message ([`fold_message`]).
+//!
+//! **The side rule.** Near a symmetric bifurcation the imperfect system's path from rest is
+//! continuous and stays on one side: the imperfection ε splits the pitchfork into the natural
+//! branch, connected to rest, whose mode amplitude a has the sign of ε's work on the buckling
+//! mode from the start (linear response a ∝ ε/(λ* − λ)), and a complementary branch that
+//! begins at a fold (Koiter's imperfection sensitivity; Thompson & Hunt, *A General Theory of
+//! Elastic Stability*, 1973, ch. 3). Past λ* both stable branches lie within [`MAX_CHANGE`] of
+//! the near-straight state, so continuity alone cannot tell them apart: a corrector must land
+//! on the equilibrium reached by **descent from its predicted state**, never cross the
+//! hilltop (the unstable middle equilibrium) to the mirror branch. The discretised models'
+//! correctors minimise the potential from the prediction; the exact elastica checks its Newton
+//! root against the descent direction (`elastica::Shooting::correct`). Only an exactly
+//! symmetric load reaches the bifurcation itself, where the step-off convention applies.
 
 /// Largest change of any flexure tip in one accepted step: position in units of the
 /// flexure length, angle in radians.

@@ -16,6 +16,13 @@
 //! natural end condition). An unstable equilibrium is left along κ₀, to the side of any
 //! transverse load, else toward +y, to the next stable root of r.
 //!
+//! **The side past a bifurcation** ([`crate::models::follow`]'s side rule). Along the
+//! one-parameter family of shooting solutions dV/dκ₀ = r·h(L), so a stable root (r′ > 0)
+//! reached by descent from a guess κ_g lies where r(κ_g) pushes: (κ₀ − κ_g)·r(κ_g) ≤ 0.
+//! Newton from a near-straight guess just past a near-symmetric bifurcation can overshoot the
+//! hilltop root to the mirror branch (the issue-26 table: P = 2.6, e = ±2.6·10⁻¹⁰ gave
+//! ∓0.392); such a root is refused and the first stable root in the descent direction taken.
+//!
 //! Internally non-dimensional (L = EI = 1).
 
 pub mod bvp;
@@ -521,7 +528,23 @@ impl<F: Fn(f64, f64, f64) -> Option<Shot>> follow::Path for Shooting<'_, F> {
             s
         });
         self.unavailable |= refused.get();
-        root
+        let root = root?;
+        if !root.stable() {
+            return Some(root);
+        }
+        // The side rule: a stable root (r′ > 0) reached by descent from the guess lies on
+        // the side where r(guess) pushes, (κ₀ − κ_g)·r(κ_g) ≤ 0. Newton landing beyond the
+        // guess on the other side crossed an unstable root between them — past a
+        // near-symmetric bifurcation, the hilltop between the two buckled branches — onto
+        // the mirror branch: the root reached by descent from the guess is taken instead.
+        self.iters += 1;
+        let (rg, _) = quick_residual(guess.kappa0, &here)?;
+        if (root.kappa0 - guess.kappa0) * rg <= 0.0 {
+            return Some(root);
+        }
+        let dir = -rg.signum();
+        scan_for_stable(guess.kappa0, dir, &here, &mut self.iters)
+            .filter(|r| (r.kappa0 - guess.kappa0) * dir > 0.0)
     }
     fn stable(&self, r: &Root) -> bool {
         r.stable()
