@@ -76,3 +76,52 @@ fn parallelogram_pushed_along_its_flexures_is_inextensible() {
         }
     }
 }
+
+/// Transverse stiffness of a clamped–guided flexure (EI = L = 1) under axial load `p`
+/// (tension > 0): beam-column theory, λ = √|p|; compression k = λ³ sin λ / (2(1 − cos λ) −
+/// λ sin λ), zero at λ = π (the sway load π² EI/L²); tension k = λ³ sinh λ / (λ sinh λ −
+/// 2(cosh λ − 1)); both 12 at p = 0.
+fn clamped_guided(p: f64) -> f64 {
+    let l = p.abs().sqrt();
+    if l < 1e-4 {
+        return 12.0 + 1.2 * p;
+    }
+    if p < 0.0 {
+        l.powi(3) * l.sin() / (2.0 * (1.0 - l.cos()) - l * l.sin())
+    } else {
+        l.powi(3) * l.sinh() / (l * l.sinh() - 2.0 * (l.cosh() - 1.0))
+    }
+}
+
+/// Axial preload on the parallelogram (issue 29 item 2): its transverse stiffness at the
+/// straight state is that of two clamped–guided flexures, each under half the preload, falling
+/// with compression to zero at the pair's sway load 2π² EI/L² and rising with tension. The
+/// exact model against the closed form (to 3e-10 from 0.9 of the sway load in compression to
+/// twice it in tension); FEM-16 within 3 % (2.6 % at 0.9 of the sway load, where the stiffness
+/// is a difference of near-equal terms; 0.4 % unloaded: its 16 rigid elements).
+#[test]
+fn transverse_stiffness_against_axial_preload() {
+    let sway = 2.0 * std::f64::consts::PI.powi(2);
+    for model in ["exact", "fem"] {
+        let mut worst: f64 = 0.0;
+        for t in [-0.9, -0.5, -0.2, 0.0, 0.5, 1.0, 2.0] {
+            let p = t * sway;
+            let r = solve_mechanism(&parallelogram(model, [p, 0.0]), None).unwrap();
+            assert_eq!(r.status, "converged", "{model} {t}: {:?}", r.message);
+            assert!(
+                r.stable,
+                "{model}: straight and stable below the sway load ({t})"
+            );
+            let k = 1.0 / r.probes[0].compliance[1][1];
+            let want = 2.0 * clamped_guided(p / 2.0);
+            let err = (k - want).abs() / want;
+            worst = worst.max(err);
+            println!("{model}: preload {t:+.1} × 2π², k = {k:.6} (closed form {want:.6}, error {err:.1e})");
+        }
+        let bound = if model == "exact" { 1e-9 } else { 3e-2 };
+        assert!(worst < bound, "{model}: {worst}");
+    }
+    // falls with compression, rises with tension
+    assert!(2.0 * clamped_guided(-0.45 * sway) < 24.0 && 2.0 * clamped_guided(0.5 * sway) > 24.0);
+    assert!(clamped_guided(-0.999 * sway / 2.0) < 0.01 * 12.0);
+}

@@ -118,3 +118,58 @@ test('bistable beam, drive mode: the drag stops at the lower stable state; the w
   if (p3.error === 'true') assert.match(await page.locator('#error').textContent(), /PRB-3R: the middle cannot be driven to y = −?0\.2802 L in this model: its stable states are at y = ±0\.26/);
   assert.deepEqual(problems, []);
 });
+
+test('parallelogram pushed along its flexures: the stiffness along the drag reads "inextensible (∞)" in every model, never a rounding residue or a negative stiffness', async () => {
+  await page.uncheck('#drive');
+  await page.click('[data-preset="parallelogram"]');
+  await solved();
+  await page.evaluate(() => /** @type {any} */ (window).flexlabMechanisms.setDrag([-0.2, 0]));
+  await solved();
+  for (const id of ['exact', 'scm', 'prb3r']) {
+    const m = await row(id);
+    assert.equal(m.error, 'false');
+    assert.equal(m.stiffness, 'Infinity', `${id}: ${m.stiffness}`);
+    const cell = await page.locator(`#tbody tr[data-model="${id}"] td`).nth(3).textContent();
+    assert.match(cell, /^inextensible \(∞\) along \(−1(\.0+)?, 0\)/, `${id}: ${cell}`);
+  }
+  // dragged across the flexures: a finite stiffness near the small-deflection 24 EI/L³
+  await page.evaluate(() => /** @type {any} */ (window).flexlabMechanisms.setDrag([0, 0.05]));
+  await solved();
+  const r = await row('exact');
+  assert.ok(Number.isFinite(r.stiffness) && r.stiffness > 20 && r.stiffness < 30, `${r.stiffness}`);
+  assert.deepEqual(problems, []);
+});
+
+test('axial preload on the parallelogram: the stiffness-against-preload plot follows the closed form (falls with compression to the sway load 2π², rises with tension); the field moves the readout and refuses a load past the sway load beside it', async () => {
+  await page.click('[data-preset="parallelogram"]');
+  await solved();
+  assert.equal(await page.locator('#preload-box').isVisible(), true);
+  await page.waitForFunction(() => document.querySelector('#preload-plot')?.dataset.state === 'done', null, { timeout: 120000 });
+  const c = JSON.parse(await page.locator('#preload-plot').getAttribute('data-curve'));
+  assert.equal(c.P.length, 21);
+  const sway = 2 * Math.PI ** 2;
+  assert.ok(Math.abs(c.P[0] + 0.9 * sway) < 1e-9 && Math.abs(c.P[20] - 0.9 * sway) < 1e-9);
+  for (let i = 0; i < c.P.length; i++) {
+    assert.ok(Math.abs(c.k[i] - c.closed[i]) < 1e-5 * c.closed[i], `P = ${c.P[i]}: exact ${c.k[i]} vs closed form ${c.closed[i]}`);
+    if (i) assert.ok(c.k[i] > c.k[i - 1], 'rises with the preload');
+  }
+  assert.ok(Math.abs(c.k[10] - 24) < 1e-4, `unloaded: 24 EI/L³ (${c.k[10]})`);
+  assert.ok(c.k[0] < 0.25 * 24, `at 0.9 of the sway load: ${c.k[0]}`);
+  // the field: a compression of 10 EI/L² softens the stage's readout
+  await page.evaluate(() => /** @type {any} */ (window).flexlabMechanisms.setDrag([0, 0.02]));
+  await solved();
+  const k0 = (await row('exact')).stiffness;
+  await page.fill('#preload', '-10');
+  await page.locator('#preload').dispatchEvent('change');
+  await solved();
+  const k1 = (await row('exact')).stiffness;
+  assert.ok(k1 < 0.6 * k0 && k1 > 0.3 * k0, `preload −10: ${k1} against ${k0} unloaded`);
+  // past the sway load: an error beside the field, the last preload kept
+  await page.fill('#preload', '-25');
+  await page.locator('#preload').dispatchEvent('change');
+  assert.equal(await page.locator('#preload-msg').isVisible(), true);
+  assert.match(await page.locator('#preload-msg').textContent(), /past the sway load 19\.74/);
+  assert.equal(await page.locator('#preload').getAttribute('aria-invalid'), 'true');
+  assert.equal(await page.evaluate(() => /** @type {any} */ (window).flexlabMechanisms.state.s.preload), -10);
+  assert.deepEqual(problems, []);
+});

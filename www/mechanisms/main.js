@@ -23,6 +23,7 @@ import { toEditable, parseEditable, customPreset, FieldError } from './editor.js
 import { displayUnits } from './units.js';
 import { defaultStiffness, effective, defaultMasses, massNote, presetFields, sectionEI, SU, HZ, LS } from './physics.js';
 import { createVibration } from './vibration.js';
+import { createPreloadPlot } from './preload.js';
 import { legendHTML, legendLabel, niceCeil } from '../stress-colours.js';
 import { parseNumber } from '../units.js';
 import { citeSources, fillMaterialSelect, loadPresets } from '../materials.js';
@@ -79,6 +80,35 @@ const sweep = createSweep(solver, $('fd-plot'), (st) => {
     ? `The sweep stopped (${st.slice(8)}); the curve shows what was solved before.`
     : st.startsWith('done: ') ? `${fdNote()} ${st.slice(6)}.` : fdNote());
 }, () => results.exact);
+const preloadPlot = createPreloadPlot(solver, $('preload-plot'), (st) => { $('preload-plot').dataset.state = st.startsWith('failed') ? 'failed' : st; });
+/** The preload field and plot for preset p (hidden for a preset without a preload). */
+function renderPreload(/** @type {any} */ p) {
+  const on = !!p.preload;
+  $('preload-box').hidden = !on;
+  $('preload-section').hidden = !on;
+  if (!on) { state.s.preload = 0; preloadPlot.clear(); return; }
+  setText($('preload-sway'), fmt(p.preload.sway, 4));
+  /** @type {HTMLInputElement} */ ($('preload')).value = String(state.s.preload ?? 0);
+  preloadPlot.start(presetById(p.id) ?? p, state.s.preload ?? 0);
+}
+$('preload').addEventListener('change', () => {
+  const inp = /** @type {HTMLInputElement} */ ($('preload'));
+  const p = state.preset, r = parseNumber(inp.value);
+  const sway = p.preload?.sway ?? Infinity;
+  const why = !r.ok ? `P ${r.reason}` : !Number.isFinite(r.value) ? 'P must be finite'
+    : r.value <= -sway ? `a compression of ${fmt(-r.value)} EI/L² is past the sway load ${fmt(sway)} EI/L²: the straight stage buckles sideways (enter less than that)`
+      : r.value > 10 * sway ? `P must be at most ${fmt(10 * sway)} EI/L² (10 × the sway load)` : '';
+  const msg = $('preload-msg');
+  msg.hidden = !why;
+  setText(msg, why);
+  inp.setAttribute('aria-invalid', String(!!why));
+  if (why || !r.ok) return;
+  state.s.preload = r.value;
+  preloadPlot.start(presetById(p.id) ?? p, r.value);
+  frame();
+  request();
+});
+
 function fdNote() {
   return state.preset.bootstrap
     ? 'The exact beam driven at its middle from the upper stable state to the lower one (48 warm steps): the drive\u2019s reaction f\u1d67 against the middle\u2019s y. Solid: stable with positive stiffness; dashed: negative stiffness, where a dead force would snap through.'
@@ -514,6 +544,8 @@ function choosePreset(/** @type {string} */ id, /** @type {[number, number] | nu
   modeHint();
   renderMasses();
   sweep.clear();
+  state.s.preload = 0;
+  renderPreload(p);
   request();
 }
 

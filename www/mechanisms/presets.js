@@ -56,6 +56,8 @@
  * @property {boolean} [bootstrap]
  * @property {[number, number]} [travel]  drive mode: the range of d[axis] (L)
  * @property {number} [delta]          the bistable beam's pre-compression δ (L)
+ * @property {{sway: number}} [preload] an axial preload field on the page (presets whose flexures
+ *                                     run along world x): the stage's sway load (EI/L²)
  * @property {number} [moment]         a small moment always applied to the stage (EI/L): an
  *                                     imperfection that picks the asymmetric branch
  */
@@ -81,6 +83,7 @@ export const PRESETS = [
     ground: [{ x0: -0.14, y0: -0.25, x1: 0, y1: 0.25 }],
     stage: 0, handle: [0.07, 0], gain: 12, hold: { angle: 0 }, axis: 1, parasitic: 'guide',
     view: { x0: -0.3, y0: -0.65, x1: 1.55, y1: 0.65 }, drag: 0.45, start: [0, 0.15],
+    preload: { sway: Math.PI ** 2 },
   },
   {
     id: 'parallelogram',
@@ -95,6 +98,7 @@ export const PRESETS = [
     ground: [{ x0: -0.14, y0: -0.15, x1: 0, y1: 0.65 }],
     stage: 0, handle: [0.08, 0], gain: 24, hold: {}, axis: 1, parasitic: 'guide',
     view: { x0: -0.3, y0: -0.6, x1: 1.55, y1: 1.1 }, drag: 0.45, start: [0, 0.15],
+    preload: { sway: 2 * Math.PI ** 2 },
   },
   {
     id: 'compound',
@@ -111,6 +115,7 @@ export const PRESETS = [
     ground: [{ x0: -0.14, y0: -0.15, x1: 0, y1: 0.65 }],
     stage: 1, handle: [0.08, 0], gain: 12, hold: {}, axis: 1, parasitic: 'guide',
     view: { x0: -0.3, y0: -0.85, x1: 2.5, y1: 1.35 }, drag: 0.75, start: [0, 0.12],
+    preload: { sway: 2 * Math.PI ** 2 },
   },
   {
     id: 'folded',
@@ -127,6 +132,7 @@ export const PRESETS = [
     ground: [{ x0: -0.14, y0: 0.82, x1: 0, y1: 1.1 }, { x0: -0.14, y0: -1.1, x1: 0, y1: -0.82 }],
     stage: 1, handle: [-0.08, 0], gain: 12, hold: {}, axis: 1, parasitic: 'guide',
     view: { x0: -0.75, y0: -1.45, x1: 1.65, y1: 1.45 }, drag: 0.45, start: [0, 0.12],
+    preload: { sway: 2 * Math.PI ** 2 },
   },
   {
     id: 'cross-axis',

@@ -11,6 +11,8 @@ import { restHandle, worldPoint } from './presets.js';
  * @property {[number, number]} d      the drag offset from the handle's rest position (L)
  * @property {'force' | 'drive'} mode  a dead force gain·d, or the handle's preset.axis
  *                                     coordinate driven to rest + d (the other one free)
+ * @property {number} [preload]        an axial preload on the stage at the handle, world x
+ *                                     (EI/L²; presets with `preload` only): + tension
  */
 
 /**
@@ -35,6 +37,11 @@ export function scenarioFor(/** @type {Preset} */ p, /** @type {DragState} */ s,
   if (p.moment) {
     if (loads.length) loads[0].moment = p.moment;
     else loads.push({ body: p.stage, at: [...p.handle], force: [0, 0], moment: p.moment });
+  }
+  // (an axial preload along the flexures: world x at the handle, kept in either mode)
+  if (p.preload && s.preload) {
+    if (loads.length) loads[0].force[0] += s.preload;
+    else loads.push({ body: p.stage, at: [...p.handle], force: [s.preload, 0], moment: 0 });
   }
   const drives = Object.keys(drive).length > 2 ? [drive] : [];
   if (p.pre) drives.push({ ...p.pre, at: [...p.pre.at] });
@@ -62,7 +69,8 @@ export function releasedScenario(/** @type {Preset} */ p, /** @type {DragState} 
   const r = driven?.reactions?.[0];
   if (s.mode !== 'drive' || !r) return null;
   const sc = scenarioFor(p, { ...s, mode: 'force', d: [0, 0] }, model, options);
-  sc.loads = [{ body: p.stage, at: [...p.handle], force: [r.force[0], r.force[1]], moment: p.moment ?? 0 }];
+  const pre = p.preload ? s.preload ?? 0 : 0;
+  sc.loads = [{ body: p.stage, at: [...p.handle], force: [r.force[0] + pre, r.force[1]], moment: p.moment ?? 0 }];
   return sc;
 }
 
