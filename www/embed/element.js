@@ -13,6 +13,8 @@ import { AttrError, parseModels, parseControls, scenarioToMech, cssSize, parseSc
 import { STYLE, modelColor, svgEl, n4, poly, niceGrid } from './style.js';
 import { ellipseAxes, offBranch, statusText, markBranchRows } from './notes.js';
 import { diagnose } from './diagnose.js';
+import { hostScheme, watchHostTheme } from './host-theme.js';
+import { buildControls } from './controls.js';
 
 /** The files the solver needs (the worker, the wasm-bindgen glue, the wasm), for the diagnosis of a failed start. */
 const SOLVER_FILES = ['../pkg/flexlab_bg.wasm', '../pkg/flexlab.js', '../solver-worker.js'].map((u) => new URL(u, import.meta.url).href);
@@ -48,7 +50,7 @@ export class FlexlabView extends HTMLElement {
   _init() {
     this._id = ++uid;
     this._root = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
-    this._root.innerHTML = `<style>${STYLE}</style>
+    this._root.innerHTML = `<style>${STYLE}</style><style class="scheme"></style>
       <div class="wrap" part="wrap">
         <div class="stage"><svg part="view" role="img"></svg><div class="status" part="status" aria-live="polite" hidden></div></div>
         <div class="bar" part="controls"></div>
@@ -88,7 +90,19 @@ export class FlexlabView extends HTMLElement {
     });
   }
 
+  /** theme="auto": follow the host page's look (host-theme.js), re-checked on its theme switches. */
+  themeChanged() {
+    const st = /** @type {HTMLStyleElement} */ (this._root.querySelector('style.scheme'));
+    const css = `:host { --_host-scheme: ${hostScheme(this)}; }`;
+    if (st && st.textContent !== css) {
+      st.textContent = css;
+      this._draw();
+    }
+  }
+
   connectedCallback() {
+    this._unwatch = watchHostTheme(this);
+    this.themeChanged();
     // A framework (Vue) may have set `el.scenario` before this element was upgraded: that own
     // property hides the accessor; take its value through the setter.
     if (Object.prototype.hasOwnProperty.call(this, 'scenario')) {
@@ -107,6 +121,7 @@ export class FlexlabView extends HTMLElement {
   }
 
   disconnectedCallback() {
+    this._unwatch?.();
     this._ro.disconnect();
     this._mo.disconnect();
   }
@@ -220,57 +235,7 @@ export class FlexlabView extends HTMLElement {
   }
 
   _buildControls() {
-    const { controls, models, mech } = this._config;
-    this._bar.replaceChildren();
-    if (controls.has('models')) {
-      for (const m of models) {
-        const lab = document.createElement('label');
-        lab.title = m.title;
-        const cb = document.createElement('input');
-        cb.type = 'checkbox';
-        cb.checked = !this._hidden.has(m.key);
-        cb.dataset.model = m.key;
-        cb.addEventListener('change', () => {
-          if (cb.checked) this._hidden.delete(m.key);
-          else this._hidden.add(m.key);
-          this._draw();
-        });
-        const sw = document.createElement('span');
-        sw.className = 'sw';
-        sw.style.borderTopColor = modelColor(m.model);
-        if (m.model.line.dash) sw.style.borderTopStyle = 'dashed';
-        lab.append(cb, sw, m.label);
-        this._bar.append(lab);
-      }
-    } else {
-      // a legend without toggles
-      for (const m of models) {
-        const s = document.createElement('span');
-        s.className = 'note';
-        const sw = document.createElement('span');
-        sw.className = 'sw';
-        sw.style.borderTopColor = modelColor(m.model);
-        s.append(sw, ` ${m.label}`);
-        this._bar.append(s);
-      }
-    }
-    if (controls.has('tension') && mech.tendon) {
-      const lab = document.createElement('label');
-      const max = this._config.view?.tensionMax ?? Math.max(4, 2 * mech.tendon.tension);
-      const r = document.createElement('input');
-      Object.assign(r, { type: 'range', min: 0, max, step: max / 200, value: mech.tendon.tension });
-      r.setAttribute('aria-label', 'Tendon tension');
-      const out = document.createElement('output');
-      const fmtT = () => { out.textContent = `${show(this._config.sys, 'force', mech.tendon.tension)} ${this._config.sys.force.unit}`; };
-      fmtT();
-      r.addEventListener('input', () => {
-        mech.tendon.tension = Number(r.value);
-        fmtT();
-        this._request();
-      });
-      lab.append('Tension', r, out);
-      this._bar.append(lab);
-    }
+    buildControls(this);
   }
 
   // ---------------------------------------------------------------- solving

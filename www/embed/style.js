@@ -51,8 +51,9 @@ function paletteCss() {
 export const STYLE = `
 :host { display: block; width: 100%; max-width: 100%; height: 360px; box-sizing: border-box; margin: 1em 0;
   font: 13px/1.35 system-ui, sans-serif;
-  /* light or dark: the system setting (prefers-color-scheme), unless the host says otherwise */
-  color-scheme: var(--flexlab-color-scheme, light dark);
+  /* light or dark: --flexlab-color-scheme where the host sets it, else as the host page looks
+     (--_host-scheme, host-theme.js), else the system setting */
+  color-scheme: var(--flexlab-color-scheme, var(--_host-scheme, light dark));
   ${paletteCss()}
   color: var(--_fg); background: var(--_bg); border: 1px solid var(--_border);
   border-radius: 6px; overflow: hidden; contain: content; }
