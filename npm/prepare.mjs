@@ -67,7 +67,44 @@ const dts = fs.readFileSync(dtsFile, 'utf8').replace(/^(\s+(?:readonly\s+)?[A-Za
   optional++;
   return `${head}${type} | undefined${end}`;
 });
-fs.writeFileSync(dtsFile, dts);
+fs.writeFileSync(dtsFile, strictReady(dts));
+
+/**
+ * The .d.ts under `tsc --strict` with no configuration (issue 30): the disposable lib that
+ * wasm-bindgen's `[Symbol.dispose]` needs referenced from the file; `FlexlabError`, the type of
+ * what every export throws (an Error with the `field` at fault); and each overloaded export
+ * (solve, loadPath) with its chain overload last, so that a typo in a chain scenario (the
+ * common one) is reported against `Scenario`, not `MechanismScenario`.
+ * @param {string} text
+ */
+function strictReady(text) {
+  let t = text;
+  // (esnext.disposable uses Symbol.toStringTag: es2015.symbol.wellknown, absent from the default ES5 lib)
+  if (!t.includes('reference lib="esnext.disposable"')) t = `/// <reference lib="es2015.symbol.wellknown" />\n/// <reference lib="esnext.disposable" />\n${t}`;
+  for (const name of ['solve', 'loadPath']) {
+    // one overload: its JSDoc and its line
+    const re = new RegExp(`(/\\*\\*(?:(?!\\*/)[\\s\\S])*?\\*/\\n)?export function ${name}\\(scenario: (Scenario|MechanismScenario),[^\\n]*\\n`, 'g');
+    const found = [...t.matchAll(re)];
+    const chain = found.find((m) => m[2] === 'Scenario'), mech = found.find((m) => m[2] === 'MechanismScenario');
+    if (!chain || !mech || chain.index > mech.index) continue;
+    t = t.replace(chain[0], '');
+    t = t.replace(mech[0], mech[0] + chain[0]);
+  }
+  if (!/export interface FlexlabError\b/.test(t)) {
+    t += `
+/**
+ * What every export throws on bad input: an Error whose \`field\` names the input at fault
+ * (e.g. "segments[0].flexure.ei"), as the message does.
+ * @example try { solve(s); } catch (e) { console.log((e as FlexlabError).field); }
+ */
+export interface FlexlabError extends Error {
+  /** The path of the field at fault in the input (e.g. "loads[1].force"). */
+  readonly field: string;
+}
+`;
+  }
+  return t;
+}
 
 const pkg = JSON.parse(fs.readFileSync(new URL('./package.json', import.meta.url), 'utf8'));
 pkg.version = version;
