@@ -42,9 +42,9 @@ export function offBranch(models, nd, mech) {
  */
 export function statusText(fold, branch, clipped, ref) {
   const out = [];
-  if (fold) out.push(`Past a fold of ${fold}: no equilibrium puts this load at the pointer; the handle stays at the nearest one on the branch drawn.`);
+  if (fold) out.push(`Past a fold of ${fold}: no equilibrium reaches the pointer; the handle stays at the nearest.`);
   if (branch.length) out.push(`≠ ${branch.join(', ')}: on another branch than ${ref}.`);
-  if (clipped) out.push('A compliance ellipse is off scale (near-singular: a fold): drawn clipped, dashed, with its value.');
+  if (clipped) out.push('Ellipse off scale (near a fold): clipped, dashed, with its value.');
   return out.join(' ');
 }
 
