@@ -9,7 +9,7 @@
 #   make fuzz    the long form of the hostile-input and differential tests
 #   make package the npm package: target/npm/flexlab/ and target/npm/flexlab-<version>.tgz
 #   make embed-dist  the <flexlab-view> files a docs site needs -> target/embed/flexlab/
-#   make test-docs   the docs-generator recipes (VitePress, MkDocs) in chromium (part of make test)
+#   make test-docs   the docs-generator recipes (VitePress, MkDocs, Sphinx) in chromium (part of make test)
 #   make checks  run the tests that measure the README's Checks figures, regenerate that table
 
 SHELL := bash
@@ -122,12 +122,12 @@ embed-dist: $(PKG)
 	@node scripts/embed-dist.mjs $(EMBED_DIST)
 
 # The README's docs-generator recipes, with VitePress (npm) and MkDocs (PyPI) installed by
-# tests/docs/setup.sh; also run by `make test` (≈ 25 s with the installs, 14 s without).
+# tests/docs/setup.sh; also run by `make test` (≈ 95 s without the installs on a shared 2-core machine, ≈ 2 min more with them).
 test-docs: SETUP_FLAGS += --browser
 test-docs: setup $(PKG)
-	$(call header,docs recipes: VitePress and MkDocs sites under /docs/ in chromium (tests/docs))
+	$(call header,docs recipes: VitePress, MkDocs and Sphinx sites under /docs/ in chromium (tests/docs))
 	@bash tests/docs/setup.sh
-	cd tests/docs && node --test --test-concurrency=1 vitepress.test.mjs mkdocs.test.mjs
+	cd tests/docs && node --test --test-concurrency=1 vitepress.test.mjs mkdocs.test.mjs sphinx.test.mjs
 
 # Every part fails soft (its table row then says why); the table is target/bench/table.md, the
 # work-precision figure target/bench/work-precision.svg; each part's duration goes to

@@ -28,15 +28,15 @@ fi
 venv="$FLEXLAB_ROOT/target/docs-venv"
 vstamp="$venv/.flexlab-setup-stamp"
 vfp=$(sha256sum <"$here/requirements.txt" | cut -d' ' -f1)
-if [ -x "$venv/bin/mkdocs" ] && [ -f "$vstamp" ] && [ "$(cat "$vstamp")" = "$vfp" ]; then
-  ok "MkDocs venv target/docs-venv (up to date)"
+if [ -x "$venv/bin/mkdocs" ] && [ -x "$venv/bin/sphinx-build" ] && [ -f "$vstamp" ] && [ "$(cat "$vstamp")" = "$vfp" ]; then
+  ok "MkDocs/Sphinx venv target/docs-venv (up to date)"
 else
   command -v python3 >/dev/null 2>&1 || die "python3 not found (apt-get install -y python3 python3-venv)"
   if ! python3 -m venv --help >/dev/null 2>&1; then die "python3 -m venv unavailable (apt-get install -y python3-venv)"; fi
-  doing "MkDocs into target/docs-venv (pip, requirements.txt)"
+  doing "MkDocs and Sphinx into target/docs-venv (pip, requirements.txt)"
   rm -rf "$venv"
   python3 -m venv "$venv"
   "$venv/bin/pip" install --quiet --disable-pip-version-check -r "$here/requirements.txt"
   echo "$vfp" >"$vstamp"
 fi
-ok "docs generators: vitepress $(node -p "require('$here/node_modules/vitepress/package.json').version"), $("$venv/bin/mkdocs" --version | awk '{print "mkdocs", $3}')"
+ok "docs generators: vitepress $(node -p "require('$here/node_modules/vitepress/package.json').version"), $("$venv/bin/mkdocs" --version | awk '{print "mkdocs", $3}'), $("$venv/bin/sphinx-build" --version)"
