@@ -80,19 +80,23 @@ export async function ready(page, timeout = 20000) {
 
 /**
  * The main page's responsiveness while its solver works: animation frames drawn while a solve
- * is in flight, awaited until `want` of them (or until the solve ends). A count, not a rate,
- * so a loaded machine slows the test rather than failing it.
+ * is in flight, awaited until `want` of them or until the solve ends ({frames, ended}). A
+ * count, not a rate, so a loaded machine slows the test rather than failing it; a solve that
+ * blocked the main thread would end with no frame drawn while it ran.
  */
 export const framesWhileSolving = (page, want = 10) =>
   page.evaluate(async (w) => {
     const busy = () => /** @type {any} */ (window).flexlabDebug.state.inFlight;
-    let n = 0;
-    while (n < w && busy()) {
+    let frames = 0;
+    while (frames < w && busy()) {
       await new Promise((r) => requestAnimationFrame(r));
-      if (busy()) n++;
+      if (busy()) frames++;
     }
-    return n;
+    return { frames, ended: !busy() };
   }, want);
+
+/** framesWhileSolving's verdict: `want` frames drawn in flight, or the solve ended after a few. */
+export const responsive = ({ frames, ended }, want = 10) => frames >= want || (ended && frames >= 2);
 
 /** Next two animation frames (whatever was just computed is drawn). */
 export const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

@@ -3,7 +3,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { openBrowser, ready, settled as settledOn, numbersIn, artifacts, MODELS, framesWhileSolving } from './harness.mjs';
+import { openBrowser, ready, settled as settledOn, numbersIn, artifacts, MODELS, framesWhileSolving, responsive } from './harness.mjs';
 
 let h;
 let page;
@@ -174,7 +174,7 @@ test('a huge load never freezes the page: message (not converged / timed out) or
   await page.press('#in-fy', 'Enter');
   // the page keeps animating while the solver works (it runs in a worker)
   const frames = await framesWhileSolving(page);
-  assert.equal(frames, 10, `main thread stays responsive during the solve (${frames} frames drawn while it was in flight)`);
+  assert.ok(responsive(frames), `main thread stays responsive during the solve (${JSON.stringify(frames)}: frames drawn while it was in flight)`);
   await page.waitForFunction(() => !window.flexlabDebug.state.inFlight, null, { timeout: 20000 });
   await settled();
   const msg = page.locator('#message');
@@ -220,7 +220,7 @@ test('watchdog: a solver worker that hangs is terminated and restarted; the page
   await page.press('#in-fy', 'Enter');
   // the page stays responsive while its worker hangs
   const frames = await framesWhileSolving(page);
-  assert.equal(frames, 10, `main thread responsive while the worker hangs (${frames} frames drawn while it was in flight)`);
+  assert.ok(responsive(frames), `main thread responsive while the worker hangs (${JSON.stringify(frames)}: frames drawn while it was in flight)`);
   await page.waitForFunction((r) => window.flexlabDebug.solver.restarts === r + 1 && !window.flexlabDebug.state.inFlight, before.restarts, { timeout: 20000 });
   const waited = Date.now() - t;
   assert.ok(waited < 30000, `cut off by the watchdog, not by the hang's end (${waited} ms)`);

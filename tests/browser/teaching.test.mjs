@@ -4,7 +4,7 @@
 // Debian chromium via playwright-core (harness.mjs). Run: node --test teaching.test.mjs
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { openBrowser, ready, settled, sweepSettled, centre, screenshot, numbersIn, MODELS, framesWhileSolving } from './harness.mjs';
+import { openBrowser, ready, settled, sweepSettled, centre, screenshot, numbersIn, MODELS, framesWhileSolving, responsive } from './harness.mjs';
 
 /** One animation frame of the page: touch and pen moves are paced by its frames. */
 const nextFrame = (p) => p.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(undefined))));
@@ -143,7 +143,7 @@ test('past what a model can follow: the message names it, the last good shape st
   await page.fill('#in-tension', '10');
   await page.press('#in-tension', 'Enter');
   const frames = await framesWhileSolving(page);
-  assert.equal(frames, 10, `page responsive while solving (${frames} frames drawn while it was in flight)`);
+  assert.ok(responsive(frames), `page responsive while solving (${JSON.stringify(frames)}: frames drawn while it was in flight)`);
   await settled(page, 30000);
   const msg = page.locator('#message');
   await msg.waitFor({ state: 'visible', timeout: 10000 });
