@@ -109,7 +109,7 @@ test-browser:
 # The README's Checks table: the tests that measure its figures write them to
 # target/checks/<row>.json (tests/common/mod.rs); scripts/checks.mjs writes the table between
 # the README's marker comments; tests/node/checks.test.mjs (make test-node) fails on a mismatch.
-CHECK_TESTS := models_vs_known_solutions models chain analysis rig
+CHECK_TESTS := models_vs_known_solutions models chain analysis rig buckling
 checks:
 	$(call header,Checks table: cargo test $(CHECK_TESTS), then scripts/checks.mjs -> README.md)
 	cargo test $(addprefix --test ,$(CHECK_TESTS))

@@ -7,6 +7,8 @@
 //! solution's shapes, scaled so that the largest |δp| is 1 (its larger component positive).
 
 use crate::analysis::modes::{spectrum, spectrum_message};
+use nalgebra::{DMatrix, DVector};
+
 use crate::mechanism::chain::Chain;
 use crate::models::generalised::Discretisation;
 
@@ -58,28 +60,7 @@ pub(crate) fn chain_modes(
     let modes: Vec<ChainMode> = found
         .into_iter()
         .map(|(frequency, phi)| {
-            let mut segments: Vec<Vec<[f64; 2]>> = motion
-                .iter()
-                .map(|(pts, jac)| {
-                    let dp = jac * &phi;
-                    (0..pts.len()).map(|i| [dp[2 * i], dp[2 * i + 1]]).collect()
-                })
-                .collect();
-            let (mut big, mut sign) = (0.0f64, 1.0);
-            for p in segments.iter().flatten() {
-                let r = p[0].hypot(p[1]);
-                if r > big {
-                    big = r;
-                    let c = if p[0].abs() >= p[1].abs() { p[0] } else { p[1] };
-                    sign = c.signum();
-                }
-            }
-            if big > 0.0 {
-                for p in segments.iter_mut().flatten() {
-                    p[0] *= sign / big;
-                    p[1] *= sign / big;
-                }
-            }
+            let segments = mode_motion(&motion, &phi);
             ChainMode {
                 frequency,
                 segments,
@@ -88,4 +69,35 @@ pub(crate) fn chain_modes(
         .collect();
     let message = spectrum_message(negative, modes.len(), count);
     ChainModes { modes, message }
+}
+
+/// A mode's point displacements δp = (∂p/∂q) φ for every segment, scaled so that the largest
+/// |δp| is 1 (its larger component positive).
+pub(crate) fn mode_motion(
+    motion: &[(Vec<[f64; 2]>, DMatrix<f64>)],
+    phi: &DVector<f64>,
+) -> Vec<Vec<[f64; 2]>> {
+    let mut segments: Vec<Vec<[f64; 2]>> = motion
+        .iter()
+        .map(|(pts, jac)| {
+            let dp = jac * phi;
+            (0..pts.len()).map(|i| [dp[2 * i], dp[2 * i + 1]]).collect()
+        })
+        .collect();
+    let (mut big, mut sign) = (0.0f64, 1.0);
+    for p in segments.iter().flatten() {
+        let r = p[0].hypot(p[1]);
+        if r > big {
+            big = r;
+            let c = if p[0].abs() >= p[1].abs() { p[0] } else { p[1] };
+            sign = c.signum();
+        }
+    }
+    if big > 0.0 {
+        for p in segments.iter_mut().flatten() {
+            p[0] *= sign / big;
+            p[1] *= sign / big;
+        }
+    }
+    segments
 }

@@ -1,6 +1,7 @@
 //! Scenario-level analyses beyond one equilibrium: every shape under one load
 //! ([`crate::analysis::shapes`]) and load paths ([`crate::analysis::paths`]), in the JS API's result format.
 
+pub mod buckling;
 pub mod chain_modes;
 pub mod flexure_mass;
 pub mod mechanism;

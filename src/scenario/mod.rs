@@ -21,6 +21,7 @@ use crate::mechanism::chain::{Chain, ChainLoad, ChainModel, Link, PointRef, Tend
 use crate::models::model::{Equilibrium, Status};
 use crate::models::profile::{profile, Profile};
 
+pub mod buckling;
 pub mod materials;
 pub mod mechanism;
 pub mod modes;
