@@ -31,6 +31,7 @@ export const ROWS = [
   'rig-circle-hinge',
   'rig-circle-flexure',
   'rig-line',
+  'buckling-euler-cantilever',
 ];
 
 export function checksDir() {
