@@ -21,6 +21,7 @@ use flexlab::rig::linkage::{LinkageParams, LinkageState};
 use flexlab::rig::{
     Feedforward, RigParams, RigState, Scheme, Simulation, TrackOptions, Tracking, Trajectory,
 };
+use flexlab::scenario::buckling::{BucklingMode, BucklingOptions, BucklingResult};
 use flexlab::scenario::materials::MaterialPreset;
 use flexlab::scenario::mechanism::{
     BaseIn, BodyIn, BodyPoint, BodyResult, DriveIn, FlexureIn, MechanismFlexureResult,
@@ -175,6 +176,9 @@ fn generate() -> String {
         decl::<MaterialPreset>(&cfg),
         decl::<ModesOptions>(&cfg),
         decl::<ModesResult>(&cfg),
+        decl::<BucklingOptions>(&cfg),
+        decl::<BucklingMode>(&cfg),
+        decl::<BucklingResult>(&cfg),
         decl::<ModeResult>(&cfg),
         decl::<ModeShape>(&cfg),
         decl::<BodyMotion>(&cfg),

@@ -728,6 +728,44 @@ export type ModesResult = {
   modes: Array<ModeResult>,
 };
 
+export type BucklingOptions = {
+  /**
+   * How many of the lowest critical loads (1…64, default 3).
+   */
+  count?: number,
+};
+
+export type BucklingMode = {
+  /**
+   * The critical load factor λ: the scenario's loads times λ buckle.
+   */
+  factor: number,
+  /**
+   * The buckling mode (`segments` as in `modes`, largest |δp| = 1).
+   */
+  shape: ModeShape,
+};
+
+export type BucklingResult = {
+  /**
+   * "converged" when the path from rest was followed to the last critical load asked for
+   * or to the end of the scanned range, else "not_converged".
+   */
+  status: string,
+  /**
+   * What is worth saying (fewer critical loads than asked in the scanned range, …).
+   */
+  message: string | null,
+  /**
+   * The critical load factors, ascending.
+   */
+  factors: Array<number>,
+  /**
+   * The modes, in the same order.
+   */
+  modes: Array<BucklingMode>,
+};
+
 export type ModeResult = {
   /**
    * Frequency (cycles per unit time: Hz for SI).

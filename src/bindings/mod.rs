@@ -325,6 +325,21 @@ pub fn modes(
     to_js(&r)
 }
 
+/// The critical load factors of a chain's loads and tendon tension about the path from rest,
+/// with their buckling modes (discretised models): `{status, message, factors, modes:
+/// [{factor, shape: {bodies, segments: [{x, y}], flexures}}]}`. `options.count` (1…64,
+/// default 3).
+#[wasm_bindgen(unchecked_return_type = "BucklingResult")]
+pub fn buckling(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "BucklingOptions | null")] options: JsValue,
+) -> Result<JsValue, JsValue> {
+    let opts: crate::scenario::buckling::BucklingOptions = self::options(options)?;
+    let v = validate(scenario)?;
+    let r = v.buckling(&opts).map_err(|e| field_error(&e.to_string()))?;
+    to_js(&r)
+}
+
 /// The named material presets (SI: Pa, kg/m³) with their sources: `[{key, name, E, yield,
 /// density, polymer, source}]`; a flexure's `material` takes `{E, yield, density}` from one.
 #[wasm_bindgen(unchecked_return_type = "MaterialPreset[]")]
