@@ -40,7 +40,11 @@ mod scenario;
 mod shapes;
 #[path = "stress.rs"]
 mod stress;
+#[path = "strict_input.rs"]
+mod strict_input;
 #[path = "tendon.rs"]
 mod tendon;
 #[path = "wasm_api.rs"]
 mod wasm_api;
+#[path = "wasm_strict.rs"]
+mod wasm_strict;

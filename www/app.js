@@ -63,6 +63,12 @@ async function main() {
       state.error = { text, path: null, whole: true, reason: 'parse' };
       renderPanel();
     },
+    // strict input: the solver reads the JSON as typed; an unknown field is named
+    check: async (scenario) => {
+      if (!rt.solver) return null;
+      const [o] = await rt.solver.run([{ id: 'json-check', scenario }]);
+      return !o.ok && o.field && /unknown field/.test(o.error ?? '') ? { field: o.field, message: o.error } : null;
+    },
   });
   buildLegend();
   buildPresets();

@@ -54,6 +54,9 @@ function segmentOptions(mech, selected) {
  *   change(mutate(mech) -> note?, { structural, fit }), // apply an edit to the requested mechanism
  *   applyJSON(mech, notes),                             // a parsed scenario to adopt
  *   parseError(text),                                   // a field's text is not a number
+ *   check?(scenario) -> Promise<{ field, message } | null>, // strict input: the solver's own
+ *                                                       // reading of the JSON as typed, when
+ *                                                       // it names a field it does not know
  * }
  */
 export function createEditor(root, hooks) {
@@ -340,6 +343,7 @@ export function createEditor(root, hooks) {
         jsonDirty = false;
         jsonStatus.textContent = '';
         jsonError.hidden = true;
+        delete jsonError.dataset.field;
         jsonBox.removeAttribute('aria-invalid');
         syncJSON(true);
         break;
@@ -349,17 +353,49 @@ export function createEditor(root, hooks) {
 
   jsonDetails.addEventListener('toggle', () => syncJSON());
 
-  function applyJSON() {
+  /** Not applied: `text` beside the JSON box, the box marked invalid. */
+  function jsonNotApplied(text) {
+    jsonError.hidden = false;
+    jsonError.textContent = `Not applied — ${text}. The mechanism and the picture are unchanged.`;
+    jsonBox.setAttribute('aria-invalid', 'true');
+    jsonStatus.textContent = 'not applied';
+  }
+
+  /** Select the last key of `field` (e.g. "momnet" of loads[0].momnet) in the JSON box. */
+  function selectKey(field) {
+    const key = String(pathKeys(field).pop() ?? '');
+    const at = jsonBox.value.indexOf(JSON.stringify(key));
+    if (!key || at < 0) return;
+    jsonBox.focus();
+    jsonBox.setSelectionRange(at + 1, at + 1 + key.length);
+  }
+
+  /**
+   * Apply the JSON: parsed by the page (syntax, the page's format), then read by the solver
+   * as typed (hooks.check): a field it does not know is named beside the box (`laods: unknown
+   * field; did you mean loads?`) and selected in it, and nothing is applied.
+   */
+  async function applyJSON() {
+    const text = jsonBox.value;
     let parsed;
     try {
-      parsed = parseMechJSON(jsonBox.value);
+      parsed = parseMechJSON(text);
     } catch (e) {
-      jsonError.hidden = false;
-      jsonError.textContent = `Not applied — ${e.message}. The mechanism and the picture are unchanged.`;
-      jsonBox.setAttribute('aria-invalid', 'true');
-      jsonStatus.textContent = 'not applied';
+      jsonNotApplied(e.message);
       return false;
     }
+    if (hooks.check) {
+      jsonStatus.textContent = 'checking…';
+      const unknown = await hooks.check(JSON.parse(text)).catch(() => null);
+      if (jsonBox.value !== text) return false; // edited meanwhile: the next Apply reads it
+      if (unknown) {
+        jsonNotApplied(unknown.message);
+        jsonError.dataset.field = unknown.field;
+        selectKey(unknown.field);
+        return false;
+      }
+    }
+    delete jsonError.dataset.field;
     jsonError.hidden = true;
     jsonError.textContent = '';
     jsonBox.removeAttribute('aria-invalid');

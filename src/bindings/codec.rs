@@ -1,12 +1,14 @@
 //! Fast paths across the JS boundary for the hot call, `solve`: its result travels as one
 //! array of numbers rebuilt into the JS object by a small JS function, and a well-formed
 //! scenario as one array of numbers read by a small JS function (anything unusual takes the
-//! generic serde-wasm-bindgen path instead, so errors and edge cases behave as there). Both
+//! generic serde-wasm-bindgen path instead, so errors and edge cases behave as there: an
+//! unknown field too, so the strict path names it, `scenario::strict`). Both
 //! are checked against the generic conversions in tests/wasm_api.rs.
 
 use wasm_bindgen::prelude::*;
 
 use crate::models::registry::NAMES;
+use crate::scenario::strict::fields_of;
 use crate::scenario::{Load, ModelOptions, Point, PoseIn, Scenario, Segment, TendonIn, MAX_ITEMS};
 
 /// The strings of a result and of a scenario's `model` by their codes in the numbers, given
@@ -18,7 +20,12 @@ const KINDS: [&str; 2] = ["flexure", "rigid"];
 
 #[wasm_bindgen(module = "/src/bindings/js/codec.js")]
 extern "C" {
-    fn flexlab_tables(status: js_sys::Array, models: js_sys::Array, kinds: js_sys::Array);
+    fn flexlab_tables(
+        status: js_sys::Array,
+        models: js_sys::Array,
+        kinds: js_sys::Array,
+        fields: js_sys::Array,
+    );
     fn flexlab_result(values: &[f64], message: Option<String>) -> JsValue;
     fn flexlab_flatten(scenario: &JsValue, max_items: u32) -> JsValue;
     fn flexlab_flatten_previous(previous: &JsValue) -> JsValue;
@@ -32,7 +39,22 @@ thread_local! {
 fn tables() {
     if !TABLES_SET.with(|t| t.replace(true)) {
         let arr = |names: &[&str]| names.iter().map(|n| JsValue::from_str(n)).collect();
-        flexlab_tables(arr(&STATUS), arr(&MODELS), arr(&KINDS));
+        // Strict input: the known fields of each object the fast path reads, in the order
+        // codec.js takes them (it falls back to the strict generic path on any other key).
+        let fields: js_sys::Array = [
+            fields_of::<Scenario>(None),
+            fields_of::<ModelOptions>(None),
+            fields_of::<PoseIn>(None),
+            fields_of::<Segment>(Some("flexure")),
+            fields_of::<Segment>(Some("rigid")),
+            fields_of::<Load>(None),
+            fields_of::<Point>(None),
+            fields_of::<TendonIn>(None),
+        ]
+        .iter()
+        .map(|f| JsValue::from(arr(f)))
+        .collect();
+        flexlab_tables(arr(&STATUS), arr(&MODELS), arr(&KINDS), fields);
     }
 }
 

@@ -6,7 +6,7 @@
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
-use crate::scenario::{Scenario, State};
+use crate::scenario::{strict, Scenario, State};
 
 mod codec;
 use codec::result_to_js;
@@ -56,9 +56,10 @@ const MAX_VALUES: u32 = 50_000;
 /// Deepest nesting read from one argument (the formats nest six levels at most).
 const MAX_DEPTH: u32 = 32;
 
-/// Deserialize an argument (serde-wasm-bindgen), after the bounded walk `flexlab_check`
-/// (which also drops undefined-valued fields, as JS treats them as absent), with the path of
-/// the first bad field in the error.
+/// Deserialize an argument strictly (serde-wasm-bindgen through `scenario::strict`: unknown
+/// fields are errors), after the bounded walk `flexlab_check` (which also drops
+/// undefined-valued fields, as JS treats them as absent), with the path of the first bad
+/// field in the error.
 fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T, JsValue> {
     let name = if root.is_empty() { "scenario" } else { root };
     let value = match flexlab_check(&value, MAX_VALUES, MAX_DEPTH) {
@@ -72,36 +73,20 @@ fn from_js<T: for<'de> Deserialize<'de>>(value: JsValue, root: &str) -> Result<T
         }
     };
     let de = serde_wasm_bindgen::Deserializer::from(value);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let why = plain(&e.into_inner().to_string());
-        // A missing field is named by its own path, not its parent's.
-        let missing = why
-            .split("missing field `")
-            .nth(1)
-            .and_then(|t| t.split('`').next());
-        let field = match (path.as_str(), missing) {
-            (".", Some(m)) if root.is_empty() => m.to_string(),
-            (".", Some(m)) => format!("{name}.{m}"),
-            (".", None) => name.to_string(),
-            (p, _) if p.starts_with('[') => format!("{name}{p}"),
-            (p, _) if root.is_empty() => p.to_string(),
-            (p, _) => format!("{root}.{p}"),
-        };
-        let field = match (missing, path.as_str()) {
-            (Some(m), p) if p != "." => format!("{field}.{m}"),
-            _ => field,
-        };
-        field_error(&format!("{field}: {why}"))
+    strict::deserialize(de).map_err(|e| {
+        let field = strict::join(root, &e.path);
+        field_error(&format!("{field}: {}", plain(&e.reason)))
     })
 }
 
 /// A small object with only `keys` of `value` (e.g. the warm-start part of a previous
 /// result), so that the rest is never read or converted.
-fn slim(value: &JsValue, keys: &[&str], root: &str) -> Result<JsValue, JsValue> {
+/// Strict input: `value`'s own keys must all be in `known` (`scenario::strict`).
+fn slim(value: &JsValue, keys: &[&str], root: &str, known: &[&str]) -> Result<JsValue, JsValue> {
     if !value.is_object() {
         return Err(field_error(&format!("{root}: expected an object")));
     }
+    check_keys(value, root, known)?;
     let out = js_sys::Object::new();
     for k in keys {
         let k = JsValue::from_str(k);
@@ -112,6 +97,17 @@ fn slim(value: &JsValue, keys: &[&str], root: &str) -> Result<JsValue, JsValue> 
         }
     }
     Ok(out.into())
+}
+
+/// Strict input for an object read by name (a previous result): its own keys must all be in
+/// `known`, else the error names the first other one and the nearest known name.
+fn check_keys(value: &JsValue, root: &str, known: &[&str]) -> Result<(), JsValue> {
+    let keys: Vec<String> = js_sys::Object::keys(value.unchecked_ref::<js_sys::Object>())
+        .iter()
+        .filter_map(|k| k.as_string())
+        .collect();
+    strict::check_keys(root, keys.iter().map(String::as_str), known)
+        .map_err(|e| field_error(&e.to_string()))
 }
 
 /// Deserializer messages in plain words: "invalid type: unit value, expected f64" becomes
@@ -193,11 +189,16 @@ fn chain_previous(
     if previous.is_undefined() || previous.is_null() {
         return Ok(None);
     }
+    if previous.is_object() {
+        check_keys(previous, "previous", strict::PREVIOUS)?;
+    }
     let (model, q) = match codec::previous_fast(previous) {
         Some((model, q)) => (model.map(str::to_string), q),
         None => {
-            let p: Previous =
-                from_js(slim(previous, &["model", "state"], "previous")?, "previous")?;
+            let p: Previous = from_js(
+                slim(previous, &["model", "state"], "previous", strict::PREVIOUS)?,
+                "previous",
+            )?;
             (p.model, p.state.map(|s| s.q))
         }
     };
@@ -238,7 +239,12 @@ fn mechanism_previous(
         return Ok(None);
     }
     let p: Previous = from_js(
-        slim(previous, &["model", "state", "warm_only"], "previous")?,
+        slim(
+            previous,
+            &["model", "state", "warm_only"],
+            "previous",
+            strict::PREVIOUS,
+        )?,
         "previous",
     )?;
     let same = p
@@ -451,7 +457,8 @@ pub fn rig_statics(
     let warm = if previous.is_undefined() || previous.is_null() {
         None
     } else {
-        Some(from_js::<Prev>(slim(&previous, &["unknowns"], "previous")?, "previous")?.unknowns)
+        let p = slim(&previous, &["unknowns"], "previous", strict::RIG_PREVIOUS)?;
+        Some(from_js::<Prev>(p, "previous")?.unknowns)
     };
     let state = rig
         .statics(rods, warm.as_deref())

@@ -10,7 +10,7 @@ pub const CIRCLE_CENTRE: [f64; 2] = [1.0, 0.0];
 /// Demanded end-point trajectories of paper 002, Section 5.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
-#[serde(tag = "kind", rename_all = "lowercase")]
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
 pub enum Trajectory {
     /// (a) a circle of `radius` (m) around `centre` in `period` (s), starting at the bottom:
     /// x = c + r cos(2πt/T − π/2), y = c + r sin(2πt/T − π/2).

@@ -24,6 +24,7 @@ use crate::models::profile::{profile, Profile};
 pub mod materials;
 pub mod mechanism;
 pub mod modes;
+pub mod strict;
 
 pub use crate::models::registry::ModelKind;
 #[cfg(feature = "ts")]

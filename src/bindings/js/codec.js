@@ -9,12 +9,17 @@
 /** @type {string[]} */ let MODELS = [];
 /** @type {string[]} */ let KINDS = [];
 /** @type {Record<string, number>} */ let MODEL_CODES = {};
+// Strict input: the known fields of the scenario, options, base, flexure, rigid, load, point
+// and tendon objects (from the core's types); any other key sends a scenario to the generic
+// path, which names it.
+/** @type {Set<string>[]} */ let FIELDS = [];
 
 /**
- * The string tables, from the core (called once before the first use).
- * @param {string[]} status @param {string[]} models @param {string[]} kinds
+ * The string tables and field lists, from the core (called once before the first use).
+ * @param {string[]} status @param {string[]} models @param {string[]} kinds @param {string[][]} fields
  */
-export function flexlab_tables(status, models, kinds) {
+export function flexlab_tables(status, models, kinds, fields) {
+  FIELDS = fields.map((f) => new Set(f));
   STATUS = status;
   MODELS = models;
   KINDS = kinds;
@@ -96,6 +101,9 @@ export function flexlab_flatten(s, maxItems) {
   try {
     const out = [];
     const isObj = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+    const [SCENARIO, OPTIONS, BASE, FLEXURE, RIGID, LOAD, POINT, TENDON] = FIELDS;
+    /** Only known keys (else the strict generic path names the other one). */
+    const only = (o, known) => { for (const k of Object.keys(o)) if (!known.has(k)) throw 0; };
     const num = (v) => { if (typeof v !== 'number') throw 0; out.push(v); };
     const opt = (v) => { if (v === undefined) out.push(0); else { out.push(1); num(v); } };
     const def = (v) => { if (v === undefined) out.push(0); else num(v); };
@@ -111,7 +119,8 @@ export function flexlab_flatten(s, maxItems) {
       out.push(v.length);
       for (let i = 0; i < v.length; i++) { if (!isObj(v[i])) throw 0; each(v[i]); }
     };
-    const point = (p) => { index(p.segment); pair(p.at); };
+    const point = (p) => { only(p, POINT); index(p.segment); pair(p.at); };
+    only(s, SCENARIO);
     const code = modelCode(s.model);
     if (code === undefined) throw 0;
     out.push(code);
@@ -119,13 +128,14 @@ export function flexlab_flatten(s, maxItems) {
     if (o === undefined || o === null) out.push(0);
     else {
       if (!isObj(o)) throw 0;
+      only(o, OPTIONS);
       out.push(1);
       opt(o.modes === null ? undefined : o.modes);
       opt(o.elements === null ? undefined : o.elements);
     }
     const b = s.base;
     if (b === undefined || b === null) out.push(0);
-    else { if (!isObj(b)) throw 0; out.push(1); def(b.x); def(b.y); def(b.angle); }
+    else { if (!isObj(b)) throw 0; only(b, BASE); out.push(1); def(b.x); def(b.y); def(b.angle); }
     if (s.segments === undefined) throw 0;
     // Gravity (the flexures' weight): the generic path.
     if (s.gravity !== undefined && s.gravity !== null) throw 0;
@@ -138,17 +148,19 @@ export function flexlab_flatten(s, maxItems) {
         // A section, material or mass (instead of, or beside, ei): the generic path.
         if (body.section !== undefined || body.material !== undefined
           || body.mass_per_length !== undefined) throw 0;
+        only(body, FLEXURE);
         out.push(0); num(body.length); num(body.ei);
       }
-      else if (keys[0] === 'rigid') { out.push(1); num(body.length); def(body.angle); }
+      else if (keys[0] === 'rigid') { only(body, RIGID); out.push(1); num(body.length); def(body.angle); }
       else throw 0;
     });
-    list(s.loads, (l) => { index(l.segment); pair(l.at); pair(l.force); def(l.moment); });
+    list(s.loads, (l) => { only(l, LOAD); index(l.segment); pair(l.at); pair(l.force); def(l.moment); });
     list(s.probes, point);
     const t = s.tendon;
     if (t === undefined || t === null) out.push(0);
     else {
       if (!isObj(t) || t.route === undefined) throw 0;
+      only(t, TENDON);
       out.push(1);
       num(t.tension);
       list(t.route, point);
@@ -170,6 +182,8 @@ export function flexlab_flatten_previous(p) {
     const st = p.state;
     if (st === undefined || st === null) return new Float64Array([code, -1]);
     if (typeof st !== 'object' || Array.isArray(st)) return null;
+    // strict input: a state of other fields goes to the generic path, which names them
+    for (const k of Object.keys(st)) if (k !== 'q') return null;
     const q = st.q;
     if (!Array.isArray(q) || q.length > 4096) return null;
     const out = new Float64Array(q.length + 2);
