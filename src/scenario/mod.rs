@@ -25,6 +25,7 @@ pub mod buckling;
 pub mod materials;
 pub mod mechanism;
 pub mod modes;
+pub mod strict;
 
 pub use crate::models::registry::ModelKind;
 #[cfg(feature = "ts")]
