@@ -55,8 +55,7 @@ pub fn deserialize<'de, T: Deserialize<'de>, D: Deserializer<'de>>(
     de: D,
 ) -> Result<T, StrictError> {
     serde_path_to_error::deserialize(Strict(de)).map_err(|e| {
-        let path = e.path().to_string();
-        let path = if path == "." { String::new() } else { path };
+        let path = clean(&e.path().to_string());
         let reason = e.into_inner().to_string();
         let child = |name: &str| {
             if path.is_empty() {
@@ -145,6 +144,16 @@ pub fn check_keys<'a>(
             join(root, k),
             unknown("field", k, known),
         )),
+    }
+}
+
+/// serde_path_to_error's path without its unknown segments (`?`, a key that was not read) and
+/// its root mark (`.`): the deepest named field.
+fn clean(path: &str) -> String {
+    let path = path.strip_suffix(".?").unwrap_or(path);
+    match path {
+        "." | "?" => String::new(),
+        p => p.replace(".?", "").replace("?.", ""),
     }
 }
 
@@ -438,7 +447,11 @@ impl<'de, A: MapAccess<'de>> MapAccess<'de> for Wrap<A> {
         let Some(known) = self.fields else {
             return self.inner.next_key_seed(wrap(seed));
         };
-        let Some(key) = self.inner.next_key::<String>()? else {
+        // (a key that is not a string: an iterable given for an object, read as pairs)
+        let key = self.inner.next_key::<String>().map_err(|_| {
+            de::Error::custom("must be an object of named fields, got a list or a map")
+        })?;
+        let Some(key) = key else {
             return Ok(None);
         };
         let unknown_key = !known.contains(&key.as_str());
@@ -517,6 +530,14 @@ mod tests {
         assert_eq!(nearest("Segments", &k), Some("segments"));
         assert_eq!(nearest("zzzzzzzz", &k), None);
         assert_eq!(nearest("EI", &["length", "ei"]), Some("ei"));
+    }
+
+    #[test]
+    fn unknown_path_segments_name_the_parent() {
+        assert_eq!(clean("."), "");
+        assert_eq!(clean("?"), "");
+        assert_eq!(clean("segments[0].?"), "segments[0]");
+        assert_eq!(clean("loads[0].momnet"), "loads[0].momnet");
     }
 
     #[test]
