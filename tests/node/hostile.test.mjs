@@ -152,6 +152,8 @@ function describe(s) {
 }
 
 const FIELDS = /^(scenario|previous|options|model|base|segments|loads|probes|tendon)\b/;
+// Strict input (README "Strict input"): a key the format does not know is named by its own path.
+const UNKNOWN = /^[A-Za-z_$][\w$]*(\[\d+\]|\.[^\s:.[]+)*: unknown field; (did you mean|expected one of) /;
 
 // FLEXLAB_FUZZ_ERRORS=1: print the most frequent error messages (to tune the generator).
 const errorTally = new Map();
@@ -165,7 +167,8 @@ function check(what, f) {
   } catch (e) {
     assert.ok(e instanceof Error, `${what}: threw a non-Error ${String(e)}`);
     assert.ok(!(e instanceof WebAssembly.RuntimeError), `${what}: wasm trap ${e.message}`);
-    assert.match(e.message, FIELDS, `${what}: error does not name a field: ${e.message}`);
+    if (UNKNOWN.test(e.message)) assert.equal(e.field, e.message.split(':')[0], `${what}: the unknown field's Error.field`);
+    else assert.match(e.message, FIELDS, `${what}: error does not name a field: ${e.message}`);
     if (process.env.FLEXLAB_FUZZ_ERRORS === 'clean' ? lastClean : process.env.FLEXLAB_FUZZ_ERRORS) errorTally.set(e.message.slice(0, 70), (errorTally.get(e.message.slice(0, 70)) ?? 0) + 1);
     return 'error';
   }
@@ -257,7 +260,9 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
   assert.deepEqual(again.counts, counts, 'the second pass gives the same outcomes');
   // Cycles, throwing getters and proxies: rejected with an Error naming the field, the module
   // survives. A cycle is the scenario's fault ("scenario: contains a cycle"); a proxy that
-  // answers 1 to everything fails at its first field read, the model.
+  // answers 1 to everything but owns no keys is read as the strict reader reads every object,
+  // by its own keys (README "Strict input"): an empty object, whose first required field,
+  // segments, is missing.
   const cyc = { segments: [] };
   cyc.segments.push(cyc);
   assert.equal(check('cycle', () => solve(cyc)), 'error');
@@ -271,7 +276,7 @@ test(`${CALLS} hostile calls never trap and errors name the field; the module st
   );
   const proxy = new Proxy({}, { get: () => 1 });
   assert.equal(check('proxy', () => solve(proxy)), 'error');
-  assert.throws(() => solve(proxy), (e) => e.field === 'model' && /^model: must be a string/.test(e.message), 'proxy');
+  assert.throws(() => solve(proxy), (e) => e.field === 'segments' && /^segments: missing field/.test(e.message), 'proxy');
 
   // Memory: the README says the wasm memory stays flat: over the second pass it must not
   // grow at all.
