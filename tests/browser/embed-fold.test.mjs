@@ -37,7 +37,9 @@ const idle = () => page.waitForFunction(() => {
 }, null, { timeout: 20000 }).then(() => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))));
 
 const knob = async () => {
-  const b = await page.locator('#v .handle .knob').first().boundingBox();
+  const k = page.locator('#v .handle .knob').first();
+  await k.waitFor({ state: 'visible' });
+  const b = await k.boundingBox();
   return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
 };
 
@@ -93,6 +95,7 @@ test('dragged toward the base: follows within 2 px to the fold, then held at the
   await page.mouse.move(k1.x + 40, k1.y - 40);
   await idle();
   await page.mouse.up();
+  await idle();
   const k2 = await knob();
   assert.ok(Math.hypot(k2.x - k1.x - 40, k2.y - k1.y + 40) <= 2, 'follows again back from the fold');
   assert.equal(await page.evaluate(() => document.getElementById('v')._fold), null);
