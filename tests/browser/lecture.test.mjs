@@ -95,10 +95,14 @@ test('a typed load jump is no snap-through; zero load has no range note; one com
   await page.keyboard.press('Home');
   await settled(page);
   assert.doesNotMatch(await noteText(), /range|coarse/, 'no range note at zero load');
-  // the finger with its tendon slack and no load: nothing to be out of range of
+  // the finger with its tendon slack and no handle load: no model is past its load range or
+  // coarse; its pad loads act through the phalanges' lever arms, so its flexures carry tip
+  // moments and PRB's tip-force parameters are out of their range (prb::load_note), said once
   await page.click('#preset-finger-slack');
   await settled(page);
-  assert.doesNotMatch(await noteText(), /range|coarse/, 'no range note for an unloaded finger');
+  const slack = await noteText();
+  assert.doesNotMatch(slack, /past its range|coarse/, 'no load-range note for the finger without a handle load');
+  assert.match(slack, /PRB: outside its parameters' range at segment 0, segment 2/, 'PRB under tip moments is said');
   assert.deepEqual(problems, []);
 });
 
