@@ -88,15 +88,25 @@ export const framesWhileSolving = (page, want = 10) =>
   page.evaluate(async (w) => {
     const busy = () => /** @type {any} */ (window).flexlabDebug.state.inFlight;
     let frames = 0;
+    let last = performance.now();
+    let longest = 0;
     while (frames < w && busy()) {
       await new Promise((r) => requestAnimationFrame(r));
+      const now = performance.now();
+      longest = Math.max(longest, now - last);
+      last = now;
       if (busy()) frames++;
     }
-    return { frames, ended: !busy() };
+    return { frames, ended: !busy(), longest: Math.round(longest) };
   }, want);
 
-/** framesWhileSolving's verdict: `want` frames drawn in flight, or the solve ended after a few. */
-export const responsive = ({ frames, ended }, want = 10) => frames >= want || (ended && frames >= 2);
+/**
+ * framesWhileSolving's verdict: `want` frames drawn in flight, or the solve ended after a few,
+ * or it ended within the first frames with no frame held back (`longest` ms between frames):
+ * a solve that blocked the main thread holds the next frame for as long as it runs.
+ */
+export const responsive = ({ frames, ended, longest }, want = 10) =>
+  frames >= want || (ended && (frames >= 2 || longest < 250));
 
 /** Next two animation frames (whatever was just computed is drawn). */
 export const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
