@@ -425,7 +425,7 @@ fn fast_scenario_reading_equals_the_generic_one() {
         GOOD.to_string(),
         r#"{"segments":[{"flexure":{"length":1,"ei":1}}]}"#.into(),
         r#"{"model":null,"options":null,"base":null,"tendon":null,"segments":[{"flexure":{"length":1,"ei":2}}]}"#.into(),
-        r#"{"model":"fem","options":{"elements":8,"modes":null},"base":{"y":2},"segments":[{"rigid":{"length":0.5}},{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":-1},{"segment":1,"force":[1,-2],"moment":0.3}],"probes":[{"segment":0,"at":[0.1,-0.2]}],"extra":[1,2,3]}"#.into(),
+        r#"{"model":"fem","options":{"elements":8,"modes":null},"base":{"y":2},"segments":[{"rigid":{"length":0.5}},{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":-1},{"segment":1,"force":[1,-2],"moment":0.3}],"probes":[{"segment":0,"at":[0.1,-0.2]}]}"#.into(),
         format!(r#"{{"model":"scm","options":{{"modes":5}},"segments":[{{"flexure":{{"length":1,"ei":1}}}},{{"rigid":{{"length":3,"angle":-0.2}}}},{{"flexure":{{"length":1,"ei":1}}}},{{"rigid":{{"length":2.5}}}}],"tendon":{{"tension":1.5,"route":{route}}}}}"#),
         // NaN/∞ are read as numbers (validation names them); -0 and big integers too
         r#"{"segments":[{"flexure":{"length":1e308,"ei":-0}}],"loads":[{"segment":0,"force":[1e-300,-5e-324]}]}"#.into(),
@@ -435,6 +435,14 @@ fn fast_scenario_reading_equals_the_generic_one() {
         let generic = scenario_via_serde(js(json)).unwrap();
         assert_eq!(fast, generic, "{json}");
     }
+    // an unknown key (strict input): the fast path declines, the generic one names it
+    let extra = r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"extra":[1,2,3]}"#;
+    assert!(
+        scenario_fast(&js(extra)).is_none(),
+        "fast path took an unknown key"
+    );
+    let msg = message_with_field(scenario_via_serde(js(extra)).unwrap_err());
+    assert!(msg.starts_with("extra: unknown field"), "{msg}");
     let with_nan = js(
         r#"{"segments":[{"flexure":{"length":1,"ei":1}}],"loads":[{"segment":0,"force":[0,1]}]}"#,
     );

@@ -141,6 +141,8 @@ fn encode(r: &crate::scenario::SolveResult) -> Option<Vec<f64>> {
         v.extend_from_slice(&p.position);
         v.extend(p.compliance.iter().flatten());
         v.extend_from_slice(&[p.ellipse.major, p.ellipse.minor, p.ellipse.angle]);
+        v.push(p.inextensible.len() as f64);
+        v.extend(p.inextensible.iter().flatten());
     }
     match &r.tendon {
         Some(t) => {

@@ -75,7 +75,10 @@ export function flexlab_result(v, message) {
   for (let i = 0; i < probes.length; i++) {
     const position = [v[o++], v[o++]];
     const compliance = [[v[o++], v[o++]], [v[o++], v[o++]]];
-    probes[i] = { position, compliance, ellipse: { major: v[o++], minor: v[o++], angle: v[o++] } };
+    const ellipse = { major: v[o++], minor: v[o++], angle: v[o++] };
+    const inextensible = new Array(v[o++]);
+    for (let k = 0; k < inextensible.length; k++) inextensible[k] = [v[o++], v[o++]];
+    probes[i] = { position, compliance, ellipse, inextensible };
   }
   let tendon = null;
   if (v[o++] === 1) {
