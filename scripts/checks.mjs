@@ -116,6 +116,12 @@ export const GIVEN = [
   'load (0, −0.05) EI/L²', '(0, −0.2) at the distal pad', 'tension\n2.5 EI/L²', '(0, −0.05) at both pads',
   'T = 1.5, middle pad', '4·10⁻⁶ (1 + α_e)', '6·10⁻⁵ (1 + α_e)', 'by > 0.01 L', '> 0.01 L |',
   'rigid 0.5, flexure', '3.1·10⁻¹¹ →', '1e-11 → ', '4e-15 → ',
+  // the probes' no-compliance threshold (scenario::NO_COMPLIANCE), the bistable preset's
+  // geometry, the preload plot's range, the element's luminance and off-scale thresholds,
+  // versions, Howell's parameters and this project's PRB tip-moment rule (prb::TIP_MOMENT_SHARE)
+  'below 1e-9 of the larger', 'clamps 1.9 L apart', '√(1 − 0.95²) L', 'up to 0.9 of the sway',
+  'luminance of 0.35', 'over 0.22 of the', 'Sphinx 9.0.4', 'γ = 0.7346, c_θ = 1.5164, K_Θ = 2.0643',
+  'Mechanisms* §5.4', 'over 10 % of the base one',
 ];
 /** Figures the README states that no test writes yet (the debt; each phrase must still be in
  * the README, and leaves this list when a test pins it). */
@@ -126,6 +132,12 @@ export const UNPINNED = [
   'λ = 1.23', '8.354 L³/EI', '(SCM-3 8.353)', 'about 9 % are',
   // tests/differential.rs (ignored corpus).
   'λ = 0.81',
+  // Session 10's prose, measured but not yet written by a record: the residues an inextensible
+  // direction leaves, PRB's critical load (tests/buckling.rs prints it), the preload plot's
+  // agreement (tests/graph_stiffness.rs asserts a bound), PRB's bend under a unit end moment
+  // (tests/prb_moment.rs asserts it), the docs builds' times (machine times).
+  '(1/c ≈ ±1e17…1e30)', '2.65 in PRB', 'parallelogram meets to 1e-9', 'bends it 0.444 rad where the beam bends 1.0',
+  'Sphinx 3.4 s', 'MkDocs 1.3 s',
 ];
 
 /** The README without its code (fences and spans keep their length, so offsets agree). */
