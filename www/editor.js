@@ -385,6 +385,8 @@ export function createEditor(root, hooks) {
       return false;
     }
     if (hooks.check) {
+      // the last Apply's message goes while this one is read (it no longer describes the box)
+      jsonError.hidden = true;
       jsonStatus.textContent = 'checking…';
       const unknown = await hooks.check(JSON.parse(text)).catch(() => null);
       if (jsonBox.value !== text) return false; // edited meanwhile: the next Apply reads it

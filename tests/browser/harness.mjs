@@ -122,12 +122,14 @@ export async function mechanismsSolved(page, timeout = 30000) {
   await frames(page);
 }
 
-/** Wait until the main page has no pending solve, drag tracking or drag; then one more frame. */
+/** Wait until the main page has no pending solve, JSON check, drag tracking or drag; then one more frame. */
 export async function settled(page, timeout = 15000) {
   await page.waitForFunction(
     () => {
       const s = window.flexlabDebug?.state;
-      return s && !s.dirty && !s.track && !s.drag && !s.inFlight;
+      // (the JSON editor's strict-input check, a solver round trip before it applies)
+      const checking = document.getElementById('json-status')?.textContent === 'checking…';
+      return s && !s.dirty && !s.track && !s.drag && !s.inFlight && !checking;
     },
     null,
     { timeout },
