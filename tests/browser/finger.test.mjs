@@ -5,7 +5,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { openBrowser, watch, artifacts, frames, MODELS, repo } from './harness.mjs';
+import { openBrowser, watch, artifacts, frames, MODELS, repo, settled as pageSettled } from './harness.mjs';
 
 /** One animation frame of the page: it has handled the input so far (pointer moves are paced
  * by the page's frames, not by a fixed sleep). */
@@ -41,17 +41,8 @@ const tipTable = () =>
 const ui = () => page.evaluate(() => window.flexlabDebug.getUiState());
 const stats = () => page.evaluate(() => ({ ...window.flexlabDebug.stats }));
 
-async function settled() {
-  await page.waitForFunction(
-    () => {
-      const s = window.flexlabDebug.state;
-      return !s.dirty && !s.track && !s.drag && !s.inFlight;
-    },
-    null,
-    { timeout: 15000 },
-  );
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-}
+/** The harness's settled (no pending solve, JSON check, tracking or drag) on this page. */
+const settled = () => pageSettled(page);
 
 async function loadPreset(id) {
   await page.click(`#preset-${id}`);
