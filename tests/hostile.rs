@@ -11,6 +11,20 @@ use flexlab::{solve, Scenario};
 use proptest::prelude::*;
 
 /// Proptest cases: `default`, or `default × FLEXLAB_FUZZ_SCALE` for the long run (`make fuzz`).
+/// The top-level fields of each format, one of which an error's path must start with.
+const CHAIN_FIELDS: &[&str] = &[
+    "model", "options", "base", "segments", "loads", "probes", "tendon", "gravity",
+];
+const MECHANISM_FIELDS: &[&str] = &[
+    "model", "options", "bodies", "flexures", "loads", "drives", "probes", "gravity",
+];
+
+/// Whether an error message `field: reason` names a path under one of `fields`.
+fn names_a_field(msg: &str, fields: &[&str]) -> bool {
+    let field = msg.split(':').next().unwrap_or("");
+    fields.iter().any(|f| field.starts_with(f))
+}
+
 fn cases(default: u32) -> u32 {
     let scale: u32 = std::env::var("FLEXLAB_FUZZ_SCALE")
         .ok()
@@ -214,14 +228,8 @@ fn never_panics_and_errors_name_a_field() {
                 }
                 Err(e) => {
                     let msg = e.to_string();
-                    let field = msg.split(':').next().unwrap_or("");
                     prop_assert!(
-                        [
-                            "model", "options", "base", "segments", "loads", "probes", "tendon",
-                            "gravity"
-                        ]
-                        .iter()
-                        .any(|f| field.starts_with(f)),
+                        names_a_field(&msg, CHAIN_FIELDS),
                         "message does not name a field: {}",
                         msg
                     );
@@ -588,14 +596,8 @@ fn mechanisms_never_panic() {
                 }
                 Err(e) => {
                     let msg = e.to_string();
-                    let field = msg.split(':').next().unwrap_or("");
                     prop_assert!(
-                        [
-                            "model", "options", "bodies", "flexures", "loads", "drives", "probes",
-                            "gravity"
-                        ]
-                        .iter()
-                        .any(|f| field.starts_with(f)),
+                        names_a_field(&msg, MECHANISM_FIELDS),
                         "message does not name a field: {}",
                         msg
                     );
